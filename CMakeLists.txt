@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.22)
+project(snav_harness VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SNAV_BUILD_RENDER "Build the EGL render library" ON)
+option(SNAV_BUILD_TESTS "Build the tests" ON)
+option(SNAV_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+
+# Warnings on everywhere, for our own targets only.
+add_library(snav_warnings INTERFACE)
+target_compile_options(snav_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+enable_testing()
+
+add_subdirectory(src)
+if(SNAV_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
+add_subdirectory(src/cli)
+if(SNAV_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(SNAV_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

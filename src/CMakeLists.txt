@@ -1,0 +1,31 @@
+# Core libraries, one per module; data flows one way (sgraph -> map -> ...). None links GL.
+
+configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.h @ONLY)
+
+add_library(snav_sgraph
+  sgraph/scene.cc
+  sgraph/scene_error.cc
+  sgraph/scene_checks.cc
+  sgraph/yaml_document.cc
+  sgraph/scene_loader.cc
+  sgraph/graph_dump_importer.cc
+)
+target_include_directories(snav_sgraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(snav_sgraph PUBLIC yaml-cpp PRIVATE snav_warnings)
+
+add_library(snav_map
+  map/geometry.cc
+  map/room_contour.cc
+  map/doorway_passage.cc
+  map/signed_distance_field.cc
+  map/map_settings.cc
+  map/global_map.cc
+  map/map_svg.cc
+)
+target_link_libraries(snav_map PUBLIC snav_sgraph Boost::headers PRIVATE PkgConfig::STB snav_warnings)
+# Boost.Geometry 1.74 rescale_policy trips GCC 12 -Wmaybe-uninitialized (a false positive in its headers).
+target_compile_options(snav_map PRIVATE -Wno-maybe-uninitialized)
+# Floating-point set operations without integer rescaling: rescaling cost micrometres of
+# precision on contour corners. PUBLIC, so every TU sees the same Boost.Geometry policy.
+target_compile_definitions(snav_map PUBLIC BOOST_GEOMETRY_NO_ROBUSTNESS)

@@ -1,0 +1,15 @@
+add_executable(snav
+  main.cc
+  output_file.cc
+  scene_options.cc
+  map_summary.cc
+  map_command.cc
+  demo_command.cc
+)
+target_include_directories(snav PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(snav PRIVATE snav_map nlohmann_json::nlohmann_json CLI11::CLI11 snav_warnings)
+if(TARGET snav_render)
+  target_sources(snav PRIVATE gl_info_command.cc)
+  target_link_libraries(snav PRIVATE snav_render)
+  target_compile_definitions(snav PRIVATE SNAV_WITH_RENDER=1)
+endif()

@@ -1,0 +1,44 @@
+// snav: the command-line entry point. The one place that turns exceptions into exit codes.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <iostream>
+
+#include "build_info.h"
+#include "cli/demo_command.h"
+#include "cli/exit_codes.h"
+#include "cli/map_command.h"
+#ifdef SNAV_WITH_RENDER
+#include "cli/gl_info_command.h"
+#endif
+#include "sgraph/scene_error.h"
+
+int main(int argc, char** argv) {
+  using namespace snav::cli;
+  CLI::App app{"snav: S-Nav semantic-geometric planning in a physics-in-the-loop harness"};
+  app.set_version_flag("--version", std::string("snav ") + snav::kVersion);
+  app.require_subcommand(1);
+  std::function<int()> run;
+  add_map_command(app, run);
+  add_demo_command(app, run);
+#ifdef SNAV_WITH_RENDER
+  add_gl_info_command(app, run);
+#endif
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? kExitDone : kExitBadInput;
+  }
+  try {
+    return run ? run() : kExitBadInput;
+  } catch (const snav::sgraph::SceneError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,54 @@
+#include "cli/map_command.h"
+
+#include <iostream>
+#include <memory>
+
+#include "cli/exit_codes.h"
+#include "cli/map_summary.h"
+#include "cli/output_file.h"
+#include "cli/scene_options.h"
+#include "map/map_svg.h"
+
+namespace snav::cli {
+namespace {
+
+struct MapArgs {
+  SceneOptions scene;
+  std::string svg;
+  bool sdf = false;
+  bool json = false;
+};
+
+int run_map(const MapArgs& a) {
+  LoadedMap lm = load_map(a.scene);
+  if (!a.svg.empty()) {
+    map::MapSvg svg(lm.map);
+    if (a.sdf) svg.add_sdf();
+    svg.add_map();
+    write_file_atomic(a.svg, svg.str());
+    std::cerr << "wrote " << a.svg << "\n";
+  }
+  if (a.json) {
+    nlohmann::json j = map_summary_json(lm.loaded.scene, lm.map);
+    j["warnings"] = lm.loaded.warnings;
+    j["timing"] = {{"load_s", lm.load_seconds}, {"reconstruct_s", lm.build_seconds}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << map_summary_text(lm.loaded.scene, lm.map);
+  }
+  return kExitDone;
+}
+
+}  // namespace
+
+void add_map_command(CLI::App& app, std::function<int()>& run) {
+  auto args = std::make_shared<MapArgs>();
+  CLI::App* cmd = app.add_subcommand("map", "Load a scene, rebuild the global map, summarise and draw it");
+  add_scene_options(*cmd, args->scene);
+  cmd->add_option("--svg", args->svg, "Write the map as SVG to this file");
+  cmd->add_flag("--sdf", args->sdf, "Draw the signed distance field as a heat map in the SVG");
+  cmd->add_flag("--json", args->json, "Print the summary as one JSON document on stdout");
+  cmd->callback([args, &run] { run = [args] { return run_map(*args); }; });
+}
+
+}  // namespace snav::cli

@@ -1,0 +1,37 @@
+// Boost.Geometry types used by the map: 2D points in metres, clockwise closed polygons.
+#pragma once
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/box.hpp>
+#include <boost/geometry/geometries/multi_polygon.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#include <boost/geometry/geometries/segment.hpp>
+
+namespace snav::map {
+
+namespace bg = boost::geometry;
+
+using Point = bg::model::d2::point_xy<double>;
+using Polygon = bg::model::polygon<Point>;  // clockwise, closed
+using MultiPolygon = bg::model::multi_polygon<Polygon>;
+using Box = bg::model::box<Point>;
+using Segment = bg::model::segment<Point>;
+
+/// A half-plane {p : n.p + c >= 0} in 2D.
+struct HalfPlane {
+  double nx = 0, ny = 0, c = 0;
+  double eval(const Point& p) const { return nx * p.x() + ny * p.y() + c; }
+};
+
+/// Clips `poly` to a half-plane (Boost.Geometry intersection with a large quad that stands
+/// for the half-plane). Returns the empty polygon when nothing is left.
+Polygon clip_to_half_plane(const Polygon& poly, const HalfPlane& h);
+
+/// An axis-aligned square polygon of half-size `r` about (cx, cy).
+Polygon square(double cx, double cy, double r);
+
+/// The polygon's signed-free "thickness" 2A/P: about the width of a thin sliver.
+double sliver_width(const Polygon& poly);
+
+}  // namespace snav::map

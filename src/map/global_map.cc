@@ -1,0 +1,140 @@
+#include "map/global_map.h"
+
+#include <algorithm>
+#include <iterator>
+#include <limits>
+#include <unordered_map>
+
+#include "sgraph/scene_error.h"
+
+namespace snav::map {
+namespace bgi = boost::geometry::index;
+using sgraph::SceneError;
+
+namespace {
+
+void check_overlaps(const sgraph::Scene& scene, const std::vector<RoomContour>& rooms,
+                    double tolerance) {
+  for (std::size_t a = 0; a < rooms.size(); ++a) {
+    for (std::size_t b = a + 1; b < rooms.size(); ++b) {
+      if (!bg::intersects(rooms[a].box, rooms[b].box)) continue;
+      std::vector<Polygon> common;
+      bg::intersection(rooms[a].polygon, rooms[b].polygon, common);
+      double width = 0;
+      for (const Polygon& p : common) width = std::max(width, sliver_width(p));
+      if (width > tolerance)
+        throw SceneError(scene.rooms[b].where, "room " + std::to_string(rooms[b].id),
+                         "overlaps room " + std::to_string(rooms[a].id) + " by " + std::to_string(width) +
+                             " m (more than the " + std::to_string(tolerance) + " m tolerance)",
+                         "check both rooms' planes: neighbouring rooms meet at a wall, they do not overlap");
+    }
+  }
+}
+
+}  // namespace
+
+GlobalMap GlobalMap::build(const sgraph::Scene& scene, const MapSettings& settings) {
+  settings.validate();
+  GlobalMap m;
+  m.settings_ = settings;
+  for (const sgraph::Room& r : scene.rooms) m.rooms_.push_back(build_room_contour(r));
+  check_overlaps(scene, m.rooms_, settings.overlap_tolerance);
+
+  std::unordered_map<sgraph::Id, std::size_t> by_id;
+  for (std::size_t k = 0; k < m.rooms_.size(); ++k) by_id[m.rooms_[k].id] = k;
+  for (const sgraph::Doorway& d : scene.doorways)
+    m.doorways_.push_back(build_doorway_passage(d, m.rooms_[by_id.at(d.room1_id)],
+                                                m.rooms_[by_id.at(d.room2_id)], settings.passage));
+
+  for (const RoomContour& r : m.rooms_) {
+    MultiPolygon next;
+    bg::union_(m.free_, r.polygon, next);
+    m.free_ = std::move(next);
+  }
+  for (const DoorwayPassage& p : m.doorways_) {
+    if (!p.open) continue;
+    MultiPolygon next;
+    bg::union_(m.free_, p.polygon, next);
+    m.free_ = std::move(next);
+  }
+  m.free_area_ = bg::area(m.free_);
+  bg::envelope(m.free_, m.bounds_);
+
+  Box grid = m.bounds_;
+  grid.min_corner() = Point(grid.min_corner().x() - settings.sdf_margin, grid.min_corner().y() - settings.sdf_margin);
+  grid.max_corner() = Point(grid.max_corner().x() + settings.sdf_margin, grid.max_corner().y() + settings.sdf_margin);
+  m.sdf_ = SignedDistanceField::build(m.free_, grid, settings.sdf_resolution);
+
+  std::vector<Segment> segs;
+  auto add_ring = [&](const Polygon::ring_type& ring) {
+    for (std::size_t k = 0; k + 1 < ring.size(); ++k) segs.emplace_back(ring[k], ring[k + 1]);
+  };
+  for (const Polygon& p : m.free_) {
+    add_ring(p.outer());
+    for (const auto& in : p.inners()) add_ring(in);
+  }
+  m.walls_ = SegmentTree(segs.begin(), segs.end());
+  std::vector<BoxEntry> rb, db;
+  for (std::size_t k = 0; k < m.rooms_.size(); ++k) rb.emplace_back(m.rooms_[k].box, k);
+  for (std::size_t k = 0; k < m.doorways_.size(); ++k) {
+    Box b;
+    bg::envelope(m.doorways_[k].polygon, b);
+    db.emplace_back(b, k);
+  }
+  m.room_index_ = BoxTree(rb.begin(), rb.end());
+  m.door_index_ = BoxTree(db.begin(), db.end());
+  return m;
+}
+
+const RoomContour* GlobalMap::room(sgraph::Id id) const {
+  auto it = std::find_if(rooms_.begin(), rooms_.end(), [id](const RoomContour& r) { return r.id == id; });
+  return it == rooms_.end() ? nullptr : &*it;
+}
+
+const DoorwayPassage* GlobalMap::doorway(sgraph::Id id) const {
+  auto it = std::find_if(doorways_.begin(), doorways_.end(), [id](const DoorwayPassage& d) { return d.id == id; });
+  return it == doorways_.end() ? nullptr : &*it;
+}
+
+std::optional<sgraph::Id> GlobalMap::room_at(const Point& p) const {
+  std::optional<sgraph::Id> best;
+  for (auto it = room_index_.qbegin(bgi::covers(p)); it != room_index_.qend(); ++it) {
+    const RoomContour& r = rooms_[it->second];
+    if (bg::covered_by(p, r.polygon) && (!best || r.id < *best)) best = r.id;
+  }
+  return best;
+}
+
+std::optional<sgraph::Id> GlobalMap::doorway_at(const Point& p) const {
+  std::optional<sgraph::Id> best;
+  for (auto it = door_index_.qbegin(bgi::covers(p)); it != door_index_.qend(); ++it) {
+    const DoorwayPassage& d = doorways_[it->second];
+    if (bg::covered_by(p, d.polygon) && (!best || d.id < *best)) best = d.id;
+  }
+  return best;
+}
+
+bool GlobalMap::is_free(const Point& p) const {
+  if (room_at(p)) return true;
+  for (auto it = door_index_.qbegin(bgi::covers(p)); it != door_index_.qend(); ++it) {
+    const DoorwayPassage& d = doorways_[it->second];
+    if (d.open && bg::covered_by(p, d.polygon)) return true;
+  }
+  return false;
+}
+
+double GlobalMap::wall_distance(const Point& p) const {
+  if (walls_.empty()) return -std::numeric_limits<double>::infinity();
+  // The rtree's nearest gives an upper bound; every segment closer than it has its box
+  // inside the square of that half-size, so one box query makes the answer exact.
+  double d = std::numeric_limits<double>::infinity();
+  for (auto it = walls_.qbegin(bgi::nearest(p, 1)); it != walls_.qend(); ++it) d = bg::distance(p, *it);
+  const Box around(Point(p.x() - d, p.y() - d), Point(p.x() + d, p.y() + d));
+  for (auto it = walls_.qbegin(bgi::intersects(around)); it != walls_.qend(); ++it)
+    d = std::min(d, static_cast<double>(bg::distance(p, *it)));
+  return is_free(p) ? d : -d;
+}
+
+bool GlobalMap::disc_fits(const Point& p, double r) const { return wall_distance(p) >= r; }
+
+}  // namespace snav::map

@@ -1,0 +1,101 @@
+#include "map/room_contour.h"
+
+#include <cmath>
+
+#include "sgraph/scene_error.h"
+#include "sgraph/yaml_document.h"
+
+namespace snav::map {
+namespace {
+
+using sgraph::SceneError;
+
+std::string tag(const sgraph::Room& r) { return "room " + std::to_string(r.id); }
+
+constexpr double kMinRoomArea = 0.01;  // m^2; below it a room is a mistake, not a cupboard
+
+// Unit inward normals of a pair must point towards each other, else the centre is not
+// between the two walls.
+void check_pair(const sgraph::Room& room, const std::vector<sgraph::Plane>& pair,
+                const HalfPlane& a, const HalfPlane& b, const char* axis) {
+  const double dot = (a.nx * b.nx + a.ny * b.ny) / (std::hypot(a.nx, a.ny) * std::hypot(b.nx, b.ny));
+  if (dot > -0.5)
+    throw SceneError(room.where, tag(room),
+                     "centre (" + std::to_string(room.center.x) + ", " + std::to_string(room.center.y) +
+                         ") is not inside its own " + axis + "-planes " + std::to_string(pair[0].id) +
+                         " and " + std::to_string(pair[1].id) + " (both walls lie on one side of it)",
+                     "put room_center between the room's opposite walls");
+}
+
+}  // namespace
+
+HalfPlane inside_half_plane(const sgraph::Room& room, const sgraph::Plane& p) {
+  const double n = std::hypot(p.nx, p.ny);
+  // Vertical walls only: drop nz (the z-term is zero on the floor plane z = 0).
+  const double s = (p.nx * room.center.x + p.ny * room.center.y + p.d) / n;
+  if (std::abs(s) < 1e-6)
+    throw SceneError(p.where.line ? p.where : room.where, tag(room),
+                     "centre lies on its own plane " + std::to_string(p.id),
+                     "put room_center inside the room");
+  const double sign = s > 0 ? 1.0 : -1.0;
+  return {sign * p.nx / n, sign * p.ny / n, sign * p.d / n};
+}
+
+RoomContour build_room_contour(const sgraph::Room& room) {
+  std::vector<HalfPlane> halves;
+  auto add_pair = [&](const std::vector<sgraph::Plane>& pair, const char* axis) {
+    if (pair.empty()) return;
+    const HalfPlane a = inside_half_plane(room, pair[0]);
+    const HalfPlane b = inside_half_plane(room, pair[1]);
+    check_pair(room, pair, a, b, axis);
+    halves.push_back(a);
+    halves.push_back(b);
+  };
+  add_pair(room.x_planes, "x");
+  add_pair(room.y_planes, "y");
+
+  if (room.is_corridor()) {
+    // Walls run along t, the direction perpendicular to the mean inward normal.
+    const HalfPlane& a = halves[0];
+    const HalfPlane& b = halves[1];
+    double mx = a.nx - b.nx, my = a.ny - b.ny;
+    const double m = std::hypot(mx, my);
+    mx /= m;
+    my /= m;
+    const double tx = -my, ty = mx;
+    const double half = 0.5 * (room.x_planes.empty() ? room.length.x : room.length.y);
+    const double tc = tx * room.center.x + ty * room.center.y;
+    halves.push_back({tx, ty, -tc + half});    // t.p <= tc + half
+    halves.push_back({-tx, -ty, tc + half});   // t.p >= tc - half
+  }
+
+  // Start from a square that surely holds the room: twice the farthest wall from the centre.
+  double reach = 1.0;
+  for (const HalfPlane& h : halves) reach = std::max(reach, 2.0 * std::abs(h.eval(Point(room.center.x, room.center.y))));
+  Polygon poly = square(room.center.x, room.center.y, reach);
+  for (const HalfPlane& h : halves) poly = clip_to_half_plane(poly, h);
+
+  RoomContour c;
+  c.id = room.id;
+  c.name = room.name;
+  c.center = Point(room.center.x, room.center.y);
+  c.corridor = room.is_corridor();
+  c.polygon = poly;
+  c.area = poly.outer().empty() ? 0.0 : std::abs(bg::area(poly));
+  if (c.area < kMinRoomArea)
+    throw SceneError(room.where, tag(room),
+                     "its planes enclose an area of " + std::to_string(c.area) + " m^2 (zero or near zero)",
+                     "check the planes' d values: opposite walls must be apart");
+  bg::envelope(poly, c.box);
+  const double extent = std::max(c.box.max_corner().x() - c.box.min_corner().x(),
+                                 c.box.max_corner().y() - c.box.min_corner().y());
+  if (extent >= 1.99 * reach)
+    throw SceneError(room.where, tag(room), "its planes do not close it (the contour is unbounded)",
+                     "give two x-planes and two y-planes that face each other");
+  if (!bg::covered_by(c.center, poly))
+    throw SceneError(room.where, tag(room), "centre is not inside its own planes",
+                     "put room_center inside the room");
+  return c;
+}
+
+}  // namespace snav::map

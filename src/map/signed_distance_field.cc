@@ -1,0 +1,137 @@
+#include "map/signed_distance_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace snav::map {
+
+void distance_transform_1d(std::vector<double>& f, std::vector<double>& z, std::vector<int>& v,
+                           std::vector<double>& d) {
+  const int n = static_cast<int>(f.size());
+  v.assign(n, 0);
+  z.assign(n + 1, 0.0);
+  d.assign(n, 0.0);
+  constexpr double kInf = 1e20;
+  int k = 0;
+  v[0] = 0;
+  z[0] = -kInf;
+  z[1] = kInf;
+  for (int q = 1; q < n; ++q) {
+    double s = ((f[q] + q * double(q)) - (f[v[k]] + v[k] * double(v[k]))) / (2.0 * q - 2.0 * v[k]);
+    while (s <= z[k]) {
+      --k;
+      s = ((f[q] + q * double(q)) - (f[v[k]] + v[k] * double(v[k]))) / (2.0 * q - 2.0 * v[k]);
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    d[q] = (q - v[k]) * double(q - v[k]) + f[v[k]];
+  }
+}
+
+namespace {
+
+// Squared distance (in cells) from every cell to the nearest cell where `site` is true.
+std::vector<double> squared_edt(const std::vector<char>& site, std::size_t nx, std::size_t ny) {
+  constexpr double kFar = 1e18;
+  std::vector<double> grid(nx * ny);
+  for (std::size_t k = 0; k < grid.size(); ++k) grid[k] = site[k] ? 0.0 : kFar;
+  std::vector<double> f, z, out;
+  std::vector<int> v;
+  f.resize(ny);
+  for (std::size_t i = 0; i < nx; ++i) {  // columns
+    for (std::size_t j = 0; j < ny; ++j) f[j] = grid[j * nx + i];
+    distance_transform_1d(f, z, v, out);
+    for (std::size_t j = 0; j < ny; ++j) grid[j * nx + i] = out[j];
+  }
+  f.resize(nx);
+  for (std::size_t j = 0; j < ny; ++j) {  // rows
+    std::copy(grid.begin() + j * nx, grid.begin() + (j + 1) * nx, f.begin());
+    distance_transform_1d(f, z, v, out);
+    std::copy(out.begin(), out.end(), grid.begin() + j * nx);
+  }
+  return grid;
+}
+
+// Even-odd scanline fill of every ring of the free space at cell centres.
+std::vector<char> rasterise(const MultiPolygon& free, double x0, double y0, double res,
+                            std::size_t nx, std::size_t ny) {
+  std::vector<Segment> edges;
+  auto add_ring = [&](const Polygon::ring_type& ring) {
+    for (std::size_t k = 0; k + 1 < ring.size(); ++k) edges.emplace_back(ring[k], ring[k + 1]);
+  };
+  for (const Polygon& p : free) {
+    add_ring(p.outer());
+    for (const auto& inner : p.inners()) add_ring(inner);
+  }
+  std::vector<char> inside(nx * ny, 0);
+  std::vector<double> xs;
+  for (std::size_t j = 0; j < ny; ++j) {
+    const double y = y0 + j * res;
+    xs.clear();
+    for (const Segment& s : edges) {
+      const Point &a = s.first, &b = s.second;
+      // Half-open in y so a vertex on the scanline is counted once.
+      if ((a.y() <= y) != (b.y() <= y))
+        xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+      const double lo = std::ceil((xs[k] - x0) / res), hi = std::floor((xs[k + 1] - x0) / res);
+      const long i0 = std::max(0L, static_cast<long>(lo));
+      const long i1 = std::min(static_cast<long>(nx) - 1, static_cast<long>(hi));
+      for (long i = i0; i <= i1; ++i) inside[j * nx + i] = 1;
+    }
+  }
+  return inside;
+}
+
+}  // namespace
+
+SignedDistanceField SignedDistanceField::build(const MultiPolygon& free, const Box& bounds,
+                                               double resolution) {
+  if (!(resolution > 0)) throw std::invalid_argument("SDF resolution must be positive");
+  SignedDistanceField f;
+  f.res_ = resolution;
+  f.x0_ = bounds.min_corner().x() + 0.5 * resolution;
+  f.y0_ = bounds.min_corner().y() + 0.5 * resolution;
+  f.nx_ = static_cast<std::size_t>(
+      std::ceil((bounds.max_corner().x() - bounds.min_corner().x()) / resolution));
+  f.ny_ = static_cast<std::size_t>(
+      std::ceil((bounds.max_corner().y() - bounds.min_corner().y()) / resolution));
+  f.nx_ = std::max<std::size_t>(f.nx_, 2);
+  f.ny_ = std::max<std::size_t>(f.ny_, 2);
+  const std::vector<char> inside = rasterise(free, f.x0_, f.y0_, resolution, f.nx_, f.ny_);
+  std::vector<char> outside(inside.size());
+  for (std::size_t k = 0; k < inside.size(); ++k) outside[k] = !inside[k];
+  const std::vector<double> to_outside = squared_edt(outside, f.nx_, f.ny_);
+  const std::vector<double> to_inside = squared_edt(inside, f.nx_, f.ny_);
+  f.data_.resize(inside.size());
+  // The wall lies between a cell centre and its nearest opposite-side centre: half a cell
+  // short of the centre-to-centre distance, on average.
+  for (std::size_t k = 0; k < inside.size(); ++k) {
+    f.data_[k] = static_cast<float>(inside[k] ? (std::sqrt(to_outside[k]) - 0.5) * resolution
+                                              : -(std::sqrt(to_inside[k]) - 0.5) * resolution);
+  }
+  return f;
+}
+
+double SignedDistanceField::distance(double x, double y) const {
+  const double gx = (x - x0_) / res_, gy = (y - y0_) / res_;
+  const double cx = std::clamp(gx, 0.0, double(nx_ - 1)), cy = std::clamp(gy, 0.0, double(ny_ - 1));
+  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(cx), nx_ - 2);
+  const std::size_t j = std::min<std::size_t>(static_cast<std::size_t>(cy), ny_ - 2);
+  const double fx = cx - i, fy = cy - j;
+  const double v = (1 - fx) * (1 - fy) * cell(i, j) + fx * (1 - fy) * cell(i + 1, j) +
+                   (1 - fx) * fy * cell(i, j + 1) + fx * fy * cell(i + 1, j + 1);
+  const double outside = std::hypot(gx - cx, gy - cy) * res_;
+  return v - outside;
+}
+
+}  // namespace snav::map

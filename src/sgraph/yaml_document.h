@@ -1,0 +1,56 @@
+// Helpers for reading scene fields out of yaml-cpp nodes with checked types, finite
+// values and file:line locations. Shared by the RoomsData loader and the Graph importer.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "sgraph/scene.h"
+
+namespace snav::sgraph {
+
+/// One YAML document cut out of a (possibly multi-message) file.
+struct YamlDocument {
+  YAML::Node root;
+  std::string file;
+  int line_offset = 0;  // 0-based line in `file` where the document's text starts
+  std::vector<std::string> warnings;
+
+  /// 1-based line of `node` in the file (0 when the node has no mark).
+  int line_of(const YAML::Node& node) const;
+  SourceLocation where(const YAML::Node& node) const { return {file, line_of(node)}; }
+};
+
+/// Reads `file` and returns its last whole message. A `ros2 topic echo` stream ends each
+/// message with a `---` line; in a stream of several, a trailing message without its `---`
+/// was cut off and is skipped (with a warning). Throws SceneError on unreadable or
+/// unparseable text.
+YamlDocument read_last_document(const std::string& file);
+/// Same, from text already in memory (`file` names it in messages).
+YamlDocument parse_last_document(const std::string& text, const std::string& file);
+
+/// Largest magnitude accepted for any coordinate or length, metres: beyond it a value is a
+/// unit or parse mistake, not a building.
+inline constexpr double kMaxCoordinate = 1.0e4;
+
+/// Field readers: throw SceneError naming `element` and the key when the field is
+/// missing (if required), of the wrong type, non-finite or implausibly large.
+double read_number(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
+                   const std::string& element);
+double read_number_or(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
+                      const std::string& element, double fallback);
+Id read_id(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
+           const std::string& element);
+std::string read_string_or(const YamlDocument& doc, const YAML::Node& parent,
+                           const std::string& key, const std::string& element,
+                           const std::string& fallback);
+/// A map field with numeric `x` and `y` (z is ignored: the map is 2D).
+Vec2 read_xy(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
+             const std::string& element);
+/// A sequence field; an absent key gives an empty sequence node.
+YAML::Node read_sequence(const YamlDocument& doc, const YAML::Node& parent,
+                         const std::string& key, const std::string& element, bool required);
+
+}  // namespace snav::sgraph
