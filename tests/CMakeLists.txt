@@ -1,1 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(snav_test_support STATIC test_support.cc)
+target_include_directories(snav_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(snav_test_support PRIVATE SNAV_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(snav_test_support PUBLIC GTest::gtest GTest::gtest_main snav_warnings)
+
+# snav_add_test(NAME SOURCES... LIBS ... LABELS ...): one gtest binary, tests discovered.
+function(snav_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE snav_test_support ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+snav_add_test(sgraph_tests
+  SOURCES sgraph/scene_loader_test.cc sgraph/graph_dump_importer_test.cc sgraph/yaml_document_test.cc
+  LIBS snav_sgraph LABELS unit)
+snav_add_test(map_tests
+  SOURCES map/room_contour_test.cc map/doorway_passage_test.cc map/signed_distance_field_test.cc
+          map/global_map_test.cc map/map_svg_test.cc
+  LIBS snav_map LABELS unit)
+snav_add_test(scenes_tests SOURCES scenes/bundled_scenes_test.cc LIBS snav_map LABELS unit)
+if(TARGET snav_render)
+  snav_add_test(render_tests SOURCES render/egl_context_test.cc LIBS snav_render LABELS render)
+endif()
+
+# End-to-end checks of the CLI's exit codes and outputs, through the real binary.
+add_test(NAME cli.e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_e2e_test.sh $<TARGET_FILE:snav>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.e2e PROPERTIES LABELS "e2e")

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# End-to-end: the snav binary's outputs and exit codes (0 done, 2 bad input).
+set -u
+snav="$1"; root="$2"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fails=0
+check() {  # check NAME EXPECTED_RC CMD...
+  local name=$1 want=$2; shift 2
+  "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
+  if [[ $rc -ne $want ]]; then echo "FAIL $name: exit $rc, want $want"; cat "$tmp/err"; fails=$((fails+1)); else echo "ok   $name"; fi
+}
+check map-text 0 "$snav" map "$root/scenes/snav_paper.yaml"
+grep -q "8 rooms, 10 doorways" "$tmp/out" || { echo "FAIL map-text summary"; fails=$((fails+1)); }
+check map-json 0 "$snav" map "$root/scenes/snav_paper.yaml" --json --svg "$tmp/m.svg" --sdf
+python3 -c "import json,sys; j=json.load(open('$tmp/out')); assert len(j['rooms'])==8 and len(j['doorways'])==10" \
+  || { echo "FAIL map-json is not the summary"; fails=$((fails+1)); }
+grep -q "wrote" "$tmp/err" || { echo "FAIL logs belong on stderr"; fails=$((fails+1)); }
+[[ -s "$tmp/m.svg" ]] || { echo "FAIL no svg"; fails=$((fails+1)); }
+check map-echo-with-doorways 0 "$snav" map "$root/scenes/sgraphs_realistic/rooms_echo.yaml" \
+  --doorways "$root/scenes/sgraphs_realistic/doorways.yaml"
+check help 0 "$snav" map --help
+check no-subcommand 2 "$snav"
+check unknown-option 2 "$snav" map "$root/scenes/snav_paper.yaml" --bogus
+check missing-file 2 "$snav" map "$tmp/none.yaml"
+printf 'rooms:\n  - id: 1\n    room_center: {position: {x: 1, y: 2\n' >"$tmp/bad.yaml"
+check bad-scene 2 "$snav" map "$tmp/bad.yaml" --svg "$tmp/bad.svg"
+grep -q "bad.yaml:" "$tmp/err" || { echo "FAIL error names the file"; fails=$((fails+1)); }
+[[ ! -e "$tmp/bad.svg" ]] || { echo "FAIL a refused scene wrote output"; fails=$((fails+1)); }
+check bad-setting 2 "$snav" map "$root/scenes/snav_paper.yaml" --sdf-resolution 0
+check demo 0 "$snav" demo --out "$tmp/demo"
+[[ -s "$tmp/demo/map.svg" ]] || { echo "FAIL demo wrote no map"; fails=$((fails+1)); }
+echo "$((fails == 0 ? 1 : 0)) passed, $fails failed" >/dev/null
+exit $((fails > 0))

@@ -1,0 +1,176 @@
+#include "sgraph/scene_loader.h"
+
+#include <gtest/gtest.h>
+
+#include "sgraph/scene_error.h"
+#include "test_support.h"
+
+namespace snav::sgraph {
+namespace {
+
+using test::doorway_yaml;
+using test::rect_room_yaml;
+using test::scene_yaml;
+
+// Expects a SceneError whose message holds every fragment.
+void expect_refused(const std::string& text, const std::vector<std::string>& fragments) {
+  try {
+    parse_scene(text, "bad.yaml");
+    FAIL() << "accepted a scene that must be refused";
+  } catch (const SceneError& e) {
+    const std::string msg = e.what();
+    for (const auto& f : fragments) EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
+  }
+}
+
+TEST(SceneLoader, ReadsRoomsAndDoorwaysFieldForField) {
+  const LoadedScene s = parse_scene(test::two_room_scene(), "two.yaml");
+  ASSERT_EQ(s.scene.rooms.size(), 2u);
+  const Room& r = s.scene.rooms[0];
+  EXPECT_EQ(r.id, 1);
+  EXPECT_EQ(r.name, "kitchen");
+  EXPECT_DOUBLE_EQ(r.center.x, 2.0);
+  EXPECT_DOUBLE_EQ(r.center.y, 1.5);
+  EXPECT_DOUBLE_EQ(r.length.x, 4.0);
+  ASSERT_EQ(r.x_planes.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.x_planes[1].d, -4.0);
+  EXPECT_EQ(r.where.line, 2);
+  ASSERT_EQ(s.scene.doorways.size(), 1u);
+  const Doorway& d = s.scene.doorways[0];
+  EXPECT_EQ(d.room1_id, 1);
+  EXPECT_EQ(d.room2_id, 2);
+  EXPECT_DOUBLE_EQ(d.pos.x, 4.1);
+  EXPECT_DOUBLE_EQ(d.width, 0.9);
+  EXPECT_EQ(d.state, DoorState::Open);
+  EXPECT_EQ(s.scene.find_room_by_name("lobby")->id, 2);
+  EXPECT_EQ(s.scene.find_doorway(100)->room2_id, 2);
+}
+
+TEST(SceneLoader, JsonIsReadAsYaml) {
+  const std::string json = R"({"default_door_width": 0.8, "rooms": [
+    {"id": 1, "room_length": {"x": 4, "y": 3, "z": 0},
+     "room_center": {"position": {"x": 2, "y": 1.5, "z": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}},
+     "x_planes": [{"id": 10, "nx": 1, "ny": 0, "nz": 0, "d": 0}, {"id": 11, "nx": -1, "ny": 0, "nz": 0, "d": 4}],
+     "y_planes": [{"id": 12, "nx": 0, "ny": 1, "nz": 0, "d": 0}, {"id": 13, "nx": 0, "ny": -1, "nz": 0, "d": 3}]}],
+    "doorways": []})";
+  const LoadedScene s = parse_scene(json, "scene.json");
+  ASSERT_EQ(s.scene.rooms.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.scene.default_door_width, 0.8);
+  EXPECT_DOUBLE_EQ(s.scene.rooms[0].x_planes[1].nx, -1.0);
+}
+
+TEST(SceneLoader, DefaultWidthAndClosedState) {
+  const std::string text = "default_door_width: 1.1\nrooms:\n" + rect_room_yaml(1, 0, 4, 0, 3) +
+                           rect_room_yaml(2, 4.2, 8, 0, 3) +
+                           "doorways:\n  - {id: 7, room1_id: 1, room2_id: 2, door_pos_w: {x: 4.1, y: 1, z: 0}, "
+                           "state: closed}\n";
+  const LoadedScene s = parse_scene(text, "t.yaml");
+  EXPECT_DOUBLE_EQ(s.scene.doorways[0].width, 1.1);
+  EXPECT_EQ(s.scene.doorways[0].state, DoorState::Closed);
+}
+
+TEST(SceneLoader, Ros2EchoStreamTakesLastWholeMessageAndIgnoresUnknownFields) {
+  const std::string first = "header: {stamp: {sec: 1, nanosec: 0}, frame_id: map}\nrooms:\n" +
+                            rect_room_yaml(1, 0, 4, 0, 3);
+  const std::string second = "header: {stamp: {sec: 2, nanosec: 0}, frame_id: map}\nrooms:\n" +
+                             rect_room_yaml(1, 0, 4, 0, 3) + "    cluster_center: {position: {x: 1, y: 1, z: 0}}\n"
+                             "    cluster_array: {markers: []}\n    planes: []\n" +
+                             rect_room_yaml(2, 4.2, 8, 0, 3);
+  const std::string cut = "header: {stamp: {sec: 3}}\nrooms:\n  - id: 1\n    room_len";
+  const LoadedScene s = parse_scene(first + "---\n" + second + "---\n" + cut, "echo.yaml");
+  EXPECT_EQ(s.scene.rooms.size(), 2u);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("cut off"), std::string::npos);
+  // Line numbers count from the start of the file, not of the message.
+  const int second_start = 1 + static_cast<int>(std::count(first.begin(), first.end(), '\n')) + 1;
+  EXPECT_EQ(s.scene.rooms[0].where.line, second_start + 2);
+}
+
+TEST(SceneLoader, DoorwaysFromASecondFile) {
+  const std::string rooms = test::write_temp("rooms_only.yaml", "rooms:\n" + rect_room_yaml(1, 0, 4, 0, 3) +
+                                                                    rect_room_yaml(2, 4.2, 8, 0, 3) + "---\n");
+  const std::string doors = test::write_temp("doors.yaml", "doorways:\n" + doorway_yaml(5, 1, 2, 4.1, 2.0) + "---\n");
+  const LoadedScene s = load_scene(rooms, doors);
+  ASSERT_EQ(s.scene.doorways.size(), 1u);
+  EXPECT_EQ(s.scene.doorways[0].id, 5);
+  EXPECT_NE(s.scene.doorways[0].where.file.find("doors.yaml"), std::string::npos);
+}
+
+TEST(SceneLoaderRefuses, UnparseableTextWithLine) {
+  expect_refused("rooms:\n  - id: 1\n    room_center: {position: {x: 1, y: 2\n", {"bad.yaml:", "unparseable"});
+}
+
+TEST(SceneLoaderRefuses, MissingFile) {
+  EXPECT_THROW(load_scene("/nonexistent/scene.yaml"), SceneError);
+}
+
+TEST(SceneLoaderRefuses, EmptyRoomsList) { expect_refused("rooms: []\n", {"no rooms"}); }
+
+TEST(SceneLoaderRefuses, NotEnoughPlanes) {
+  std::string room = rect_room_yaml(3, 0, 4, 0, 3);
+  room = room.substr(0, room.find("    y_planes:")) + "    y_planes:\n      - {id: 33, nx: 0, ny: 1, nz: 0, d: 0}\n";
+  expect_refused(scene_yaml({room}, {}), {"bad.yaml:2:", "room 3", "not enough planes"});
+}
+
+TEST(SceneLoaderRefuses, CorridorWithoutLength) {
+  const std::string room = "  - id: 4\n    room_length: {x: 0, y: 0, z: 0}\n"
+                           "    room_center: {position: {x: 5, y: 1, z: 0}}\n    x_planes: []\n"
+                           "    y_planes:\n      - {id: 1, nx: 0, ny: 1, nz: 0, d: 0}\n"
+                           "      - {id: 2, nx: 0, ny: 1, nz: 0, d: -2}\n";
+  expect_refused(scene_yaml({room}, {}), {"room 4", "corridor", "room_length.x"});
+}
+
+TEST(SceneLoaderRefuses, NonFiniteNumber) {
+  std::string room = rect_room_yaml(1, 0, 4, 0, 3);
+  room.replace(room.find("d: -4"), 5, "d: .nan");
+  expect_refused(scene_yaml({room}, {}), {"bad.yaml:", "room 1", "not finite"});
+}
+
+TEST(SceneLoaderRefuses, HugeNumber) {
+  std::string room = rect_room_yaml(1, 0, 4, 0, 3);
+  room.replace(room.find("d: -4"), 5, "d: -4e12");
+  expect_refused(scene_yaml({room}, {}), {"room 1", "implausibly large"});
+}
+
+TEST(SceneLoaderRefuses, NumberThatIsText) {
+  std::string room = rect_room_yaml(1, 0, 4, 0, 3);
+  room.replace(room.find("d: -4"), 5, "d: four");
+  expect_refused(scene_yaml({room}, {}), {"room 1", "not a number"});
+}
+
+TEST(SceneLoaderRefuses, ZeroOrNegativeWidth) {
+  const auto rooms = std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
+  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 1, 2, 4.1, 1.5, 0.0)}), {"doorway 100", "width must be positive"});
+  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 1, 2, 4.1, 1.5, -0.5)}), {"doorway 100", "width"});
+}
+
+TEST(SceneLoaderRefuses, DuplicateIds) {
+  expect_refused(scene_yaml({rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(1, 4.2, 8, 0, 3)}, {}),
+                 {"room 1", "duplicate room id", "line 2"});
+  const auto rooms = std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
+  expect_refused(scene_yaml(rooms, {doorway_yaml(9, 1, 2, 4.1, 1), doorway_yaml(9, 1, 2, 4.1, 2)}),
+                 {"doorway 9", "duplicate doorway id"});
+}
+
+TEST(SceneLoaderRefuses, DoorwayToMissingRoomOrSameRoomTwice) {
+  const auto rooms = std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
+  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 1, 7, 4.1, 1.5)}), {"doorway 100", "room 7", "does not exist"});
+  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 2, 2, 4.1, 1.5)}), {"doorway 100", "to itself"});
+}
+
+TEST(SceneLoaderRefuses, MissingFieldNamesIt) {
+  expect_refused("rooms:\n  - id: 1\n    x_planes: []\n", {"room 1", "room_center"});
+  const auto rooms = std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
+  expect_refused(scene_yaml(rooms, {"  - {id: 5, room1_id: 1, room2_id: 2}\n"}), {"doorway 5", "door_pos_w"});
+}
+
+TEST(SceneLoaderRefuses, NeitherShape) { expect_refused("foo: 1\n", {"neither a RoomsData"}); }
+
+TEST(SceneLoaderRefuses, UnknownDoorState) {
+  const auto rooms = std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
+  expect_refused(scene_yaml(rooms, {"  - {id: 5, room1_id: 1, room2_id: 2, door_pos_w: {x: 4.1, y: 1}, state: ajar}\n"}),
+                 {"doorway 5", "ajar"});
+}
+
+}  // namespace
+}  // namespace snav::sgraph
