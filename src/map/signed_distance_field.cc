@@ -108,17 +108,20 @@ SignedDistanceField SignedDistanceField::build(const MultiPolygon& free, const B
   f.nx_ = std::max<std::size_t>(f.nx_, 2);
   f.ny_ = std::max<std::size_t>(f.ny_, 2);
   const std::vector<char> inside = rasterise(free, f.x0_, f.y0_, resolution, f.nx_, f.ny_);
-  std::vector<char> outside(inside.size());
-  for (std::size_t k = 0; k < inside.size(); ++k) outside[k] = !inside[k];
-  const std::vector<double> to_outside = squared_edt(outside, f.nx_, f.ny_);
-  const std::vector<double> to_inside = squared_edt(inside, f.nx_, f.ny_);
   f.data_.resize(inside.size());
   // The wall lies between a cell centre and its nearest opposite-side centre: half a cell
-  // short of the centre-to-centre distance, on average.
-  for (std::size_t k = 0; k < inside.size(); ++k) {
-    f.data_[k] = static_cast<float>(inside[k] ? (std::sqrt(to_outside[k]) - 0.5) * resolution
-                                              : -(std::sqrt(to_inside[k]) - 0.5) * resolution);
+  // short of the centre-to-centre distance, on average. One transform at a time keeps the
+  // peak memory at one double grid beside the field.
+  {
+    std::vector<char> outside(inside.size());
+    for (std::size_t k = 0; k < inside.size(); ++k) outside[k] = !inside[k];
+    const std::vector<double> to_outside = squared_edt(outside, f.nx_, f.ny_);
+    for (std::size_t k = 0; k < inside.size(); ++k)
+      if (inside[k]) f.data_[k] = static_cast<float>((std::sqrt(to_outside[k]) - 0.5) * resolution);
   }
+  const std::vector<double> to_inside = squared_edt(inside, f.nx_, f.ny_);
+  for (std::size_t k = 0; k < inside.size(); ++k)
+    if (!inside[k]) f.data_[k] = static_cast<float>(-(std::sqrt(to_inside[k]) - 0.5) * resolution);
   return f;
 }
 
