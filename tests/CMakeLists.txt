@@ -19,7 +19,7 @@ snav_add_test(sgraph_tests
   SOURCES sgraph/scene_loader_test.cc sgraph/graph_dump_importer_test.cc sgraph/yaml_document_test.cc
   LIBS snav_sgraph LABELS unit)
 snav_add_test(map_tests
-  SOURCES map/room_contour_test.cc map/doorway_passage_test.cc map/signed_distance_field_test.cc
+  SOURCES map/geometry_test.cc map/room_contour_test.cc map/doorway_passage_test.cc map/signed_distance_field_test.cc
           map/global_map_test.cc map/map_svg_test.cc
   LIBS snav_map LABELS unit)
 snav_add_test(scenes_tests SOURCES scenes/bundled_scenes_test.cc LIBS snav_map LABELS unit)

@@ -1,6 +1,8 @@
 #include "map/geometry.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace snav::map {
 
@@ -41,9 +43,20 @@ Polygon clip_to_half_plane(const Polygon& poly, const HalfPlane& h) {
   return out.front();
 }
 
-double sliver_width(const Polygon& poly) {
-  const double per = bg::perimeter(poly);
-  return per > 0 ? 2.0 * std::abs(bg::area(poly)) / per : 0.0;
+double convex_min_width(const Polygon& poly) {
+  const auto& ring = poly.outer();
+  if (ring.size() < 4) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < ring.size(); ++k) {
+    const double ex = ring[k + 1].x() - ring[k].x(), ey = ring[k + 1].y() - ring[k].y();
+    const double len = std::hypot(ex, ey);
+    if (len < 1e-12) continue;
+    double far = 0;  // farthest vertex from this edge's line
+    for (const Point& q : ring)
+      far = std::max(far, std::abs(ex * (q.y() - ring[k].y()) - ey * (q.x() - ring[k].x())) / len);
+    best = std::min(best, far);
+  }
+  return std::isfinite(best) ? best : 0.0;
 }
 
 }  // namespace snav::map

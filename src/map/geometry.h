@@ -31,7 +31,8 @@ Polygon clip_to_half_plane(const Polygon& poly, const HalfPlane& h);
 /// An axis-aligned square polygon of half-size `r` about (cx, cy).
 Polygon square(double cx, double cy, double r);
 
-/// The polygon's signed-free "thickness" 2A/P: about the width of a thin sliver.
-double sliver_width(const Polygon& poly);
+/// Minimum width of a convex polygon: the smallest distance between two parallel lines that
+/// hold it (taken over its edge directions). Used for how deep two rooms overlap.
+double convex_min_width(const Polygon& poly);
 
 }  // namespace snav::map
