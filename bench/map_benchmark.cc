@@ -21,12 +21,15 @@ struct SceneFile {
 
 const SceneFile kScenes[] = {
     {"snav_paper", "scenes/snav_paper.yaml", ""},
-    {"sgraphs_realistic", "scenes/sgraphs_realistic/rooms_echo.yaml", "scenes/sgraphs_realistic/doorways.yaml"},
+    {"sgraphs_realistic", "scenes/sgraphs_realistic/rooms_echo.yaml",
+     "scenes/sgraphs_realistic/doorways.yaml"},
     {"apartment_graph", "scenes/graph/apartment_graph.yaml", ""},
     {"large_building", "scenes/large_building.yaml", ""},
 };
 
-std::string path(const char* rel) { return *rel ? std::string(SNAV_BENCH_SOURCE_DIR) + "/" + rel : std::string(); }
+std::string path(const char* rel) {
+  return *rel ? std::string(SNAV_BENCH_SOURCE_DIR) + "/" + rel : std::string();
+}
 
 void BM_LoadAndReconstruct(benchmark::State& state) {
   const SceneFile& s = kScenes[state.range(0)];
@@ -86,16 +89,22 @@ void run_queries(benchmark::State& state, F f) {
 }
 
 void BM_QueryWallDistanceExact(benchmark::State& state) {
-  run_queries(state, [](const map::GlobalMap& m, const map::Point& p) { return m.wall_distance(p); });
+  run_queries(state,
+              [](const map::GlobalMap& m, const map::Point& p) { return m.wall_distance(p); });
 }
 void BM_QuerySdf(benchmark::State& state) {
-  run_queries(state, [](const map::GlobalMap& m, const map::Point& p) { return m.sdf().distance(p.x(), p.y()); });
+  run_queries(state, [](const map::GlobalMap& m, const map::Point& p) {
+    return m.sdf().distance(p.x(), p.y());
+  });
 }
 void BM_QueryRoomAt(benchmark::State& state) {
-  run_queries(state, [](const map::GlobalMap& m, const map::Point& p) { return m.room_at(p).value_or(-1); });
+  run_queries(state, [](const map::GlobalMap& m, const map::Point& p) {
+    return m.room_at(p).value_or(-1);
+  });
 }
 void BM_QueryDiscFits(benchmark::State& state) {
-  run_queries(state, [](const map::GlobalMap& m, const map::Point& p) { return m.disc_fits(p, 0.2); });
+  run_queries(state,
+              [](const map::GlobalMap& m, const map::Point& p) { return m.disc_fits(p, 0.2); });
 }
 BENCHMARK(BM_QueryWallDistanceExact);
 BENCHMARK(BM_QuerySdf);

@@ -24,9 +24,10 @@ struct EglContext::Handles {
 namespace {
 
 EGLDisplay device_display(int index, std::string& why) {
-  auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  auto get_platform_display =
-      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto query_devices =
+      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!query_devices || !get_platform_display) {
     why += "device platform: EGL_EXT_device_enumeration not offered; ";
     return EGL_NO_DISPLAY;
@@ -39,15 +40,16 @@ EGLDisplay device_display(int index, std::string& why) {
   std::vector<EGLDeviceEXT> devices(n);
   query_devices(n, devices.data(), &n);
   if (index < 0 || index >= n) {
-    why += "device platform: device " + std::to_string(index) + " out of " + std::to_string(n) + "; ";
+    why +=
+        "device platform: device " + std::to_string(index) + " out of " + std::to_string(n) + "; ";
     return EGL_NO_DISPLAY;
   }
   return get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[index], nullptr);
 }
 
 EGLDisplay surfaceless_display(std::string& why) {
-  auto get_platform_display =
-      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!get_platform_display) {
     why += "surfaceless: eglGetPlatformDisplayEXT missing; ";
     return EGL_NO_DISPLAY;
@@ -91,8 +93,20 @@ EglContext::EglContext(const EglOptions& options) : h_(std::make_unique<Handles>
   }
   if (h_->display == EGL_NO_DISPLAY) throw std::runtime_error("no usable EGL platform: " + why);
 
-  const EGLint config_attribs[] = {EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-                                   EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+  const EGLint config_attribs[] = {EGL_RED_SIZE,
+                                   8,
+                                   EGL_GREEN_SIZE,
+                                   8,
+                                   EGL_BLUE_SIZE,
+                                   8,
+                                   EGL_ALPHA_SIZE,
+                                   8,
+                                   EGL_DEPTH_SIZE,
+                                   24,
+                                   EGL_STENCIL_SIZE,
+                                   8,
+                                   EGL_RENDERABLE_TYPE,
+                                   EGL_OPENGL_BIT,
                                    EGL_NONE};
   EGLConfig config = nullptr;
   EGLint n = 0;
@@ -100,7 +114,8 @@ EglContext::EglContext(const EglOptions& options) : h_(std::make_unique<Handles>
     // Surfaceless Mesa may offer no config; a config-less context works there.
     config = EGL_NO_CONFIG_KHR;
   }
-  if (!eglBindAPI(EGL_OPENGL_API)) throw std::runtime_error("EGL (" + platform_ + "): eglBindAPI(OpenGL) failed");
+  if (!eglBindAPI(EGL_OPENGL_API))
+    throw std::runtime_error("EGL (" + platform_ + "): eglBindAPI(OpenGL) failed");
   h_->context = eglCreateContext(h_->display, config, EGL_NO_CONTEXT, nullptr);
   if (h_->context == EGL_NO_CONTEXT)
     throw std::runtime_error("EGL (" + platform_ + "): eglCreateContext failed, error 0x" +

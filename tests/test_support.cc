@@ -48,27 +48,31 @@ std::string num(double v) {
 }
 }  // namespace
 
-std::string rect_room_yaml(long id, double x0, double x1, double y0, double y1, const std::string& name) {
+std::string rect_room_yaml(long id, double x0, double x1, double y0, double y1,
+                           const std::string& name) {
   const long p = id * 10;
   std::string s = "  - id: " + std::to_string(id) + "\n";
   if (!name.empty()) s += "    name: " + name + "\n";
   s += "    room_length: {x: " + num(x1 - x0) + ", y: " + num(y1 - y0) + ", z: 0}\n";
   s += "    room_center: {position: {x: " + num(0.5 * (x0 + x1)) + ", y: " + num(0.5 * (y0 + y1)) +
        ", z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}\n";
-  s += "    x_planes:\n      - {id: " + std::to_string(p + 1) + ", nx: 1, ny: 0, nz: 0, d: " + num(-x0) + "}\n";
+  s += "    x_planes:\n      - {id: " + std::to_string(p + 1) +
+       ", nx: 1, ny: 0, nz: 0, d: " + num(-x0) + "}\n";
   s += "      - {id: " + std::to_string(p + 2) + ", nx: 1, ny: 0, nz: 0, d: " + num(-x1) + "}\n";
-  s += "    y_planes:\n      - {id: " + std::to_string(p + 3) + ", nx: 0, ny: 1, nz: 0, d: " + num(-y0) + "}\n";
+  s += "    y_planes:\n      - {id: " + std::to_string(p + 3) +
+       ", nx: 0, ny: 1, nz: 0, d: " + num(-y0) + "}\n";
   s += "      - {id: " + std::to_string(p + 4) + ", nx: 0, ny: 1, nz: 0, d: " + num(-y1) + "}\n";
   return s;
 }
 
 std::string doorway_yaml(long id, long r1, long r2, double x, double y, double width) {
-  return "  - {id: " + std::to_string(id) + ", room1_id: " + std::to_string(r1) + ", room2_id: " +
-         std::to_string(r2) + ", door_pos_w: {x: " + num(x) + ", y: " + num(y) + ", z: 0}, width: " + num(width) +
-         "}\n";
+  return "  - {id: " + std::to_string(id) + ", room1_id: " + std::to_string(r1) +
+         ", room2_id: " + std::to_string(r2) + ", door_pos_w: {x: " + num(x) + ", y: " + num(y) +
+         ", z: 0}, width: " + num(width) + "}\n";
 }
 
-std::string scene_yaml(const std::vector<std::string>& rooms, const std::vector<std::string>& doors) {
+std::string scene_yaml(const std::vector<std::string>& rooms,
+                       const std::vector<std::string>& doors) {
   std::string s = "rooms:\n";
   for (const auto& r : rooms) s += r;
   s += doors.empty() ? "doorways: []\n" : "doorways:\n";
@@ -77,8 +81,9 @@ std::string scene_yaml(const std::vector<std::string>& rooms, const std::vector<
 }
 
 std::string two_room_scene() {
-  return scene_yaml({rect_room_yaml(1, 0, 4, 0, 3, "kitchen"), rect_room_yaml(2, 4.2, 8, 0, 3, "lobby")},
-                    {doorway_yaml(100, 1, 2, 4.1, 1.5)});
+  return scene_yaml(
+      {rect_room_yaml(1, 0, 4, 0, 3, "kitchen"), rect_room_yaml(2, 4.2, 8, 0, 3, "lobby")},
+      {doorway_yaml(100, 1, 2, 4.1, 1.5)});
 }
 
 }  // namespace snav::test

@@ -2,7 +2,8 @@
 #pragma once
 
 namespace snav::cli {
-inline constexpr int kExitDone = 0;     // the job ran and found nothing wrong
-inline constexpr int kExitFailure = 1;  // the job ran and found a failure (a regression, a failed run)
-inline constexpr int kExitBadInput = 2; // bad input or usage; nothing was changed
+inline constexpr int kExitDone = 0;  // the job ran and found nothing wrong
+inline constexpr int kExitFailure =
+    1;  // the job ran and found a failure (a regression, a failed run)
+inline constexpr int kExitBadInput = 2;  // bad input or usage; nothing was changed
 }  // namespace snav::cli

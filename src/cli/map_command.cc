@@ -43,7 +43,8 @@ int run_map(const MapArgs& a) {
 
 void add_map_command(CLI::App& app, std::function<int()>& run) {
   auto args = std::make_shared<MapArgs>();
-  CLI::App* cmd = app.add_subcommand("map", "Load a scene, rebuild the global map, summarise and draw it");
+  CLI::App* cmd =
+      app.add_subcommand("map", "Load a scene, rebuild the global map, summarise and draw it");
   add_scene_options(*cmd, args->scene);
   cmd->add_option("--svg", args->svg, "Write the map as SVG to this file");
   cmd->add_flag("--sdf", args->sdf, "Draw the signed distance field as a heat map in the SVG");

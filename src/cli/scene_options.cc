@@ -6,9 +6,11 @@
 namespace snav::cli {
 
 void add_scene_options(CLI::App& cmd, SceneOptions& opts) {
-  cmd.add_option("scene", opts.scene, "Scene file (RoomsData YAML/JSON, ros2 echo dump, or Graph dump)")
+  cmd.add_option("scene", opts.scene,
+                 "Scene file (RoomsData YAML/JSON, ros2 echo dump, or Graph dump)")
       ->required();
-  cmd.add_option("--doorways", opts.doorways, "Second file holding the doorways (for raw ros2 dumps)");
+  cmd.add_option("--doorways", opts.doorways,
+                 "Second file holding the doorways (for raw ros2 dumps)");
   cmd.add_option("--sdf-resolution", opts.map.sdf_resolution, "SDF cell size in metres")
       ->capture_default_str();
 }

@@ -11,8 +11,8 @@ namespace {
 using sgraph::SceneError;
 
 struct WallHit {
-  Point a, b;      // the wall edge
-  Point foot;      // door_pos projected on the edge's line
+  Point a, b;  // the wall edge
+  Point foot;  // door_pos projected on the edge's line
   double distance = std::numeric_limits<double>::infinity();
   double along = 0;  // position of the foot along a->b, metres
   double length = 0;
@@ -67,8 +67,8 @@ DoorwayPassage build_doorway_passage(const sgraph::Doorway& door, const RoomCont
   auto check_fits = [&](const WallHit& w, const RoomContour& r) {
     if (w.along - half < -st.end_tolerance || w.along + half > w.length + st.end_tolerance)
       throw SceneError(door.where, tag,
-                       "its opening (" + std::to_string(door.width) + " m) runs past the end of room " +
-                           std::to_string(r.id) + "'s wall",
+                       "its opening (" + std::to_string(door.width) +
+                           " m) runs past the end of room " + std::to_string(r.id) + "'s wall",
                        "reduce the width or move door_pos_w along the wall");
   };
   check_fits(w1, r1);

@@ -26,9 +26,9 @@ Polygon clip_to_half_plane(const Polygon& poly, const HalfPlane& h) {
   const double L = 2.0 * bg::distance(box.min_corner(), box.max_corner()) + 1.0;
   Point mid;
   bg::centroid(box, mid);
-  const double s = ux * mid.x() + uy * mid.y() + c;        // signed distance of mid
-  const Point p0(mid.x() - s * ux, mid.y() - s * uy);      // mid projected on the line
-  const double tx = -uy, ty = ux;                           // along the line
+  const double s = ux * mid.x() + uy * mid.y() + c;    // signed distance of mid
+  const Point p0(mid.x() - s * ux, mid.y() - s * uy);  // mid projected on the line
+  const double tx = -uy, ty = ux;                      // along the line
   Polygon half;
   bg::append(half.outer(), Point(p0.x() + tx * L, p0.y() + ty * L));
   bg::append(half.outer(), Point(p0.x() - tx * L, p0.y() - ty * L));

@@ -23,10 +23,11 @@ void check_overlaps(const sgraph::Scene& scene, const std::vector<RoomContour>& 
       double width = 0;
       for (const Polygon& p : common) width = std::max(width, convex_min_width(p));
       if (width > tolerance)
-        throw SceneError(scene.rooms[b].where, "room " + std::to_string(rooms[b].id),
-                         "overlaps room " + std::to_string(rooms[a].id) + " by " + std::to_string(width) +
-                             " m (more than the " + std::to_string(tolerance) + " m tolerance)",
-                         "check both rooms' planes: neighbouring rooms meet at a wall, they do not overlap");
+        throw SceneError(
+            scene.rooms[b].where, "room " + std::to_string(rooms[b].id),
+            "overlaps room " + std::to_string(rooms[a].id) + " by " + std::to_string(width) +
+                " m (more than the " + std::to_string(tolerance) + " m tolerance)",
+            "check both rooms' planes: neighbouring rooms meet at a wall, they do not overlap");
     }
   }
 }
@@ -61,8 +62,10 @@ GlobalMap GlobalMap::build(const sgraph::Scene& scene, const MapSettings& settin
   bg::envelope(m.free_, m.bounds_);
 
   Box grid = m.bounds_;
-  grid.min_corner() = Point(grid.min_corner().x() - settings.sdf_margin, grid.min_corner().y() - settings.sdf_margin);
-  grid.max_corner() = Point(grid.max_corner().x() + settings.sdf_margin, grid.max_corner().y() + settings.sdf_margin);
+  grid.min_corner() = Point(grid.min_corner().x() - settings.sdf_margin,
+                            grid.min_corner().y() - settings.sdf_margin);
+  grid.max_corner() = Point(grid.max_corner().x() + settings.sdf_margin,
+                            grid.max_corner().y() + settings.sdf_margin);
   m.sdf_ = SignedDistanceField::build(m.free_, grid, settings.sdf_resolution);
 
   std::vector<Segment> segs;
@@ -87,40 +90,43 @@ GlobalMap GlobalMap::build(const sgraph::Scene& scene, const MapSettings& settin
 }
 
 const RoomContour* GlobalMap::room(sgraph::Id id) const {
-  auto it = std::find_if(rooms_.begin(), rooms_.end(), [id](const RoomContour& r) { return r.id == id; });
+  auto it =
+      std::find_if(rooms_.begin(), rooms_.end(), [id](const RoomContour& r) { return r.id == id; });
   return it == rooms_.end() ? nullptr : &*it;
 }
 
 const DoorwayPassage* GlobalMap::doorway(sgraph::Id id) const {
-  auto it = std::find_if(doorways_.begin(), doorways_.end(), [id](const DoorwayPassage& d) { return d.id == id; });
+  auto it = std::find_if(doorways_.begin(), doorways_.end(),
+                         [id](const DoorwayPassage& d) { return d.id == id; });
   return it == doorways_.end() ? nullptr : &*it;
 }
 
-std::optional<sgraph::Id> GlobalMap::room_at(const Point& p) const {
+namespace {
+// Lowest id among the items whose polygon covers `p` and that pass `keep`; the index
+// narrows the candidates to those whose box covers `p`.
+template <typename Tree, typename Items, typename Keep>
+std::optional<sgraph::Id> lowest_covering(const Tree& index, const Items& items, const Point& p,
+                                          Keep keep) {
   std::optional<sgraph::Id> best;
-  for (auto it = room_index_.qbegin(bgi::covers(p)); it != room_index_.qend(); ++it) {
-    const RoomContour& r = rooms_[it->second];
-    if (bg::covered_by(p, r.polygon) && (!best || r.id < *best)) best = r.id;
+  for (auto it = index.qbegin(bgi::covers(p)); it != index.qend(); ++it) {
+    const auto& item = items[it->second];
+    if (keep(item) && bg::covered_by(p, item.polygon) && (!best || item.id < *best)) best = item.id;
   }
   return best;
+}
+}  // namespace
+
+std::optional<sgraph::Id> GlobalMap::room_at(const Point& p) const {
+  return lowest_covering(room_index_, rooms_, p, [](const RoomContour&) { return true; });
 }
 
 std::optional<sgraph::Id> GlobalMap::doorway_at(const Point& p) const {
-  std::optional<sgraph::Id> best;
-  for (auto it = door_index_.qbegin(bgi::covers(p)); it != door_index_.qend(); ++it) {
-    const DoorwayPassage& d = doorways_[it->second];
-    if (bg::covered_by(p, d.polygon) && (!best || d.id < *best)) best = d.id;
-  }
-  return best;
+  return lowest_covering(door_index_, doorways_, p, [](const DoorwayPassage&) { return true; });
 }
 
 bool GlobalMap::is_free(const Point& p) const {
-  if (room_at(p)) return true;
-  for (auto it = door_index_.qbegin(bgi::covers(p)); it != door_index_.qend(); ++it) {
-    const DoorwayPassage& d = doorways_[it->second];
-    if (d.open && bg::covered_by(p, d.polygon)) return true;
-  }
-  return false;
+  return room_at(p) ||
+         lowest_covering(door_index_, doorways_, p, [](const DoorwayPassage& d) { return d.open; });
 }
 
 double GlobalMap::wall_distance(const Point& p) const {
@@ -128,7 +134,8 @@ double GlobalMap::wall_distance(const Point& p) const {
   // The rtree's nearest gives an upper bound; every segment closer than it has its box
   // inside the square of that half-size, so one box query makes the answer exact.
   double d = std::numeric_limits<double>::infinity();
-  for (auto it = walls_.qbegin(bgi::nearest(p, 1)); it != walls_.qend(); ++it) d = bg::distance(p, *it);
+  for (auto it = walls_.qbegin(bgi::nearest(p, 1)); it != walls_.qend(); ++it)
+    d = bg::distance(p, *it);
   const Box around(Point(p.x() - d, p.y() - d), Point(p.x() + d, p.y() + d));
   for (auto it = walls_.qbegin(bgi::intersects(around)); it != walls_.qend(); ++it)
     d = std::min(d, static_cast<double>(bg::distance(p, *it)));

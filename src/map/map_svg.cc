@@ -20,7 +20,8 @@ std::string base64(const std::vector<unsigned char>& in) {
   std::string out;
   out.reserve((in.size() + 2) / 3 * 4);
   for (std::size_t i = 0; i < in.size(); i += 3) {
-    const unsigned v = (unsigned(in[i]) << 16) | (i + 1 < in.size() ? unsigned(in[i + 1]) << 8 : 0) |
+    const unsigned v = (unsigned(in[i]) << 16) |
+                       (i + 1 < in.size() ? unsigned(in[i + 1]) << 8 : 0) |
                        (i + 2 < in.size() ? unsigned(in[i + 2]) : 0);
     out += tbl[(v >> 18) & 63];
     out += tbl[(v >> 12) & 63];
@@ -34,11 +35,20 @@ std::string escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '&':
+        o += "&amp;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -72,7 +82,8 @@ void MapSvg::add_sdf() {
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
       const float v = f.cell(i, j);
-      unsigned char* px = &rgb[(static_cast<std::size_t>(h - 1 - j) * w + i) * 3];  // image rows top-down
+      unsigned char* px =
+          &rgb[(static_cast<std::size_t>(h - 1 - j) * w + i) * 3];  // image rows top-down
       if (v <= 0) {
         px[0] = px[1] = px[2] = 90;
       } else {
@@ -87,7 +98,8 @@ void MapSvg::add_sdf() {
   stbi_write_png_to_func(
       [](void* ctx, void* data, int size) {
         auto* out = static_cast<std::vector<unsigned char>*>(ctx);
-        out->insert(out->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + size);
+        out->insert(out->end(), static_cast<unsigned char*>(data),
+                    static_cast<unsigned char*>(data) + size);
       },
       &png, w, h, 3, rgb.data(), w * 3);
   const double x0 = f.origin().x() - 0.5 * f.resolution();
@@ -95,55 +107,65 @@ void MapSvg::add_sdf() {
   body_ += "<image x=\"" + fmt(sx(x0)) + "\" y=\"" + fmt(sy(y1)) + "\" width=\"" +
            fmt(w * f.resolution() * scale_) + "\" height=\"" + fmt(h * f.resolution() * scale_) +
            "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" opacity=\"0.85\" "
-           "href=\"data:image/png;base64," + base64(png) + "\"/>\n";
+           "href=\"data:image/png;base64," +
+           base64(png) + "\"/>\n";
 }
 
 void MapSvg::add_map() {
   map_added_ = true;
   for (const RoomContour& r : map_.rooms())
-    body_ += "<path d=\"" + path_of(r.polygon.outer()) + "\" fill=\"" + (r.corridor ? "#dfe8f0" : "#f3efe4") +
+    body_ += "<path d=\"" + path_of(r.polygon.outer()) + "\" fill=\"" +
+             (r.corridor ? "#dfe8f0" : "#f3efe4") +
              "\" fill-opacity=\"0.55\" stroke=\"#333\" stroke-width=\"2\"/>\n";
   for (const DoorwayPassage& d : map_.doorways()) {
-    body_ += "<path d=\"" + path_of(d.polygon.outer()) + "\" fill=\"" + (d.open ? "#7cc47c" : "#d9534f") +
-             "\" stroke=\"none\"/>\n";
+    body_ += "<path d=\"" + path_of(d.polygon.outer()) + "\" fill=\"" +
+             (d.open ? "#7cc47c" : "#d9534f") + "\" stroke=\"none\"/>\n";
     body_ += "<text x=\"" + fmt(sx(d.center.x())) + "\" y=\"" + fmt(sy(d.center.y()) - 6) +
-             "\" font-size=\"10\" text-anchor=\"middle\" fill=\"#1d5e1d\">d" + std::to_string(d.id) + "</text>\n";
+             "\" font-size=\"10\" text-anchor=\"middle\" fill=\"#1d5e1d\">d" +
+             std::to_string(d.id) + "</text>\n";
   }
   for (const RoomContour& r : map_.rooms()) {
     const std::string label = r.name.empty() ? "room " + std::to_string(r.id) : r.name;
-    body_ += "<text x=\"" + fmt(sx(r.center.x())) + "\" y=\"" + fmt(sy(r.center.y())) +
-             "\" font-size=\"14\" font-family=\"sans-serif\" text-anchor=\"middle\" fill=\"#222\">" +
-             escape(label) + "</text>\n";
-    body_ += "<text x=\"" + fmt(sx(r.center.x())) + "\" y=\"" + fmt(sy(r.center.y()) + 14) +
-             "\" font-size=\"10\" font-family=\"sans-serif\" text-anchor=\"middle\" fill=\"#555\">id " +
-             std::to_string(r.id) + "</text>\n";
+    body_ +=
+        "<text x=\"" + fmt(sx(r.center.x())) + "\" y=\"" + fmt(sy(r.center.y())) +
+        "\" font-size=\"14\" font-family=\"sans-serif\" text-anchor=\"middle\" fill=\"#222\">" +
+        escape(label) + "</text>\n";
+    body_ +=
+        "<text x=\"" + fmt(sx(r.center.x())) + "\" y=\"" + fmt(sy(r.center.y()) + 14) +
+        "\" font-size=\"10\" font-family=\"sans-serif\" text-anchor=\"middle\" fill=\"#555\">id " +
+        std::to_string(r.id) + "</text>\n";
   }
 }
 
-void MapSvg::add_polyline(const std::vector<Point>& pts, const std::string& colour, double width_px) {
+void MapSvg::add_polyline(const std::vector<Point>& pts, const std::string& colour,
+                          double width_px) {
   std::string d;
-  for (std::size_t k = 0; k < pts.size(); ++k) d += (k ? " " : "") + fmt(sx(pts[k].x())) + "," + fmt(sy(pts[k].y()));
-  body_ += "<polyline points=\"" + d + "\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"" + fmt(width_px) +
-           "\" stroke-linejoin=\"round\"/>\n";
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    d += (k ? " " : "") + fmt(sx(pts[k].x())) + "," + fmt(sy(pts[k].y()));
+  body_ += "<polyline points=\"" + d + "\" fill=\"none\" stroke=\"" + colour +
+           "\" stroke-width=\"" + fmt(width_px) + "\" stroke-linejoin=\"round\"/>\n";
 }
 
 void MapSvg::add_polygon(const Polygon& poly, const std::string& fill, double opacity) {
-  body_ += "<path d=\"" + path_of(poly.outer()) + "\" fill=\"" + fill + "\" fill-opacity=\"" + fmt(opacity) +
-           "\" stroke=\"none\"/>\n";
+  body_ += "<path d=\"" + path_of(poly.outer()) + "\" fill=\"" + fill + "\" fill-opacity=\"" +
+           fmt(opacity) + "\" stroke=\"none\"/>\n";
 }
 
 void MapSvg::add_marker(const Point& p, const std::string& colour, const std::string& label) {
-  body_ += "<circle cx=\"" + fmt(sx(p.x())) + "\" cy=\"" + fmt(sy(p.y())) + "\" r=\"5\" fill=\"" + colour + "\"/>\n";
+  body_ += "<circle cx=\"" + fmt(sx(p.x())) + "\" cy=\"" + fmt(sy(p.y())) + "\" r=\"5\" fill=\"" +
+           colour + "\"/>\n";
   if (!label.empty())
     body_ += "<text x=\"" + fmt(sx(p.x()) + 7) + "\" y=\"" + fmt(sy(p.y()) - 7) +
-             "\" font-size=\"11\" font-family=\"sans-serif\" fill=\"" + colour + "\">" + escape(label) + "</text>\n";
+             "\" font-size=\"11\" font-family=\"sans-serif\" fill=\"" + colour + "\">" +
+             escape(label) + "</text>\n";
 }
 
 std::string MapSvg::str() const {
   const double w = (view_.max_corner().x() - view_.min_corner().x()) * scale_;
   const double h = (view_.max_corner().y() - view_.min_corner().y()) * scale_;
-  std::string head = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(w) + "\" height=\"" + fmt(h) +
-                     "\" viewBox=\"0 0 " + fmt(w) + " " + fmt(h) + "\">\n<rect width=\"100%\" height=\"100%\" fill=\"#bbb\"/>\n";
+  std::string head = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(w) +
+                     "\" height=\"" + fmt(h) + "\" viewBox=\"0 0 " + fmt(w) + " " + fmt(h) +
+                     "\">\n<rect width=\"100%\" height=\"100%\" fill=\"#bbb\"/>\n";
   std::string body = body_;
   if (!map_added_) {
     MapSvg copy = *this;

@@ -18,12 +18,14 @@ constexpr double kMinRoomArea = 0.01;  // m^2; below it a room is a mistake, not
 // between the two walls.
 void check_pair(const sgraph::Room& room, const std::vector<sgraph::Plane>& pair,
                 const HalfPlane& a, const HalfPlane& b, const char* axis) {
-  const double dot = (a.nx * b.nx + a.ny * b.ny) / (std::hypot(a.nx, a.ny) * std::hypot(b.nx, b.ny));
+  const double dot =
+      (a.nx * b.nx + a.ny * b.ny) / (std::hypot(a.nx, a.ny) * std::hypot(b.nx, b.ny));
   if (dot > -0.5)
     throw SceneError(room.where, tag(room),
-                     "centre (" + std::to_string(room.center.x) + ", " + std::to_string(room.center.y) +
-                         ") is not inside its own " + axis + "-planes " + std::to_string(pair[0].id) +
-                         " and " + std::to_string(pair[1].id) + " (both walls lie on one side of it)",
+                     "centre (" + std::to_string(room.center.x) + ", " +
+                         std::to_string(room.center.y) + ") is not inside its own " + axis +
+                         "-planes " + std::to_string(pair[0].id) + " and " +
+                         std::to_string(pair[1].id) + " (both walls lie on one side of it)",
                      "put room_center between the room's opposite walls");
 }
 
@@ -65,13 +67,14 @@ RoomContour build_room_contour(const sgraph::Room& room) {
     const double tx = -my, ty = mx;
     const double half = 0.5 * (room.x_planes.empty() ? room.length.x : room.length.y);
     const double tc = tx * room.center.x + ty * room.center.y;
-    halves.push_back({tx, ty, -tc + half});    // t.p <= tc + half
-    halves.push_back({-tx, -ty, tc + half});   // t.p >= tc - half
+    halves.push_back({tx, ty, -tc + half});   // t.p <= tc + half
+    halves.push_back({-tx, -ty, tc + half});  // t.p >= tc - half
   }
 
   // Start from a square that surely holds the room: twice the farthest wall from the centre.
   double reach = 1.0;
-  for (const HalfPlane& h : halves) reach = std::max(reach, 2.0 * std::abs(h.eval(Point(room.center.x, room.center.y))));
+  for (const HalfPlane& h : halves)
+    reach = std::max(reach, 2.0 * std::abs(h.eval(Point(room.center.x, room.center.y))));
   Polygon poly = square(room.center.x, room.center.y, reach);
   for (const HalfPlane& h : halves) poly = clip_to_half_plane(poly, h);
 
@@ -83,9 +86,10 @@ RoomContour build_room_contour(const sgraph::Room& room) {
   c.polygon = poly;
   c.area = poly.outer().empty() ? 0.0 : std::abs(bg::area(poly));
   if (c.area < kMinRoomArea)
-    throw SceneError(room.where, tag(room),
-                     "its planes enclose an area of " + std::to_string(c.area) + " m^2 (zero or near zero)",
-                     "check the planes' d values: opposite walls must be apart");
+    throw SceneError(
+        room.where, tag(room),
+        "its planes enclose an area of " + std::to_string(c.area) + " m^2 (zero or near zero)",
+        "check the planes' d values: opposite walls must be apart");
   bg::envelope(poly, c.box);
   const double extent = std::max(c.box.max_corner().x() - c.box.min_corner().x(),
                                  c.box.max_corner().y() - c.box.min_corner().y());

@@ -18,10 +18,12 @@ struct GraphNode {
   double width = 0;  // 0 = none given
 };
 
-std::vector<double> read_floats(const YamlDocument& doc, const YAML::Node& v, const std::string& tag) {
+std::vector<double> read_floats(const YamlDocument& doc, const YAML::Node& v,
+                                const std::string& tag) {
   std::vector<double> out;
   if (!v || v.IsNull()) return out;
-  if (!v.IsSequence()) throw SceneError(doc.where(v), tag, "`fl_value` must be a list of numbers", "");
+  if (!v.IsSequence())
+    throw SceneError(doc.where(v), tag, "`fl_value` must be a list of numbers", "");
   for (const YAML::Node& x : v) {
     double f = 0;
     try {
@@ -31,7 +33,8 @@ std::vector<double> read_floats(const YamlDocument& doc, const YAML::Node& v, co
                        "give numbers");
     }
     if (!std::isfinite(f) || std::abs(f) > kMaxCoordinate)
-      throw SceneError(doc.where(x), tag, "`fl_value` holds a non-finite or huge number (" + x.Scalar() + ")",
+      throw SceneError(doc.where(x), tag,
+                       "`fl_value` holds a non-finite or huge number (" + x.Scalar() + ")",
                        "give finite numbers in metres");
     out.push_back(f);
   }
@@ -54,18 +57,21 @@ GraphNode read_node(const YamlDocument& doc, const YAML::Node& n) {
       const std::vector<double> w = read_floats(doc, a["fl_value"], tag);
       if (!w.empty()) g.width = w.front();
       if (!w.empty() && !(w.front() > 0))
-        throw SceneError(doc.where(a), "doorway " + std::to_string(g.id),
-                         "width must be positive", "give the clear width in metres");
+        throw SceneError(doc.where(a), "doorway " + std::to_string(g.id), "width must be positive",
+                         "give the clear width in metres");
     }
   }
   return g;
 }
 
-void need_info(const YamlDocument& doc, const GraphNode& g, std::size_t n, const std::string& what) {
+void need_info(const YamlDocument& doc, const GraphNode& g, std::size_t n,
+               const std::string& what) {
   if (g.info.size() < n)
     throw SceneError(doc.where(g.node), what + " " + std::to_string(g.id),
-                     "Geometric_info needs " + std::to_string(n) + " values, has " + std::to_string(g.info.size()),
-                     "give Geometric_info with fl_value " + std::string(n == 4 ? "[nx, ny, nz, d]" : "[x, y, 0]"));
+                     "Geometric_info needs " + std::to_string(n) + " values, has " +
+                         std::to_string(g.info.size()),
+                     "give Geometric_info with fl_value " +
+                         std::string(n == 4 ? "[nx, ny, nz, d]" : "[x, y, 0]"));
 }
 
 }  // namespace
@@ -88,13 +94,14 @@ LoadedScene import_graph_dump(const YamlDocument& doc) {
     const int line = doc.line_of(n);
     auto [it, fresh] = nodes.emplace(id, std::move(g));
     if (!fresh)
-      throw SceneError({doc.file, line}, "node " + std::to_string(id),
-                       "duplicate node id (also at line " + std::to_string(doc.line_of(it->second.node)) + ")",
-                       "give every node its own id");
+      throw SceneError(
+          {doc.file, line}, "node " + std::to_string(id),
+          "duplicate node id (also at line " + std::to_string(doc.line_of(it->second.node)) + ")",
+          "give every node its own id");
   }
   for (const auto& [type, count] : skipped)
-    out.warnings.push_back(doc.file + ": skipped " + std::to_string(count) + " node(s) of type '" + type +
-                           "' (only Plane, Finite Room and Doorway are used)");
+    out.warnings.push_back(doc.file + ": skipped " + std::to_string(count) + " node(s) of type '" +
+                           type + "' (only Plane, Finite Room and Doorway are used)");
 
   // Undirected adjacency; edge direction in S-Graphs dumps is not consistent.
   std::map<Id, std::set<Id>> adj;

@@ -14,12 +14,14 @@ std::string door_tag(const Doorway& d) { return "doorway " + std::to_string(d.id
 void check_plane(const Room& room, const Plane& p) {
   const double n = std::sqrt(p.nx * p.nx + p.ny * p.ny + p.nz * p.nz);
   if (n < 1e-9)
-    throw SceneError(p.where, room_tag(room), "plane " + std::to_string(p.id) + " has a zero normal",
+    throw SceneError(p.where, room_tag(room),
+                     "plane " + std::to_string(p.id) + " has a zero normal",
                      "give the plane's normal (nx, ny, nz)");
   if (std::hypot(p.nx, p.ny) < 0.5 * n)
-    throw SceneError(p.where, room_tag(room),
-                     "plane " + std::to_string(p.id) + " is not a wall (its normal is mostly vertical)",
-                     "list only vertical wall planes");
+    throw SceneError(
+        p.where, room_tag(room),
+        "plane " + std::to_string(p.id) + " is not a wall (its normal is mostly vertical)",
+        "list only vertical wall planes");
 }
 
 void check_room(const Room& r) {
@@ -47,37 +49,45 @@ void check_room(const Room& r) {
 
 void check_scene_fields(const Scene& scene) {
   if (scene.rooms.empty())
-    throw SceneError({scene.source, 0}, "", "the scene has no rooms", "list at least one room under `rooms:`");
+    throw SceneError({scene.source, 0}, "", "the scene has no rooms",
+                     "list at least one room under `rooms:`");
   if (!(scene.default_door_width > 0))
-    throw SceneError({scene.source, 0}, "", "default_door_width must be positive", "give a width in metres");
+    throw SceneError({scene.source, 0}, "", "default_door_width must be positive",
+                     "give a width in metres");
   if (!(scene.wall_height > 0))
-    throw SceneError({scene.source, 0}, "", "wall_height must be positive", "give a height in metres");
+    throw SceneError({scene.source, 0}, "", "wall_height must be positive",
+                     "give a height in metres");
 
   std::unordered_map<Id, const Room*> rooms;
   for (const Room& r : scene.rooms) {
     auto [it, fresh] = rooms.emplace(r.id, &r);
     if (!fresh)
-      throw SceneError(r.where, room_tag(r),
-                       "duplicate room id (also at line " + std::to_string(it->second->where.line) + ")",
-                       "give every room its own id");
+      throw SceneError(
+          r.where, room_tag(r),
+          "duplicate room id (also at line " + std::to_string(it->second->where.line) + ")",
+          "give every room its own id");
     check_room(r);
   }
   std::unordered_map<Id, const Doorway*> doors;
   for (const Doorway& d : scene.doorways) {
     auto [it, fresh] = doors.emplace(d.id, &d);
     if (!fresh)
-      throw SceneError(d.where, door_tag(d),
-                       "duplicate doorway id (also at line " + std::to_string(it->second->where.line) + ")",
-                       "give every doorway its own id");
+      throw SceneError(
+          d.where, door_tag(d),
+          "duplicate doorway id (also at line " + std::to_string(it->second->where.line) + ")",
+          "give every doorway its own id");
     if (!(d.width > 0))
-      throw SceneError(d.where, door_tag(d), "width must be positive, got " + std::to_string(d.width),
+      throw SceneError(d.where, door_tag(d),
+                       "width must be positive, got " + std::to_string(d.width),
                        "give the clear width of the opening in metres");
     for (Id rid : {d.room1_id, d.room2_id})
       if (!rooms.count(rid))
-        throw SceneError(d.where, door_tag(d), "names room " + std::to_string(rid) + ", which does not exist",
+        throw SceneError(d.where, door_tag(d),
+                         "names room " + std::to_string(rid) + ", which does not exist",
                          "use the id of one of the scene's rooms");
     if (d.room1_id == d.room2_id)
-      throw SceneError(d.where, door_tag(d), "joins room " + std::to_string(d.room1_id) + " to itself",
+      throw SceneError(d.where, door_tag(d),
+                       "joins room " + std::to_string(d.room1_id) + " to itself",
                        "a doorway joins two different rooms");
   }
 }

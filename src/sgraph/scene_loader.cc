@@ -121,8 +121,9 @@ LoadedScene load_scene(const std::string& path, const std::string& doorways_path
     if (!out.scene.doorways.empty())
       out.warnings.push_back(path + ": its " + std::to_string(out.scene.doorways.size()) +
                              " doorways are replaced by those of " + doorways_path);
-    out.scene.doorways = read_doorways(ddoc, read_sequence(ddoc, ddoc.root, "doorways", "file", true),
-                                       out.scene.default_door_width);
+    out.scene.doorways =
+        read_doorways(ddoc, read_sequence(ddoc, ddoc.root, "doorways", "file", true),
+                      out.scene.default_door_width);
     out.warnings.insert(out.warnings.end(), ddoc.warnings.begin(), ddoc.warnings.end());
   }
   check_scene_fields(out.scene);

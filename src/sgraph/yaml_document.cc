@@ -102,9 +102,10 @@ namespace {
   throw SceneError(doc.where(node), element, reason, fix);
 }
 
-YAML::Node required_field(const YamlDocument& doc, const YAML::Node& parent,
-                          const std::string& key, const std::string& element) {
-  if (!parent.IsMap()) fail(doc, parent, element, "expected a map", "write it as `key: value` fields");
+YAML::Node required_field(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
+                          const std::string& element) {
+  if (!parent.IsMap())
+    fail(doc, parent, element, "expected a map", "write it as `key: value` fields");
   YAML::Node v = parent[key];
   if (!v || v.IsNull())
     fail(doc, parent, element, "missing field `" + key + "`", "add `" + key + ":`");
@@ -144,7 +145,8 @@ double read_number_or(const YamlDocument& doc, const YAML::Node& parent, const s
 Id read_id(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
            const std::string& element) {
   YAML::Node v = required_field(doc, parent, key, element);
-  if (!v.IsScalar()) fail(doc, v, element, "`" + key + "` must be an integer id", "give an integer");
+  if (!v.IsScalar())
+    fail(doc, v, element, "`" + key + "` must be an integer id", "give an integer");
   try {
     return v.as<Id>();
   } catch (const YAML::Exception&) {
@@ -166,15 +168,18 @@ Vec2 read_xy(const YamlDocument& doc, const YAML::Node& parent, const std::strin
              const std::string& element) {
   YAML::Node v = required_field(doc, parent, key, element);
   if (!v.IsMap())
-    fail(doc, v, element, "`" + key + "` must be a map {x, y, z}", "write `" + key + ": {x: .., y: ..}`");
-  return {read_number(doc, v, "x", element + " " + key), read_number(doc, v, "y", element + " " + key)};
+    fail(doc, v, element, "`" + key + "` must be a map {x, y, z}",
+         "write `" + key + ": {x: .., y: ..}`");
+  return {read_number(doc, v, "x", element + " " + key),
+          read_number(doc, v, "y", element + " " + key)};
 }
 
-YAML::Node read_sequence(const YamlDocument& doc, const YAML::Node& parent,
-                         const std::string& key, const std::string& element, bool required) {
+YAML::Node read_sequence(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
+                         const std::string& element, bool required) {
   YAML::Node v = parent.IsMap() ? parent[key] : YAML::Node();
   if (!v || v.IsNull()) {
-    if (required) fail(doc, parent, element, "missing list `" + key + "`", "add `" + key + ": [...]`");
+    if (required)
+      fail(doc, parent, element, "missing list `" + key + "`", "add `" + key + ": [...]`");
     return YAML::Node(YAML::NodeType::Sequence);
   }
   if (!v.IsSequence()) fail(doc, v, element, "`" + key + "` must be a list", "write it as a list");

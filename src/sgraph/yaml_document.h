@@ -50,7 +50,7 @@ std::string read_string_or(const YamlDocument& doc, const YAML::Node& parent,
 Vec2 read_xy(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
              const std::string& element);
 /// A sequence field; an absent key gives an empty sequence node.
-YAML::Node read_sequence(const YamlDocument& doc, const YAML::Node& parent,
-                         const std::string& key, const std::string& element, bool required);
+YAML::Node read_sequence(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
+                         const std::string& element, bool required);
 
 }  // namespace snav::sgraph

@@ -15,7 +15,8 @@ TEST(Geometry, ClipToHalfPlaneKeepsTheInsideExactly) {
 TEST(Geometry, ConvexMinWidth) {
   EXPECT_NEAR(convex_min_width(square(3, 4, 0.5)), 1.0, 1e-12);
   Polygon thin;
-  for (Point p : {Point(0, 0), Point(0, 0.1), Point(5, 0.1), Point(5, 0), Point(0, 0)}) bg::append(thin.outer(), p);
+  for (Point p : {Point(0, 0), Point(0, 0.1), Point(5, 0.1), Point(5, 0), Point(0, 0)})
+    bg::append(thin.outer(), p);
   EXPECT_NEAR(convex_min_width(thin), 0.1, 1e-12);
   Polygon tri;
   for (Point p : {Point(0, 0), Point(0, 2), Point(2, 0), Point(0, 0)}) bg::append(tri.outer(), p);

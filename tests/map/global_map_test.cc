@@ -46,8 +46,9 @@ TEST(GlobalMap, ExactWallDistance) {
   const GlobalMap m = build(test::two_room_scene());
   EXPECT_NEAR(m.wall_distance(Point(1.0, 1.0)), 1.0, 1e-12);
   EXPECT_NEAR(m.wall_distance(Point(2.0, 1.5)), 1.5, 1e-12);
-  EXPECT_NEAR(m.wall_distance(Point(4.1, 0.5)), -0.1, 1e-12);   // in the wall, 0.1 m from either face
-  EXPECT_NEAR(m.wall_distance(Point(4.1, 1.5)), 0.45, 1e-12);   // in the passage: its jambs
+  EXPECT_NEAR(m.wall_distance(Point(4.1, 0.5)), -0.1,
+              1e-12);  // in the wall, 0.1 m from either face
+  EXPECT_NEAR(m.wall_distance(Point(4.1, 1.5)), 0.45, 1e-12);  // in the passage: its jambs
   EXPECT_NEAR(m.wall_distance(Point(-1.0, 1.5)), -1.0, 1e-12);
   EXPECT_TRUE(m.disc_fits(Point(4.1, 1.5), 0.2));
   EXPECT_FALSE(m.disc_fits(Point(4.1, 1.5), 0.5));
@@ -73,7 +74,8 @@ TEST(GlobalMap, ClosedDoorwayIsNotFreeSpace) {
 
 TEST(GlobalMap, CentimetreOverlapLoadsLargerOverlapIsRefused) {
   const auto door = std::vector<std::string>{};
-  EXPECT_NO_THROW(build(scene_yaml({rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 3.97, 8, 0, 3)}, door)));
+  EXPECT_NO_THROW(
+      build(scene_yaml({rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 3.97, 8, 0, 3)}, door)));
   try {
     build(scene_yaml({rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 3.5, 8, 0, 3)}, door));
     FAIL();

@@ -39,7 +39,8 @@ sgraph::Room rect_room(double x0, double x1, double y0, double y1) {
 TEST(RoomContour, AxisAlignedRoomIsItsRectangle) {
   const RoomContour c = build_room_contour(rect_room(1, 5, 2, 4));
   EXPECT_NEAR(c.area, 8.0, 1e-12);
-  for (Point p : {Point(1, 2), Point(5, 2), Point(5, 4), Point(1, 4)}) EXPECT_TRUE(has_vertex(c.polygon, p, 1e-12));
+  for (Point p : {Point(1, 2), Point(5, 2), Point(5, 4), Point(1, 4)})
+    EXPECT_TRUE(has_vertex(c.polygon, p, 1e-12));
 }
 
 TEST(RoomContour, NormalSignDoesNotMatter) {
@@ -52,14 +53,18 @@ TEST(RoomContour, NormalSignDoesNotMatter) {
 TEST(RoomContour, RotatedNoisyRoomHasTheCornersOfItsPlanes) {
   // A 4 x 3 room rotated by 7 degrees, each wall tilted and shifted a little, as S-Graphs gives.
   const double a = 7.0 * M_PI / 180.0;
-  auto rot = [a](double x, double y) { return Point(std::cos(a) * x - std::sin(a) * y, std::sin(a) * x + std::cos(a) * y); };
+  auto rot = [a](double x, double y) {
+    return Point(std::cos(a) * x - std::sin(a) * y, std::sin(a) * x + std::cos(a) * y);
+  };
   sgraph::Room r;
   r.id = 9;
   const Point c = rot(2, 1.5);
   r.center = {c.x(), c.y()};
   const Point w0 = rot(0.01, 1.5), w1 = rot(3.98, 1.5), w2 = rot(2, -0.02), w3 = rot(2, 3.01);
-  r.x_planes = {plane_through(1, a + 0.004, w0.x(), w0.y()), plane_through(2, a - 0.003, w1.x(), w1.y(), true)};
-  r.y_planes = {plane_through(3, a + M_PI / 2 + 0.002, w2.x(), w2.y()), plane_through(4, a + M_PI / 2 - 0.005, w3.x(), w3.y())};
+  r.x_planes = {plane_through(1, a + 0.004, w0.x(), w0.y()),
+                plane_through(2, a - 0.003, w1.x(), w1.y(), true)};
+  r.y_planes = {plane_through(3, a + M_PI / 2 + 0.002, w2.x(), w2.y()),
+                plane_through(4, a + M_PI / 2 - 0.005, w3.x(), w3.y())};
   const RoomContour rc = build_room_contour(r);
   ASSERT_EQ(rc.polygon.outer().size(), 5u);  // closed quadrilateral
   for (const auto& [p, q] : {std::pair{0, 0}, {0, 1}, {1, 0}, {1, 1}}) {
@@ -91,7 +96,8 @@ TEST(RoomContour, TiltedCorridorCapsAreAcrossItsWalls) {
   r.length = {0, 10};
   r.x_planes = {plane_through(1, a + M_PI / 2, std::sin(a), -std::cos(a)),
                 plane_through(2, a + M_PI / 2, -std::sin(a), std::cos(a))};
-  // x-planes here have mostly-y normals; classification is the loader's concern, geometry is the same.
+  // x-planes here have mostly-y normals; classification is the loader's concern, geometry is the
+  // same.
   const RoomContour c = build_room_contour(r);
   EXPECT_NEAR(c.area, 2.0 * 10.0, 1e-9);
 }
@@ -103,7 +109,8 @@ TEST(RoomContour, RefusesCentreOutsideItsPlanes) {
     build_room_contour(r);
     FAIL();
   } catch (const sgraph::SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("not inside its own x-planes"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not inside its own x-planes"), std::string::npos)
+        << e.what();
   }
 }
 

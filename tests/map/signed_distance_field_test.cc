@@ -41,7 +41,8 @@ TEST_P(SdfAgainstAnalytic, ErrorBelowOneCell) {
   const double res = GetParam();
   MultiPolygon free;
   free.push_back(rect(0.0, 0.0, 4.0, 3.0));
-  const SignedDistanceField f = SignedDistanceField::build(free, Box(Point(-1, -1), Point(5, 4)), res);
+  const SignedDistanceField f =
+      SignedDistanceField::build(free, Box(Point(-1, -1), Point(5, 4)), res);
   double worst = 0;
   for (std::size_t j = 0; j < f.height(); ++j) {
     for (std::size_t i = 0; i < f.width(); ++i) {
@@ -52,7 +53,8 @@ TEST_P(SdfAgainstAnalytic, ErrorBelowOneCell) {
   EXPECT_LT(worst, res) << "worst error " << worst << " at resolution " << res;
   // Interpolated queries between cells too.
   for (double x = -0.7; x < 4.7; x += 0.173)
-    for (double y = -0.7; y < 3.7; y += 0.191) EXPECT_NEAR(f.distance(x, y), analytic(x, y, 0, 0, 4, 3), res);
+    for (double y = -0.7; y < 3.7; y += 0.191)
+      EXPECT_NEAR(f.distance(x, y), analytic(x, y, 0, 0, 4, 3), res);
 }
 
 INSTANTIATE_TEST_SUITE_P(Resolutions, SdfAgainstAnalytic, ::testing::Values(0.1, 0.05, 0.02));
@@ -60,7 +62,8 @@ INSTANTIATE_TEST_SUITE_P(Resolutions, SdfAgainstAnalytic, ::testing::Values(0.1,
 TEST(SignedDistanceField, SignsAndGridSize) {
   MultiPolygon free;
   free.push_back(rect(0, 0, 2, 1));
-  const SignedDistanceField f = SignedDistanceField::build(free, Box(Point(-0.5, -0.5), Point(2.5, 1.5)), 0.05);
+  const SignedDistanceField f =
+      SignedDistanceField::build(free, Box(Point(-0.5, -0.5), Point(2.5, 1.5)), 0.05);
   EXPECT_EQ(f.width(), 60u);
   EXPECT_EQ(f.height(), 40u);
   EXPECT_GT(f.distance(1.0, 0.5), 0.4);
@@ -72,12 +75,14 @@ TEST(SignedDistanceField, SignsAndGridSize) {
 TEST(SignedDistanceField, HoleIsOutside) {
   Polygon ring = rect(0, 0, 4, 4);
   Polygon::ring_type hole;
-  for (Point p : {Point(1, 1), Point(3, 1), Point(3, 3), Point(1, 3), Point(1, 1)}) hole.push_back(p);
+  for (Point p : {Point(1, 1), Point(3, 1), Point(3, 3), Point(1, 3), Point(1, 1)})
+    hole.push_back(p);
   ring.inners().push_back(hole);
   bg::correct(ring);
   MultiPolygon free;
   free.push_back(ring);
-  const SignedDistanceField f = SignedDistanceField::build(free, Box(Point(-1, -1), Point(5, 5)), 0.05);
+  const SignedDistanceField f =
+      SignedDistanceField::build(free, Box(Point(-1, -1), Point(5, 5)), 0.05);
   EXPECT_LT(f.distance(2.0, 2.0), -0.9);
   EXPECT_NEAR(f.distance(0.5, 2.0), 0.5, 0.05);
 }

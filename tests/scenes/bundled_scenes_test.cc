@@ -23,7 +23,8 @@ std::vector<Bundled> bundled_scenes() {
   for (const auto& e : fs::recursive_directory_iterator(fs::path(test::source_dir()) / "scenes")) {
     const fs::path p = e.path();
     if (!e.is_regular_file() || (p.extension() != ".yaml" && p.extension() != ".json")) continue;
-    if (p.filename() == "doorways.yaml" || p.string().find("/suites/") != std::string::npos) continue;
+    if (p.filename() == "doorways.yaml" || p.string().find("/suites/") != std::string::npos)
+      continue;
     const fs::path doors = p.parent_path() / "doorways.yaml";
     out.push_back({p.string(), fs::exists(doors) ? doors.string() : ""});
   }
@@ -58,8 +59,9 @@ TEST(BundledScenes, PaperMapIsSeventeenByFifteenWithEightRoomsAndTenDoorways) {
 }
 
 TEST(BundledScenes, RealisticSceneIsRotatedAndNoisy) {
-  const auto s = sgraph::load_scene(test::source_dir() + "/scenes/sgraphs_realistic/rooms_echo.yaml",
-                                    test::source_dir() + "/scenes/sgraphs_realistic/doorways.yaml");
+  const auto s =
+      sgraph::load_scene(test::source_dir() + "/scenes/sgraphs_realistic/rooms_echo.yaml",
+                         test::source_dir() + "/scenes/sgraphs_realistic/doorways.yaml");
   ASSERT_EQ(s.scene.rooms.size(), 8u);  // the last whole message, not the first partial one
   int tilted = 0, corridors = 0;
   for (const auto& r : s.scene.rooms) {

@@ -9,15 +9,21 @@ namespace snav::sgraph {
 namespace {
 
 std::string plane(long id, double nx, double ny, double d) {
-  return "- id: " + std::to_string(id) + "\n  type: Plane\n  attributes:\n  - name: Geometric_info\n    str_value: ''\n"
-         "    fl_value: [" + std::to_string(nx) + ", " + std::to_string(ny) + ", 0.0, " + std::to_string(d) + "]\n";
+  return "- id: " + std::to_string(id) +
+         "\n  type: Plane\n  attributes:\n  - name: Geometric_info\n    str_value: ''\n"
+         "    fl_value: [" +
+         std::to_string(nx) + ", " + std::to_string(ny) + ", 0.0, " + std::to_string(d) + "]\n";
 }
-std::string node(long id, const std::string& type, double x, double y, const std::string& extra = "") {
-  return "- id: " + std::to_string(id) + "\n  type: " + type + "\n  attributes:\n  - name: Geometric_info\n"
-         "    str_value: ''\n    fl_value: [" + std::to_string(x) + ", " + std::to_string(y) + ", 0.0]\n" + extra;
+std::string node(long id, const std::string& type, double x, double y,
+                 const std::string& extra = "") {
+  return "- id: " + std::to_string(id) + "\n  type: " + type +
+         "\n  attributes:\n  - name: Geometric_info\n"
+         "    str_value: ''\n    fl_value: [" +
+         std::to_string(x) + ", " + std::to_string(y) + ", 0.0]\n" + extra;
 }
 std::string edge(long a, long b) {
-  return "- origin_node: " + std::to_string(a) + "\n  target_node: " + std::to_string(b) + "\n  edge_id: 0\n  attributes: []\n";
+  return "- origin_node: " + std::to_string(a) + "\n  target_node: " + std::to_string(b) +
+         "\n  edge_id: 0\n  attributes: []\n";
 }
 
 // Rooms 1 ([0,4]x[0,3]) and 2 ([4.2,8]x[0,3]), doorway 50 between them.

@@ -19,7 +19,8 @@ void expect_refused(const std::string& text, const std::vector<std::string>& fra
     FAIL() << "accepted a scene that must be refused";
   } catch (const SceneError& e) {
     const std::string msg = e.what();
-    for (const auto& f : fragments) EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
+    for (const auto& f : fragments)
+      EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
   }
 }
 
@@ -60,10 +61,11 @@ TEST(SceneLoader, JsonIsReadAsYaml) {
 }
 
 TEST(SceneLoader, DefaultWidthAndClosedState) {
-  const std::string text = "default_door_width: 1.1\nrooms:\n" + rect_room_yaml(1, 0, 4, 0, 3) +
-                           rect_room_yaml(2, 4.2, 8, 0, 3) +
-                           "doorways:\n  - {id: 7, room1_id: 1, room2_id: 2, door_pos_w: {x: 4.1, y: 1, z: 0}, "
-                           "state: closed}\n";
+  const std::string text =
+      "default_door_width: 1.1\nrooms:\n" + rect_room_yaml(1, 0, 4, 0, 3) +
+      rect_room_yaml(2, 4.2, 8, 0, 3) +
+      "doorways:\n  - {id: 7, room1_id: 1, room2_id: 2, door_pos_w: {x: 4.1, y: 1, z: 0}, "
+      "state: closed}\n";
   const LoadedScene s = parse_scene(text, "t.yaml");
   EXPECT_DOUBLE_EQ(s.scene.doorways[0].width, 1.1);
   EXPECT_EQ(s.scene.doorways[0].state, DoorState::Closed);
@@ -73,7 +75,8 @@ TEST(SceneLoader, Ros2EchoStreamTakesLastWholeMessageAndIgnoresUnknownFields) {
   const std::string first = "header: {stamp: {sec: 1, nanosec: 0}, frame_id: map}\nrooms:\n" +
                             rect_room_yaml(1, 0, 4, 0, 3);
   const std::string second = "header: {stamp: {sec: 2, nanosec: 0}, frame_id: map}\nrooms:\n" +
-                             rect_room_yaml(1, 0, 4, 0, 3) + "    cluster_center: {position: {x: 1, y: 1, z: 0}}\n"
+                             rect_room_yaml(1, 0, 4, 0, 3) +
+                             "    cluster_center: {position: {x: 1, y: 1, z: 0}}\n"
                              "    cluster_array: {markers: []}\n    planes: []\n" +
                              rect_room_yaml(2, 4.2, 8, 0, 3);
   const std::string cut = "header: {stamp: {sec: 3}}\nrooms:\n  - id: 1\n    room_len";
@@ -87,9 +90,11 @@ TEST(SceneLoader, Ros2EchoStreamTakesLastWholeMessageAndIgnoresUnknownFields) {
 }
 
 TEST(SceneLoader, DoorwaysFromASecondFile) {
-  const std::string rooms = test::write_temp("rooms_only.yaml", "rooms:\n" + rect_room_yaml(1, 0, 4, 0, 3) +
-                                                                    rect_room_yaml(2, 4.2, 8, 0, 3) + "---\n");
-  const std::string doors = test::write_temp("doors.yaml", "doorways:\n" + doorway_yaml(5, 1, 2, 4.1, 2.0) + "---\n");
+  const std::string rooms =
+      test::write_temp("rooms_only.yaml", "rooms:\n" + rect_room_yaml(1, 0, 4, 0, 3) +
+                                              rect_room_yaml(2, 4.2, 8, 0, 3) + "---\n");
+  const std::string doors =
+      test::write_temp("doors.yaml", "doorways:\n" + doorway_yaml(5, 1, 2, 4.1, 2.0) + "---\n");
   const LoadedScene s = load_scene(rooms, doors);
   ASSERT_EQ(s.scene.doorways.size(), 1u);
   EXPECT_EQ(s.scene.doorways[0].id, 5);
@@ -97,7 +102,8 @@ TEST(SceneLoader, DoorwaysFromASecondFile) {
 }
 
 TEST(SceneLoaderRefuses, UnparseableTextWithLine) {
-  expect_refused("rooms:\n  - id: 1\n    room_center: {position: {x: 1, y: 2\n", {"bad.yaml:", "unparseable"});
+  expect_refused("rooms:\n  - id: 1\n    room_center: {position: {x: 1, y: 2\n",
+                 {"bad.yaml:", "unparseable"});
 }
 
 TEST(SceneLoaderRefuses, MissingFile) {
@@ -108,15 +114,17 @@ TEST(SceneLoaderRefuses, EmptyRoomsList) { expect_refused("rooms: []\n", {"no ro
 
 TEST(SceneLoaderRefuses, NotEnoughPlanes) {
   std::string room = rect_room_yaml(3, 0, 4, 0, 3);
-  room = room.substr(0, room.find("    y_planes:")) + "    y_planes:\n      - {id: 33, nx: 0, ny: 1, nz: 0, d: 0}\n";
+  room = room.substr(0, room.find("    y_planes:")) +
+         "    y_planes:\n      - {id: 33, nx: 0, ny: 1, nz: 0, d: 0}\n";
   expect_refused(scene_yaml({room}, {}), {"bad.yaml:2:", "room 3", "not enough planes"});
 }
 
 TEST(SceneLoaderRefuses, CorridorWithoutLength) {
-  const std::string room = "  - id: 4\n    room_length: {x: 0, y: 0, z: 0}\n"
-                           "    room_center: {position: {x: 5, y: 1, z: 0}}\n    x_planes: []\n"
-                           "    y_planes:\n      - {id: 1, nx: 0, ny: 1, nz: 0, d: 0}\n"
-                           "      - {id: 2, nx: 0, ny: 1, nz: 0, d: -2}\n";
+  const std::string room =
+      "  - id: 4\n    room_length: {x: 0, y: 0, z: 0}\n"
+      "    room_center: {position: {x: 5, y: 1, z: 0}}\n    x_planes: []\n"
+      "    y_planes:\n      - {id: 1, nx: 0, ny: 1, nz: 0, d: 0}\n"
+      "      - {id: 2, nx: 0, ny: 1, nz: 0, d: -2}\n";
   expect_refused(scene_yaml({room}, {}), {"room 4", "corridor", "room_length.x"});
 }
 
@@ -139,37 +147,50 @@ TEST(SceneLoaderRefuses, NumberThatIsText) {
 }
 
 TEST(SceneLoaderRefuses, ZeroOrNegativeWidth) {
-  const auto rooms = std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
-  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 1, 2, 4.1, 1.5, 0.0)}), {"doorway 100", "width must be positive"});
-  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 1, 2, 4.1, 1.5, -0.5)}), {"doorway 100", "width"});
+  const auto rooms =
+      std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
+  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 1, 2, 4.1, 1.5, 0.0)}),
+                 {"doorway 100", "width must be positive"});
+  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 1, 2, 4.1, 1.5, -0.5)}),
+                 {"doorway 100", "width"});
 }
 
 TEST(SceneLoaderRefuses, DuplicateIds) {
   expect_refused(scene_yaml({rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(1, 4.2, 8, 0, 3)}, {}),
                  {"room 1", "duplicate room id", "line 2"});
-  const auto rooms = std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
+  const auto rooms =
+      std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
   expect_refused(scene_yaml(rooms, {doorway_yaml(9, 1, 2, 4.1, 1), doorway_yaml(9, 1, 2, 4.1, 2)}),
                  {"doorway 9", "duplicate doorway id"});
 }
 
 TEST(SceneLoaderRefuses, DoorwayToMissingRoomOrSameRoomTwice) {
-  const auto rooms = std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
-  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 1, 7, 4.1, 1.5)}), {"doorway 100", "room 7", "does not exist"});
-  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 2, 2, 4.1, 1.5)}), {"doorway 100", "to itself"});
+  const auto rooms =
+      std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
+  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 1, 7, 4.1, 1.5)}),
+                 {"doorway 100", "room 7", "does not exist"});
+  expect_refused(scene_yaml(rooms, {doorway_yaml(100, 2, 2, 4.1, 1.5)}),
+                 {"doorway 100", "to itself"});
 }
 
 TEST(SceneLoaderRefuses, MissingFieldNamesIt) {
   expect_refused("rooms:\n  - id: 1\n    x_planes: []\n", {"room 1", "room_center"});
-  const auto rooms = std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
-  expect_refused(scene_yaml(rooms, {"  - {id: 5, room1_id: 1, room2_id: 2}\n"}), {"doorway 5", "door_pos_w"});
+  const auto rooms =
+      std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
+  expect_refused(scene_yaml(rooms, {"  - {id: 5, room1_id: 1, room2_id: 2}\n"}),
+                 {"doorway 5", "door_pos_w"});
 }
 
 TEST(SceneLoaderRefuses, NeitherShape) { expect_refused("foo: 1\n", {"neither a RoomsData"}); }
 
 TEST(SceneLoaderRefuses, UnknownDoorState) {
-  const auto rooms = std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
-  expect_refused(scene_yaml(rooms, {"  - {id: 5, room1_id: 1, room2_id: 2, door_pos_w: {x: 4.1, y: 1}, state: ajar}\n"}),
-                 {"doorway 5", "ajar"});
+  const auto rooms =
+      std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
+  expect_refused(
+      scene_yaml(
+          rooms,
+          {"  - {id: 5, room1_id: 1, room2_id: 2, door_pos_w: {x: 4.1, y: 1}, state: ajar}\n"}),
+      {"doorway 5", "ajar"});
 }
 
 }  // namespace

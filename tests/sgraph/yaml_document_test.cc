@@ -29,7 +29,9 @@ TEST(YamlDocument, EmptyFileIsRefused) {
   EXPECT_THROW(parse_last_document("# only a comment\n\n", "f.yaml"), SceneError);
 }
 
-TEST(YamlDocument, ScalarTopLevelIsRefused) { EXPECT_THROW(parse_last_document("42\n", "f.yaml"), SceneError); }
+TEST(YamlDocument, ScalarTopLevelIsRefused) {
+  EXPECT_THROW(parse_last_document("42\n", "f.yaml"), SceneError);
+}
 
 }  // namespace
 }  // namespace snav::sgraph
