@@ -29,3 +29,31 @@ target_compile_options(snav_map PRIVATE -Wno-maybe-uninitialized)
 # Floating-point set operations without integer rescaling: rescaling cost micrometres of
 # precision on contour corners. PUBLIC, so every TU sees the same Boost.Geometry policy.
 target_compile_definitions(snav_map PUBLIC BOOST_GEOMETRY_NO_ROBUSTNESS)
+
+add_library(snav_semantic
+  semantic/semantic_graph.cc
+  semantic/endpoint.cc
+)
+target_link_libraries(snav_semantic PUBLIC snav_map PRIVATE snav_warnings)
+
+find_package(ompl REQUIRED)
+add_library(snav_geometric
+  geometric/planning_region.cc
+  geometric/validity_checkers.cc
+  geometric/region_samplers.cc
+  geometric/planner_registry.cc
+  geometric/space_setup.cc
+  geometric/geometric_planner.cc
+  geometric/path_shortener.cc
+  geometric/visibility_graph.cc
+)
+target_include_directories(snav_geometric SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(snav_geometric PUBLIC snav_map ${OMPL_LIBRARIES} PRIVATE snav_warnings)
+target_compile_options(snav_geometric PRIVATE -Wno-maybe-uninitialized)
+
+add_library(snav_planner
+  snav/planner_settings.cc
+  snav/subproblem_solver.cc
+  snav/snav_planner.cc
+)
+target_link_libraries(snav_planner PUBLIC snav_semantic snav_geometric Threads::Threads PRIVATE snav_warnings)

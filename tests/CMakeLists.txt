@@ -31,3 +31,9 @@ endif()
 add_test(NAME cli.e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_e2e_test.sh $<TARGET_FILE:snav>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.e2e PROPERTIES LABELS "e2e")
+
+snav_add_test(geometric_tests
+  SOURCES geometric/planning_region_test.cc geometric/geometric_planner_test.cc geometric/visibility_graph_test.cc
+  LIBS snav_geometric LABELS unit)
+snav_add_test(semantic_tests SOURCES semantic/semantic_graph_test.cc LIBS snav_semantic LABELS unit)
+snav_add_test(snav_tests SOURCES snav/snav_planner_test.cc LIBS snav_planner LABELS unit)

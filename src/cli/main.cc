@@ -7,6 +7,7 @@
 #include "cli/demo_command.h"
 #include "cli/exit_codes.h"
 #include "cli/map_command.h"
+#include "cli/plan_command.h"
 #ifdef SNAV_WITH_RENDER
 #include "cli/gl_info_command.h"
 #endif
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::function<int()> run;
   add_map_command(app, run);
+  add_plan_command(app, run);
   add_demo_command(app, run);
 #ifdef SNAV_WITH_RENDER
   add_gl_info_command(app, run);

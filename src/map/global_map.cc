@@ -47,17 +47,7 @@ GlobalMap GlobalMap::build(const sgraph::Scene& scene, const MapSettings& settin
     m.doorways_.push_back(build_doorway_passage(d, m.rooms_[by_id.at(d.room1_id)],
                                                 m.rooms_[by_id.at(d.room2_id)], settings.passage));
 
-  for (const RoomContour& r : m.rooms_) {
-    MultiPolygon next;
-    bg::union_(m.free_, r.polygon, next);
-    m.free_ = std::move(next);
-  }
-  for (const DoorwayPassage& p : m.doorways_) {
-    if (!p.open) continue;
-    MultiPolygon next;
-    bg::union_(m.free_, p.polygon, next);
-    m.free_ = std::move(next);
-  }
+  m.free_ = m.free_space_excluding({}, {});
   m.free_area_ = bg::area(m.free_);
   bg::envelope(m.free_, m.bounds_);
 
@@ -87,6 +77,21 @@ GlobalMap GlobalMap::build(const sgraph::Scene& scene, const MapSettings& settin
   m.room_index_ = BoxTree(rb.begin(), rb.end());
   m.door_index_ = BoxTree(db.begin(), db.end());
   return m;
+}
+
+MultiPolygon GlobalMap::free_space_excluding(const std::set<sgraph::Id>& doorways,
+                                             const std::set<sgraph::Id>& rooms) const {
+  MultiPolygon free;
+  auto add = [&free](const Polygon& p) {
+    MultiPolygon next;
+    bg::union_(free, p, next);
+    free = std::move(next);
+  };
+  for (const RoomContour& r : rooms_)
+    if (!rooms.count(r.id)) add(r.polygon);
+  for (const DoorwayPassage& p : doorways_)
+    if (p.open && !doorways.count(p.id) && !rooms.count(p.room1_id) && !rooms.count(p.room2_id)) add(p.polygon);
+  return free;
 }
 
 const RoomContour* GlobalMap::room(sgraph::Id id) const {

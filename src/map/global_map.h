@@ -4,6 +4,7 @@
 
 #include <boost/geometry/index/rtree.hpp>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "map/doorway_passage.h"
@@ -40,6 +41,8 @@ class GlobalMap {
   std::optional<sgraph::Id> doorway_at(const Point& p) const;
   /// Whether `p` is in the free space (boundary included).
   bool is_free(const Point& p) const;
+  /// The free space without some doorways and rooms (for optima under semantic edits).
+  MultiPolygon free_space_excluding(const std::set<sgraph::Id>& doorways, const std::set<sgraph::Id>& rooms) const;
   /// Exact distance from `p` to the nearest wall (free-space boundary), signed: positive
   /// in free space, negative outside.
   double wall_distance(const Point& p) const;

@@ -1,0 +1,21 @@
+// A plan as text, JSON and SVG, for `snav plan` and the benchmark's per-run rows.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "map/global_map.h"
+#include "snav/plan.h"
+#include "snav/planner_settings.h"
+
+namespace snav::cli {
+
+nlohmann::json settings_json(const snav::PlannerSettings& s);
+/// The plan; `optimum` (the exact shortest length) adds the ratio to it.
+nlohmann::json plan_json(const map::GlobalMap& map, const snav::Plan& plan, std::optional<double> optimum);
+std::string plan_text(const map::GlobalMap& map, const snav::Plan& plan, std::optional<double> optimum);
+/// The map with F_R tinted, the subproblem goals, the raw and shortened paths and the optimum.
+std::string plan_svg(const map::GlobalMap& map, const snav::Plan& plan, const std::vector<map::Point>& optimum_path);
+
+}  // namespace snav::cli

@@ -1,0 +1,39 @@
+#include "cli/planner_options.h"
+
+#include <stdexcept>
+
+namespace snav::cli {
+
+snav::PlannerSettings PlannerOptions::resolve() const {
+  snav::PlannerSettings s = settings;
+  s.mode = snav::parse_mode(mode);
+  s.schedule = snav::parse_schedule(schedule);
+  if (edge_cost == "euclidean") {
+    s.semantic.edge_cost = semantic::EdgeCost::Euclidean;
+  } else if (edge_cost == "squared") {
+    s.semantic.edge_cost = semantic::EdgeCost::Squared;
+  } else {
+    throw std::invalid_argument("unknown --edge-cost '" + edge_cost + "': use euclidean or squared");
+  }
+  s.validate();
+  return s;
+}
+
+void add_planner_options(CLI::App& cmd, PlannerOptions& o, bool with_mode) {
+  if (with_mode) cmd.add_option("--mode", o.mode, "irrt, sgraphs or sps")->capture_default_str();
+  cmd.add_option("--planner", o.settings.planner, "OMPL planner: informedrrtstar, rrtstar, rrtconnect, bitstar, prmstar")
+      ->capture_default_str();
+  cmd.add_option("--time", o.settings.time_budget, "Planning budget per query, seconds")->capture_default_str();
+  cmd.add_option("--iterations", o.settings.iterations,
+                 "Stop each geometric problem after N iterations instead of a time (reproducible)")
+      ->capture_default_str();
+  cmd.add_option("--seed", o.settings.seed, "Random seed")->capture_default_str();
+  cmd.add_option("--radius", o.settings.robot_radius, "Robot radius, metres")->capture_default_str();
+  cmd.add_option("--schedule", o.schedule, "Subproblems: sequential or parallel")->capture_default_str();
+  cmd.add_option("--threads", o.settings.threads, "Parallel schedule's threads (0 = all cores)")->capture_default_str();
+  cmd.add_option("--edge-cost", o.edge_cost, "Semantic edge cost: euclidean or squared (Eq. 1)")->capture_default_str();
+  cmd.add_option("--door-penalty", o.settings.semantic.doorway_penalty, "Doorway penalty p_d")->capture_default_str();
+  cmd.add_flag("!--no-shorten", o.settings.shorten, "Keep the joined path as the subproblems gave it");
+}
+
+}  // namespace snav::cli

@@ -1,0 +1,85 @@
+#include "geometric/geometric_planner.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "geometric/planner_registry.h"
+#include "geometric/region_samplers.h"
+#include "geometric/space_setup.h"
+#include "geometric/validity_checkers.h"
+
+namespace snav::geometric {
+
+namespace ob = ompl::base;
+
+double path_length(const std::vector<map::Point>& path) {
+  double L = 0;
+  for (std::size_t k = 1; k < path.size(); ++k)
+    L += std::hypot(path[k].x() - path[k - 1].x(), path[k].y() - path[k - 1].y());
+  return L;
+}
+
+GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
+  if (!pb.region) throw std::invalid_argument("geometric problem without a planning region");
+  if (!(pb.radius >= 0)) throw std::invalid_argument("robot radius must be >= 0");
+  if (!(pb.time_budget > 0) && pb.iterations <= 0)
+    throw std::invalid_argument("time budget must be > 0 s (or give an iteration count)");
+  init_ompl();
+  GeometricResult out;
+  SpaceSetup setup = make_space(map, *pb.region, pb.validity, pb.radius, pb.motion_resolution, pb.seed);
+  const ob::SpaceInformationPtr& si = setup.si;
+  const ob::StateSpacePtr& space = si->getStateSpace();
+  ob::ScopedState<> start(space), goal(space);
+  start[0] = pb.start.x();
+  start[1] = pb.start.y();
+  goal[0] = pb.goal.x();
+  goal[1] = pb.goal.y();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(start, goal);
+  pdef->setOptimizationObjective(
+      std::make_shared<RegionPathLengthObjective>(si, *pb.region, setup.counter, pb.seed));
+
+  auto collect_checks = [&] {
+    out.validity_checks = setup.validity_checks();
+    out.samples = setup.counter->samples.load();
+  };
+  if (!si->isValid(start.get()) || !si->isValid(goal.get())) {
+    collect_checks();
+    return out;  // an endpoint without clearance: unsolvable, not a set-up error
+  }
+
+  ob::PlannerPtr planner = make_planner(pb.planner, si, pb.seed);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+
+  const auto t0 = std::chrono::steady_clock::now();
+  ob::PlannerStatus status;
+  if (pb.iterations > 0) {
+    // Counts evaluations of the condition (once per planner iteration); atomic because PRM*
+    // evaluates it from its roadmap thread too.
+    std::atomic<long> left{pb.iterations};
+    status = planner->solve(ob::PlannerTerminationCondition([&left] { return left-- <= 0; }));
+  } else {
+    status = planner->solve(ob::timedPlannerTerminationCondition(pb.time_budget));
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  collect_checks();
+  if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+    const auto* path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    for (std::size_t k = 0; k < path->getStateCount(); ++k) out.path.push_back(to_point(path->getState(k)));
+    out.length = path_length(out.path);
+    out.solved = true;
+  }
+  return out;
+}
+
+}  // namespace snav::geometric

@@ -1,0 +1,47 @@
+// One geometric planning problem for a disc robot in the plane, solved with OMPL.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geometric/planning_region.h"
+#include "map/global_map.h"
+
+namespace snav::geometric {
+
+enum class Validity {
+  Sdf,    // the map's signed distance field (clearance >= radius + one cell)
+  Region  // inside the planning region with exact clearance (room contours)
+};
+
+struct GeometricProblem {
+  map::Point start, goal;
+  const PlanningRegion* region = nullptr;  // where samples are drawn (and, for Region, what is valid)
+  Validity validity = Validity::Region;
+  double radius = 0.2;
+  std::string planner = "informedrrtstar";
+  double time_budget = 0.1;  // seconds of wall time
+  long iterations = 0;       // > 0: stop after this many planner iterations instead (reproducible)
+  std::uint32_t seed = 1;
+  double motion_resolution = 0.02;  // metres between motion validity checks
+};
+
+struct GeometricResult {
+  bool solved = false;  // an exact solution reaches the goal
+  std::vector<map::Point> path;
+  double length = 0;
+  long samples = 0;         // states created by the samplers
+  long validity_checks = 0;
+  double seconds = 0;       // wall time of the solve call
+};
+
+/// Solves `problem` on `map`; never throws for an unsolved problem (solved = false), only for
+/// bad set-up (std::invalid_argument: unknown planner, missing region, invalid endpoints are
+/// reported as unsolved).
+GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& problem);
+
+/// Length of a polyline.
+double path_length(const std::vector<map::Point>& path);
+
+}  // namespace snav::geometric

@@ -1,0 +1,154 @@
+#include "geometric/visibility_graph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace snav::geometric {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using map::Point;
+using map::Segment;
+
+namespace {
+
+double cross(const Point& o, const Point& a, const Point& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// True when segments ab and cd cross at a point interior to both (touching at an end
+// point, or running along each other, is not a crossing).
+bool properly_cross(const Point& a, const Point& b, const Point& c, const Point& d) {
+  constexpr double eps = 1e-12;
+  const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
+  return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
+}
+
+}  // namespace
+
+VisibilityGraph::VisibilityGraph(const map::MultiPolygon& free, double radius, int ppc) {
+  if (radius > 0) {
+    bg::strategy::buffer::distance_symmetric<double> dist(-radius);
+    bg::strategy::buffer::join_round join(ppc);
+    bg::strategy::buffer::end_flat end;
+    bg::strategy::buffer::point_circle circle(ppc);
+    bg::strategy::buffer::side_straight side;
+    bg::buffer(free, shrunk_, dist, side, join, end, circle);
+  } else {
+    shrunk_ = free;
+  }
+  std::vector<Segment> segs;
+  // Reflex vertices of the shrunk space (where it bends around an obstacle corner) are the
+  // only ones a shortest path can turn at.
+  auto add_ring = [&](const map::Polygon::ring_type& ring) {
+    const std::size_t n = ring.size() - 1;  // closed ring
+    for (std::size_t k = 0; k < n; ++k) {
+      segs.emplace_back(ring[k], ring[k + 1]);
+      const Point& prev = ring[(k + n - 1) % n];
+      const Point& cur = ring[k];
+      const Point& next = ring[k + 1];
+      // Outer rings run clockwise and holes counter-clockwise, the free space on the right
+      // of both: a left turn is a reflex corner of the free space.
+      if (cross(prev, cur, next) > 1e-14) vertices_.push_back({cur, prev, next});
+    }
+  };
+  for (const map::Polygon& p : shrunk_) {
+    if (p.outer().size() > 3) add_ring(p.outer());
+    for (const auto& in : p.inners())
+      if (in.size() > 3) add_ring(in);
+  }
+  boundary_ = SegmentTree(segs.begin(), segs.end());
+  adjacency_.resize(vertices_.size());
+  for (std::size_t i = 0; i < vertices_.size(); ++i)
+    for (std::size_t j = i + 1; j < vertices_.size(); ++j) {
+      const Vertex &u = vertices_[i], &v = vertices_[j];
+      if (leaves_inward(u, v.p) && leaves_inward(v, u.p) && no_crossing(u.p, v.p)) {
+        const double w = bg::distance(u.p, v.p);
+        adjacency_[i].emplace_back(static_cast<int>(j), w);
+        adjacency_[j].emplace_back(static_cast<int>(i), w);
+      }
+    }
+}
+
+bool VisibilityGraph::has_clearance(const Point& p) const { return bg::covered_by(p, shrunk_); }
+
+// At a reflex vertex the outside is the convex cone between the two ring edges: a segment
+// leaves into the free space unless it points strictly into that cone.
+bool VisibilityGraph::leaves_inward(const Vertex& v, const Point& towards) const {
+  const double ux = v.prev.x() - v.p.x(), uy = v.prev.y() - v.p.y();
+  const double wx = v.next.x() - v.p.x(), wy = v.next.y() - v.p.y();
+  const double dx = towards.x() - v.p.x(), dy = towards.y() - v.p.y();
+  const double uw = ux * wy - uy * wx, ud = ux * dy - uy * dx, dw = dx * wy - dy * wx;
+  constexpr double eps = 1e-14;
+  const bool inside_cone = uw > 0 ? (ud > eps && dw > eps) : (ud < -eps && dw < -eps);
+  return !inside_cone;
+}
+
+bool VisibilityGraph::no_crossing(const Point& a, const Point& b) const {
+  for (auto it = boundary_.qbegin(bgi::intersects(Segment(a, b))); it != boundary_.qend(); ++it)
+    if (properly_cross(a, b, it->first, it->second)) return false;
+  return true;
+}
+
+bool VisibilityGraph::visible(const Point& a, const Point& b) const {
+  if (!no_crossing(a, b)) return false;
+  // No crossing: the segment is inside or outside as a whole (bar slipping out through a
+  // vertex); its midpoint settles which.
+  return bg::covered_by(Point(0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y())), shrunk_);
+}
+
+std::optional<double> VisibilityGraph::shortest(const Point& s, const Point& g, std::vector<Point>* path) const {
+  if (!has_clearance(s) || !has_clearance(g)) return std::nullopt;
+  if (visible(s, g)) {
+    if (path) *path = {s, g};
+    return bg::distance(s, g);
+  }
+  // Dijkstra over the reflex vertices plus start (index n) and goal (n + 1).
+  const int n = static_cast<int>(vertices_.size()), S = n, G = n + 1;
+  std::vector<std::vector<std::pair<int, double>>> extra(2);
+  std::vector<double> to_goal(n, -1);
+  // From an interior point, a segment with no crossing that enters the free space at the
+  // vertex end is inside all along.
+  for (int i = 0; i < n; ++i) {
+    const Vertex& v = vertices_[i];
+    if (leaves_inward(v, s) && no_crossing(s, v.p)) extra[0].emplace_back(i, bg::distance(s, v.p));
+    if (leaves_inward(v, g) && no_crossing(v.p, g)) to_goal[i] = bg::distance(v.p, g);
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> dist(n + 2, inf);
+  std::vector<int> parent(n + 2, -1);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  dist[S] = 0;
+  open.emplace(0.0, S);
+  while (!open.empty()) {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d > dist[u]) continue;
+    if (u == G) break;
+    auto relax = [&](int v, double w) {
+      if (d + w < dist[v]) {
+        dist[v] = d + w;
+        parent[v] = u;
+        open.emplace(dist[v], v);
+      }
+    };
+    if (u == S) {
+      for (const auto& [v, w] : extra[0]) relax(v, w);
+    } else {
+      for (const auto& [v, w] : adjacency_[u]) relax(v, w);
+      if (to_goal[u] >= 0) relax(G, to_goal[u]);
+    }
+  }
+  if (!std::isfinite(dist[G])) return std::nullopt;
+  if (path) {
+    path->clear();
+    for (int v = G; v != -1; v = parent[v]) path->push_back(v == S ? s : v == G ? g : vertices_[v].p);
+    std::reverse(path->begin(), path->end());
+  }
+  return dist[G];
+}
+
+}  // namespace snav::geometric

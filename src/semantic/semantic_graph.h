@@ -1,0 +1,68 @@
+// The undirected semantic graph of rooms and doorways (paper §3.1). Room-to-doorway edges
+// cost the distance from room centre to doorway centre (or its square, as Eq. 1 writes it)
+// plus a doorway penalty p_d. Blocked doorways and forbidden rooms are edits of this graph
+// only: no map is rebuilt to replan.
+#pragma once
+
+#include <set>
+#include <unordered_map>
+#include <vector>
+
+#include "map/global_map.h"
+#include "semantic/route.h"
+
+namespace snav::semantic {
+
+enum class EdgeCost {
+  Euclidean,  // ||p_i - d_i|| + p_d
+  Squared     // ||p_i - d_i||^2 + p_d, as the paper's Eq. 1 is written
+};
+
+struct SemanticSettings {
+  EdgeCost edge_cost = EdgeCost::Euclidean;
+  double doorway_penalty = 0.0;  // p_d, in the units of the edge cost
+
+  void validate() const;  // throws std::invalid_argument
+};
+
+class SemanticGraph {
+ public:
+  /// Builds the graph from the map's rooms and doorways; doorways closed in the scene start
+  /// blocked.
+  SemanticGraph(const map::GlobalMap& map, const SemanticSettings& settings = {});
+
+  void block_doorway(sgraph::Id door);
+  void unblock_doorway(sgraph::Id door);
+  void forbid_room(sgraph::Id room);
+  void allow_room(sgraph::Id room);
+  bool is_blocked(sgraph::Id door) const { return blocked_.count(door) > 0; }
+  bool is_forbidden(sgraph::Id room) const { return forbidden_.count(room) > 0; }
+  const std::set<sgraph::Id>& blocked_doorways() const { return blocked_; }
+  const std::set<sgraph::Id>& forbidden_rooms() const { return forbidden_; }
+
+  /// A* from `start_room` to `goal_room` over rooms and doorways; NoRoute when blocked
+  /// doorways or forbidden rooms cut every way (a result, not an error). Throws
+  /// std::invalid_argument for an unknown room id.
+  Route search(sgraph::Id start_room, sgraph::Id goal_room) const;
+
+  /// Cost of the edge between a room and one of its doorways.
+  double edge_cost(sgraph::Id room, sgraph::Id door) const;
+  const SemanticSettings& settings() const { return settings_; }
+
+ private:
+  struct Node {
+    bool is_room = true;
+    sgraph::Id id = 0;
+    map::Point pos;
+    std::vector<std::pair<int, double>> edges;  // neighbour node index, cost
+  };
+  const map::GlobalMap& map_;
+  SemanticSettings settings_;
+  std::vector<Node> nodes_;
+  std::unordered_map<sgraph::Id, int> room_node_, door_node_;
+  std::set<sgraph::Id> blocked_, forbidden_;
+
+  bool passable(const Node& n) const;
+};
+
+}  // namespace snav::semantic

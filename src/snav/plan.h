@@ -1,0 +1,47 @@
+// What S-Nav hands on: the semantic route, the subproblems and the joined path.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "geometric/geometric_planner.h"
+#include "semantic/endpoint.h"
+#include "semantic/route.h"
+
+namespace snav::snav {
+
+enum class PlanStatus {
+  Success,    // a collision-free path from start to goal
+  NoRoute,    // the semantic layer found no way (blocked doorways, forbidden rooms)
+  PlanFailed  // a route exists but the geometric planner found no path in the budget
+};
+const char* to_string(PlanStatus s);
+
+/// One geometric subproblem (paper §3.2): from `start` to `goal` through `room`, allowed
+/// to use the passages of `doorways` (those it starts or ends in).
+struct Subproblem {
+  map::Point start, goal;
+  sgraph::Id room = 0;
+  std::vector<sgraph::Id> doorways;
+};
+
+struct SubproblemResult {
+  Subproblem problem;
+  geometric::GeometricResult result;
+  bool reused = false;  // carried over from the previous plan, not solved again
+};
+
+struct Plan {
+  PlanStatus status = PlanStatus::PlanFailed;
+  semantic::Endpoint start, goal;
+  semantic::Route route;
+  std::vector<SubproblemResult> subproblems;  // one for irrt/sgraphs, one per room for sps
+  std::vector<map::Point> raw_path;  // joined subproblem paths
+  std::vector<map::Point> path;      // shortened across subproblem boundaries (= raw when off)
+  double raw_length = 0, length = 0;
+  long samples = 0;
+  double semantic_seconds = 0, geometric_seconds = 0, shorten_seconds = 0, total_seconds = 0;
+  int solved_subproblems = 0, reused_subproblems = 0;
+};
+
+}  // namespace snav::snav

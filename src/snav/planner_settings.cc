@@ -1,0 +1,50 @@
+#include "snav/planner_settings.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "geometric/planner_registry.h"
+
+namespace snav::snav {
+
+const char* to_string(Mode m) {
+  switch (m) {
+    case Mode::Irrt: return "irrt";
+    case Mode::SGraphs: return "sgraphs";
+    case Mode::Sps: return "sps";
+  }
+  return "?";
+}
+
+const char* to_string(Schedule s) { return s == Schedule::Sequential ? "sequential" : "parallel"; }
+
+Mode parse_mode(const std::string& s) {
+  if (s == "irrt") return Mode::Irrt;
+  if (s == "sgraphs") return Mode::SGraphs;
+  if (s == "sps") return Mode::Sps;
+  throw std::invalid_argument("unknown mode '" + s + "': use irrt, sgraphs or sps");
+}
+
+Schedule parse_schedule(const std::string& s) {
+  if (s == "sequential") return Schedule::Sequential;
+  if (s == "parallel") return Schedule::Parallel;
+  throw std::invalid_argument("unknown schedule '" + s + "': use sequential or parallel");
+}
+
+void PlannerSettings::validate() const {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("planner setting " + what); };
+  geometric::check_planner_name(planner);
+  if (iterations < 0) fail("iterations = " + std::to_string(iterations) + ": must be >= 0");
+  if (iterations == 0 && !(std::isfinite(time_budget) && time_budget > 0 && time_budget <= 3600))
+    fail("time_budget = " + std::to_string(time_budget) + " s: must be in (0, 3600]");
+  if (!(std::isfinite(robot_radius) && robot_radius >= 0 && robot_radius <= 2))
+    fail("robot_radius = " + std::to_string(robot_radius) + " m: must be in [0, 2]");
+  if (threads < 0 || threads > 256) fail("threads = " + std::to_string(threads) + ": must be in [0, 256]");
+  if (shorten_rounds < 0 || shorten_rounds > 1000)
+    fail("shorten_rounds = " + std::to_string(shorten_rounds) + ": must be in [0, 1000]");
+  if (!(std::isfinite(motion_resolution) && motion_resolution >= 0.001 && motion_resolution <= 0.5))
+    fail("motion_resolution = " + std::to_string(motion_resolution) + " m: must be in [0.001, 0.5]");
+  semantic.validate();
+}
+
+}  // namespace snav::snav

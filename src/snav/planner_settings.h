@@ -1,0 +1,44 @@
+// Settings of one S-Nav planning run, in one struct, validated loudly.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "semantic/semantic_graph.h"
+
+namespace snav::snav {
+
+/// The paper's three cases (§4): plain IRRT*, IRRT* restricted to F_R, and restricted plus
+/// the Subproblem Solver.
+enum class Mode { Irrt, SGraphs, Sps };
+/// How the Subproblem Solver spends its budget.
+enum class Schedule {
+  Sequential,  // one after another, the budget divided equally (the paper's protocol)
+  Parallel     // on a thread pool, each its own OMPL setup; the budget is wall time
+};
+
+const char* to_string(Mode m);
+const char* to_string(Schedule s);
+/// "irrt", "sgraphs", "sps"; throws std::invalid_argument otherwise.
+Mode parse_mode(const std::string& s);
+Schedule parse_schedule(const std::string& s);
+
+struct PlannerSettings {
+  Mode mode = Mode::Sps;
+  std::string planner = "informedrrtstar";  // any name of geometric::planner_names()
+  double time_budget = 0.1;                  // seconds for the whole query
+  long iterations = 0;                       // > 0: per-problem iteration bound instead (reproducible)
+  std::uint32_t seed = 1;
+  double robot_radius = 0.2;                 // metres, disc robot
+  Schedule schedule = Schedule::Sequential;
+  int threads = 0;                           // parallel schedule; 0 = hardware threads
+  bool shorten = true;                       // shorten the joined path across subproblem boundaries
+  int shorten_rounds = 5;                    // rounds of OMPL shortcutting
+  double motion_resolution = 0.02;           // metres between motion validity checks
+  semantic::SemanticSettings semantic;
+
+  /// Throws std::invalid_argument naming the setting and its range.
+  void validate() const;
+};
+
+}  // namespace snav::snav

@@ -1,0 +1,40 @@
+// S-Nav: semantic search, then the geometric planner in one of the paper's three modes.
+#pragma once
+
+#include "map/global_map.h"
+#include "semantic/semantic_graph.h"
+#include "snav/plan.h"
+#include "snav/planner_settings.h"
+#include "snav/subproblem_solver.h"
+
+namespace snav::snav {
+
+class SnavPlanner {
+ public:
+  /// Throws std::invalid_argument for bad settings.
+  SnavPlanner(const map::GlobalMap& map, const PlannerSettings& settings);
+
+  /// Plans from `start` to `goal`. Expected outcomes (NoRoute, PlanFailed) are statuses.
+  /// In `sps` mode subproblems solved by an earlier call and unchanged since are reused.
+  Plan plan(const semantic::Endpoint& start, const semantic::Endpoint& goal);
+
+  /// Semantic edits: cut a doorway or a room out of every later route. `irrt` has no
+  /// semantic layer and plans on the map as built.
+  void block_doorway(sgraph::Id id) { graph_.block_doorway(id); }
+  void unblock_doorway(sgraph::Id id) { graph_.unblock_doorway(id); }
+  void forbid_room(sgraph::Id id) { graph_.forbid_room(id); }
+
+  const semantic::SemanticGraph& graph() const { return graph_; }
+  const PlannerSettings& settings() const { return settings_; }
+
+ private:
+  geometric::GeometricResult solve_whole(const map::Point& start, const map::Point& goal,
+                                         const geometric::PlanningRegion& region, geometric::Validity validity) const;
+
+  const map::GlobalMap& map_;
+  PlannerSettings settings_;
+  semantic::SemanticGraph graph_;
+  SubproblemSolver solver_;
+};
+
+}  // namespace snav::snav

@@ -1,0 +1,48 @@
+// The Subproblem Solver (paper §3.2): splits a semantic route into per-room subproblems,
+// solves them with the geometric planner (sequentially with the budget divided equally, or
+// in parallel on a thread pool), and keeps their results so that after a doorway is blocked
+// only the subproblems that changed are solved again.
+#pragma once
+
+#include <map>
+#include <set>
+#include <tuple>
+#include <vector>
+
+#include "geometric/planning_region.h"
+#include "map/global_map.h"
+#include "snav/plan.h"
+#include "snav/planner_settings.h"
+
+namespace snav::snav {
+
+/// Eq. 3: p_s -> d_k via R_s, d_k -> d_k+1 via R_i+1, ..., d_k+n -> p_g via R_g. A route
+/// inside one room gives one subproblem.
+std::vector<Subproblem> split_route(const semantic::Route& route, const map::GlobalMap& map,
+                                    const map::Point& start, const map::Point& goal);
+
+class SubproblemSolver {
+ public:
+  SubproblemSolver(const map::GlobalMap& map, const PlannerSettings& settings);
+
+  /// Solves every subproblem not already solved identically before (same room, start, goal
+  /// and blocked doorways of that room); `budget` is the whole query's time. Results are in
+  /// the order of `problems`.
+  std::vector<SubproblemResult> solve(const std::vector<Subproblem>& problems, double budget,
+                                      const std::set<sgraph::Id>& blocked);
+
+  /// Forgets every kept result.
+  void clear() { cache_.clear(); }
+
+ private:
+  using Key = std::tuple<sgraph::Id, double, double, double, double, std::vector<sgraph::Id>>;
+  Key key_of(const Subproblem& p, const std::set<sgraph::Id>& blocked) const;
+  geometric::GeometricResult solve_one(const Subproblem& p, double budget, std::uint32_t seed,
+                                       const std::set<sgraph::Id>& blocked) const;
+
+  const map::GlobalMap& map_;
+  PlannerSettings settings_;
+  std::map<Key, geometric::GeometricResult> cache_;
+};
+
+}  // namespace snav::snav

@@ -1,0 +1,82 @@
+#include "geometric/geometric_planner.h"
+
+#include <gtest/gtest.h>
+
+#include "geometric/path_shortener.h"
+#include "sgraph/scene_loader.h"
+#include "test_support.h"
+
+namespace snav::geometric {
+namespace {
+
+map::GlobalMap two_rooms() { return map::GlobalMap::build(sgraph::parse_scene(test::two_room_scene(), "t.yaml").scene); }
+
+GeometricProblem problem(const PlanningRegion& r, Validity v) {
+  GeometricProblem p;
+  p.start = map::Point(1.0, 1.0);
+  p.goal = map::Point(7.0, 0.5);  // the straight line hits the wall: the path must bend through the door
+  p.region = &r;
+  p.validity = v;
+  p.iterations = 3000;
+  p.seed = 5;
+  return p;
+}
+
+TEST(GeometricPlanner, SolvesThroughTheDoorwayInBothValidities) {
+  const map::GlobalMap m = two_rooms();
+  const PlanningRegion f_r = PlanningRegion::from_map(m, {1, 2}, {100}, 0.5);
+  const PlanningRegion box = PlanningRegion::from_box(m.bounds());
+  for (const auto& [region, validity] : {std::pair{&f_r, Validity::Region}, std::pair{&box, Validity::Sdf}}) {
+    const GeometricResult r = solve(m, problem(*region, validity));
+    ASSERT_TRUE(r.solved);
+    EXPECT_GT(r.samples, 100);
+    EXPECT_GT(r.validity_checks, r.samples);
+    EXPECT_NEAR(r.path.front().x(), 1.0, 1e-12);
+    EXPECT_NEAR(r.path.back().x(), 7.0, 1e-12);
+    EXPECT_TRUE(path_is_valid(m, r.path, 0.2 - 1e-3));
+    EXPECT_GT(r.length, std::hypot(6.0, 0.5) + 0.01);
+  }
+}
+
+TEST(GeometricPlanner, SameSeedSamePath) {
+  const map::GlobalMap m = two_rooms();
+  const PlanningRegion f_r = PlanningRegion::from_map(m, {1, 2}, {100}, 0.5);
+  const GeometricResult a = solve(m, problem(f_r, Validity::Region));
+  const GeometricResult b = solve(m, problem(f_r, Validity::Region));
+  ASSERT_TRUE(a.solved);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t k = 0; k < a.path.size(); ++k) {
+    EXPECT_DOUBLE_EQ(a.path[k].x(), b.path[k].x());
+    EXPECT_DOUBLE_EQ(a.path[k].y(), b.path[k].y());
+  }
+  EXPECT_EQ(a.samples, b.samples);
+}
+
+TEST(GeometricPlanner, EveryNamedPlannerSolves) {
+  const map::GlobalMap m = two_rooms();
+  const PlanningRegion f_r = PlanningRegion::from_map(m, {1, 2}, {100}, 0.5);
+  for (const char* name : {"informedrrtstar", "rrtstar", "rrtconnect", "bitstar", "prmstar"}) {
+    GeometricProblem p = problem(f_r, Validity::Region);
+    p.planner = name;
+    p.iterations = 0;
+    p.time_budget = 0.2;
+    const GeometricResult r = solve(m, p);
+    EXPECT_TRUE(r.solved) << name;
+    EXPECT_GT(r.samples, 0) << name;
+    EXPECT_TRUE(path_is_valid(m, r.path, 0.2 - 1e-3)) << name;
+  }
+}
+
+TEST(GeometricPlanner, EndpointWithoutClearanceIsUnsolvedNotAnError) {
+  const map::GlobalMap m = two_rooms();
+  const PlanningRegion f_r = PlanningRegion::from_map(m, {1, 2}, {100}, 0.5);
+  GeometricProblem p = problem(f_r, Validity::Region);
+  p.start = map::Point(0.05, 1.0);
+  EXPECT_FALSE(solve(m, p).solved);
+  p.planner = "nonsense";
+  p.start = map::Point(1.0, 1.0);
+  EXPECT_THROW(solve(m, p), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace snav::geometric

@@ -1,0 +1,133 @@
+#include "snav/snav_planner.h"
+
+#include <gtest/gtest.h>
+
+#include "geometric/path_shortener.h"
+#include "geometric/visibility_graph.h"
+#include "semantic/endpoint.h"
+#include "sgraph/scene_loader.h"
+#include "snav/subproblem_solver.h"
+#include "test_support.h"
+
+namespace snav::snav {
+namespace {
+
+const map::GlobalMap& paper() {
+  static const map::GlobalMap m =
+      map::GlobalMap::build(sgraph::load_scene(test::source_dir() + "/scenes/snav_paper.yaml").scene);
+  return m;
+}
+
+PlannerSettings reproducible(Mode mode) {
+  PlannerSettings s;
+  s.mode = mode;
+  s.iterations = 1500;
+  s.seed = 11;
+  return s;
+}
+
+TEST(SplitRoute, OneSubproblemPerRoomThroughDoorwayCentres) {
+  const map::GlobalMap& m = paper();
+  semantic::SemanticGraph g(m);
+  const semantic::Route r = g.search(1, 8);
+  const auto subs = split_route(r, m, map::Point(1, 1), map::Point(16, 12));
+  ASSERT_EQ(subs.size(), r.rooms.size());
+  EXPECT_NEAR(subs.front().start.x(), 1.0, 1e-12);
+  EXPECT_NEAR(subs.back().goal.x(), 16.0, 1e-12);
+  for (std::size_t k = 0; k + 1 < subs.size(); ++k) {
+    const map::DoorwayPassage* d = m.doorway(r.doorways[k]);
+    EXPECT_TRUE(boost::geometry::equals(subs[k].goal, d->center));
+    EXPECT_TRUE(boost::geometry::equals(subs[k + 1].start, d->center));
+    EXPECT_EQ(subs[k].room, r.rooms[k]);
+  }
+  EXPECT_EQ(subs.front().doorways.size(), 1u);
+  if (subs.size() > 2) {
+    EXPECT_EQ(subs[1].doorways.size(), 2u);
+  }
+}
+
+class EveryMode : public ::testing::TestWithParam<Mode> {};
+
+TEST_P(EveryMode, PathIsValidAndNeverShorterThanTheOptimum) {
+  const map::GlobalMap& m = paper();
+  SnavPlanner planner(m, reproducible(GetParam()));
+  const auto from = semantic::resolve_endpoint("kitchen", m);
+  const auto to = semantic::resolve_endpoint("14.5,2", m);
+  const Plan p = planner.plan(from, to);
+  ASSERT_EQ(p.status, PlanStatus::Success);
+  EXPECT_TRUE(geometric::path_is_valid(m, p.path, 0.2 - 1e-3));
+  EXPECT_LE(p.length, p.raw_length + 1e-9);
+  const geometric::VisibilityGraph vg(m.free_space(), 0.2);
+  const double best = *vg.shortest(from.point, to.point);
+  // Motion checks every 2 cm may shave a fraction of a millimetre off a corner.
+  EXPECT_GE(p.length, best - 2e-3);
+  EXPECT_GT(p.samples, 0);
+}
+
+TEST_P(EveryMode, SameSeedSamePath) {
+  const map::GlobalMap& m = paper();
+  const auto from = semantic::resolve_endpoint("lab", m), to = semantic::resolve_endpoint("office", m);
+  const Plan a = SnavPlanner(m, reproducible(GetParam())).plan(from, to);
+  const Plan b = SnavPlanner(m, reproducible(GetParam())).plan(from, to);
+  ASSERT_EQ(a.status, PlanStatus::Success);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t k = 0; k < a.path.size(); ++k) EXPECT_TRUE(boost::geometry::equals(a.path[k], b.path[k]));
+  EXPECT_EQ(a.samples, b.samples);
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, EveryMode, ::testing::Values(Mode::Irrt, Mode::SGraphs, Mode::Sps),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+TEST(SnavPlanner, BlockedDoorwayResolvesOnlyChangedSubproblems) {
+  const map::GlobalMap& m = paper();
+  SnavPlanner planner(m, reproducible(Mode::Sps));
+  const auto from = semantic::resolve_endpoint("lab", m), to = semantic::resolve_endpoint("lounge", m);
+  const Plan first = planner.plan(from, to);
+  ASSERT_EQ(first.status, PlanStatus::Success);
+  EXPECT_EQ(first.reused_subproblems, 0);
+  // Block the doorway into the lounge's neighbour on the route and plan again.
+  const sgraph::Id cut = first.route.doorways.front();
+  planner.block_doorway(cut);
+  const Plan second = planner.plan(from, to);
+  ASSERT_EQ(second.status, PlanStatus::Success);
+  for (sgraph::Id d : second.route.doorways) EXPECT_NE(d, cut);
+  EXPECT_GT(second.reused_subproblems, 0) << "the part of the route after the detour is unchanged";
+  EXPECT_GT(second.solved_subproblems, 0);
+  EXPECT_TRUE(geometric::path_is_valid(m, second.path, 0.2 - 1e-3));
+}
+
+TEST(SnavPlanner, NoRouteWhenTheGoalIsCutOff) {
+  const map::GlobalMap& m = paper();
+  SnavPlanner planner(m, reproducible(Mode::Sps));
+  planner.block_doorway(109);  // the lounge's only doorway
+  const Plan p = planner.plan(semantic::resolve_endpoint("kitchen", m), semantic::resolve_endpoint("lounge", m));
+  EXPECT_EQ(p.status, PlanStatus::NoRoute);
+  EXPECT_TRUE(p.path.empty());
+}
+
+TEST(SnavPlanner, ParallelScheduleSolvesToo) {
+  const map::GlobalMap& m = paper();
+  PlannerSettings s;
+  s.schedule = Schedule::Parallel;
+  s.time_budget = 0.1;
+  SnavPlanner planner(m, s);
+  const Plan p = planner.plan(semantic::resolve_endpoint("kitchen", m), semantic::resolve_endpoint("lounge", m));
+  ASSERT_EQ(p.status, PlanStatus::Success);
+  EXPECT_TRUE(geometric::path_is_valid(m, p.path, 0.2 - 1e-3));
+}
+
+TEST(PlannerSettings, RefusedLoudly) {
+  PlannerSettings s;
+  s.time_budget = 0;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = {};
+  s.planner = "astar";
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = {};
+  s.robot_radius = -1;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  EXPECT_THROW(parse_mode("fast"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace snav::snav
