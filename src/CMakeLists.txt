@@ -57,3 +57,10 @@ add_library(snav_planner
   snav/snav_planner.cc
 )
 target_link_libraries(snav_planner PUBLIC snav_semantic snav_geometric Threads::Threads PRIVATE snav_warnings)
+
+add_library(snav_eval
+  eval/statistics.cc
+  eval/planner_benchmark.cc
+  eval/bench_report.cc
+)
+target_link_libraries(snav_eval PUBLIC snav_planner nlohmann_json::nlohmann_json PRIVATE snav_warnings)

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "build_info.h"
+#include "cli/bench_command.h"
 #include "cli/demo_command.h"
 #include "cli/exit_codes.h"
 #include "cli/map_command.h"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   std::function<int()> run;
   add_map_command(app, run);
   add_plan_command(app, run);
+  add_bench_command(app, run);
   add_demo_command(app, run);
 #ifdef SNAV_WITH_RENDER
   add_gl_info_command(app, run);

@@ -26,6 +26,7 @@ nlohmann::json settings_json(const snav::PlannerSettings& s) {
           {"seed", s.seed},
           {"robot_radius_m", s.robot_radius},
           {"schedule", snav::to_string(s.schedule)},
+          {"carry_budget", s.carry_budget},
           {"threads", s.threads},
           {"shorten", s.shorten},
           {"shorten_rounds", s.shorten_rounds},

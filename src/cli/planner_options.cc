@@ -34,6 +34,9 @@ void add_planner_options(CLI::App& cmd, PlannerOptions& o, bool with_mode) {
   cmd.add_option("--edge-cost", o.edge_cost, "Semantic edge cost: euclidean or squared (Eq. 1)")->capture_default_str();
   cmd.add_option("--door-penalty", o.settings.semantic.doorway_penalty, "Doorway penalty p_d")->capture_default_str();
   cmd.add_flag("!--no-shorten", o.settings.shorten, "Keep the joined path as the subproblems gave it");
+  cmd.add_flag("!--equal-split", o.settings.carry_budget,
+               "Sequential schedule: split the budget equally up front (the paper's protocol) instead of "
+               "handing unused time to later subproblems");
 }
 
 }  // namespace snav::cli

@@ -6,6 +6,8 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include <atomic>
 #include <chrono>
@@ -62,14 +64,30 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
   planner->setup();
 
   const auto t0 = std::chrono::steady_clock::now();
+  // Stop early once the solution is the straight line: nothing is left to improve, and
+  // the rest of the budget is better spent elsewhere (the next subproblem).
+  const double lower_bound = std::hypot(pb.goal.x() - pb.start.x(), pb.goal.y() - pb.start.y());
+  // RRT* and BIT* hand their solution to the problem definition only when solve() returns,
+  // so their best cost is read from the planner itself.
+  const auto* rrt = dynamic_cast<const ompl::geometric::RRTstar*>(planner.get());
+  const auto* bit = dynamic_cast<const ompl::geometric::BITstar*>(planner.get());
+  auto converged = [&pdef, rrt, bit, lower_bound] {
+    const double limit = lower_bound * (1.0 + 1e-9);
+    if (rrt) return rrt->bestCost().value() <= limit;
+    if (bit) return bit->bestCost().value() <= limit;
+    if (!pdef->hasExactSolution()) return false;
+    return pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->length() <= limit;
+  };
   ob::PlannerStatus status;
   if (pb.iterations > 0) {
     // Counts evaluations of the condition (once per planner iteration); atomic because PRM*
     // evaluates it from its roadmap thread too.
     std::atomic<long> left{pb.iterations};
-    status = planner->solve(ob::PlannerTerminationCondition([&left] { return left-- <= 0; }));
+    status = planner->solve(ob::PlannerTerminationCondition([&] { return left-- <= 0 || converged(); }));
   } else {
-    status = planner->solve(ob::timedPlannerTerminationCondition(pb.time_budget));
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(pb.time_budget);
+    status = planner->solve(ob::PlannerTerminationCondition(
+        [&] { return std::chrono::steady_clock::now() >= deadline || converged(); }));
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   collect_checks();

@@ -29,6 +29,9 @@ class PlanningRegion {
   /// Distance from `p` to the region's boundary when inside (exact up to max_radius; at
   /// least max_radius beyond it), negative when outside.
   double clearance(const map::Point& p) const;
+  /// Whether the whole segment a-b keeps clearance >= r (exact distance to every wall near
+  /// it) and stays in the region (checked every `step` metres). r must be <= max_radius.
+  bool segment_clear(const map::Point& a, const map::Point& b, double r, double step) const;
   /// A point uniformly distributed over the region's area.
   map::Point sample(ompl::RNG& rng) const;
 
@@ -37,19 +40,36 @@ class PlanningRegion {
   std::size_t piece_count() const { return pieces_.size(); }
 
  private:
+  // Plain arrays for the hot path (one validity check per sample and per motion step):
+  // convex pieces as half-planes, walls as segments with precomputed directions.
+  struct Edge {
+    double nx, ny, c;  // inside: nx*x + ny*y + c >= 0
+  };
+  struct Wall {
+    double ax, ay, dx, dy, inv_len2;
+  };
   struct Piece {
     map::Polygon polygon;
     map::Box box;
     double area = 0;
-    std::vector<map::Segment> walls;  // boundary of the union near this piece
+    std::vector<Edge> edges;
+    std::vector<Wall> walls;  // boundary of the free space around the region, near this piece
+    // A coarse grid over the piece's box; each cell lists the walls that may lie within
+    // max_radius of it, so a clearance query reads a handful of walls.
+    double cell = 0;
+    int cols = 0, rows = 0;
+    std::vector<std::vector<int>> cells;
   };
   std::vector<Piece> pieces_;
+  std::vector<Wall> all_walls_;  // every wall of the region once, for segment queries
   std::vector<double> cumulative_area_;
   double total_area_ = 0;
   double max_radius_ = 0;
   map::Box bounds_;
 
   void finish();
+  static void index_walls(Piece& q, double max_radius);
+  static bool inside(const Piece& q, double x, double y);
   int piece_of(const map::Point& p) const;
 };
 

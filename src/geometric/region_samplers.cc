@@ -72,7 +72,7 @@ bool RegionInformedSampler::sample_within(map::Point& p, double c) {
     p = region_.sample(rng_);
     return true;
   }
-  if (c <= fd) return false;
+  if (c <= fd * (1.0 + 1e-9)) return false;  // the straight line: nothing left to sample
   const double a = 0.5 * c, b = std::sqrt(a * a - 0.25 * fd * fd);
   const double ellipse = M_PI * a * b;
   const double cx = 0.5 * (f1_.x() + f2_.x()), cy = 0.5 * (f1_.y() + f2_.y());

@@ -38,6 +38,7 @@ SpaceSetup make_space(const map::GlobalMap& map, const PlanningRegion& region, V
   } else {
     auto c = std::make_shared<RegionValidityChecker>(out.si, region, radius);
     out.si->setStateValidityChecker(c);
+    out.si->setMotionValidator(std::make_shared<RegionMotionValidator>(out.si, region, radius));
     out.validity_checks = [c] { return c->checks(); };
   }
   out.si->setup();

@@ -1,6 +1,7 @@
 // OMPL state validity for a disc robot of radius r in the plane (state: RealVectorStateSpace(2)).
 #pragma once
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/StateValidityChecker.h>
 
 #include <atomic>
@@ -39,6 +40,21 @@ class RegionValidityChecker : public ompl::base::StateValidityChecker {
   const PlanningRegion& region_;
   double radius_;
   mutable long checks_ = 0;
+};
+
+/// Exact motion check for Region validity: the segment keeps clearance from every nearby
+/// wall (segment-to-segment distance) and stays in the region; far cheaper than checking
+/// states every few centimetres.
+class RegionMotionValidator : public ompl::base::MotionValidator {
+ public:
+  RegionMotionValidator(const ompl::base::SpaceInformationPtr& si, const PlanningRegion& region, double radius);
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                   std::pair<ompl::base::State*, double>& last_valid) const override;
+
+ private:
+  const PlanningRegion& region_;
+  double radius_;
 };
 
 /// The point of a RealVectorStateSpace(2) state.

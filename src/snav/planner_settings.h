@@ -31,6 +31,9 @@ struct PlannerSettings {
   std::uint32_t seed = 1;
   double robot_radius = 0.2;                 // metres, disc robot
   Schedule schedule = Schedule::Sequential;
+  /// Sequential schedule: false splits the budget equally up front (the paper's protocol);
+  /// true hands time a subproblem did not need (it converged early) to the ones after it.
+  bool carry_budget = true;
   int threads = 0;                           // parallel schedule; 0 = hardware threads
   bool shorten = true;                       // shorten the joined path across subproblem boundaries
   int shorten_rounds = 5;                    // rounds of OMPL shortcutting

@@ -60,7 +60,8 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
 
   const auto t1 = Clock::now();
   // The region the path lives in, for planning (irrt, sgraphs) and for shortening (all).
-  const double keep = std::max(settings_.robot_radius, 0.5);
+  // Clearance is exact up to a little more than the radius: all validity needs.
+  const double keep = settings_.robot_radius + 0.1;
   const geometric::PlanningRegion whole = geometric::PlanningRegion::from_box(map_.bounds());
   const geometric::PlanningRegion f_r =
       plan.route.found() ? geometric::PlanningRegion::from_map(map_, plan.route.rooms, plan.route.doorways, keep,

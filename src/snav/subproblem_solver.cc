@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <thread>
 
@@ -45,7 +46,7 @@ SubproblemSolver::Key SubproblemSolver::key_of(const Subproblem& p, const std::s
 geometric::GeometricResult SubproblemSolver::solve_one(const Subproblem& p, double budget, std::uint32_t seed,
                                                        const std::set<sgraph::Id>& blocked) const {
   const geometric::PlanningRegion region = geometric::PlanningRegion::from_map(
-      map_, {p.room}, p.doorways, std::max(settings_.robot_radius, 0.5), blocked);
+      map_, {p.room}, p.doorways, settings_.robot_radius + 0.1, blocked);
   geometric::GeometricProblem gp;
   gp.start = p.start;
   gp.goal = p.goal;
@@ -83,9 +84,19 @@ std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subprobl
   };
   if (!todo.empty()) {
     if (settings_.schedule == Schedule::Sequential) {
-      // The paper's protocol: the query's budget divided equally over the subproblems.
-      const double each = budget / static_cast<double>(problems.size());
-      for (std::size_t k : todo) out[k].result = solve_one(problems[k], each, seed_of(problems[k]), blocked);
+      // The paper's protocol divides the query's budget equally; with carry_budget, what a
+      // converged subproblem leaves over goes to the ones after it.
+      const auto t0 = std::chrono::steady_clock::now();
+      for (std::size_t i = 0; i < todo.size(); ++i) {
+        const std::size_t k = todo[i];
+        double each = budget / static_cast<double>(problems.size());
+        if (settings_.carry_budget) {
+          const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const double reused_share = budget / problems.size() * (problems.size() - todo.size());
+          each = std::max(1e-4, (budget - reused_share - spent) / static_cast<double>(todo.size() - i));
+        }
+        out[k].result = solve_one(problems[k], each, seed_of(problems[k]), blocked);
+      }
     } else {
       const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
       const std::size_t workers = std::min<std::size_t>(settings_.threads > 0 ? settings_.threads : hw, todo.size());

@@ -1,0 +1,55 @@
+// The paper's evaluation (§4.1): random start/goal pairs in different rooms, each mode on
+// the same pairs with the same budget, one query at a time so that each budget is honest
+// wall time; every path compared with the exact optimum.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "map/global_map.h"
+#include "snav/plan.h"
+#include "snav/planner_settings.h"
+
+namespace snav::eval {
+
+struct BenchQuery {
+  int index = 0;
+  map::Point start, goal;
+  sgraph::Id start_room = 0, goal_room = 0;
+  std::optional<double> optimum;  // exact shortest length for the robot's radius
+};
+
+struct BenchRow {
+  int query = 0;
+  snav::Mode mode = snav::Mode::Sps;
+  snav::PlanStatus status = snav::PlanStatus::PlanFailed;
+  long samples = 0;
+  double raw_length = 0, length = 0, seconds = 0;
+  std::optional<double> optimum;
+  std::size_t route_rooms = 0;
+  double ratio() const { return optimum && *optimum > 0 ? length / *optimum : 0.0; }
+  bool success() const { return status == snav::PlanStatus::Success; }
+};
+
+struct BenchSettings {
+  int queries = 1000;
+  std::vector<snav::Mode> modes = {snav::Mode::Irrt, snav::Mode::SGraphs, snav::Mode::Sps};
+  std::uint32_t seed = 1;    // the queries' generator; each run's planner seed derives from it
+  double min_clearance = 0.05;  // extra clearance of the random endpoints beyond the radius
+  snav::PlannerSettings planner;  // time budget, planner, radius, ... (mode is overridden)
+
+  void validate() const;  // throws std::invalid_argument
+};
+
+/// Random start/goal pairs in different rooms, reproducible from `seed`.
+std::vector<BenchQuery> make_queries(const map::GlobalMap& map, const BenchSettings& settings);
+
+/// Runs every query in every mode; `on_row` sees each row as soon as it exists (for
+/// writing results as they come, and progress).
+std::vector<BenchRow> run_benchmark(const map::GlobalMap& map, const BenchSettings& settings,
+                                    const std::vector<BenchQuery>& queries,
+                                    const std::function<void(const BenchQuery&, const BenchRow&)>& on_row);
+
+}  // namespace snav::eval
