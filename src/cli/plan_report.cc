@@ -31,7 +31,7 @@ nlohmann::json settings_json(const snav::PlannerSettings& s) {
           {"shorten", s.shorten},
           {"shorten_rounds", s.shorten_rounds},
           {"motion_resolution_m", s.motion_resolution},
-          {"edge_cost", s.semantic.edge_cost == semantic::EdgeCost::Euclidean ? "euclidean" : "squared"},
+          {"edge_cost", semantic::to_string(s.semantic.edge_cost)},
           {"doorway_penalty", s.semantic.doorway_penalty}};
 }
 

@@ -12,8 +12,10 @@ snav::PlannerSettings PlannerOptions::resolve() const {
     s.semantic.edge_cost = semantic::EdgeCost::Euclidean;
   } else if (edge_cost == "squared") {
     s.semantic.edge_cost = semantic::EdgeCost::Squared;
+  } else if (edge_cost == "transit") {
+    s.semantic.edge_cost = semantic::EdgeCost::Transit;
   } else {
-    throw std::invalid_argument("unknown --edge-cost '" + edge_cost + "': use euclidean or squared");
+    throw std::invalid_argument("unknown --edge-cost '" + edge_cost + "': use euclidean, squared or transit");
   }
   s.validate();
   return s;
@@ -31,7 +33,7 @@ void add_planner_options(CLI::App& cmd, PlannerOptions& o, bool with_mode) {
   cmd.add_option("--radius", o.settings.robot_radius, "Robot radius, metres")->capture_default_str();
   cmd.add_option("--schedule", o.schedule, "Subproblems: sequential or parallel")->capture_default_str();
   cmd.add_option("--threads", o.settings.threads, "Parallel schedule's threads (0 = all cores)")->capture_default_str();
-  cmd.add_option("--edge-cost", o.edge_cost, "Semantic edge cost: euclidean or squared (Eq. 1)")->capture_default_str();
+  cmd.add_option("--edge-cost", o.edge_cost, "Semantic edge cost: euclidean or squared (Eq. 1, room centres), or transit (doorway to doorway)")->capture_default_str();
   cmd.add_option("--door-penalty", o.settings.semantic.doorway_penalty, "Doorway penalty p_d")->capture_default_str();
   cmd.add_flag("!--no-shorten", o.settings.shorten, "Keep the joined path as the subproblems gave it");
   cmd.add_flag("!--equal-split", o.settings.carry_budget,

@@ -9,7 +9,7 @@
 namespace snav::cli {
 
 struct PlannerOptions {
-  std::string mode = "sps", schedule = "sequential", edge_cost = "euclidean";
+  std::string mode = "sps", schedule = "sequential", edge_cost = "transit";
   snav::PlannerSettings settings;
 
   /// The settings with the textual options parsed; throws std::invalid_argument.

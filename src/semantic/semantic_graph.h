@@ -14,12 +14,16 @@
 namespace snav::semantic {
 
 enum class EdgeCost {
-  Euclidean,  // ||p_i - d_i|| + p_d
-  Squared     // ||p_i - d_i||^2 + p_d, as the paper's Eq. 1 is written
+  Euclidean,  // ||p_i - d_i|| + p_d: room centre to doorway
+  Squared,    // ||p_i - d_i||^2 + p_d, as the paper's Eq. 1 is written
+  Transit     // crossing a room from doorway to doorway costs their distance (+ p_d per doorway);
+              // the start and goal rooms are crossed from and to the query's points
 };
 
+const char* to_string(EdgeCost c);
+
 struct SemanticSettings {
-  EdgeCost edge_cost = EdgeCost::Euclidean;
+  EdgeCost edge_cost = EdgeCost::Transit;  // the benchmark's choice (README, "Semantic edge costs")
   double doorway_penalty = 0.0;  // p_d, in the units of the edge cost
 
   void validate() const;  // throws std::invalid_argument
@@ -44,6 +48,9 @@ class SemanticGraph {
   /// doorways or forbidden rooms cut every way (a result, not an error). Throws
   /// std::invalid_argument for an unknown room id.
   Route search(sgraph::Id start_room, sgraph::Id goal_room) const;
+  /// The same from the query's points: Transit costs use them in the start and goal rooms;
+  /// the centre-based costs ignore them (Eq. 1 is written over room centres).
+  Route search(sgraph::Id start_room, const map::Point& start, sgraph::Id goal_room, const map::Point& goal) const;
 
   /// Cost of the edge between a room and one of its doorways.
   double edge_cost(sgraph::Id room, sgraph::Id door) const;
@@ -63,6 +70,9 @@ class SemanticGraph {
   std::set<sgraph::Id> blocked_, forbidden_;
 
   bool passable(const Node& n) const;
+  Route search_centres(sgraph::Id start_room, sgraph::Id goal_room) const;
+  Route search_transit(sgraph::Id start_room, const map::Point& start, sgraph::Id goal_room,
+                       const map::Point& goal) const;
 };
 
 }  // namespace snav::semantic

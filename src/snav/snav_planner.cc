@@ -50,7 +50,7 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
   Plan plan;
   plan.start = start;
   plan.goal = goal;
-  plan.route = graph_.search(start.room, goal.room);
+  plan.route = graph_.search(start.room, start.point, goal.room, goal.point);
   plan.semantic_seconds = since(t0);
   if (settings_.mode != Mode::Irrt && !plan.route.found()) {
     plan.status = PlanStatus::NoRoute;

@@ -27,6 +27,7 @@ map::GlobalMap ring() {
 TEST(SemanticGraph, EdgeCostIsCentreToDoorwayPlusPenalty) {
   const map::GlobalMap m = ring();
   SemanticSettings s;
+  s.edge_cost = EdgeCost::Euclidean;
   s.doorway_penalty = 0.5;
   const SemanticGraph g(m, s);
   EXPECT_NEAR(g.edge_cost(1, 12), std::hypot(4.1 - 2.0, 0.0) + 0.5, 1e-12);
@@ -35,9 +36,11 @@ TEST(SemanticGraph, EdgeCostIsCentreToDoorwayPlusPenalty) {
   EXPECT_NEAR(sq.edge_cost(1, 41), 1.6 * 1.6 + 0.5, 1e-12);  // Eq. 1 as written
 }
 
-TEST(SemanticGraph, AStarFindsTheCheapestRouteAndFR) {
+TEST(SemanticGraph, AStarOverRoomCentresFindsTheCheapestRouteAndFR) {
   const map::GlobalMap m = ring();
-  const SemanticGraph g(m);
+  SemanticSettings centres;
+  centres.edge_cost = EdgeCost::Euclidean;
+  const SemanticGraph g(m, centres);
   const Route r = g.search(1, 3);
   ASSERT_TRUE(r.found());
   ASSERT_EQ(r.rooms.size(), 3u);
@@ -90,6 +93,32 @@ TEST(SemanticGraph, SceneClosedDoorwayStartsBlocked) {
   yaml.replace(yaml.find("width: 0.9"), 10, "width: 0.9, state: closed");
   const map::GlobalMap m = map::GlobalMap::build(sgraph::parse_scene(yaml, "t.yaml").scene);
   EXPECT_FALSE(SemanticGraph(m).search(1, 2).found());
+}
+
+TEST(SemanticGraph, TransitCostsRunDoorwayToDoorwayFromTheQueryPoints) {
+  const map::GlobalMap m = ring();
+  SemanticSettings s;
+  s.edge_cost = EdgeCost::Transit;
+  const SemanticGraph g(m, s);
+  // From beside doorway 41 in room 1 to beside doorway 34 in room 3: round by room 4.
+  const map::Point from(2.0, 2.8), to(4.4, 4.5);
+  const Route r = g.search(1, from, 3, to);
+  ASSERT_TRUE(r.found());
+  EXPECT_EQ(r.rooms, (std::vector<sgraph::Id>{1, 4, 3}));
+  EXPECT_EQ(r.doorways, (std::vector<sgraph::Id>{41, 34}));
+  const auto d41 = m.doorway(41)->center, d34 = m.doorway(34)->center;
+  const double want = boost::geometry::distance(from, d41) + boost::geometry::distance(d41, d34) +
+                      boost::geometry::distance(d34, to);
+  EXPECT_NEAR(r.cost, want, 1e-9);
+  // From beside doorway 12 the other way round is shorter.
+  const Route other = g.search(1, map::Point(3.8, 1.5), 3, map::Point(6.0, 3.5));
+  EXPECT_EQ(other.rooms, (std::vector<sgraph::Id>{1, 2, 3}));
+  // Blocked doorways and forbidden rooms hold for transit too.
+  SemanticGraph cut(m, s);
+  cut.block_doorway(41);
+  EXPECT_EQ(cut.search(1, from, 3, to).rooms, (std::vector<sgraph::Id>{1, 2, 3}));
+  cut.forbid_room(2);
+  EXPECT_FALSE(cut.search(1, from, 3, to).found());
 }
 
 TEST(Endpoint, PointsIdsAndNames) {
