@@ -2,3 +2,7 @@ find_package(benchmark REQUIRED)
 add_executable(snav_bench_map map_benchmark.cc)
 target_link_libraries(snav_bench_map PRIVATE snav_map benchmark::benchmark snav_warnings)
 target_compile_definitions(snav_bench_map PRIVATE SNAV_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(snav_bench_planner planner_benchmark.cc)
+target_link_libraries(snav_bench_planner PRIVATE snav_planner benchmark::benchmark snav_warnings)
+target_compile_definitions(snav_bench_planner PRIVATE SNAV_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,7 +8,11 @@
 #include "cli/map_summary.h"
 #include "cli/output_file.h"
 #include "cli/scene_options.h"
+#include "cli/plan_report.h"
+#include "geometric/visibility_graph.h"
 #include "map/map_svg.h"
+#include "semantic/endpoint.h"
+#include "snav/snav_planner.h"
 
 namespace snav::cli {
 namespace {
@@ -16,6 +20,7 @@ namespace {
 struct DemoArgs {
   std::string scene = std::string(kSourceDir) + "/scenes/snav_paper.yaml";
   std::string out = "out/demo";
+  std::string from = "kitchen", to = "lounge";
 };
 
 int run_demo(const DemoArgs& a) {
@@ -26,10 +31,25 @@ int run_demo(const DemoArgs& a) {
   map::MapSvg svg(lm.map);
   svg.add_sdf();
   svg.add_map();
-  const std::string path = a.out + "/map.svg";
-  write_file_atomic(path, svg.str());
-  std::cout << "map drawn to " << path << " (room contours, doorways, SDF heat map)\n";
-  return kExitDone;
+  const std::string map_path = a.out + "/map.svg";
+  write_file_atomic(map_path, svg.str());
+  std::cout << "map drawn to " << map_path << " (room contours, doorways, SDF heat map)\n\n";
+
+  // Plan across the building with S-Nav (sps) and compare with the exact optimum.
+  snav::PlannerSettings settings;
+  snav::SnavPlanner planner(lm.map, settings);
+  const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
+  const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
+  const snav::Plan plan = planner.plan(from, to);
+  std::vector<map::Point> best_path;
+  const geometric::VisibilityGraph vg(lm.map.free_space(), settings.robot_radius);
+  const std::optional<double> best = vg.shortest(from.point, to.point, &best_path);
+  std::cout << "plan " << a.from << " -> " << a.to << " (mode sps, " << settings.time_budget << " s):\n"
+            << plan_text(lm.map, plan, best);
+  const std::string plan_path = a.out + "/plan.svg";
+  write_file_atomic(plan_path, plan_svg(lm.map, plan, best_path));
+  std::cout << "plan drawn to " << plan_path << " (F_R tinted, subproblem goals, path in blue, optimum in green)\n";
+  return plan.status == snav::PlanStatus::Success ? kExitDone : kExitFailure;
 }
 
 }  // namespace
@@ -39,6 +59,8 @@ void add_demo_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd = app.add_subcommand("demo", "Run the main job on the bundled paper map");
   cmd->add_option("--scene", args->scene, "Scene to use")->capture_default_str();
   cmd->add_option("--out", args->out, "Folder for the outputs")->capture_default_str();
+  cmd->add_option("--from", args->from, "Start of the demo's plan")->capture_default_str();
+  cmd->add_option("--to", args->to, "Goal of the demo's plan")->capture_default_str();
   cmd->callback([args, &run] { run = [args] { return run_demo(*args); }; });
 }
 

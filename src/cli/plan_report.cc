@@ -27,6 +27,7 @@ nlohmann::json settings_json(const snav::PlannerSettings& s) {
           {"robot_radius_m", s.robot_radius},
           {"schedule", snav::to_string(s.schedule)},
           {"carry_budget", s.carry_budget},
+          {"stop_when_straight", s.stop_when_straight},
           {"threads", s.threads},
           {"shorten", s.shorten},
           {"shorten_rounds", s.shorten_rounds},

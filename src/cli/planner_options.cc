@@ -36,6 +36,8 @@ void add_planner_options(CLI::App& cmd, PlannerOptions& o, bool with_mode) {
   cmd.add_option("--edge-cost", o.edge_cost, "Semantic edge cost: euclidean or squared (Eq. 1, room centres), or transit (doorway to doorway)")->capture_default_str();
   cmd.add_option("--door-penalty", o.settings.semantic.doorway_penalty, "Doorway penalty p_d")->capture_default_str();
   cmd.add_flag("!--no-shorten", o.settings.shorten, "Keep the joined path as the subproblems gave it");
+  cmd.add_flag("!--full-budget", o.settings.stop_when_straight,
+               "Spend every budget to the end, even once a path is the straight line (the paper's protocol)");
   cmd.add_flag("!--equal-split", o.settings.carry_budget,
                "Sequential schedule: split the budget equally up front (the paper's protocol) instead of "
                "handing unused time to later subproblems");

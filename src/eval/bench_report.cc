@@ -25,6 +25,7 @@ std::vector<double> column(const std::vector<BenchRow>& rows, snav::Mode m, doub
 double samples_of(const BenchRow& r) { return static_cast<double>(r.samples); }
 double length_of(const BenchRow& r) { return r.length; }
 double ratio_of(const BenchRow& r) { return r.ratio(); }
+double seconds_of(const BenchRow& r) { return r.seconds; }
 
 std::string num(double v, const char* f = "%.6g") {
   char b[64];
@@ -105,7 +106,8 @@ nlohmann::json bench_summary(const std::vector<BenchRow>& rows, const BenchSetti
                                  {"no_route", no_route},
                                  {"samples", stats(all_samples)},
                                  {"length_m", stats(column(rows, m, length_of))},
-                                 {"ratio_to_optimum", stats(column(rows, m, ratio_of))}};
+                                 {"ratio_to_optimum", stats(column(rows, m, ratio_of))},
+                                 {"seconds", stats(column(rows, m, seconds_of))}};
   }
   return modes;
 }

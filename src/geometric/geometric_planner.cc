@@ -71,7 +71,9 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
   // so their best cost is read from the planner itself.
   const auto* rrt = dynamic_cast<const ompl::geometric::RRTstar*>(planner.get());
   const auto* bit = dynamic_cast<const ompl::geometric::BITstar*>(planner.get());
-  auto converged = [&pdef, rrt, bit, lower_bound] {
+  const bool stop_early = pb.stop_when_straight;
+  auto converged = [&pdef, rrt, bit, lower_bound, stop_early] {
+    if (!stop_early) return false;
     const double limit = lower_bound * (1.0 + 1e-9);
     if (rrt) return rrt->bestCost().value() <= limit;
     if (bit) return bit->bestCost().value() <= limit;

@@ -25,6 +25,7 @@ struct GeometricProblem {
   long iterations = 0;       // > 0: stop after this many planner iterations instead (reproducible)
   std::uint32_t seed = 1;
   double motion_resolution = 0.02;  // metres between motion validity checks
+  bool stop_when_straight = true;   // end early once the path is the straight line (optimal)
 };
 
 struct GeometricResult {

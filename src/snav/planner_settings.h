@@ -34,6 +34,9 @@ struct PlannerSettings {
   /// Sequential schedule: false splits the budget equally up front (the paper's protocol);
   /// true hands time a subproblem did not need (it converged early) to the ones after it.
   bool carry_budget = true;
+  /// End a geometric problem once its path is the straight line (provably optimal); false
+  /// spends every budget to the end, as the paper's fixed-time protocol does.
+  bool stop_when_straight = true;
   int threads = 0;                           // parallel schedule; 0 = hardware threads
   bool shorten = true;                       // shorten the joined path across subproblem boundaries
   int shorten_rounds = 5;                    // rounds of OMPL shortcutting

@@ -42,6 +42,7 @@ geometric::GeometricResult SnavPlanner::solve_whole(const map::Point& start, con
   gp.iterations = settings_.iterations;
   gp.seed = settings_.seed;
   gp.motion_resolution = settings_.motion_resolution;
+  gp.stop_when_straight = settings_.stop_when_straight;
   return geometric::solve(map_, gp);
 }
 

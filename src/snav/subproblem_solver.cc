@@ -58,6 +58,7 @@ geometric::GeometricResult SubproblemSolver::solve_one(const Subproblem& p, doub
   gp.iterations = settings_.iterations;
   gp.seed = seed;
   gp.motion_resolution = settings_.motion_resolution;
+  gp.stop_when_straight = settings_.stop_when_straight;
   return geometric::solve(map_, gp);
 }
 

@@ -28,6 +28,28 @@ grep -q "bad.yaml:" "$tmp/err" || { echo "FAIL error names the file"; fails=$((f
 [[ ! -e "$tmp/bad.svg" ]] || { echo "FAIL a refused scene wrote output"; fails=$((fails+1)); }
 check bad-setting 2 "$snav" map "$root/scenes/snav_paper.yaml" --sdf-resolution 0
 check demo 0 "$snav" demo --out "$tmp/demo"
-[[ -s "$tmp/demo/map.svg" ]] || { echo "FAIL demo wrote no map"; fails=$((fails+1)); }
+[[ -s "$tmp/demo/map.svg" && -s "$tmp/demo/plan.svg" ]] || { echo "FAIL demo wrote no map or plan"; fails=$((fails+1)); }
+paper="$root/scenes/snav_paper.yaml"
+check plan-json 0 "$snav" plan "$paper" --from kitchen --to 15,12 --iterations 800 --json --svg "$tmp/plan.svg"
+python3 -c "
+import json; j=json.load(open('$tmp/out'))
+assert j['status']=='Success' and j['valid_exact'] and j['ratio_to_optimum']>=0.999, j['status']
+assert j['route']['rooms'][0]==1 and j['route']['rooms'][-1]==8
+assert j['settings']['seed']==1 and 'snav_version' in j['provenance']" || { echo "FAIL plan-json content"; fails=$((fails+1)); }
+for m in irrt sgraphs sps; do check plan-$m 0 "$snav" plan "$paper" --from lab --to office --mode $m --time 0.05; done
+check plan-no-route 1 "$snav" plan "$paper" --from kitchen --to lounge --block-door 109 --json
+grep -q '"status": "NoRoute"' "$tmp/out" || { echo "FAIL no-route status"; fails=$((fails+1)); }
+check plan-point-in-wall 2 "$snav" plan "$paper" --from 6.0,1.0 --to lounge
+grep -q "outside every room" "$tmp/err" || { echo "FAIL point-in-wall message"; fails=$((fails+1)); }
+check plan-unknown-room 2 "$snav" plan "$paper" --from garage --to lounge
+check plan-bad-mode 2 "$snav" plan "$paper" --from kitchen --to lounge --mode fast
+check plan-zero-budget 2 "$snav" plan "$paper" --from kitchen --to lounge --time 0
+check plan-bad-planner 2 "$snav" plan "$paper" --from kitchen --to lounge --planner astar
+check bench 0 "$snav" bench "$paper" --queries 3 --time 0.01 --out "$tmp/bench"
+for f in runs.jsonl ompl_benchmark.log results.svg summary.json; do
+  [[ -s "$tmp/bench/$f" ]] || { echo "FAIL bench wrote no $f"; fails=$((fails+1)); }
+done
+[[ $(wc -l <"$tmp/bench/runs.jsonl") -eq 9 ]] || { echo "FAIL bench rows"; fails=$((fails+1)); }
+grep -q "^3 planners$" "$tmp/bench/ompl_benchmark.log" || { echo "FAIL ompl log"; fails=$((fails+1)); }
 echo "$((fails == 0 ? 1 : 0)) passed, $fails failed" >/dev/null
 exit $((fails > 0))
