@@ -1,8 +1,8 @@
 // Planner figures for BENCHMARKS.md: the cost of one validity check (SDF against room
 // contours), of one motion check, and of a semantic search on the large building.
-// Run: build/bench/snav_bench_planner --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Run: build/bench/snav_bench_planner --benchmark_repetitions=5
+// --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
-
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <random>
@@ -20,8 +20,10 @@ const map::GlobalMap& load(const char* rel) {
   static std::map<std::string, map::GlobalMap> maps;
   auto it = maps.find(rel);
   if (it == maps.end())
-    it = maps.emplace(rel, map::GlobalMap::build(
-                               sgraph::load_scene(std::string(SNAV_BENCH_SOURCE_DIR) + "/" + rel).scene)).first;
+    it = maps.emplace(rel,
+                      map::GlobalMap::build(
+                          sgraph::load_scene(std::string(SNAV_BENCH_SOURCE_DIR) + "/" + rel).scene))
+             .first;
   return it->second;
 }
 
@@ -29,9 +31,11 @@ const map::GlobalMap& load(const char* rel) {
 // over its bounding box (valid and invalid alike).
 struct Checks {
   const map::GlobalMap& m = load("scenes/snav_paper.yaml");
-  geometric::PlanningRegion f_r = geometric::PlanningRegion::from_map(m, {1, 4, 7, 8}, {102, 106, 109}, 0.3);
+  geometric::PlanningRegion f_r =
+      geometric::PlanningRegion::from_map(m, {1, 4, 7, 8}, {102, 106, 109}, 0.3);
   geometric::PlanningRegion box = geometric::PlanningRegion::from_box(m.bounds());
-  geometric::SpaceSetup contour = geometric::make_space(m, f_r, geometric::Validity::Region, 0.2, 0.02, 1);
+  geometric::SpaceSetup contour =
+      geometric::make_space(m, f_r, geometric::Validity::Region, 0.2, 0.02, 1);
   geometric::SpaceSetup sdf = geometric::make_space(m, box, geometric::Validity::Sdf, 0.2, 0.02, 1);
   std::vector<ompl::base::State*> states;
   Checks() {

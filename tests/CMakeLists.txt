@@ -34,6 +34,7 @@ set_tests_properties(cli.e2e PROPERTIES LABELS "e2e")
 
 snav_add_test(geometric_tests
   SOURCES geometric/planning_region_test.cc geometric/geometric_planner_test.cc geometric/visibility_graph_test.cc
+          geometric/region_samplers_test.cc
   LIBS snav_geometric LABELS unit)
 snav_add_test(semantic_tests SOURCES semantic/semantic_graph_test.cc LIBS snav_semantic LABELS unit)
 snav_add_test(snav_tests SOURCES snav/snav_planner_test.cc LIBS snav_planner LABELS unit)

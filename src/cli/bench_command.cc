@@ -41,7 +41,8 @@ std::vector<snav::Mode> parse_modes(const std::string& list) {
   return out;
 }
 
-nlohmann::json row_json(const eval::BenchQuery& q, const eval::BenchRow& r, const eval::BenchSettings& s) {
+nlohmann::json row_json(const eval::BenchQuery& q, const eval::BenchRow& r,
+                        const eval::BenchSettings& s) {
   nlohmann::json j = {{"query", r.query},
                       {"mode", snav::to_string(r.mode)},
                       {"status", snav::to_string(r.status)},
@@ -87,23 +88,27 @@ int run_bench(BenchArgs& a) {
     ++done;
     failed += !r.success();
     if (tty || done % std::max<std::size_t>(1, total / 20) == 0 || done == total) {
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "%s[%6zu/%zu] %zu failed, %.0f s elapsed, %.0f s left%s", tty ? "\r" : "", done, total,
-                   failed, el, el / done * (total - done), tty ? "  " : "\n");
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "%s[%6zu/%zu] %zu failed, %.0f s elapsed, %.0f s left%s",
+                   tty ? "\r" : "", done, total, failed, el, el / done * (total - done),
+                   tty ? "  " : "\n");
     }
   };
   const std::vector<eval::BenchRow> rows = eval::run_benchmark(lm.map, a.bench, queries, on_row);
   if (tty) std::fprintf(stderr, "\n");
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   char host[256] = {0};
   gethostname(host, sizeof host - 1);
-  write_file_atomic(a.out + "/ompl_benchmark.log",
-                    eval::ompl_benchmark_log(rows, a.bench, std::filesystem::path(a.scene.scene).stem().string(), host,
-                                             seconds));
+  write_file_atomic(
+      a.out + "/ompl_benchmark.log",
+      eval::ompl_benchmark_log(rows, a.bench, std::filesystem::path(a.scene.scene).stem().string(),
+                               host, seconds));
   char title[256];
-  std::snprintf(title, sizeof title, "%s: %d queries, %.3g s budget, %s", a.scene.scene.c_str(), a.bench.queries,
-                a.bench.planner.time_budget, a.bench.planner.planner.c_str());
+  std::snprintf(title, sizeof title, "%s: %d queries, %.3g s budget, %s", a.scene.scene.c_str(),
+                a.bench.queries, a.bench.planner.time_budget, a.bench.planner.planner.c_str());
   write_file_atomic(a.out + "/results.svg", eval::bench_figure_svg(rows, a.bench, title));
   nlohmann::json summary = {{"scene", a.scene.scene},
                             {"queries", a.bench.queries},
@@ -116,18 +121,20 @@ int run_bench(BenchArgs& a) {
   if (a.json) {
     std::cout << summary.dump(2) << "\n";
   } else {
-    std::printf("%-8s %7s %10s %18s %10s %20s %8s %8s\n", "mode", "success", "samples", "(IQR)", "length",
-                "(IQR)", "ratio", "p95");
+    std::printf("%-8s %7s %10s %18s %10s %20s %8s %8s\n", "mode", "success", "samples", "(IQR)",
+                "length", "(IQR)", "ratio", "p95");
     for (snav::Mode m : a.bench.modes) {
       const nlohmann::json& j = summary["modes"][snav::to_string(m)];
-      std::printf("%-8s %6.1f%% %10.0f %8.0f..%-8.0f %10.3f %9.3f..%-9.3f %8.4f %8.4f\n", snav::to_string(m),
-                  100.0 * j["success_rate"].get<double>(), j["samples"]["median"].get<double>(),
-                  j["samples"]["q1"].get<double>(), j["samples"]["q3"].get<double>(),
-                  j["length_m"]["median"].get<double>(), j["length_m"]["q1"].get<double>(),
-                  j["length_m"]["q3"].get<double>(), j["ratio_to_optimum"]["median"].get<double>(),
+      std::printf("%-8s %6.1f%% %10.0f %8.0f..%-8.0f %10.3f %9.3f..%-9.3f %8.4f %8.4f\n",
+                  snav::to_string(m), 100.0 * j["success_rate"].get<double>(),
+                  j["samples"]["median"].get<double>(), j["samples"]["q1"].get<double>(),
+                  j["samples"]["q3"].get<double>(), j["length_m"]["median"].get<double>(),
+                  j["length_m"]["q1"].get<double>(), j["length_m"]["q3"].get<double>(),
+                  j["ratio_to_optimum"]["median"].get<double>(),
                   j["ratio_to_optimum"]["p95"].get<double>());
     }
-    std::printf("wrote %s/{runs.jsonl, ompl_benchmark.log, results.svg, summary.json}\n", a.out.c_str());
+    std::printf("wrote %s/{runs.jsonl, ompl_benchmark.log, results.svg, summary.json}\n",
+                a.out.c_str());
   }
   return kExitDone;
 }
@@ -136,13 +143,17 @@ int run_bench(BenchArgs& a) {
 
 void add_bench_command(CLI::App& app, std::function<int()>& run) {
   auto a = std::make_shared<BenchArgs>();
-  CLI::App* cmd = app.add_subcommand("bench", "The paper's evaluation: every mode on the same random queries");
+  CLI::App* cmd =
+      app.add_subcommand("bench", "The paper's evaluation: every mode on the same random queries");
   add_scene_options(*cmd, a->scene);
   add_planner_options(*cmd, a->planner, false);
-  cmd->add_option("--queries", a->bench.queries, "Random start/goal pairs in different rooms")->capture_default_str();
+  cmd->add_option("--queries", a->bench.queries, "Random start/goal pairs in different rooms")
+      ->capture_default_str();
   cmd->add_option("--modes", a->modes, "Comma-separated modes")->capture_default_str();
-  cmd->add_option("--query-seed", a->bench.seed, "Seed of the random queries")->capture_default_str();
-  cmd->add_option("--out", a->out, "Folder for runs.jsonl, ompl_benchmark.log, results.svg, summary.json")
+  cmd->add_option("--query-seed", a->bench.seed, "Seed of the random queries")
+      ->capture_default_str();
+  cmd->add_option("--out", a->out,
+                  "Folder for runs.jsonl, ompl_benchmark.log, results.svg, summary.json")
       ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print the summary as JSON");
   cmd->callback([a, &run] { run = [a] { return run_bench(*a); }; });

@@ -7,8 +7,8 @@
 #include "cli/exit_codes.h"
 #include "cli/map_summary.h"
 #include "cli/output_file.h"
-#include "cli/scene_options.h"
 #include "cli/plan_report.h"
+#include "cli/scene_options.h"
 #include "geometric/visibility_graph.h"
 #include "map/map_svg.h"
 #include "semantic/endpoint.h"
@@ -44,11 +44,13 @@ int run_demo(const DemoArgs& a) {
   std::vector<map::Point> best_path;
   const geometric::VisibilityGraph vg(lm.map.free_space(), settings.robot_radius);
   const std::optional<double> best = vg.shortest(from.point, to.point, &best_path);
-  std::cout << "plan " << a.from << " -> " << a.to << " (mode sps, " << settings.time_budget << " s):\n"
+  std::cout << "plan " << a.from << " -> " << a.to << " (mode sps, " << settings.time_budget
+            << " s):\n"
             << plan_text(lm.map, plan, best);
   const std::string plan_path = a.out + "/plan.svg";
   write_file_atomic(plan_path, plan_svg(lm.map, plan, best_path));
-  std::cout << "plan drawn to " << plan_path << " (F_R tinted, subproblem goals, path in blue, optimum in green)\n";
+  std::cout << "plan drawn to " << plan_path
+            << " (F_R tinted, subproblem goals, path in blue, optimum in green)\n";
   return plan.status == snav::PlanStatus::Success ? kExitDone : kExitFailure;
 }
 

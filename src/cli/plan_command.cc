@@ -34,16 +34,19 @@ int run_plan(const PlanArgs& a) {
   for (sgraph::Id d : a.block) planner.block_doorway(d);
   for (sgraph::Id r : a.avoid) planner.forbid_room(r);
   if (settings.mode == snav::Mode::Irrt && (!a.block.empty() || !a.avoid.empty()))
-    std::cerr << "warning: irrt has no semantic layer: --block-door and --avoid-room do not reach it\n";
+    std::cerr
+        << "warning: irrt has no semantic layer: --block-door and --avoid-room do not reach it\n";
   const snav::Plan plan = planner.plan(from, to);
 
   std::optional<double> optimum;
   std::vector<map::Point> optimum_path;
   if (!a.no_optimum) {
-    const std::set<sgraph::Id> blocked(a.block.begin(), a.block.end()), avoided(a.avoid.begin(), a.avoid.end());
+    const std::set<sgraph::Id> blocked(a.block.begin(), a.block.end()),
+        avoided(a.avoid.begin(), a.avoid.end());
     const bool semantic_edits = settings.mode != snav::Mode::Irrt;
-    const geometric::VisibilityGraph vg(semantic_edits ? lm.map.free_space_excluding(blocked, avoided) : lm.map.free_space(),
-                                        settings.robot_radius);
+    const geometric::VisibilityGraph vg(
+        semantic_edits ? lm.map.free_space_excluding(blocked, avoided) : lm.map.free_space(),
+        settings.robot_radius);
     optimum = vg.shortest(from.point, to.point, &optimum_path);
   }
   nlohmann::json j = plan_json(lm.map, plan, optimum);
@@ -68,7 +71,8 @@ int run_plan(const PlanArgs& a) {
 
 void add_plan_command(CLI::App& app, std::function<int()>& run) {
   auto a = std::make_shared<PlanArgs>();
-  CLI::App* cmd = app.add_subcommand("plan", "Plan one query with S-Nav and compare it with the exact optimum");
+  CLI::App* cmd =
+      app.add_subcommand("plan", "Plan one query with S-Nav and compare it with the exact optimum");
   add_scene_options(*cmd, a->scene);
   cmd->add_option("--from", a->from, "Start: x,y, a room id or a room name")->required();
   cmd->add_option("--to", a->to, "Goal: x,y, a room id or a room name")->required();

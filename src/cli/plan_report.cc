@@ -9,7 +9,8 @@ namespace snav::cli {
 namespace {
 std::string room_label(const map::GlobalMap& m, sgraph::Id id) {
   const map::RoomContour* r = m.room(id);
-  return (r && !r->name.empty() ? r->name + " (" + std::to_string(id) + ")" : "room " + std::to_string(id));
+  return (r && !r->name.empty() ? r->name + " (" + std::to_string(id) + ")"
+                                : "room " + std::to_string(id));
 }
 nlohmann::json points_json(const std::vector<map::Point>& pts) {
   nlohmann::json a = nlohmann::json::array();
@@ -36,7 +37,8 @@ nlohmann::json settings_json(const snav::PlannerSettings& s) {
           {"doorway_penalty", s.semantic.doorway_penalty}};
 }
 
-nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p, std::optional<double> optimum) {
+nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p,
+                         std::optional<double> optimum) {
   nlohmann::json subs = nlohmann::json::array();
   for (const snav::SubproblemResult& s : p.subproblems)
     subs.push_back({{"room", s.problem.room},
@@ -50,12 +52,19 @@ nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p, std::opti
                     {"validity_checks", s.result.validity_checks},
                     {"seconds", s.result.seconds}});
   nlohmann::json j = {{"status", snav::to_string(p.status)},
-                      {"start", {{"text", p.start.text}, {"room", p.start.room}, {"point", {p.start.point.x(), p.start.point.y()}}}},
-                      {"goal", {{"text", p.goal.text}, {"room", p.goal.room}, {"point", {p.goal.point.x(), p.goal.point.y()}}}},
-                      {"route", {{"status", semantic::to_string(p.route.status)},
-                                 {"rooms", p.route.rooms},
-                                 {"doorways", p.route.doorways},
-                                 {"cost", p.route.cost}}},
+                      {"start",
+                       {{"text", p.start.text},
+                        {"room", p.start.room},
+                        {"point", {p.start.point.x(), p.start.point.y()}}}},
+                      {"goal",
+                       {{"text", p.goal.text},
+                        {"room", p.goal.room},
+                        {"point", {p.goal.point.x(), p.goal.point.y()}}}},
+                      {"route",
+                       {{"status", semantic::to_string(p.route.status)},
+                        {"rooms", p.route.rooms},
+                        {"doorways", p.route.doorways},
+                        {"cost", p.route.cost}}},
                       {"subproblems", subs},
                       {"raw_length_m", p.raw_length},
                       {"length_m", p.length},
@@ -64,12 +73,16 @@ nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p, std::opti
                       {"reused_subproblems", p.reused_subproblems},
                       {"path", points_json(p.path)},
                       {"raw_path", points_json(p.raw_path)},
-                      {"timing", {{"semantic_s", p.semantic_seconds}, {"geometric_s", p.geometric_seconds},
-                                  {"shorten_s", p.shorten_seconds}, {"total_s", p.total_seconds}}}};
+                      {"timing",
+                       {{"semantic_s", p.semantic_seconds},
+                        {"geometric_s", p.geometric_seconds},
+                        {"shorten_s", p.shorten_seconds},
+                        {"total_s", p.total_seconds}}}};
   (void)m;
   if (optimum) {
     j["optimum_m"] = *optimum;
-    if (p.status == snav::PlanStatus::Success && *optimum > 0) j["ratio_to_optimum"] = p.length / *optimum;
+    if (p.status == snav::PlanStatus::Success && *optimum > 0)
+      j["ratio_to_optimum"] = p.length / *optimum;
   }
   return j;
 }
@@ -80,22 +93,27 @@ std::string plan_text(const map::GlobalMap& m, const snav::Plan& p, std::optiona
   if (p.route.found()) {
     out += "route: " + room_label(m, p.route.rooms[0]);
     for (std::size_t k = 0; k < p.route.doorways.size(); ++k)
-      out += " -> d" + std::to_string(p.route.doorways[k]) + " -> " + room_label(m, p.route.rooms[k + 1]);
-    std::snprintf(line, sizeof line, "   (cost %.2f, %d expansions)\n", p.route.cost, p.route.expanded);
+      out += " -> d" + std::to_string(p.route.doorways[k]) + " -> " +
+             room_label(m, p.route.rooms[k + 1]);
+    std::snprintf(line, sizeof line, "   (cost %.2f, %d expansions)\n", p.route.cost,
+                  p.route.expanded);
     out += line;
   } else {
     out += "route: none (NoRoute)\n";
   }
   for (std::size_t k = 0; k < p.subproblems.size(); ++k) {
     const snav::SubproblemResult& s = p.subproblems[k];
-    std::snprintf(line, sizeof line, "  sub %zu: (%.2f, %.2f) -> (%.2f, %.2f) via %s: %s%s, %.2f m, %ld samples, %.3f s\n",
-                  k + 1, s.problem.start.x(), s.problem.start.y(), s.problem.goal.x(), s.problem.goal.y(),
-                  s.problem.room ? room_label(m, s.problem.room).c_str() : "F_R", s.result.solved ? "solved" : "FAILED",
-                  s.reused ? " (reused)" : "", s.result.length, s.result.samples, s.result.seconds);
+    std::snprintf(
+        line, sizeof line,
+        "  sub %zu: (%.2f, %.2f) -> (%.2f, %.2f) via %s: %s%s, %.2f m, %ld samples, %.3f s\n",
+        k + 1, s.problem.start.x(), s.problem.start.y(), s.problem.goal.x(), s.problem.goal.y(),
+        s.problem.room ? room_label(m, s.problem.room).c_str() : "F_R",
+        s.result.solved ? "solved" : "FAILED", s.reused ? " (reused)" : "", s.result.length,
+        s.result.samples, s.result.seconds);
     out += line;
   }
-  std::snprintf(line, sizeof line, "status %s: path %.3f m (raw %.3f m)", snav::to_string(p.status), p.length,
-                p.raw_length);
+  std::snprintf(line, sizeof line, "status %s: path %.3f m (raw %.3f m)", snav::to_string(p.status),
+                p.length, p.raw_length);
   out += line;
   if (optimum) {
     std::snprintf(line, sizeof line, ", optimum %.3f m", *optimum);
@@ -105,13 +123,15 @@ std::string plan_text(const map::GlobalMap& m, const snav::Plan& p, std::optiona
       out += line;
     }
   }
-  std::snprintf(line, sizeof line, "\nsamples %ld, planning %.3f s (semantic %.6f s, shortening %.4f s)\n", p.samples,
+  std::snprintf(line, sizeof line,
+                "\nsamples %ld, planning %.3f s (semantic %.6f s, shortening %.4f s)\n", p.samples,
                 p.total_seconds, p.semantic_seconds, p.shorten_seconds);
   out += line;
   return out;
 }
 
-std::string plan_svg(const map::GlobalMap& m, const snav::Plan& p, const std::vector<map::Point>& optimum_path) {
+std::string plan_svg(const map::GlobalMap& m, const snav::Plan& p,
+                     const std::vector<map::Point>& optimum_path) {
   map::MapSvg svg(m);
   svg.add_map();
   for (sgraph::Id id : p.route.rooms)
@@ -119,7 +139,8 @@ std::string plan_svg(const map::GlobalMap& m, const snav::Plan& p, const std::ve
   if (!optimum_path.empty()) svg.add_polyline(optimum_path, "#2e7d32", 1.5);
   if (!p.raw_path.empty()) svg.add_polyline(p.raw_path, "#999999", 1.5);
   if (!p.path.empty()) svg.add_polyline(p.path, "#1565c0", 3);
-  for (std::size_t k = 0; k + 1 < p.subproblems.size(); ++k) svg.add_marker(p.subproblems[k].problem.goal, "#ef6c00", "");
+  for (std::size_t k = 0; k + 1 < p.subproblems.size(); ++k)
+    svg.add_marker(p.subproblems[k].problem.goal, "#ef6c00", "");
   svg.add_marker(p.start.point, "#1565c0", "start");
   svg.add_marker(p.goal.point, "#c62828", "goal");
   return svg.str();

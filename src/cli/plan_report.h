@@ -13,9 +13,12 @@ namespace snav::cli {
 
 nlohmann::json settings_json(const snav::PlannerSettings& s);
 /// The plan; `optimum` (the exact shortest length) adds the ratio to it.
-nlohmann::json plan_json(const map::GlobalMap& map, const snav::Plan& plan, std::optional<double> optimum);
-std::string plan_text(const map::GlobalMap& map, const snav::Plan& plan, std::optional<double> optimum);
+nlohmann::json plan_json(const map::GlobalMap& map, const snav::Plan& plan,
+                         std::optional<double> optimum);
+std::string plan_text(const map::GlobalMap& map, const snav::Plan& plan,
+                      std::optional<double> optimum);
 /// The map with F_R tinted, the subproblem goals, the raw and shortened paths and the optimum.
-std::string plan_svg(const map::GlobalMap& map, const snav::Plan& plan, const std::vector<map::Point>& optimum_path);
+std::string plan_svg(const map::GlobalMap& map, const snav::Plan& plan,
+                     const std::vector<map::Point>& optimum_path);
 
 }  // namespace snav::cli

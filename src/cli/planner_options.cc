@@ -15,7 +15,8 @@ snav::PlannerSettings PlannerOptions::resolve() const {
   } else if (edge_cost == "transit") {
     s.semantic.edge_cost = semantic::EdgeCost::Transit;
   } else {
-    throw std::invalid_argument("unknown --edge-cost '" + edge_cost + "': use euclidean, squared or transit");
+    throw std::invalid_argument("unknown --edge-cost '" + edge_cost +
+                                "': use euclidean, squared or transit");
   }
   s.validate();
   return s;
@@ -23,24 +24,36 @@ snav::PlannerSettings PlannerOptions::resolve() const {
 
 void add_planner_options(CLI::App& cmd, PlannerOptions& o, bool with_mode) {
   if (with_mode) cmd.add_option("--mode", o.mode, "irrt, sgraphs or sps")->capture_default_str();
-  cmd.add_option("--planner", o.settings.planner, "OMPL planner: informedrrtstar, rrtstar, rrtconnect, bitstar, prmstar")
+  cmd.add_option("--planner", o.settings.planner,
+                 "OMPL planner: informedrrtstar, rrtstar, rrtconnect, bitstar, prmstar")
       ->capture_default_str();
-  cmd.add_option("--time", o.settings.time_budget, "Planning budget per query, seconds")->capture_default_str();
+  cmd.add_option("--time", o.settings.time_budget, "Planning budget per query, seconds")
+      ->capture_default_str();
   cmd.add_option("--iterations", o.settings.iterations,
                  "Stop each geometric problem after N iterations instead of a time (reproducible)")
       ->capture_default_str();
   cmd.add_option("--seed", o.settings.seed, "Random seed")->capture_default_str();
-  cmd.add_option("--radius", o.settings.robot_radius, "Robot radius, metres")->capture_default_str();
-  cmd.add_option("--schedule", o.schedule, "Subproblems: sequential or parallel")->capture_default_str();
-  cmd.add_option("--threads", o.settings.threads, "Parallel schedule's threads (0 = all cores)")->capture_default_str();
-  cmd.add_option("--edge-cost", o.edge_cost, "Semantic edge cost: euclidean or squared (Eq. 1, room centres), or transit (doorway to doorway)")->capture_default_str();
-  cmd.add_option("--door-penalty", o.settings.semantic.doorway_penalty, "Doorway penalty p_d")->capture_default_str();
-  cmd.add_flag("!--no-shorten", o.settings.shorten, "Keep the joined path as the subproblems gave it");
+  cmd.add_option("--radius", o.settings.robot_radius, "Robot radius, metres")
+      ->capture_default_str();
+  cmd.add_option("--schedule", o.schedule, "Subproblems: sequential or parallel")
+      ->capture_default_str();
+  cmd.add_option("--threads", o.settings.threads, "Parallel schedule's threads (0 = all cores)")
+      ->capture_default_str();
+  cmd.add_option("--edge-cost", o.edge_cost,
+                 "Semantic edge cost: euclidean or squared (Eq. 1, room centres), or transit "
+                 "(doorway to doorway)")
+      ->capture_default_str();
+  cmd.add_option("--door-penalty", o.settings.semantic.doorway_penalty, "Doorway penalty p_d")
+      ->capture_default_str();
+  cmd.add_flag("!--no-shorten", o.settings.shorten,
+               "Keep the joined path as the subproblems gave it");
   cmd.add_flag("!--full-budget", o.settings.stop_when_straight,
-               "Spend every budget to the end, even once a path is the straight line (the paper's protocol)");
-  cmd.add_flag("!--equal-split", o.settings.carry_budget,
-               "Sequential schedule: split the budget equally up front (the paper's protocol) instead of "
-               "handing unused time to later subproblems");
+               "Spend every budget to the end, even once a path is the straight line (the paper's "
+               "protocol)");
+  cmd.add_flag(
+      "!--equal-split", o.settings.carry_budget,
+      "Sequential schedule: split the budget equally up front (the paper's protocol) instead of "
+      "handing unused time to later subproblems");
 }
 
 }  // namespace snav::cli

@@ -15,7 +15,8 @@ namespace snav::eval {
 
 namespace {
 
-std::vector<double> column(const std::vector<BenchRow>& rows, snav::Mode m, double (*get)(const BenchRow&)) {
+std::vector<double> column(const std::vector<BenchRow>& rows, snav::Mode m,
+                           double (*get)(const BenchRow&)) {
   std::vector<double> v;
   for (const BenchRow& r : rows)
     if (r.mode == m && r.success()) v.push_back(get(r));
@@ -35,9 +36,12 @@ std::string num(double v, const char* f = "%.6g") {
 
 ompl::base::PlannerStatus::StatusType ompl_status(snav::PlanStatus s) {
   switch (s) {
-    case snav::PlanStatus::Success: return ompl::base::PlannerStatus::EXACT_SOLUTION;
-    case snav::PlanStatus::NoRoute: return ompl::base::PlannerStatus::ABORT;  // OMPL 1.5 has no INFEASIBLE
-    case snav::PlanStatus::PlanFailed: return ompl::base::PlannerStatus::TIMEOUT;
+    case snav::PlanStatus::Success:
+      return ompl::base::PlannerStatus::EXACT_SOLUTION;
+    case snav::PlanStatus::NoRoute:
+      return ompl::base::PlannerStatus::ABORT;  // OMPL 1.5 has no INFEASIBLE
+    case snav::PlanStatus::PlanFailed:
+      return ompl::base::PlannerStatus::TIMEOUT;
   }
   return ompl::base::PlannerStatus::UNKNOWN;
 }
@@ -45,14 +49,15 @@ ompl::base::PlannerStatus::StatusType ompl_status(snav::PlanStatus s) {
 }  // namespace
 
 std::string ompl_benchmark_log(const std::vector<BenchRow>& rows, const BenchSettings& s,
-                               const std::string& experiment, const std::string& host, double total) {
+                               const std::string& experiment, const std::string& host,
+                               double total) {
   std::ostringstream out;
   out << "OMPL version " << OMPL_VERSION << "\n";
   out << "Experiment " << experiment << "\n";
   out << "Running on " << host << "\n";
   out << "Starting at 1970-01-01T00:00:00\n";  // no wall date: logs of one seed are byte-identical
-  out << "<<<|\nS-Nav benchmark: " << s.queries << " random queries, planner " << s.planner.planner << ", radius "
-      << s.planner.robot_radius << " m\n|>>>\n";
+  out << "<<<|\nS-Nav benchmark: " << s.queries << " random queries, planner " << s.planner.planner
+      << ", radius " << s.planner.robot_radius << " m\n|>>>\n";
   out << s.seed << " is the random seed\n";
   out << s.planner.time_budget << " seconds per run\n";
   out << "4096 MB per run\n";
@@ -60,22 +65,27 @@ std::string ompl_benchmark_log(const std::vector<BenchRow>& rows, const BenchSet
   out << total << " seconds spent to collect the data\n";
   out << "1 enum type\nstatus";
   for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
-    out << '|' << ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i)).asString();
+    out << '|'
+        << ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i))
+               .asString();
   out << "\n" << s.modes.size() << " planners\n";
   for (snav::Mode m : s.modes) {
     out << "geometric_" << snav::to_string(m) << "\n";
     out << "2 common properties\n";
-    out << "planner = " << s.planner.planner << "\nschedule = " << snav::to_string(s.planner.schedule) << "\n";
+    out << "planner = " << s.planner.planner
+        << "\nschedule = " << snav::to_string(s.planner.schedule) << "\n";
     out << "8 properties for each run\n";
-    out << "optimum REAL\nratio to optimum REAL\nraw length REAL\nsamples INTEGER\nsolution length REAL\n"
+    out << "optimum REAL\nratio to optimum REAL\nraw length REAL\nsamples INTEGER\nsolution length "
+           "REAL\n"
            "solved BOOLEAN\nstatus ENUM\ntime REAL\n";
     std::size_t n = 0;
     for (const BenchRow& r : rows) n += r.mode == m;
     out << n << " runs\n";
     for (const BenchRow& r : rows) {
       if (r.mode != m) continue;
-      out << (r.optimum ? num(*r.optimum, "%.9g") : "") << "; " << (r.success() && r.optimum ? num(r.ratio(), "%.9g") : "")
-          << "; " << (r.success() ? num(r.raw_length, "%.9g") : "") << "; " << r.samples << "; "
+      out << (r.optimum ? num(*r.optimum, "%.9g") : "") << "; "
+          << (r.success() && r.optimum ? num(r.ratio(), "%.9g") : "") << "; "
+          << (r.success() ? num(r.raw_length, "%.9g") : "") << "; " << r.samples << "; "
           << (r.success() ? num(r.length, "%.9g") : "") << "; " << (r.success() ? 1 : 0) << "; "
           << static_cast<int>(ompl_status(r.status)) << "; " << num(r.seconds, "%.9g") << "; \n";
     }
@@ -95,8 +105,11 @@ nlohmann::json bench_summary(const std::vector<BenchRow>& rows, const BenchSetti
         no_route += r.status == snav::PlanStatus::NoRoute;
       }
     auto stats = [](const std::vector<double>& v) {
-      return nlohmann::json{{"median", quantile(v, 0.5)}, {"q1", quantile(v, 0.25)}, {"q3", quantile(v, 0.75)},
-                            {"p95", quantile(v, 0.95)}, {"max", quantile(v, 1.0)}};
+      return nlohmann::json{{"median", quantile(v, 0.5)},
+                            {"q1", quantile(v, 0.25)},
+                            {"q3", quantile(v, 0.75)},
+                            {"p95", quantile(v, 0.95)},
+                            {"max", quantile(v, 1.0)}};
     };
     std::vector<double> all_samples;
     for (const BenchRow& r : rows)
@@ -112,10 +125,12 @@ nlohmann::json bench_summary(const std::vector<BenchRow>& rows, const BenchSetti
   return modes;
 }
 
-std::string bench_figure_svg(const std::vector<BenchRow>& rows, const BenchSettings& s, const std::string& title) {
+std::string bench_figure_svg(const std::vector<BenchRow>& rows, const BenchSettings& s,
+                             const std::string& title) {
   const double W = 900, H = 420, panel_w = 400, top = 50, bottom = 360;
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(W) + "\" height=\"" + num(H) +
-                    "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  std::string svg =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(W) + "\" height=\"" + num(H) +
+      "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   svg += "<text x=\"450\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" + title + "</text>\n";
   const char* colours[] = {"#d95f02", "#7570b3", "#1b9e77"};
   struct Panel {
@@ -123,7 +138,8 @@ std::string bench_figure_svg(const std::vector<BenchRow>& rows, const BenchSetti
     double (*get)(const BenchRow&);
     bool all_runs;
   };
-  const Panel panels[] = {{"samples", samples_of, true}, {"path length / optimum", ratio_of, false}};
+  const Panel panels[] = {{"samples", samples_of, true},
+                          {"path length / optimum", ratio_of, false}};
   for (int pi = 0; pi < 2; ++pi) {
     const double x0 = 70 + pi * (panel_w + 60);
     std::vector<BoxStats> boxes;
@@ -131,7 +147,8 @@ std::string bench_figure_svg(const std::vector<BenchRow>& rows, const BenchSetti
     for (snav::Mode m : s.modes) {
       std::vector<double> v;
       for (const BenchRow& r : rows)
-        if (r.mode == m && (panels[pi].all_runs || (r.success() && r.optimum))) v.push_back(panels[pi].get(r));
+        if (r.mode == m && (panels[pi].all_runs || (r.success() && r.optimum)))
+          v.push_back(panels[pi].get(r));
       boxes.push_back(box_stats(v));
       if (!v.empty()) {
         lo = std::min(lo, boxes.back().lo_whisker);
@@ -143,15 +160,16 @@ std::string bench_figure_svg(const std::vector<BenchRow>& rows, const BenchSetti
     lo -= pad;
     hi += pad;
     auto y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
-    svg += "<rect x=\"" + num(x0) + "\" y=\"" + num(top) + "\" width=\"" + num(panel_w) + "\" height=\"" +
-           num(bottom - top) + "\" fill=\"none\" stroke=\"#444\"/>\n";
-    svg += "<text x=\"" + num(x0 + panel_w / 2) + "\" y=\"" + num(top - 8) + "\" text-anchor=\"middle\" font-size=\"13\">" +
-           panels[pi].label + "</text>\n";
+    svg += "<rect x=\"" + num(x0) + "\" y=\"" + num(top) + "\" width=\"" + num(panel_w) +
+           "\" height=\"" + num(bottom - top) + "\" fill=\"none\" stroke=\"#444\"/>\n";
+    svg += "<text x=\"" + num(x0 + panel_w / 2) + "\" y=\"" + num(top - 8) +
+           "\" text-anchor=\"middle\" font-size=\"13\">" + panels[pi].label + "</text>\n";
     for (int t = 0; t <= 4; ++t) {
       const double v = lo + (hi - lo) * t / 4.0;
-      svg += "<line x1=\"" + num(x0 - 4) + "\" x2=\"" + num(x0 + panel_w) + "\" y1=\"" + num(y(v)) + "\" y2=\"" +
-             num(y(v)) + "\" stroke=\"#ddd\"/>\n<text x=\"" + num(x0 - 6) + "\" y=\"" + num(y(v) + 4) +
-             "\" text-anchor=\"end\" font-size=\"10\">" + num(v, pi == 0 ? "%.0f" : "%.3f") + "</text>\n";
+      svg += "<line x1=\"" + num(x0 - 4) + "\" x2=\"" + num(x0 + panel_w) + "\" y1=\"" + num(y(v)) +
+             "\" y2=\"" + num(y(v)) + "\" stroke=\"#ddd\"/>\n<text x=\"" + num(x0 - 6) + "\" y=\"" +
+             num(y(v) + 4) + "\" text-anchor=\"end\" font-size=\"10\">" +
+             num(v, pi == 0 ? "%.0f" : "%.3f") + "</text>\n";
     }
     const double slot = panel_w / s.modes.size();
     for (std::size_t k = 0; k < s.modes.size(); ++k) {
@@ -159,16 +177,20 @@ std::string bench_figure_svg(const std::vector<BenchRow>& rows, const BenchSetti
       const double cx = x0 + slot * (k + 0.5), bw = slot * 0.4;
       const std::string c = colours[k % 3];
       if (b.n > 0) {
-        svg += "<line x1=\"" + num(cx) + "\" x2=\"" + num(cx) + "\" y1=\"" + num(y(b.lo_whisker)) + "\" y2=\"" +
-               num(y(b.hi_whisker)) + "\" stroke=\"" + c + "\"/>\n";
-        svg += "<rect x=\"" + num(cx - bw / 2) + "\" y=\"" + num(y(b.q3)) + "\" width=\"" + num(bw) + "\" height=\"" +
-               num(std::max(1.0, y(b.q1) - y(b.q3))) + "\" fill=\"" + c + "\" fill-opacity=\"0.35\" stroke=\"" + c + "\"/>\n";
-        svg += "<line x1=\"" + num(cx - bw / 2) + "\" x2=\"" + num(cx + bw / 2) + "\" y1=\"" + num(y(b.median)) +
-               "\" y2=\"" + num(y(b.median)) + "\" stroke=\"black\" stroke-width=\"2\"/>\n";
+        svg += "<line x1=\"" + num(cx) + "\" x2=\"" + num(cx) + "\" y1=\"" + num(y(b.lo_whisker)) +
+               "\" y2=\"" + num(y(b.hi_whisker)) + "\" stroke=\"" + c + "\"/>\n";
+        svg += "<rect x=\"" + num(cx - bw / 2) + "\" y=\"" + num(y(b.q3)) + "\" width=\"" +
+               num(bw) + "\" height=\"" + num(std::max(1.0, y(b.q1) - y(b.q3))) + "\" fill=\"" + c +
+               "\" fill-opacity=\"0.35\" stroke=\"" + c + "\"/>\n";
+        svg += "<line x1=\"" + num(cx - bw / 2) + "\" x2=\"" + num(cx + bw / 2) + "\" y1=\"" +
+               num(y(b.median)) + "\" y2=\"" + num(y(b.median)) +
+               "\" stroke=\"black\" stroke-width=\"2\"/>\n";
       }
-      svg += "<text x=\"" + num(cx) + "\" y=\"" + num(bottom + 18) + "\" text-anchor=\"middle\" font-size=\"12\">" +
-             snav::to_string(s.modes[k]) + "</text>\n<text x=\"" + num(cx) + "\" y=\"" + num(bottom + 32) +
-             "\" text-anchor=\"middle\" font-size=\"10\" fill=\"#555\">n=" + std::to_string(b.n) + "</text>\n";
+      svg += "<text x=\"" + num(cx) + "\" y=\"" + num(bottom + 18) +
+             "\" text-anchor=\"middle\" font-size=\"12\">" + snav::to_string(s.modes[k]) +
+             "</text>\n<text x=\"" + num(cx) + "\" y=\"" + num(bottom + 32) +
+             "\" text-anchor=\"middle\" font-size=\"10\" fill=\"#555\">n=" + std::to_string(b.n) +
+             "</text>\n";
     }
   }
   return svg + "</svg>\n";

@@ -14,7 +14,8 @@ namespace snav::eval {
 /// per query, properties time, solved, status, samples, solution length, raw length,
 /// optimum, ratio to optimum.
 std::string ompl_benchmark_log(const std::vector<BenchRow>& rows, const BenchSettings& settings,
-                               const std::string& experiment, const std::string& host, double total_seconds);
+                               const std::string& experiment, const std::string& host,
+                               double total_seconds);
 
 /// Per mode: runs, success rate, median and IQR of samples, length and ratio, p95 ratio.
 nlohmann::json bench_summary(const std::vector<BenchRow>& rows, const BenchSettings& settings);

@@ -10,7 +10,8 @@
 namespace snav::eval {
 
 void BenchSettings::validate() const {
-  if (queries < 1 || queries > 10000000) throw std::invalid_argument("bench: --queries must be in [1, 1e7]");
+  if (queries < 1 || queries > 10000000)
+    throw std::invalid_argument("bench: --queries must be in [1, 1e7]");
   if (modes.empty()) throw std::invalid_argument("bench: give at least one mode");
   if (!(min_clearance >= 0)) throw std::invalid_argument("bench: min_clearance must be >= 0");
   planner.validate();
@@ -28,8 +29,8 @@ std::vector<BenchQuery> make_queries(const map::GlobalMap& map, const BenchSetti
       const map::Point p(ux(rng), uy(rng));
       if (boost::geometry::covered_by(p, r.polygon) && map.wall_distance(p) >= need) return p;
     }
-    throw std::invalid_argument("bench: room " + std::to_string(r.id) + " has no point with clearance " +
-                                std::to_string(need) + " m");
+    throw std::invalid_argument("bench: room " + std::to_string(r.id) +
+                                " has no point with clearance " + std::to_string(need) + " m");
   };
   const geometric::VisibilityGraph vg(map.free_space(), s.planner.robot_radius);
   std::vector<BenchQuery> out;
@@ -48,9 +49,9 @@ std::vector<BenchQuery> make_queries(const map::GlobalMap& map, const BenchSetti
   return out;
 }
 
-std::vector<BenchRow> run_benchmark(const map::GlobalMap& map, const BenchSettings& s,
-                                    const std::vector<BenchQuery>& queries,
-                                    const std::function<void(const BenchQuery&, const BenchRow&)>& on_row) {
+std::vector<BenchRow> run_benchmark(
+    const map::GlobalMap& map, const BenchSettings& s, const std::vector<BenchQuery>& queries,
+    const std::function<void(const BenchQuery&, const BenchRow&)>& on_row) {
   s.validate();
   std::vector<BenchRow> rows;
   for (const BenchQuery& q : queries) {

@@ -36,8 +36,8 @@ struct BenchRow {
 struct BenchSettings {
   int queries = 1000;
   std::vector<snav::Mode> modes = {snav::Mode::Irrt, snav::Mode::SGraphs, snav::Mode::Sps};
-  std::uint32_t seed = 1;    // the queries' generator; each run's planner seed derives from it
-  double min_clearance = 0.05;  // extra clearance of the random endpoints beyond the radius
+  std::uint32_t seed = 1;         // the queries' generator; each run's planner seed derives from it
+  double min_clearance = 0.05;    // extra clearance of the random endpoints beyond the radius
   snav::PlannerSettings planner;  // time budget, planner, radius, ... (mode is overridden)
 
   void validate() const;  // throws std::invalid_argument
@@ -48,8 +48,9 @@ std::vector<BenchQuery> make_queries(const map::GlobalMap& map, const BenchSetti
 
 /// Runs every query in every mode; `on_row` sees each row as soon as it exists (for
 /// writing results as they come, and progress).
-std::vector<BenchRow> run_benchmark(const map::GlobalMap& map, const BenchSettings& settings,
-                                    const std::vector<BenchQuery>& queries,
-                                    const std::function<void(const BenchQuery&, const BenchRow&)>& on_row);
+std::vector<BenchRow> run_benchmark(
+    const map::GlobalMap& map, const BenchSettings& settings,
+    const std::vector<BenchQuery>& queries,
+    const std::function<void(const BenchQuery&, const BenchRow&)>& on_row);
 
 }  // namespace snav::eval

@@ -37,7 +37,8 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
     throw std::invalid_argument("time budget must be > 0 s (or give an iteration count)");
   init_ompl();
   GeometricResult out;
-  SpaceSetup setup = make_space(map, *pb.region, pb.validity, pb.radius, pb.motion_resolution, pb.seed);
+  SpaceSetup setup =
+      make_space(map, *pb.region, pb.validity, pb.radius, pb.motion_resolution, pb.seed);
   const ob::SpaceInformationPtr& si = setup.si;
   const ob::StateSpacePtr& space = si->getStateSpace();
   ob::ScopedState<> start(space), goal(space);
@@ -85,9 +86,11 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
     // Counts evaluations of the condition (once per planner iteration); atomic because PRM*
     // evaluates it from its roadmap thread too.
     std::atomic<long> left{pb.iterations};
-    status = planner->solve(ob::PlannerTerminationCondition([&] { return left-- <= 0 || converged(); }));
+    status =
+        planner->solve(ob::PlannerTerminationCondition([&] { return left-- <= 0 || converged(); }));
   } else {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(pb.time_budget);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(pb.time_budget);
     status = planner->solve(ob::PlannerTerminationCondition(
         [&] { return std::chrono::steady_clock::now() >= deadline || converged(); }));
   }
@@ -95,7 +98,8 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
   collect_checks();
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {
     const auto* path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-    for (std::size_t k = 0; k < path->getStateCount(); ++k) out.path.push_back(to_point(path->getState(k)));
+    for (std::size_t k = 0; k < path->getStateCount(); ++k)
+      out.path.push_back(to_point(path->getState(k)));
     out.length = path_length(out.path);
     out.solved = true;
   }

@@ -17,7 +17,8 @@ enum class Validity {
 
 struct GeometricProblem {
   map::Point start, goal;
-  const PlanningRegion* region = nullptr;  // where samples are drawn (and, for Region, what is valid)
+  const PlanningRegion* region =
+      nullptr;  // where samples are drawn (and, for Region, what is valid)
   Validity validity = Validity::Region;
   double radius = 0.2;
   std::string planner = "informedrrtstar";
@@ -32,9 +33,9 @@ struct GeometricResult {
   bool solved = false;  // an exact solution reaches the goal
   std::vector<map::Point> path;
   double length = 0;
-  long samples = 0;         // states created by the samplers
+  long samples = 0;  // states created by the samplers
   long validity_checks = 0;
-  double seconds = 0;       // wall time of the solve call
+  double seconds = 0;  // wall time of the solve call
 };
 
 /// Solves `problem` on `map`; never throws for an unsolved problem (solved = false), only for

@@ -14,7 +14,8 @@ namespace snav::geometric {
 namespace {
 class SeededSimplifier : public ompl::geometric::PathSimplifier {
  public:
-  SeededSimplifier(const ompl::base::SpaceInformationPtr& si, std::uint32_t seed) : PathSimplifier(si) {
+  SeededSimplifier(const ompl::base::SpaceInformationPtr& si, std::uint32_t seed)
+      : PathSimplifier(si) {
     rng_.setLocalSeed(seed);
   }
 };
@@ -43,7 +44,8 @@ std::vector<map::Point> shorten_path(const map::GlobalMap& map, const std::vecto
   return path_length(out) <= path_length(path) ? out : path;
 }
 
-bool path_is_valid(const map::GlobalMap& map, const std::vector<map::Point>& path, double radius, double step) {
+bool path_is_valid(const map::GlobalMap& map, const std::vector<map::Point>& path, double radius,
+                   double step) {
   if (path.empty()) return false;
   if (!map.disc_fits(path.front(), radius)) return false;
   for (std::size_t k = 1; k < path.size(); ++k) {
@@ -52,7 +54,9 @@ bool path_is_valid(const map::GlobalMap& map, const std::vector<map::Point>& pat
     const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
     for (int i = 1; i <= n; ++i) {
       const double t = double(i) / n;
-      if (!map.disc_fits(map::Point(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y())), radius)) return false;
+      if (!map.disc_fits(map::Point(a.x() + t * (b.x() - a.x()), a.y() + t * (b.y() - a.y())),
+                         radius))
+        return false;
     }
   }
   return true;

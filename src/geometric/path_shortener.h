@@ -16,6 +16,7 @@ std::vector<map::Point> shorten_path(const map::GlobalMap& map, const std::vecto
 
 /// Whether every point of the polyline, every `step` metres, has exact clearance >= radius
 /// in the map (the exact test, independent of the planner's validity).
-bool path_is_valid(const map::GlobalMap& map, const std::vector<map::Point>& path, double radius, double step = 0.01);
+bool path_is_valid(const map::GlobalMap& map, const std::vector<map::Point>& path, double radius,
+                   double step = 0.01);
 
 }  // namespace snav::geometric

@@ -18,23 +18,28 @@ namespace {
 template <typename P>
 class Seeded : public P {
  public:
-  Seeded(const ompl::base::SpaceInformationPtr& si, std::uint32_t seed) : P(si) { this->rng_.setLocalSeed(seed); }
+  Seeded(const ompl::base::SpaceInformationPtr& si, std::uint32_t seed) : P(si) {
+    this->rng_.setLocalSeed(seed);
+  }
 };
 
 }  // namespace
 
 const std::vector<std::string>& planner_names() {
-  static const std::vector<std::string> names = {"informedrrtstar", "rrtstar", "rrtconnect", "bitstar", "prmstar"};
+  static const std::vector<std::string> names = {"informedrrtstar", "rrtstar", "rrtconnect",
+                                                 "bitstar", "prmstar"};
   return names;
 }
 
-ompl::base::PlannerPtr make_planner(const std::string& name, const ompl::base::SpaceInformationPtr& si,
-                                    std::uint32_t seed) {
-  if (name == "informedrrtstar") return std::make_shared<Seeded<ompl::geometric::InformedRRTstar>>(si, seed);
+ompl::base::PlannerPtr make_planner(const std::string& name,
+                                    const ompl::base::SpaceInformationPtr& si, std::uint32_t seed) {
+  if (name == "informedrrtstar")
+    return std::make_shared<Seeded<ompl::geometric::InformedRRTstar>>(si, seed);
   if (name == "rrtstar") return std::make_shared<Seeded<ompl::geometric::RRTstar>>(si, seed);
   if (name == "rrtconnect") return std::make_shared<Seeded<ompl::geometric::RRTConnect>>(si, seed);
   if (name == "prmstar") return std::make_shared<Seeded<ompl::geometric::PRMstar>>(si, seed);
-  if (name == "bitstar") return std::make_shared<ompl::geometric::BITstar>(si);  // samples through our sampler
+  if (name == "bitstar")
+    return std::make_shared<ompl::geometric::BITstar>(si);  // samples through our sampler
   check_planner_name(name);
   return nullptr;  // not reached: check_planner_name throws for names not handled above
 }

@@ -16,8 +16,8 @@ const std::vector<std::string>& planner_names();
 void check_planner_name(const std::string& name);
 
 /// A planner for `si`. Throws std::invalid_argument naming the accepted names.
-ompl::base::PlannerPtr make_planner(const std::string& name, const ompl::base::SpaceInformationPtr& si,
-                                    std::uint32_t seed);
+ompl::base::PlannerPtr make_planner(const std::string& name,
+                                    const ompl::base::SpaceInformationPtr& si, std::uint32_t seed);
 
 /// Seeds OMPL's global generator once per process, before any RNG exists (OMPL 1.5.2
 /// ignores later calls), and quietens OMPL's informational logging.

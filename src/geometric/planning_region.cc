@@ -13,21 +13,8 @@ using map::Point;
 using map::Polygon;
 using map::Segment;
 
-namespace {
-std::vector<Segment> boundary_segments(const map::MultiPolygon& mp) {
-  std::vector<Segment> out;
-  auto add = [&](const Polygon::ring_type& ring) {
-    for (std::size_t k = 0; k + 1 < ring.size(); ++k) out.emplace_back(ring[k], ring[k + 1]);
-  };
-  for (const Polygon& p : mp) {
-    add(p.outer());
-    for (const auto& in : p.inners()) add(in);
-  }
-  return out;
-}
-}  // namespace
-
-PlanningRegion PlanningRegion::from_map(const map::GlobalMap& m, const std::vector<sgraph::Id>& rooms,
+PlanningRegion PlanningRegion::from_map(const map::GlobalMap& m,
+                                        const std::vector<sgraph::Id>& rooms,
                                         const std::vector<sgraph::Id>& doorways, double max_radius,
                                         const std::set<sgraph::Id>& blocked) {
   PlanningRegion r;
@@ -63,7 +50,8 @@ PlanningRegion PlanningRegion::from_map(const map::GlobalMap& m, const std::vect
   }
   std::set<sgraph::Id> beyond = around_rooms;
   for (const map::DoorwayPassage& d : m.doorways())
-    if (d.open && !blocked.count(d.id) && (around_rooms.count(d.room1_id) || around_rooms.count(d.room2_id))) {
+    if (d.open && !blocked.count(d.id) &&
+        (around_rooms.count(d.room1_id) || around_rooms.count(d.room2_id))) {
       beyond.insert(d.room1_id);
       beyond.insert(d.room2_id);
     }
@@ -74,7 +62,7 @@ PlanningRegion PlanningRegion::from_map(const map::GlobalMap& m, const std::vect
     bg::union_(uni, *p, next);
     uni = std::move(next);
   }
-  const std::vector<Segment> walls = boundary_segments(uni);
+  const std::vector<Segment> walls = map::boundary_segments(uni);
   for (const Segment& s : walls) {
     const double dx = s.second.x() - s.first.x(), dy = s.second.y() - s.first.y();
     const double l2 = dx * dx + dy * dy;
@@ -106,14 +94,17 @@ void PlanningRegion::index_walls(Piece& q, double max_radius) {
   for (std::size_t w = 0; w < q.walls.size(); ++w) {
     const Wall& s = q.walls[w];
     // The wall's box grown by max_radius covers every cell it can be that close to.
-    const double lx = std::min(s.ax, s.ax + s.dx) - max_radius, hx = std::max(s.ax, s.ax + s.dx) + max_radius;
-    const double ly = std::min(s.ay, s.ay + s.dy) - max_radius, hy = std::max(s.ay, s.ay + s.dy) + max_radius;
+    const double lx = std::min(s.ax, s.ax + s.dx) - max_radius,
+                 hx = std::max(s.ax, s.ax + s.dx) + max_radius;
+    const double ly = std::min(s.ay, s.ay + s.dy) - max_radius,
+                 hy = std::max(s.ay, s.ay + s.dy) + max_radius;
     const int i0 = std::max(0, static_cast<int>(std::floor((lx - x0) / q.cell)));
     const int i1 = std::min(q.cols - 1, static_cast<int>(std::floor((hx - x0) / q.cell)));
     const int j0 = std::max(0, static_cast<int>(std::floor((ly - y0) / q.cell)));
     const int j1 = std::min(q.rows - 1, static_cast<int>(std::floor((hy - y0) / q.cell)));
     for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) q.cells[static_cast<std::size_t>(j) * q.cols + i].push_back(static_cast<int>(w));
+      for (int i = i0; i <= i1; ++i)
+        q.cells[static_cast<std::size_t>(j) * q.cols + i].push_back(static_cast<int>(w));
   }
 }
 
@@ -191,8 +182,10 @@ double PlanningRegion::clearance(const Point& p) const {
   if (q.cells.empty()) {
     for (const Wall& w : q.walls) near(w);
   } else {
-    const int i = std::clamp(static_cast<int>((p.x() - q.box.min_corner().x()) / q.cell), 0, q.cols - 1);
-    const int j = std::clamp(static_cast<int>((p.y() - q.box.min_corner().y()) / q.cell), 0, q.rows - 1);
+    const int i =
+        std::clamp(static_cast<int>((p.x() - q.box.min_corner().x()) / q.cell), 0, q.cols - 1);
+    const int j =
+        std::clamp(static_cast<int>((p.y() - q.box.min_corner().y()) / q.cell), 0, q.rows - 1);
     for (int w : q.cells[static_cast<std::size_t>(j) * q.cols + i]) near(q.walls[w]);
   }
   return std::sqrt(d2);
@@ -201,7 +194,8 @@ double PlanningRegion::clearance(const Point& p) const {
 namespace {
 
 // Squared distance from (px, py) to the segment a + t d, t in [0, 1].
-inline double point_segment2(double px, double py, double ax, double ay, double dx, double dy, double inv_l2) {
+inline double point_segment2(double px, double py, double ax, double ay, double dx, double dy,
+                             double inv_l2) {
   const double qx = px - ax, qy = py - ay;
   const double t = std::clamp((qx * dx + qy * dy) * inv_l2, 0.0, 1.0);
   const double ex = qx - t * dx, ey = qy - t * dy;
@@ -222,14 +216,18 @@ bool PlanningRegion::segment_clear(const Point& a, const Point& b, double r, dou
   const double r2 = r * r;
   for (const Wall& w : all_walls_) {
     const double wx1 = w.ax + w.dx, wy1 = w.ay + w.dy;
-    if (std::max(w.ax, wx1) < lx || std::min(w.ax, wx1) > hx || std::max(w.ay, wy1) < ly || std::min(w.ay, wy1) > hy)
+    if (std::max(w.ax, wx1) < lx || std::min(w.ax, wx1) > hx || std::max(w.ay, wy1) < ly ||
+        std::min(w.ay, wy1) > hy)
       continue;
     // Two segments are at least r apart when they do not cross and each end point of one is
     // at least r from the other.
-    const double o1 = orient(ax, ay, b.x(), b.y(), w.ax, w.ay), o2 = orient(ax, ay, b.x(), b.y(), wx1, wy1);
-    const double o3 = orient(w.ax, w.ay, wx1, wy1, ax, ay), o4 = orient(w.ax, w.ay, wx1, wy1, b.x(), b.y());
+    const double o1 = orient(ax, ay, b.x(), b.y(), w.ax, w.ay),
+                 o2 = orient(ax, ay, b.x(), b.y(), wx1, wy1);
+    const double o3 = orient(w.ax, w.ay, wx1, wy1, ax, ay),
+                 o4 = orient(w.ax, w.ay, wx1, wy1, b.x(), b.y());
     if (((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0))) return false;
-    if (point_segment2(w.ax, w.ay, ax, ay, dx, dy, inv) < r2 || point_segment2(wx1, wy1, ax, ay, dx, dy, inv) < r2 ||
+    if (point_segment2(w.ax, w.ay, ax, ay, dx, dy, inv) < r2 ||
+        point_segment2(wx1, wy1, ax, ay, dx, dy, inv) < r2 ||
         point_segment2(ax, ay, w.ax, w.ay, w.dx, w.dy, w.inv_len2) < r2 ||
         point_segment2(b.x(), b.y(), w.ax, w.ay, w.dx, w.dy, w.inv_len2) < r2)
       return false;
@@ -252,7 +250,8 @@ Point PlanningRegion::sample(ompl::RNG& rng) const {
   for (;;) {
     const double u = rng.uniformReal(0.0, total_area_);
     const std::size_t k = std::min<std::size_t>(
-        std::upper_bound(cumulative_area_.begin(), cumulative_area_.end(), u) - cumulative_area_.begin(),
+        std::upper_bound(cumulative_area_.begin(), cumulative_area_.end(), u) -
+            cumulative_area_.begin(),
         pieces_.size() - 1);
     const Piece& q = pieces_[k];
     const Point p(rng.uniformReal(q.box.min_corner().x(), q.box.max_corner().x()),

@@ -19,7 +19,8 @@ void set_point(ompl::base::State* s, const map::Point& p) {
 }
 }  // namespace
 
-RegionStateSampler::RegionStateSampler(const ompl::base::StateSpace* space, const PlanningRegion& region,
+RegionStateSampler::RegionStateSampler(const ompl::base::StateSpace* space,
+                                       const PlanningRegion& region,
                                        std::shared_ptr<SampleCounter> counter, std::uint32_t seed)
     : ompl::base::StateSampler(space), region_(region), counter_(std::move(counter)) {
   rng_.setLocalSeed(seed);
@@ -30,7 +31,8 @@ void RegionStateSampler::sampleUniform(ompl::base::State* state) {
   ++counter_->samples;
 }
 
-void RegionStateSampler::sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double d) {
+void RegionStateSampler::sampleUniformNear(ompl::base::State* state, const ompl::base::State* near,
+                                           double d) {
   const map::Point c = to_point(near);
   for (int k = 0; k < 100; ++k) {
     const map::Point p(c.x() + rng_.uniformReal(-d, d), c.y() + rng_.uniformReal(-d, d));
@@ -43,7 +45,8 @@ void RegionStateSampler::sampleUniformNear(ompl::base::State* state, const ompl:
   sampleUniform(state);
 }
 
-void RegionStateSampler::sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double sd) {
+void RegionStateSampler::sampleGaussian(ompl::base::State* state, const ompl::base::State* mean,
+                                        double sd) {
   const map::Point c = to_point(mean);
   for (int k = 0; k < 100; ++k) {
     const map::Point p(rng_.gaussian(c.x(), sd), rng_.gaussian(c.y(), sd));
@@ -56,8 +59,9 @@ void RegionStateSampler::sampleGaussian(ompl::base::State* state, const ompl::ba
   sampleUniform(state);
 }
 
-RegionInformedSampler::RegionInformedSampler(const ompl::base::ProblemDefinitionPtr& pdef, unsigned int max_calls,
-                                             const PlanningRegion& region, std::shared_ptr<SampleCounter> counter,
+RegionInformedSampler::RegionInformedSampler(const ompl::base::ProblemDefinitionPtr& pdef,
+                                             unsigned int max_calls, const PlanningRegion& region,
+                                             std::shared_ptr<SampleCounter> counter,
                                              std::uint32_t seed)
     : ompl::base::InformedSampler(pdef, max_calls), region_(region), counter_(std::move(counter)) {
   rng_.setLocalSeed(seed);
@@ -76,7 +80,8 @@ bool RegionInformedSampler::sample_within(map::Point& p, double c) {
   const double a = 0.5 * c, b = std::sqrt(a * a - 0.25 * fd * fd);
   const double ellipse = M_PI * a * b;
   const double cx = 0.5 * (f1_.x() + f2_.x()), cy = 0.5 * (f1_.y() + f2_.y());
-  const double ux = fd > 0 ? (f2_.x() - f1_.x()) / fd : 1.0, uy = fd > 0 ? (f2_.y() - f1_.y()) / fd : 0.0;
+  const double ux = fd > 0 ? (f2_.x() - f1_.x()) / fd : 1.0,
+               uy = fd > 0 ? (f2_.y() - f1_.y()) / fd : 0.0;
   // Rejection from whichever set is smaller: the ellipse or the region.
   for (unsigned k = 0; k < numIters_; ++k) {
     if (ellipse < region_.area()) {
@@ -86,14 +91,17 @@ bool RegionInformedSampler::sample_within(map::Point& p, double c) {
       if (region_.contains(p)) return true;
     } else {
       p = region_.sample(rng_);
-      if (std::hypot(p.x() - f1_.x(), p.y() - f1_.y()) + std::hypot(p.x() - f2_.x(), p.y() - f2_.y()) < c)
+      if (std::hypot(p.x() - f1_.x(), p.y() - f1_.y()) +
+              std::hypot(p.x() - f2_.x(), p.y() - f2_.y()) <
+          c)
         return true;
     }
   }
   return false;
 }
 
-bool RegionInformedSampler::sampleUniform(ompl::base::State* state, const ompl::base::Cost& max_cost) {
+bool RegionInformedSampler::sampleUniform(ompl::base::State* state,
+                                          const ompl::base::Cost& max_cost) {
   map::Point p;
   if (!sample_within(p, max_cost.value())) return false;
   set_point(state, p);
@@ -101,12 +109,14 @@ bool RegionInformedSampler::sampleUniform(ompl::base::State* state, const ompl::
   return true;
 }
 
-bool RegionInformedSampler::sampleUniform(ompl::base::State* state, const ompl::base::Cost& min_cost,
+bool RegionInformedSampler::sampleUniform(ompl::base::State* state,
+                                          const ompl::base::Cost& min_cost,
                                           const ompl::base::Cost& max_cost) {
   for (unsigned k = 0; k < numIters_; ++k) {
     map::Point p;
     if (!sample_within(p, max_cost.value())) return false;
-    const double h = std::hypot(p.x() - f1_.x(), p.y() - f1_.y()) + std::hypot(p.x() - f2_.x(), p.y() - f2_.y());
+    const double h =
+        std::hypot(p.x() - f1_.x(), p.y() - f1_.y()) + std::hypot(p.x() - f2_.x(), p.y() - f2_.y());
     if (h >= min_cost.value()) {
       set_point(state, p);
       ++counter_->samples;
@@ -127,8 +137,12 @@ double RegionInformedSampler::getInformedMeasure(const ompl::base::Cost& current
 
 RegionPathLengthObjective::RegionPathLengthObjective(const ompl::base::SpaceInformationPtr& si,
                                                      const PlanningRegion& region,
-                                                     std::shared_ptr<SampleCounter> counter, std::uint32_t seed)
-    : ompl::base::PathLengthOptimizationObjective(si), region_(region), counter_(std::move(counter)), seed_(seed) {}
+                                                     std::shared_ptr<SampleCounter> counter,
+                                                     std::uint32_t seed)
+    : ompl::base::PathLengthOptimizationObjective(si),
+      region_(region),
+      counter_(std::move(counter)),
+      seed_(seed) {}
 
 ompl::base::InformedSamplerPtr RegionPathLengthObjective::allocInformedStateSampler(
     const ompl::base::ProblemDefinitionPtr& pdef, unsigned int max_calls) const {

@@ -29,8 +29,10 @@ class RegionStateSampler : public ompl::base::StateSampler {
   RegionStateSampler(const ompl::base::StateSpace* space, const PlanningRegion& region,
                      std::shared_ptr<SampleCounter> counter, std::uint32_t seed);
   void sampleUniform(ompl::base::State* state) override;
-  void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near, double distance) override;
-  void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean, double stdDev) override;
+  void sampleUniformNear(ompl::base::State* state, const ompl::base::State* near,
+                         double distance) override;
+  void sampleGaussian(ompl::base::State* state, const ompl::base::State* mean,
+                      double stdDev) override;
 
  private:
   const PlanningRegion& region_;
@@ -41,7 +43,8 @@ class RegionStateSampler : public ompl::base::StateSampler {
 class RegionInformedSampler : public ompl::base::InformedSampler {
  public:
   RegionInformedSampler(const ompl::base::ProblemDefinitionPtr& pdef, unsigned int max_calls,
-                        const PlanningRegion& region, std::shared_ptr<SampleCounter> counter, std::uint32_t seed);
+                        const PlanningRegion& region, std::shared_ptr<SampleCounter> counter,
+                        std::uint32_t seed);
   bool sampleUniform(ompl::base::State* state, const ompl::base::Cost& max_cost) override;
   bool sampleUniform(ompl::base::State* state, const ompl::base::Cost& min_cost,
                      const ompl::base::Cost& max_cost) override;
@@ -61,8 +64,8 @@ class RegionPathLengthObjective : public ompl::base::PathLengthOptimizationObjec
  public:
   RegionPathLengthObjective(const ompl::base::SpaceInformationPtr& si, const PlanningRegion& region,
                             std::shared_ptr<SampleCounter> counter, std::uint32_t seed);
-  ompl::base::InformedSamplerPtr allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr& pdef,
-                                                           unsigned int max_calls) const override;
+  ompl::base::InformedSamplerPtr allocInformedStateSampler(
+      const ompl::base::ProblemDefinitionPtr& pdef, unsigned int max_calls) const override;
 
  private:
   const PlanningRegion& region_;

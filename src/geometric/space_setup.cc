@@ -10,8 +10,8 @@ namespace snav::geometric {
 
 namespace ob = ompl::base;
 
-SpaceSetup make_space(const map::GlobalMap& map, const PlanningRegion& region, Validity validity, double radius,
-                      double motion_resolution, std::uint32_t seed) {
+SpaceSetup make_space(const map::GlobalMap& map, const PlanningRegion& region, Validity validity,
+                      double radius, double motion_resolution, std::uint32_t seed) {
   SpaceSetup out;
   out.counter = std::make_shared<SampleCounter>();
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);

@@ -19,7 +19,7 @@ struct SpaceSetup {
 };
 
 /// Builds and sets up the space information for `region` with `validity`.
-SpaceSetup make_space(const map::GlobalMap& map, const PlanningRegion& region, Validity validity, double radius,
-                      double motion_resolution, std::uint32_t seed);
+SpaceSetup make_space(const map::GlobalMap& map, const PlanningRegion& region, Validity validity,
+                      double radius, double motion_resolution, std::uint32_t seed);
 
 }  // namespace snav::geometric

@@ -10,8 +10,8 @@ map::Point to_point(const ompl::base::State* s) {
   return map::Point(v->values[0], v->values[1]);
 }
 
-SdfValidityChecker::SdfValidityChecker(const ompl::base::SpaceInformationPtr& si, const map::GlobalMap& map,
-                                       double radius, double margin)
+SdfValidityChecker::SdfValidityChecker(const ompl::base::SpaceInformationPtr& si,
+                                       const map::GlobalMap& map, double radius, double margin)
     : ompl::base::StateValidityChecker(si), sdf_(map.sdf()), need_(radius + margin) {}
 
 bool SdfValidityChecker::isValid(const ompl::base::State* s) const {
@@ -25,8 +25,8 @@ double SdfValidityChecker::clearance(const ompl::base::State* s) const {
   return sdf_.distance(p.x(), p.y()) - need_;
 }
 
-RegionValidityChecker::RegionValidityChecker(const ompl::base::SpaceInformationPtr& si, const PlanningRegion& region,
-                                             double radius)
+RegionValidityChecker::RegionValidityChecker(const ompl::base::SpaceInformationPtr& si,
+                                             const PlanningRegion& region, double radius)
     : ompl::base::StateValidityChecker(si), region_(region), radius_(radius) {}
 
 bool RegionValidityChecker::isValid(const ompl::base::State* s) const {
@@ -42,11 +42,12 @@ double RegionValidityChecker::clearance(const ompl::base::State* s) const {
 
 namespace snav::geometric {
 
-RegionMotionValidator::RegionMotionValidator(const ompl::base::SpaceInformationPtr& si, const PlanningRegion& region,
-                                             double radius)
+RegionMotionValidator::RegionMotionValidator(const ompl::base::SpaceInformationPtr& si,
+                                             const PlanningRegion& region, double radius)
     : ompl::base::MotionValidator(si), region_(region), radius_(radius) {}
 
-bool RegionMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {
+bool RegionMotionValidator::checkMotion(const ompl::base::State* s1,
+                                        const ompl::base::State* s2) const {
   const map::Point a = to_point(s1), b = to_point(s2);
   // Region pieces are at least a few centimetres across: membership every 5 cm is enough
   // to notice a segment leaving the region through a doorway that is not on the route.

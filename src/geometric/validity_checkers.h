@@ -15,8 +15,8 @@ namespace snav::geometric {
 /// SDF's error bound) keeps SDF-valid states valid under the exact test.
 class SdfValidityChecker : public ompl::base::StateValidityChecker {
  public:
-  SdfValidityChecker(const ompl::base::SpaceInformationPtr& si, const map::GlobalMap& map, double radius,
-                     double margin);
+  SdfValidityChecker(const ompl::base::SpaceInformationPtr& si, const map::GlobalMap& map,
+                     double radius, double margin);
   bool isValid(const ompl::base::State* s) const override;
   double clearance(const ompl::base::State* s) const override;
   long checks() const { return checks_; }
@@ -31,7 +31,8 @@ class SdfValidityChecker : public ompl::base::StateValidityChecker {
 /// exact clearance >= r: the cheaper check of the restricted modes.
 class RegionValidityChecker : public ompl::base::StateValidityChecker {
  public:
-  RegionValidityChecker(const ompl::base::SpaceInformationPtr& si, const PlanningRegion& region, double radius);
+  RegionValidityChecker(const ompl::base::SpaceInformationPtr& si, const PlanningRegion& region,
+                        double radius);
   bool isValid(const ompl::base::State* s) const override;
   double clearance(const ompl::base::State* s) const override;
   long checks() const { return checks_; }
@@ -47,7 +48,8 @@ class RegionValidityChecker : public ompl::base::StateValidityChecker {
 /// states every few centimetres.
 class RegionMotionValidator : public ompl::base::MotionValidator {
  public:
-  RegionMotionValidator(const ompl::base::SpaceInformationPtr& si, const PlanningRegion& region, double radius);
+  RegionMotionValidator(const ompl::base::SpaceInformationPtr& si, const PlanningRegion& region,
+                        double radius);
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& last_valid) const override;

@@ -23,7 +23,8 @@ double cross(const Point& o, const Point& a, const Point& b) {
 bool properly_cross(const Point& a, const Point& b, const Point& c, const Point& d) {
   constexpr double eps = 1e-12;
   const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
-  return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
+  return ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) &&
+         ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
 }
 
 }  // namespace
@@ -99,7 +100,8 @@ bool VisibilityGraph::visible(const Point& a, const Point& b) const {
   return bg::covered_by(Point(0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y())), shrunk_);
 }
 
-std::optional<double> VisibilityGraph::shortest(const Point& s, const Point& g, std::vector<Point>* path) const {
+std::optional<double> VisibilityGraph::shortest(const Point& s, const Point& g,
+                                                std::vector<Point>* path) const {
   if (!has_clearance(s) || !has_clearance(g)) return std::nullopt;
   if (visible(s, g)) {
     if (path) *path = {s, g};
@@ -145,7 +147,8 @@ std::optional<double> VisibilityGraph::shortest(const Point& s, const Point& g, 
   if (!std::isfinite(dist[G])) return std::nullopt;
   if (path) {
     path->clear();
-    for (int v = G; v != -1; v = parent[v]) path->push_back(v == S ? s : v == G ? g : vertices_[v].p);
+    for (int v = G; v != -1; v = parent[v])
+      path->push_back(v == S ? s : v == G ? g : vertices_[v].p);
     std::reverse(path->begin(), path->end());
   }
   return dist[G];

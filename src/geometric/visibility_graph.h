@@ -33,7 +33,8 @@ class VisibilityGraph {
   std::size_t vertex_count() const { return vertices_.size(); }
 
  private:
-  using SegmentTree = boost::geometry::index::rtree<map::Segment, boost::geometry::index::rstar<16>>;
+  using SegmentTree =
+      boost::geometry::index::rtree<map::Segment, boost::geometry::index::rstar<16>>;
   map::MultiPolygon shrunk_;
   SegmentTree boundary_;
   struct Vertex {

@@ -6,6 +6,18 @@
 
 namespace snav::map {
 
+std::vector<Segment> boundary_segments(const MultiPolygon& mp) {
+  std::vector<Segment> out;
+  auto add = [&](const Polygon::ring_type& ring) {
+    for (std::size_t k = 0; k + 1 < ring.size(); ++k) out.emplace_back(ring[k], ring[k + 1]);
+  };
+  for (const Polygon& p : mp) {
+    add(p.outer());
+    for (const auto& in : p.inners()) add(in);
+  }
+  return out;
+}
+
 Polygon square(double cx, double cy, double r) {
   Polygon p;
   bg::append(p.outer(), Point(cx - r, cy - r));

@@ -7,6 +7,7 @@
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/geometries/segment.hpp>
+#include <vector>
 
 namespace snav::map {
 
@@ -27,6 +28,9 @@ struct HalfPlane {
 /// Clips `poly` to a half-plane (Boost.Geometry intersection with a large quad that stands
 /// for the half-plane). Returns the empty polygon when nothing is left.
 Polygon clip_to_half_plane(const Polygon& poly, const HalfPlane& h);
+
+/// Every edge of every ring (outer and holes) of `mp`.
+std::vector<Segment> boundary_segments(const MultiPolygon& mp);
 
 /// An axis-aligned square polygon of half-size `r` about (cx, cy).
 Polygon square(double cx, double cy, double r);

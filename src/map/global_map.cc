@@ -58,14 +58,7 @@ GlobalMap GlobalMap::build(const sgraph::Scene& scene, const MapSettings& settin
                             grid.max_corner().y() + settings.sdf_margin);
   m.sdf_ = SignedDistanceField::build(m.free_, grid, settings.sdf_resolution);
 
-  std::vector<Segment> segs;
-  auto add_ring = [&](const Polygon::ring_type& ring) {
-    for (std::size_t k = 0; k + 1 < ring.size(); ++k) segs.emplace_back(ring[k], ring[k + 1]);
-  };
-  for (const Polygon& p : m.free_) {
-    add_ring(p.outer());
-    for (const auto& in : p.inners()) add_ring(in);
-  }
+  const std::vector<Segment> segs = boundary_segments(m.free_);
   m.walls_ = SegmentTree(segs.begin(), segs.end());
   std::vector<BoxEntry> rb, db;
   for (std::size_t k = 0; k < m.rooms_.size(); ++k) rb.emplace_back(m.rooms_[k].box, k);
@@ -90,7 +83,8 @@ MultiPolygon GlobalMap::free_space_excluding(const std::set<sgraph::Id>& doorway
   for (const RoomContour& r : rooms_)
     if (!rooms.count(r.id)) add(r.polygon);
   for (const DoorwayPassage& p : doorways_)
-    if (p.open && !doorways.count(p.id) && !rooms.count(p.room1_id) && !rooms.count(p.room2_id)) add(p.polygon);
+    if (p.open && !doorways.count(p.id) && !rooms.count(p.room1_id) && !rooms.count(p.room2_id))
+      add(p.polygon);
   return free;
 }
 

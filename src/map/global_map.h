@@ -42,7 +42,8 @@ class GlobalMap {
   /// Whether `p` is in the free space (boundary included).
   bool is_free(const Point& p) const;
   /// The free space without some doorways and rooms (for optima under semantic edits).
-  MultiPolygon free_space_excluding(const std::set<sgraph::Id>& doorways, const std::set<sgraph::Id>& rooms) const;
+  MultiPolygon free_space_excluding(const std::set<sgraph::Id>& doorways,
+                                    const std::set<sgraph::Id>& rooms) const;
   /// Exact distance from `p` to the nearest wall (free-space boundary), signed: positive
   /// in free space, negative outside.
   double wall_distance(const Point& p) const;

@@ -62,14 +62,7 @@ std::vector<double> squared_edt(const std::vector<char>& site, std::size_t nx, s
 // Even-odd scanline fill of every ring of the free space at cell centres.
 std::vector<char> rasterise(const MultiPolygon& free, double x0, double y0, double res,
                             std::size_t nx, std::size_t ny) {
-  std::vector<Segment> edges;
-  auto add_ring = [&](const Polygon::ring_type& ring) {
-    for (std::size_t k = 0; k + 1 < ring.size(); ++k) edges.emplace_back(ring[k], ring[k + 1]);
-  };
-  for (const Polygon& p : free) {
-    add_ring(p.outer());
-    for (const auto& inner : p.inners()) add_ring(inner);
-  }
+  const std::vector<Segment> edges = boundary_segments(free);
   std::vector<char> inside(nx * ny, 0);
   std::vector<double> xs;
   for (std::size_t j = 0; j < ny; ++j) {

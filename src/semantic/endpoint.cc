@@ -9,7 +9,8 @@ namespace snav::semantic {
 namespace {
 bool parse_point(const std::string& t, double& x, double& y) {
   char tail = 0;
-  return std::sscanf(t.c_str(), " %lf , %lf %c", &x, &y, &tail) == 2 && std::isfinite(x) && std::isfinite(y);
+  return std::sscanf(t.c_str(), " %lf , %lf %c", &x, &y, &tail) == 2 && std::isfinite(x) &&
+         std::isfinite(y);
 }
 bool parse_id(const std::string& t, sgraph::Id& id) {
   char tail = 0;
@@ -30,8 +31,10 @@ Endpoint resolve_endpoint(const std::string& text, const map::GlobalMap& map) {
     const auto room = map.room_at(e.point);
     if (!room) {
       std::string where = "outside every room";
-      if (const auto d = map.doorway_at(e.point)) where = "in doorway " + std::to_string(*d) + ", not in a room";
-      throw std::invalid_argument("point '" + text + "' is " + where + ": give a point inside a room, a room id or a name");
+      if (const auto d = map.doorway_at(e.point))
+        where = "in doorway " + std::to_string(*d) + ", not in a room";
+      throw std::invalid_argument("point '" + text + "' is " + where +
+                                  ": give a point inside a room, a room id or a name");
     }
     e.room = *room;
     return e;
@@ -41,7 +44,9 @@ Endpoint resolve_endpoint(const std::string& text, const map::GlobalMap& map) {
   if (!r)
     for (const map::RoomContour& c : map.rooms())
       if (c.name == text) r = &c;
-  if (!r) throw std::invalid_argument("'" + text + "' is neither a point x,y, a room id nor a room name of this map");
+  if (!r)
+    throw std::invalid_argument("'" + text +
+                                "' is neither a point x,y, a room id nor a room name of this map");
   e.room = r->id;
   e.point = r->center;
   return e;

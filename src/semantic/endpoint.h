@@ -10,8 +10,8 @@ namespace snav::semantic {
 
 struct Endpoint {
   sgraph::Id room = 0;
-  map::Point point;     // the given point, or the room's centre
-  std::string text;     // as the user wrote it
+  map::Point point;  // the given point, or the room's centre
+  std::string text;  // as the user wrote it
 };
 
 /// Resolves `text` against the map: "x,y" must lie inside a room (a point in a doorway or

@@ -11,17 +11,20 @@ const char* to_string(RouteStatus s) { return s == RouteStatus::Found ? "Found" 
 
 const char* to_string(EdgeCost c) {
   switch (c) {
-    case EdgeCost::Euclidean: return "euclidean";
-    case EdgeCost::Squared: return "squared";
-    case EdgeCost::Transit: return "transit";
+    case EdgeCost::Euclidean:
+      return "euclidean";
+    case EdgeCost::Squared:
+      return "squared";
+    case EdgeCost::Transit:
+      return "transit";
   }
   return "?";
 }
 
 void SemanticSettings::validate() const {
   if (!std::isfinite(doorway_penalty) || doorway_penalty < 0)
-    throw std::invalid_argument("semantic setting doorway_penalty = " + std::to_string(doorway_penalty) +
-                                ": must be a finite number >= 0");
+    throw std::invalid_argument("semantic setting doorway_penalty = " +
+                                std::to_string(doorway_penalty) + ": must be a finite number >= 0");
 }
 
 SemanticGraph::SemanticGraph(const map::GlobalMap& map, const SemanticSettings& settings)
@@ -49,7 +52,8 @@ double SemanticGraph::edge_cost(sgraph::Id room, sgraph::Id door) const {
   const map::Point& p = map_.room(room)->center;
   const map::Point& d = map_.doorway(door)->center;
   const double dist = std::hypot(p.x() - d.x(), p.y() - d.y());
-  return (settings_.edge_cost == EdgeCost::Squared ? dist * dist : dist) + settings_.doorway_penalty;
+  return (settings_.edge_cost == EdgeCost::Squared ? dist * dist : dist) +
+         settings_.doorway_penalty;
 }
 
 Route SemanticGraph::search(sgraph::Id start_room, sgraph::Id goal_room) const {
@@ -61,29 +65,37 @@ Route SemanticGraph::search(sgraph::Id start_room, sgraph::Id goal_room) const {
 
 Route SemanticGraph::search(sgraph::Id start_room, const map::Point& start, sgraph::Id goal_room,
                             const map::Point& goal) const {
-  if (settings_.edge_cost == EdgeCost::Transit) return search_transit(start_room, start, goal_room, goal);
+  if (settings_.edge_cost == EdgeCost::Transit)
+    return search_transit(start_room, start, goal_room, goal);
   return search_centres(start_room, goal_room);
 }
 
 void SemanticGraph::block_doorway(sgraph::Id door) {
-  if (!door_node_.count(door)) throw std::invalid_argument("no doorway " + std::to_string(door) + " in the map");
+  if (!door_node_.count(door))
+    throw std::invalid_argument("no doorway " + std::to_string(door) + " in the map");
   blocked_.insert(door);
 }
 void SemanticGraph::unblock_doorway(sgraph::Id door) { blocked_.erase(door); }
 void SemanticGraph::forbid_room(sgraph::Id room) {
-  if (!room_node_.count(room)) throw std::invalid_argument("no room " + std::to_string(room) + " in the map");
+  if (!room_node_.count(room))
+    throw std::invalid_argument("no room " + std::to_string(room) + " in the map");
   forbidden_.insert(room);
 }
 void SemanticGraph::allow_room(sgraph::Id room) { forbidden_.erase(room); }
+
+sgraph::Id SemanticGraph::checked_room(sgraph::Id room) const {
+  if (!room_node_.count(room))
+    throw std::invalid_argument("no room " + std::to_string(room) + " in the map");
+  return room;
+}
 
 bool SemanticGraph::passable(const Node& n) const {
   return n.is_room ? !forbidden_.count(n.id) : !blocked_.count(n.id);
 }
 
 Route SemanticGraph::search_centres(sgraph::Id start_room, sgraph::Id goal_room) const {
-  auto s = room_node_.find(start_room), g = room_node_.find(goal_room);
-  if (s == room_node_.end()) throw std::invalid_argument("no room " + std::to_string(start_room) + " in the map");
-  if (g == room_node_.end()) throw std::invalid_argument("no room " + std::to_string(goal_room) + " in the map");
+  const auto s = room_node_.find(checked_room(start_room)),
+             g = room_node_.find(checked_room(goal_room));
   Route route;
   if (!passable(nodes_[s->second]) || !passable(nodes_[g->second])) return route;
 
@@ -128,14 +140,15 @@ Route SemanticGraph::search_centres(sgraph::Id start_room, sgraph::Id goal_room)
   return route;
 }
 
-Route SemanticGraph::search_transit(sgraph::Id start_room, const map::Point& start, sgraph::Id goal_room,
-                                    const map::Point& goal) const {
-  auto s = room_node_.find(start_room), g = room_node_.find(goal_room);
-  if (s == room_node_.end()) throw std::invalid_argument("no room " + std::to_string(start_room) + " in the map");
-  if (g == room_node_.end()) throw std::invalid_argument("no room " + std::to_string(goal_room) + " in the map");
+Route SemanticGraph::search_transit(sgraph::Id start_room, const map::Point& start,
+                                    sgraph::Id goal_room, const map::Point& goal) const {
+  const auto s = room_node_.find(checked_room(start_room)),
+             g = room_node_.find(checked_room(goal_room));
   Route route;
   if (!passable(nodes_[s->second]) || !passable(nodes_[g->second])) return route;
-  auto dist = [](const map::Point& a, const map::Point& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); };
+  auto dist = [](const map::Point& a, const map::Point& b) {
+    return std::hypot(a.x() - b.x(), a.y() - b.y());
+  };
   if (start_room == goal_room) {  // rooms are convex: the straight line is the way
     route.rooms = {start_room};
     route.cost = dist(start, goal);

@@ -24,7 +24,7 @@ const char* to_string(EdgeCost c);
 
 struct SemanticSettings {
   EdgeCost edge_cost = EdgeCost::Transit;  // the benchmark's choice (README, "Semantic edge costs")
-  double doorway_penalty = 0.0;  // p_d, in the units of the edge cost
+  double doorway_penalty = 0.0;            // p_d, in the units of the edge cost
 
   void validate() const;  // throws std::invalid_argument
 };
@@ -50,7 +50,8 @@ class SemanticGraph {
   Route search(sgraph::Id start_room, sgraph::Id goal_room) const;
   /// The same from the query's points: Transit costs use them in the start and goal rooms;
   /// the centre-based costs ignore them (Eq. 1 is written over room centres).
-  Route search(sgraph::Id start_room, const map::Point& start, sgraph::Id goal_room, const map::Point& goal) const;
+  Route search(sgraph::Id start_room, const map::Point& start, sgraph::Id goal_room,
+               const map::Point& goal) const;
 
   /// Cost of the edge between a room and one of its doorways.
   double edge_cost(sgraph::Id room, sgraph::Id door) const;
@@ -70,6 +71,8 @@ class SemanticGraph {
   std::set<sgraph::Id> blocked_, forbidden_;
 
   bool passable(const Node& n) const;
+  /// `room` itself; throws std::invalid_argument when the map has no such room.
+  sgraph::Id checked_room(sgraph::Id room) const;
   Route search_centres(sgraph::Id start_room, sgraph::Id goal_room) const;
   Route search_transit(sgraph::Id start_room, const map::Point& start, sgraph::Id goal_room,
                        const map::Point& goal) const;

@@ -36,8 +36,8 @@ struct Plan {
   semantic::Endpoint start, goal;
   semantic::Route route;
   std::vector<SubproblemResult> subproblems;  // one for irrt/sgraphs, one per room for sps
-  std::vector<map::Point> raw_path;  // joined subproblem paths
-  std::vector<map::Point> path;      // shortened across subproblem boundaries (= raw when off)
+  std::vector<map::Point> raw_path;           // joined subproblem paths
+  std::vector<map::Point> path;  // shortened across subproblem boundaries (= raw when off)
   double raw_length = 0, length = 0;
   long samples = 0;
   double semantic_seconds = 0, geometric_seconds = 0, shorten_seconds = 0, total_seconds = 0;

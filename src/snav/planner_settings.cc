@@ -9,9 +9,12 @@ namespace snav::snav {
 
 const char* to_string(Mode m) {
   switch (m) {
-    case Mode::Irrt: return "irrt";
-    case Mode::SGraphs: return "sgraphs";
-    case Mode::Sps: return "sps";
+    case Mode::Irrt:
+      return "irrt";
+    case Mode::SGraphs:
+      return "sgraphs";
+    case Mode::Sps:
+      return "sps";
   }
   return "?";
 }
@@ -32,19 +35,43 @@ Schedule parse_schedule(const std::string& s) {
 }
 
 void PlannerSettings::validate() const {
-  auto fail = [](const std::string& what) { throw std::invalid_argument("planner setting " + what); };
+  auto fail = [](const std::string& what) {
+    throw std::invalid_argument("planner setting " + what);
+  };
   geometric::check_planner_name(planner);
   if (iterations < 0) fail("iterations = " + std::to_string(iterations) + ": must be >= 0");
   if (iterations == 0 && !(std::isfinite(time_budget) && time_budget > 0 && time_budget <= 3600))
     fail("time_budget = " + std::to_string(time_budget) + " s: must be in (0, 3600]");
   if (!(std::isfinite(robot_radius) && robot_radius >= 0 && robot_radius <= 2))
     fail("robot_radius = " + std::to_string(robot_radius) + " m: must be in [0, 2]");
-  if (threads < 0 || threads > 256) fail("threads = " + std::to_string(threads) + ": must be in [0, 256]");
+  if (threads < 0 || threads > 256)
+    fail("threads = " + std::to_string(threads) + ": must be in [0, 256]");
   if (shorten_rounds < 0 || shorten_rounds > 1000)
     fail("shorten_rounds = " + std::to_string(shorten_rounds) + ": must be in [0, 1000]");
   if (!(std::isfinite(motion_resolution) && motion_resolution >= 0.001 && motion_resolution <= 0.5))
-    fail("motion_resolution = " + std::to_string(motion_resolution) + " m: must be in [0.001, 0.5]");
+    fail("motion_resolution = " + std::to_string(motion_resolution) +
+         " m: must be in [0.001, 0.5]");
   semantic.validate();
+}
+
+geometric::GeometricProblem geometric_problem(const PlannerSettings& s, const map::Point& start,
+                                              const map::Point& goal,
+                                              const geometric::PlanningRegion& region,
+                                              geometric::Validity validity, double budget,
+                                              std::uint32_t seed) {
+  geometric::GeometricProblem gp;
+  gp.start = start;
+  gp.goal = goal;
+  gp.region = &region;
+  gp.validity = validity;
+  gp.radius = s.robot_radius;
+  gp.planner = s.planner;
+  gp.time_budget = budget;
+  gp.iterations = s.iterations;
+  gp.seed = seed;
+  gp.motion_resolution = s.motion_resolution;
+  gp.stop_when_straight = s.stop_when_straight;
+  return gp;
 }
 
 }  // namespace snav::snav

@@ -8,7 +8,9 @@ namespace snav::snav {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 PlannerSettings validated(const PlannerSettings& s) {
   s.validate();
@@ -18,32 +20,27 @@ PlannerSettings validated(const PlannerSettings& s) {
 
 const char* to_string(PlanStatus s) {
   switch (s) {
-    case PlanStatus::Success: return "Success";
-    case PlanStatus::NoRoute: return "NoRoute";
-    case PlanStatus::PlanFailed: return "PlanFailed";
+    case PlanStatus::Success:
+      return "Success";
+    case PlanStatus::NoRoute:
+      return "NoRoute";
+    case PlanStatus::PlanFailed:
+      return "PlanFailed";
   }
   return "?";
 }
 
 SnavPlanner::SnavPlanner(const map::GlobalMap& map, const PlannerSettings& settings)
-    : map_(map), settings_(validated(settings)), graph_(map, settings.semantic), solver_(map, settings_) {}
+    : map_(map),
+      settings_(validated(settings)),
+      graph_(map, settings.semantic),
+      solver_(map, settings_) {}
 
 geometric::GeometricResult SnavPlanner::solve_whole(const map::Point& start, const map::Point& goal,
                                                     const geometric::PlanningRegion& region,
                                                     geometric::Validity validity) const {
-  geometric::GeometricProblem gp;
-  gp.start = start;
-  gp.goal = goal;
-  gp.region = &region;
-  gp.validity = validity;
-  gp.radius = settings_.robot_radius;
-  gp.planner = settings_.planner;
-  gp.time_budget = settings_.time_budget;
-  gp.iterations = settings_.iterations;
-  gp.seed = settings_.seed;
-  gp.motion_resolution = settings_.motion_resolution;
-  gp.stop_when_straight = settings_.stop_when_straight;
-  return geometric::solve(map_, gp);
+  return geometric::solve(map_, geometric_problem(settings_, start, goal, region, validity,
+                                                  settings_.time_budget, settings_.seed));
 }
 
 Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint& goal) {
@@ -65,16 +62,17 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
   const double keep = settings_.robot_radius + 0.1;
   const geometric::PlanningRegion whole = geometric::PlanningRegion::from_box(map_.bounds());
   const geometric::PlanningRegion f_r =
-      plan.route.found() ? geometric::PlanningRegion::from_map(map_, plan.route.rooms, plan.route.doorways, keep,
-                                                               graph_.blocked_doorways())
-                         : whole;
+      plan.route.found()
+          ? geometric::PlanningRegion::from_map(map_, plan.route.rooms, plan.route.doorways, keep,
+                                                graph_.blocked_doorways())
+          : whole;
   const geometric::Validity validity =
       settings_.mode == Mode::Irrt ? geometric::Validity::Sdf : geometric::Validity::Region;
   const geometric::PlanningRegion& region = settings_.mode == Mode::Irrt ? whole : f_r;
 
   if (settings_.mode == Mode::Sps) {
-    plan.subproblems = solver_.solve(split_route(plan.route, map_, start.point, goal.point), settings_.time_budget,
-                                     graph_.blocked_doorways());
+    plan.subproblems = solver_.solve(split_route(plan.route, map_, start.point, goal.point),
+                                     settings_.time_budget, graph_.blocked_doorways());
   } else {
     SubproblemResult one;
     one.problem = {start.point, goal.point, 0, plan.route.doorways};
@@ -89,7 +87,8 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
     (s.reused ? plan.reused_subproblems : plan.solved_subproblems) += 1;
     all = all && s.result.solved;
     for (const map::Point& p : s.result.path)
-      if (plan.raw_path.empty() || !boost::geometry::equals(plan.raw_path.back(), p)) plan.raw_path.push_back(p);
+      if (plan.raw_path.empty() || !boost::geometry::equals(plan.raw_path.back(), p))
+        plan.raw_path.push_back(p);
   }
   if (!all) {
     plan.status = PlanStatus::PlanFailed;
@@ -100,8 +99,9 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
   plan.raw_length = geometric::path_length(plan.raw_path);
   const auto t2 = Clock::now();
   plan.path = settings_.shorten
-                  ? geometric::shorten_path(map_, plan.raw_path, region, validity, settings_.robot_radius,
-                                            settings_.motion_resolution, settings_.shorten_rounds, settings_.seed)
+                  ? geometric::shorten_path(map_, plan.raw_path, region, validity,
+                                            settings_.robot_radius, settings_.motion_resolution,
+                                            settings_.shorten_rounds, settings_.seed)
                   : plan.raw_path;
   plan.shorten_seconds = since(t2);
   plan.length = geometric::path_length(plan.path);

@@ -29,7 +29,8 @@ class SnavPlanner {
 
  private:
   geometric::GeometricResult solve_whole(const map::Point& start, const map::Point& goal,
-                                         const geometric::PlanningRegion& region, geometric::Validity validity) const;
+                                         const geometric::PlanningRegion& region,
+                                         geometric::Validity validity) const;
 
   const map::GlobalMap& map_;
   PlannerSettings settings_;

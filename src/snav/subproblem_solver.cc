@@ -33,7 +33,8 @@ std::vector<Subproblem> split_route(const semantic::Route& route, const map::Glo
 SubproblemSolver::SubproblemSolver(const map::GlobalMap& map, const PlannerSettings& settings)
     : map_(map), settings_(settings) {}
 
-SubproblemSolver::Key SubproblemSolver::key_of(const Subproblem& p, const std::set<sgraph::Id>& blocked) const {
+SubproblemSolver::Key SubproblemSolver::key_of(const Subproblem& p,
+                                               const std::set<sgraph::Id>& blocked) const {
   // A blocked doorway of the room changes its walls: the subproblem is a new one.
   std::vector<sgraph::Id> shut;
   for (sgraph::Id d : blocked) {
@@ -43,26 +44,17 @@ SubproblemSolver::Key SubproblemSolver::key_of(const Subproblem& p, const std::s
   return {p.room, p.start.x(), p.start.y(), p.goal.x(), p.goal.y(), shut};
 }
 
-geometric::GeometricResult SubproblemSolver::solve_one(const Subproblem& p, double budget, std::uint32_t seed,
+geometric::GeometricResult SubproblemSolver::solve_one(const Subproblem& p, double budget,
+                                                       std::uint32_t seed,
                                                        const std::set<sgraph::Id>& blocked) const {
   const geometric::PlanningRegion region = geometric::PlanningRegion::from_map(
       map_, {p.room}, p.doorways, settings_.robot_radius + 0.1, blocked);
-  geometric::GeometricProblem gp;
-  gp.start = p.start;
-  gp.goal = p.goal;
-  gp.region = &region;
-  gp.validity = geometric::Validity::Region;
-  gp.radius = settings_.robot_radius;
-  gp.planner = settings_.planner;
-  gp.time_budget = budget;
-  gp.iterations = settings_.iterations;
-  gp.seed = seed;
-  gp.motion_resolution = settings_.motion_resolution;
-  gp.stop_when_straight = settings_.stop_when_straight;
-  return geometric::solve(map_, gp);
+  return geometric::solve(map_, geometric_problem(settings_, p.start, p.goal, region,
+                                                  geometric::Validity::Region, budget, seed));
 }
 
-std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subproblem>& problems, double budget,
+std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subproblem>& problems,
+                                                      double budget,
                                                       const std::set<sgraph::Id>& blocked) {
   std::vector<SubproblemResult> out(problems.size());
   std::vector<std::size_t> todo;
@@ -79,9 +71,10 @@ std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subprobl
   // Seeds follow the subproblem, not its position in the route, so a re-solved plan is
   // reproducible whatever was reused.
   auto seed_of = [&](const Subproblem& p) {
-    return static_cast<std::uint32_t>(settings_.seed * 2654435761u + static_cast<std::uint32_t>(p.room) * 40503u +
-                                      static_cast<std::uint32_t>(std::llround(p.start.x() * 1000) * 31 +
-                                                                 std::llround(p.goal.y() * 1000)));
+    return static_cast<std::uint32_t>(
+        settings_.seed * 2654435761u + static_cast<std::uint32_t>(p.room) * 40503u +
+        static_cast<std::uint32_t>(std::llround(p.start.x() * 1000) * 31 +
+                                   std::llround(p.goal.y() * 1000)));
   };
   if (!todo.empty()) {
     if (settings_.schedule == Schedule::Sequential) {
@@ -92,15 +85,18 @@ std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subprobl
         const std::size_t k = todo[i];
         double each = budget / static_cast<double>(problems.size());
         if (settings_.carry_budget) {
-          const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const double spent =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           const double reused_share = budget / problems.size() * (problems.size() - todo.size());
-          each = std::max(1e-4, (budget - reused_share - spent) / static_cast<double>(todo.size() - i));
+          each = std::max(1e-4,
+                          (budget - reused_share - spent) / static_cast<double>(todo.size() - i));
         }
         out[k].result = solve_one(problems[k], each, seed_of(problems[k]), blocked);
       }
     } else {
       const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-      const std::size_t workers = std::min<std::size_t>(settings_.threads > 0 ? settings_.threads : hw, todo.size());
+      const std::size_t workers =
+          std::min<std::size_t>(settings_.threads > 0 ? settings_.threads : hw, todo.size());
       // Each worker runs ceil(n / workers) subproblems one after another within the wall budget.
       const double each = budget / std::ceil(double(todo.size()) / double(workers));
       std::atomic<std::size_t> next{0};

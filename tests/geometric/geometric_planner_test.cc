@@ -9,12 +9,15 @@
 namespace snav::geometric {
 namespace {
 
-map::GlobalMap two_rooms() { return map::GlobalMap::build(sgraph::parse_scene(test::two_room_scene(), "t.yaml").scene); }
+map::GlobalMap two_rooms() {
+  return map::GlobalMap::build(sgraph::parse_scene(test::two_room_scene(), "t.yaml").scene);
+}
 
 GeometricProblem problem(const PlanningRegion& r, Validity v) {
   GeometricProblem p;
   p.start = map::Point(1.0, 1.0);
-  p.goal = map::Point(7.0, 0.5);  // the straight line hits the wall: the path must bend through the door
+  p.goal =
+      map::Point(7.0, 0.5);  // the straight line hits the wall: the path must bend through the door
   p.region = &r;
   p.validity = v;
   p.iterations = 3000;
@@ -26,7 +29,8 @@ TEST(GeometricPlanner, SolvesThroughTheDoorwayInBothValidities) {
   const map::GlobalMap m = two_rooms();
   const PlanningRegion f_r = PlanningRegion::from_map(m, {1, 2}, {100}, 0.5);
   const PlanningRegion box = PlanningRegion::from_box(m.bounds());
-  for (const auto& [region, validity] : {std::pair{&f_r, Validity::Region}, std::pair{&box, Validity::Sdf}}) {
+  for (const auto& [region, validity] :
+       {std::pair{&f_r, Validity::Region}, std::pair{&box, Validity::Sdf}}) {
     const GeometricResult r = solve(m, problem(*region, validity));
     ASSERT_TRUE(r.solved);
     EXPECT_GT(r.samples, 100);

@@ -10,7 +10,9 @@
 namespace snav::geometric {
 namespace {
 
-map::GlobalMap two_rooms() { return map::GlobalMap::build(sgraph::parse_scene(test::two_room_scene(), "t.yaml").scene); }
+map::GlobalMap two_rooms() {
+  return map::GlobalMap::build(sgraph::parse_scene(test::two_room_scene(), "t.yaml").scene);
+}
 
 TEST(PlanningRegion, ExactClearanceInRoomsAndPassage) {
   const map::GlobalMap m = two_rooms();
@@ -20,8 +22,8 @@ TEST(PlanningRegion, ExactClearanceInRoomsAndPassage) {
   EXPECT_NEAR(r.clearance(map::Point(0.2, 1.5)), 0.2, 1e-12);
   EXPECT_NEAR(r.clearance(map::Point(4.1, 1.5)), 0.45, 1e-12);  // passage centre: the jambs
   EXPECT_NEAR(r.clearance(map::Point(3.9, 1.5)), std::hypot(0.1, 0.45), 1e-9);  // the jamb corners
-  EXPECT_NEAR(r.clearance(map::Point(3.9, 0.5)), 0.1, 1e-12);   // beside the opening: the wall
-  EXPECT_LT(r.clearance(map::Point(4.1, 0.5)), 0);              // in the wall
+  EXPECT_NEAR(r.clearance(map::Point(3.9, 0.5)), 0.1, 1e-12);  // beside the opening: the wall
+  EXPECT_LT(r.clearance(map::Point(4.1, 0.5)), 0);             // in the wall
   EXPECT_NEAR(r.area(), 12 + 11.4 + 0.9 * 0.24, 1e-9);
 }
 

@@ -13,7 +13,8 @@ namespace {
 
 map::Polygon rect(double x0, double y0, double x1, double y1) {
   map::Polygon p;
-  for (map::Point q : {map::Point(x0, y0), map::Point(x0, y1), map::Point(x1, y1), map::Point(x1, y0), map::Point(x0, y0)})
+  for (map::Point q : {map::Point(x0, y0), map::Point(x0, y1), map::Point(x1, y1),
+                       map::Point(x1, y0), map::Point(x0, y0)})
     boost::geometry::append(p.outer(), q);
   return p;
 }
@@ -56,7 +57,8 @@ TEST(VisibilityGraph, AroundAnLShapedCornerByHand) {
 }
 
 TEST(VisibilityGraph, NoPathThroughAGapNarrowerThanTheRobot) {
-  const map::GlobalMap m = map::GlobalMap::build(sgraph::parse_scene(test::two_room_scene(), "t.yaml").scene);
+  const map::GlobalMap m =
+      map::GlobalMap::build(sgraph::parse_scene(test::two_room_scene(), "t.yaml").scene);
   const VisibilityGraph fits(m.free_space(), 0.2);
   const auto len = fits.shortest(map::Point(1, 1), map::Point(7, 1));
   ASSERT_TRUE(len);
@@ -66,10 +68,12 @@ TEST(VisibilityGraph, NoPathThroughAGapNarrowerThanTheRobot) {
 }
 
 TEST(VisibilityGraph, OptimalPathIsValid) {
-  const map::GlobalMap m = map::GlobalMap::build(sgraph::parse_scene(test::two_room_scene(), "t.yaml").scene);
+  const map::GlobalMap m =
+      map::GlobalMap::build(sgraph::parse_scene(test::two_room_scene(), "t.yaml").scene);
   const VisibilityGraph vg(m.free_space(), 0.2);
   std::vector<map::Point> path;
-  ASSERT_TRUE(vg.shortest(map::Point(1, 0.5), map::Point(7, 0.5), &path));  // must bend through the door
+  ASSERT_TRUE(
+      vg.shortest(map::Point(1, 0.5), map::Point(7, 0.5), &path));  // must bend through the door
   EXPECT_GE(path.size(), 3u);
   EXPECT_TRUE(path_is_valid(m, path, 0.2 - 1e-3));
 }

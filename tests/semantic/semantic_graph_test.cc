@@ -19,8 +19,9 @@ map::GlobalMap ring() {
       {rect_room_yaml(1, 0, 4, 0, 3, "kitchen"), rect_room_yaml(2, 4.2, 8, 0, 3, "lobby"),
        rect_room_yaml(3, 4.2, 8, 3.2, 6, "office"), rect_room_yaml(4, 0, 4, 3.2, 6, "lab"),
        rect_room_yaml(5, 8.2, 10, 3.2, 6, "store")},
-      {doorway_yaml(12, 1, 2, 4.1, 1.5), doorway_yaml(23, 2, 3, 6.0, 3.1), doorway_yaml(34, 3, 4, 4.1, 4.5),
-       doorway_yaml(41, 4, 1, 2.0, 3.1), doorway_yaml(35, 3, 5, 8.1, 4.5)});
+      {doorway_yaml(12, 1, 2, 4.1, 1.5), doorway_yaml(23, 2, 3, 6.0, 3.1),
+       doorway_yaml(34, 3, 4, 4.1, 4.5), doorway_yaml(41, 4, 1, 2.0, 3.1),
+       doorway_yaml(35, 3, 5, 8.1, 4.5)});
   return map::GlobalMap::build(sgraph::parse_scene(yaml, "ring.yaml").scene);
 }
 
@@ -48,8 +49,10 @@ TEST(SemanticGraph, AStarOverRoomCentresFindsTheCheapestRouteAndFR) {
   EXPECT_EQ(r.rooms.back(), 3);
   EXPECT_EQ(r.doorways.size(), 2u);
   // Both ways round the ring: 1-12-2-23-3 or 1-41-4-34-3; the costs decide.
-  const double via2 = g.edge_cost(1, 12) + g.edge_cost(2, 12) + g.edge_cost(2, 23) + g.edge_cost(3, 23);
-  const double via4 = g.edge_cost(1, 41) + g.edge_cost(4, 41) + g.edge_cost(4, 34) + g.edge_cost(3, 34);
+  const double via2 =
+      g.edge_cost(1, 12) + g.edge_cost(2, 12) + g.edge_cost(2, 23) + g.edge_cost(3, 23);
+  const double via4 =
+      g.edge_cost(1, 41) + g.edge_cost(4, 41) + g.edge_cost(4, 34) + g.edge_cost(3, 34);
   EXPECT_NEAR(r.cost, std::min(via2, via4), 1e-9);
 }
 

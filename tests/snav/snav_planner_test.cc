@@ -13,8 +13,8 @@ namespace snav::snav {
 namespace {
 
 const map::GlobalMap& paper() {
-  static const map::GlobalMap m =
-      map::GlobalMap::build(sgraph::load_scene(test::source_dir() + "/scenes/snav_paper.yaml").scene);
+  static const map::GlobalMap m = map::GlobalMap::build(
+      sgraph::load_scene(test::source_dir() + "/scenes/snav_paper.yaml").scene);
   return m;
 }
 
@@ -66,12 +66,14 @@ TEST_P(EveryMode, PathIsValidAndNeverShorterThanTheOptimum) {
 
 TEST_P(EveryMode, SameSeedSamePath) {
   const map::GlobalMap& m = paper();
-  const auto from = semantic::resolve_endpoint("lab", m), to = semantic::resolve_endpoint("office", m);
+  const auto from = semantic::resolve_endpoint("lab", m),
+             to = semantic::resolve_endpoint("office", m);
   const Plan a = SnavPlanner(m, reproducible(GetParam())).plan(from, to);
   const Plan b = SnavPlanner(m, reproducible(GetParam())).plan(from, to);
   ASSERT_EQ(a.status, PlanStatus::Success);
   ASSERT_EQ(a.path.size(), b.path.size());
-  for (std::size_t k = 0; k < a.path.size(); ++k) EXPECT_TRUE(boost::geometry::equals(a.path[k], b.path[k]));
+  for (std::size_t k = 0; k < a.path.size(); ++k)
+    EXPECT_TRUE(boost::geometry::equals(a.path[k], b.path[k]));
   EXPECT_EQ(a.samples, b.samples);
 }
 
@@ -81,7 +83,8 @@ INSTANTIATE_TEST_SUITE_P(Modes, EveryMode, ::testing::Values(Mode::Irrt, Mode::S
 TEST(SnavPlanner, BlockedDoorwayResolvesOnlyChangedSubproblems) {
   const map::GlobalMap& m = paper();
   SnavPlanner planner(m, reproducible(Mode::Sps));
-  const auto from = semantic::resolve_endpoint("lab", m), to = semantic::resolve_endpoint("lounge", m);
+  const auto from = semantic::resolve_endpoint("lab", m),
+             to = semantic::resolve_endpoint("lounge", m);
   const Plan first = planner.plan(from, to);
   ASSERT_EQ(first.status, PlanStatus::Success);
   EXPECT_EQ(first.reused_subproblems, 0);
@@ -100,7 +103,8 @@ TEST(SnavPlanner, NoRouteWhenTheGoalIsCutOff) {
   const map::GlobalMap& m = paper();
   SnavPlanner planner(m, reproducible(Mode::Sps));
   planner.block_doorway(109);  // the lounge's only doorway
-  const Plan p = planner.plan(semantic::resolve_endpoint("kitchen", m), semantic::resolve_endpoint("lounge", m));
+  const Plan p = planner.plan(semantic::resolve_endpoint("kitchen", m),
+                              semantic::resolve_endpoint("lounge", m));
   EXPECT_EQ(p.status, PlanStatus::NoRoute);
   EXPECT_TRUE(p.path.empty());
 }
@@ -111,7 +115,8 @@ TEST(SnavPlanner, ParallelScheduleSolvesToo) {
   s.schedule = Schedule::Parallel;
   s.time_budget = 0.1;
   SnavPlanner planner(m, s);
-  const Plan p = planner.plan(semantic::resolve_endpoint("kitchen", m), semantic::resolve_endpoint("lounge", m));
+  const Plan p = planner.plan(semantic::resolve_endpoint("kitchen", m),
+                              semantic::resolve_endpoint("lounge", m));
   ASSERT_EQ(p.status, PlanStatus::Success);
   EXPECT_TRUE(geometric::path_is_valid(m, p.path, 0.2 - 1e-3));
 }
