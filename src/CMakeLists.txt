@@ -64,3 +64,17 @@ add_library(snav_eval
   eval/bench_report.cc
 )
 target_link_libraries(snav_eval PUBLIC snav_planner nlohmann_json::nlohmann_json PRIVATE snav_warnings)
+
+find_package(mujoco REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(urdfdom REQUIRED)
+add_library(snav_sim
+  sim/urdf_importer.cc
+  sim/mjcf_builder.cc
+  sim/mujoco_world.cc
+  sim/regulation_functions.cc
+  sim/path_tracker.cc
+  sim/rollout.cc
+)
+target_include_directories(snav_sim SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(snav_sim PUBLIC snav_geometric mujoco::mujoco ${urdfdom_LIBRARIES} PRIVATE tinyxml2::tinyxml2 snav_warnings)

@@ -8,10 +8,13 @@ add_executable(snav
   plan_report.cc
   plan_command.cc
   bench_command.cc
+  scene_command.cc
+  run_report.cc
+  run_command.cc
   demo_command.cc
 )
 target_include_directories(snav PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(snav PRIVATE snav_eval nlohmann_json::nlohmann_json CLI11::CLI11 snav_warnings)
+target_link_libraries(snav PRIVATE snav_eval snav_sim nlohmann_json::nlohmann_json CLI11::CLI11 snav_warnings)
 if(TARGET snav_render)
   target_sources(snav PRIVATE gl_info_command.cc)
   target_link_libraries(snav PRIVATE snav_render)

@@ -9,10 +9,13 @@
 #include "cli/exit_codes.h"
 #include "cli/map_command.h"
 #include "cli/plan_command.h"
+#include "cli/run_command.h"
+#include "cli/scene_command.h"
 #ifdef SNAV_WITH_RENDER
 #include "cli/gl_info_command.h"
 #endif
 #include "sgraph/scene_error.h"
+#include "sim/mujoco_world.h"
 
 int main(int argc, char** argv) {
   using namespace snav::cli;
@@ -23,6 +26,8 @@ int main(int argc, char** argv) {
   add_map_command(app, run);
   add_plan_command(app, run);
   add_bench_command(app, run);
+  add_scene_command(app, run);
+  add_run_command(app, run);
   add_demo_command(app, run);
 #ifdef SNAV_WITH_RENDER
   add_gl_info_command(app, run);
@@ -35,6 +40,9 @@ int main(int argc, char** argv) {
   }
   try {
     return run ? run() : kExitBadInput;
+  } catch (const snav::sim::SimError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitFailure;
   } catch (const snav::sgraph::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

@@ -1,0 +1,274 @@
+#include "sim/mjcf_builder.h"
+
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace snav::sim {
+namespace {
+
+namespace bg = boost::geometry;
+using tinyxml2::XMLElement;
+
+std::string nums(std::initializer_list<double> v) {
+  std::string s;
+  char b[32];
+  for (double x : v) {
+    std::snprintf(b, sizeof b, "%.9g", x);
+    s += (s.empty() ? "" : " ") + std::string(b);
+  }
+  return s;
+}
+
+std::string quat_str(const std::array<double, 4>& q) { return nums({q[0], q[1], q[2], q[3]}); }
+std::string yaw_quat(double yaw) { return nums({std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)}); }
+
+std::array<double, 6> rotated_inertia(const std::array<double, 6>& in, const std::array<double, 4>& q) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  const double R[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                          {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                          {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+  const double I[3][3] = {{in[0], in[3], in[4]}, {in[3], in[1], in[5]}, {in[4], in[5], in[2]}};
+  double out[3][3] = {};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) out[i][j] += R[i][k] * I[k][l] * R[j][l];
+  return {out[0][0], out[1][1], out[2][2], out[0][1], out[0][2], out[1][2]};
+}
+
+XMLElement* child(XMLElement* parent, const char* tag) { return parent->InsertNewChildElement(tag); }
+
+// The collision classes: the floor and walls (1/1) touch the robot (1/3); doors (2/2)
+// touch the robot but not the floor, so an open door can wait below it.
+void set_class(XMLElement* g, int contype, int conaffinity) {
+  g->SetAttribute("contype", contype);
+  g->SetAttribute("conaffinity", conaffinity);
+}
+
+void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& place, const SceneSettings& s) {
+  const RobotModel& r = *place.robot;
+  std::vector<XMLElement*> elems(r.bodies.size());
+  for (std::size_t k = 0; k < r.bodies.size(); ++k) {
+    const RobotBody& b = r.bodies[k];
+    XMLElement* parent = b.parent < 0 ? world : elems[b.parent];
+    XMLElement* body = child(parent, "body");
+    elems[k] = body;
+    body->SetAttribute("name", ("robot_" + b.link).c_str());
+    if (b.parent < 0) {
+      // The axle centre on the floor at (x, y): the root sits radius - axle height above it.
+      const double c = std::cos(place.yaw), sn = std::sin(place.yaw);
+      const double z = r.drive.wheel_radius - r.drive.axle_z + 0.001;
+      body->SetAttribute("pos", nums({place.x - c * r.drive.axle_x, place.y - sn * r.drive.axle_x, z}).c_str());
+      body->SetAttribute("quat", yaw_quat(place.yaw).c_str());
+      child(body, "freejoint")->SetAttribute("name", "robot_root");
+    } else {
+      body->SetAttribute("pos", nums({b.origin.pos[0], b.origin.pos[1], b.origin.pos[2]}).c_str());
+      body->SetAttribute("quat", quat_str(b.origin.quat).c_str());
+    }
+    if (!b.joint.empty()) {
+      XMLElement* j = child(body, "joint");
+      j->SetAttribute("name", b.joint.c_str());
+      j->SetAttribute("type", "hinge");
+      j->SetAttribute("axis", nums({b.axis[0], b.axis[1], b.axis[2]}).c_str());
+      j->SetAttribute("damping", "0.001");
+    }
+    if (b.mass > 0) {
+      XMLElement* in = child(body, "inertial");
+      in->SetAttribute("pos", nums({b.inertial_origin.pos[0], b.inertial_origin.pos[1], b.inertial_origin.pos[2]}).c_str());
+      in->SetAttribute("mass", nums({b.mass}).c_str());
+      // MJCF's fullinertia is in the body frame: rotate the URDF's tensor, R I R^T.
+      const auto I = rotated_inertia(b.inertia, b.inertial_origin.quat);
+      in->SetAttribute("fullinertia", nums({I[0], I[1], I[2], I[3], I[4], I[5]}).c_str());
+    }
+    for (const RobotGeom& g : b.geoms) {
+      XMLElement* e = child(body, "geom");
+      e->SetAttribute("name", ("robot_" + g.name).c_str());
+      e->SetAttribute("pos", nums({g.origin.pos[0], g.origin.pos[1], g.origin.pos[2]}).c_str());
+      e->SetAttribute("quat", quat_str(g.origin.quat).c_str());
+      switch (g.shape) {
+        case GeomShape::Box:
+          e->SetAttribute("type", "box");
+          e->SetAttribute("size", nums({g.size[0] / 2, g.size[1] / 2, g.size[2] / 2}).c_str());
+          break;
+        case GeomShape::Cylinder:
+          e->SetAttribute("type", "cylinder");
+          e->SetAttribute("size", nums({g.size[0], g.size[1] / 2}).c_str());
+          break;
+        case GeomShape::Sphere:
+          e->SetAttribute("type", "sphere");
+          e->SetAttribute("size", nums({g.size[0]}).c_str());
+          break;
+      }
+      e->SetAttribute("material", g.wheel ? "wheel" : "robot");
+      e->SetAttribute("friction", nums({g.wheel ? s.wheel_friction : s.body_friction, 0.005, 0.0001}).c_str());
+      e->SetAttribute("mass", "0");  // inertia comes from the URDF's inertials
+      set_class(e, 1, 3);
+    }
+  }
+  const double torque = r.drive.max_torque > 0 ? r.drive.max_torque : s.wheel_torque;
+  const double speed = r.drive.max_wheel_speed > 0 ? r.drive.max_wheel_speed : s.wheel_speed;
+  for (const auto& [name, joint] : {std::pair{"wheel_left", r.drive.left_joint}, std::pair{"wheel_right", r.drive.right_joint}}) {
+    XMLElement* a = child(actuators, "velocity");
+    a->SetAttribute("name", name);
+    a->SetAttribute("joint", joint.c_str());
+    a->SetAttribute("kv", nums({s.wheel_kv}).c_str());
+    a->SetAttribute("ctrllimited", "true");
+    a->SetAttribute("ctrlrange", nums({-speed, speed}).c_str());
+    a->SetAttribute("forcelimited", "true");
+    a->SetAttribute("forcerange", nums({-torque, torque}).c_str());
+  }
+}
+
+}  // namespace
+
+void SceneSettings::validate() const {
+  auto need = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("scene setting ") + what);
+  };
+  need(std::isfinite(wall_height) && wall_height > 0.1 && wall_height < 100, "wall_height must be in (0.1, 100) m");
+  need(std::isfinite(wall_thickness) && wall_thickness > 0.001 && wall_thickness < 5, "wall_thickness must be in (0.001, 5) m");
+  need(std::isfinite(timestep) && timestep >= 1e-5 && timestep <= 0.05, "timestep must be in [1e-5, 0.05] s");
+  need(std::isfinite(wheel_kv) && wheel_kv > 0, "wheel_kv must be > 0");
+  need(std::isfinite(wheel_torque) && wheel_torque > 0, "wheel_torque must be > 0");
+  need(std::isfinite(wheel_speed) && wheel_speed > 0, "wheel_speed must be > 0");
+  need(std::isfinite(wheel_friction) && wheel_friction > 0, "wheel_friction must be > 0");
+  need(std::isfinite(body_friction) && body_friction >= 0, "body_friction must be >= 0");
+}
+
+double door_open_z(const SceneSettings& s) { return -0.5 * s.wall_height - 1.0; }
+
+std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s, const std::optional<RobotPlacement>& robot) {
+  s.validate();
+  tinyxml2::XMLDocument doc;
+  XMLElement* root = doc.NewElement("mujoco");
+  doc.InsertFirstChild(root);
+  root->SetAttribute("model", "snav_scene");
+  XMLElement* compiler = child(root, "compiler");
+  compiler->SetAttribute("angle", "radian");
+  compiler->SetAttribute("boundmass", "0.001");
+  compiler->SetAttribute("boundinertia", "1e-6");
+  XMLElement* option = child(root, "option");
+  option->SetAttribute("timestep", nums({s.timestep}).c_str());
+  option->SetAttribute("integrator", "implicit");
+  XMLElement* size = child(root, "size");
+  size->SetAttribute("nconmax", "400");
+  size->SetAttribute("njmax", "1200");
+  XMLElement* visual = child(root, "visual");
+  XMLElement* global = child(visual, "global");
+  global->SetAttribute("offwidth", "1920");
+  global->SetAttribute("offheight", "1080");
+  XMLElement* asset = child(root, "asset");
+  XMLElement* tex = child(asset, "texture");
+  tex->SetAttribute("name", "grid");
+  tex->SetAttribute("type", "2d");
+  tex->SetAttribute("builtin", "checker");
+  tex->SetAttribute("rgb1", "0.82 0.82 0.80");
+  tex->SetAttribute("rgb2", "0.74 0.74 0.72");
+  tex->SetAttribute("width", "256");
+  tex->SetAttribute("height", "256");
+  auto material = [&](const char* name, const char* rgba, const char* texture = nullptr) {
+    XMLElement* e = child(asset, "material");
+    e->SetAttribute("name", name);
+    e->SetAttribute("rgba", rgba);
+    if (texture) {
+      e->SetAttribute("texture", texture);
+      e->SetAttribute("texrepeat", "8 8");
+    }
+  };
+  material("floor", "1 1 1 1", "grid");
+  material("wall", "0.55 0.58 0.62 1");
+  material("door", "0.85 0.15 0.12 1");
+  material("room", "0.35 0.65 0.40 0.25");
+  material("robot", "0.15 0.35 0.80 1");
+  material("wheel", "0.12 0.12 0.12 1");
+
+  XMLElement* world = child(root, "worldbody");
+  const map::Box& b = m.bounds();
+  const double cx = 0.5 * (b.min_corner().x() + b.max_corner().x()), cy = 0.5 * (b.min_corner().y() + b.max_corner().y());
+  const double hx = 0.5 * (b.max_corner().x() - b.min_corner().x()) + 2, hy = 0.5 * (b.max_corner().y() - b.min_corner().y()) + 2;
+  XMLElement* light = child(world, "light");
+  light->SetAttribute("name", "sun");
+  light->SetAttribute("directional", "true");
+  light->SetAttribute("pos", nums({cx, cy, 20}).c_str());
+  light->SetAttribute("dir", "0.2 0.3 -1");
+  light->SetAttribute("diffuse", "0.7 0.7 0.7");
+  XMLElement* floor = child(world, "geom");
+  floor->SetAttribute("name", "floor");
+  floor->SetAttribute("type", "plane");
+  floor->SetAttribute("pos", nums({cx, cy, 0}).c_str());
+  floor->SetAttribute("size", nums({hx, hy, 0.1}).c_str());
+  floor->SetAttribute("material", "floor");
+  floor->SetAttribute("friction", "1 0.005 0.0001");
+  set_class(floor, 1, 1);
+
+  for (const map::RoomContour& r : m.rooms()) {
+    XMLElement* g = child(world, "geom");
+    g->SetAttribute("name", ("room_" + std::to_string(r.id) + (r.name.empty() ? "" : "_" + r.name)).c_str());
+    g->SetAttribute("type", "box");
+    g->SetAttribute("pos", nums({r.center.x(), r.center.y(), 0.0005}).c_str());
+    // The room's box, tinted: a visual aid (the contour itself lies in the walls).
+    g->SetAttribute("size", nums({0.5 * (r.box.max_corner().x() - r.box.min_corner().x()),
+                                  0.5 * (r.box.max_corner().y() - r.box.min_corner().y()), 0.0005}).c_str());
+    g->SetAttribute("material", "room");
+    g->SetAttribute("group", 1);
+    set_class(g, 0, 0);
+  }
+
+  // Walls: the boundary of rooms joined by every doorway's passage (closed ones included, so
+  // each has an opening for its door body to fill).
+  map::MultiPolygon all;
+  auto add = [&all](const map::Polygon& p) {
+    map::MultiPolygon next;
+    bg::union_(all, p, next);
+    all = std::move(next);
+  };
+  for (const map::RoomContour& r : m.rooms()) add(r.polygon);
+  for (const map::DoorwayPassage& d : m.doorways()) add(d.polygon);
+  int k = 0;
+  const double t = s.wall_thickness;
+  for (const map::Segment& seg : map::boundary_segments(all)) {
+    const double dx = seg.second.x() - seg.first.x(), dy = seg.second.y() - seg.first.y();
+    const double len = std::hypot(dx, dy);
+    if (len < 1e-6) continue;
+    // Rings run with the free space on their right: the outside is on the left.
+    const double ox = -dy / len, oy = dx / len;
+    XMLElement* g = child(world, "geom");
+    g->SetAttribute("name", ("wall_" + std::to_string(k++)).c_str());
+    g->SetAttribute("type", "box");
+    g->SetAttribute("pos", nums({0.5 * (seg.first.x() + seg.second.x()) + ox * t / 2,
+                                 0.5 * (seg.first.y() + seg.second.y()) + oy * t / 2, s.wall_height / 2}).c_str());
+    g->SetAttribute("quat", yaw_quat(std::atan2(dy, dx)).c_str());
+    g->SetAttribute("size", nums({len / 2 + t / 2, t / 2, s.wall_height / 2}).c_str());
+    g->SetAttribute("material", "wall");
+    set_class(g, 1, 1);
+  }
+
+  for (const map::DoorwayPassage& d : m.doorways()) {
+    const double ax = d.jamb1b.x() - d.jamb1a.x(), ay = d.jamb1b.y() - d.jamb1a.y();
+    const double mx = 0.5 * (d.mouth1.x() + d.mouth2.x()), my = 0.5 * (d.mouth1.y() + d.mouth2.y());
+    XMLElement* body = child(world, "body");
+    const std::string name = "door_" + std::to_string(d.id);
+    body->SetAttribute("name", name.c_str());
+    body->SetAttribute("mocap", "true");
+    body->SetAttribute("pos", nums({mx, my, d.open ? door_open_z(s) : s.wall_height / 2}).c_str());
+    body->SetAttribute("quat", yaw_quat(std::atan2(ay, ax)).c_str());
+    XMLElement* g = child(body, "geom");
+    g->SetAttribute("name", name.c_str());
+    g->SetAttribute("type", "box");
+    g->SetAttribute("size", nums({d.width / 2, std::max(0.025, d.depth / 2), s.wall_height / 2}).c_str());
+    g->SetAttribute("material", "door");
+    set_class(g, 2, 2);
+  }
+
+  XMLElement* actuators = child(root, "actuator");
+  if (robot && robot->robot) add_robot(world, actuators, *robot, s);
+
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
+}  // namespace snav::sim

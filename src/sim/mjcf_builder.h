@@ -1,0 +1,43 @@
+// Extrudes the global map into an MJCF scene (MuJoCo 2.2.2 has no model-editing API, so
+// the scene is generated as text with tinyxml2 and loaded): a wall box along every edge of
+// the free space's boundary, outside it, with openings at the doorways; one mocap door
+// body per doorway that can fill its opening; floor, lights, materials; room names as geom
+// names; and, optionally, the robot from URDF with velocity actuators on its wheels.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "map/global_map.h"
+#include "sim/robot_model.h"
+
+namespace snav::sim {
+
+struct SceneSettings {
+  double wall_height = 2.5;     // metres (the scene file's wall_height)
+  double wall_thickness = 0.1;  // metres, outside the free space (half a typical 0.2 m wall)
+  double timestep = 0.002;      // seconds
+  double wheel_kv = 2.0;        // velocity actuator gain, N m s / rad
+  double wheel_torque = 1.5;    // N m, when the URDF gives no effort limit
+  double wheel_speed = 20.0;    // rad/s, when the URDF gives no velocity limit
+  double wheel_friction = 1.2;  // tangential friction of the wheels on the floor
+  double body_friction = 0.02;  // every other robot geom (casters slide)
+
+  void validate() const;  // throws std::invalid_argument
+};
+
+struct RobotPlacement {
+  const RobotModel* robot = nullptr;
+  double x = 0, y = 0, yaw = 0;  // axle centre on the floor, heading
+};
+
+/// Where an open door's body waits: below the floor, where nothing collides with it.
+double door_open_z(const SceneSettings& s);
+
+/// The MJCF document. Geom names: `floor`, `room_<id>_<name>` (floor tints, no collision),
+/// `wall_<k>`, `door_<id>` (body and geom), `robot_<link>_col<k>`; joint `robot_root`;
+/// actuators `wheel_left`, `wheel_right`.
+std::string build_mjcf(const map::GlobalMap& map, const SceneSettings& settings,
+                       const std::optional<RobotPlacement>& robot = std::nullopt);
+
+}  // namespace snav::sim

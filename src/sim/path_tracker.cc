@@ -1,0 +1,62 @@
+#include "sim/path_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace snav::sim {
+
+void TrackerSettings::validate() const {
+  auto need = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("tracker setting ") + what);
+  };
+  need(max_speed > 0 && max_speed < 10, "max_speed must be in (0, 10) m/s");
+  need(min_speed >= 0 && min_speed <= max_speed, "min_speed must be in [0, max_speed]");
+  need(max_turn_rate > 0, "max_turn_rate must be > 0");
+  need(max_accel > 0 && max_turn_accel > 0, "accelerations must be > 0");
+  need(lookahead > 0.01, "lookahead must be > 0.01 m");
+  need(min_turn_radius >= 0 && approach_distance >= 0, "radii and distances must be >= 0");
+  need(goal_tolerance > 0, "goal_tolerance must be > 0");
+  need(rotate_in_place > 0 && rotate_in_place <= M_PI, "rotate_in_place must be in (0, pi]");
+}
+
+PathTracker::PathTracker(std::vector<map::Point> path, const TrackerSettings& s) : path_(std::move(path)), s_(s) {
+  s_.validate();
+  if (path_.size() < 2) throw std::invalid_argument("path tracker: the path needs two points or more");
+}
+
+VelocityCommand PathTracker::update(const Pose2& pose, double dt) {
+  const map::Point here(pose.x, pose.y);
+  VelocityCommand cmd;
+  const double to_goal = boost::geometry::distance(here, path_.back());
+  if (to_goal < s_.goal_tolerance) {
+    v_ = rate_limit(v_, 0, s_.max_accel, dt);
+    w_ = rate_limit(w_, 0, s_.max_turn_accel, dt);
+    cmd.v = v_;
+    cmd.w = w_;
+    cmd.at_goal = true;
+    return cmd;
+  }
+  seg_ = nearest_segment(path_, here, seg_);
+  const map::Point target = lookahead_point(path_, here, seg_, s_.lookahead);
+  const double err = heading_error(pose, target);
+  double v = 0, w = 0;
+  if (std::abs(err) > s_.rotate_in_place) {
+    w = std::copysign(s_.max_turn_rate, err);  // turn on the spot first
+  } else {
+    const double k = pursuit_curvature(pose, target);
+    v = regulated_speed(s_.max_speed, k, s_.min_turn_radius, to_goal, s_.approach_distance, s_.min_speed);
+    w = v * k;
+    if (std::abs(w) > s_.max_turn_rate) {  // keep the curvature, slow down
+      v *= s_.max_turn_rate / std::abs(w);
+      w = std::copysign(s_.max_turn_rate, w);
+    }
+  }
+  v_ = rate_limit(v_, v, s_.max_accel, dt);
+  w_ = rate_limit(w_, w, s_.max_turn_accel, dt);
+  cmd.v = v_;
+  cmd.w = w_;
+  return cmd;
+}
+
+}  // namespace snav::sim

@@ -1,0 +1,45 @@
+// Regulated pure pursuit: turns a path into body velocities for a differential drive.
+#pragma once
+
+#include <vector>
+
+#include "sim/regulation_functions.h"
+
+namespace snav::sim {
+
+struct TrackerSettings {
+  double max_speed = 0.5;           // m/s
+  double min_speed = 0.05;          // m/s, the least speed while tracking (not at the goal)
+  double max_turn_rate = 2.0;       // rad/s
+  double max_accel = 1.0;           // m/s^2
+  double max_turn_accel = 4.0;      // rad/s^2
+  double lookahead = 0.4;           // m
+  double min_turn_radius = 0.5;     // m: slower below it
+  double approach_distance = 0.6;   // m: slow down this close to the goal
+  double goal_tolerance = 0.1;      // m
+  double rotate_in_place = 1.0;     // rad: turn on the spot when the heading error is larger
+
+  void validate() const;  // throws std::invalid_argument
+};
+
+struct VelocityCommand {
+  double v = 0, w = 0;
+  bool at_goal = false;
+};
+
+class PathTracker {
+ public:
+  PathTracker(std::vector<map::Point> path, const TrackerSettings& settings);
+
+  /// The command for the robot at `pose`, `dt` seconds after the last one.
+  VelocityCommand update(const Pose2& pose, double dt);
+  const std::vector<map::Point>& path() const { return path_; }
+
+ private:
+  std::vector<map::Point> path_;
+  TrackerSettings s_;
+  std::size_t seg_ = 0;
+  double v_ = 0, w_ = 0;
+};
+
+}  // namespace snav::sim

@@ -1,0 +1,92 @@
+#include "sim/regulation_functions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace snav::sim {
+
+namespace {
+double seg_distance2(const map::Point& a, const map::Point& b, const map::Point& p, double* t_out = nullptr) {
+  const double dx = b.x() - a.x(), dy = b.y() - a.y();
+  const double l2 = dx * dx + dy * dy;
+  const double t = l2 > 0 ? std::clamp(((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / l2, 0.0, 1.0) : 0.0;
+  if (t_out) *t_out = t;
+  const double ex = a.x() + t * dx - p.x(), ey = a.y() + t * dy - p.y();
+  return ex * ex + ey * ey;
+}
+}  // namespace
+
+std::size_t nearest_segment(const std::vector<map::Point>& path, const map::Point& p, std::size_t from) {
+  std::size_t best = std::min(from, path.size() >= 2 ? path.size() - 2 : 0);
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t k = best; k + 1 < path.size(); ++k) {
+    const double d = seg_distance2(path[k], path[k + 1], p);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  return best;
+}
+
+double cross_track_error(const std::vector<map::Point>& path, const map::Point& p) {
+  if (path.size() < 2) return path.empty() ? 0.0 : boost::geometry::distance(path.front(), p);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) best = std::min(best, seg_distance2(path[k], path[k + 1], p));
+  return std::sqrt(best);
+}
+
+map::Point lookahead_point(const std::vector<map::Point>& path, const map::Point& p, std::size_t seg,
+                           double lookahead) {
+  if (path.size() < 2) return path.empty() ? p : path.front();
+  double t = 0;
+  seg_distance2(path[seg], path[seg + 1], p, &t);
+  map::Point from(path[seg].x() + t * (path[seg + 1].x() - path[seg].x()),
+                  path[seg].y() + t * (path[seg + 1].y() - path[seg].y()));
+  double left = lookahead;
+  for (std::size_t k = seg; k + 1 < path.size(); ++k) {
+    const map::Point& to = path[k + 1];
+    const double len = boost::geometry::distance(from, to);
+    if (len >= left && len > 0) {
+      const double f = left / len;
+      return map::Point(from.x() + f * (to.x() - from.x()), from.y() + f * (to.y() - from.y()));
+    }
+    left -= len;
+    from = to;
+  }
+  return path.back();
+}
+
+double pursuit_curvature(const Pose2& pose, const map::Point& target) {
+  const double dx = target.x() - pose.x, dy = target.y() - pose.y;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  const double x = c * dx + s * dy, y = -s * dx + c * dy;
+  const double d2 = x * x + y * y;
+  return d2 > 1e-12 ? 2.0 * y / d2 : 0.0;
+}
+
+double heading_error(const Pose2& pose, const map::Point& target) {
+  const double e = std::atan2(target.y() - pose.y, target.x() - pose.x) - pose.yaw;
+  return std::atan2(std::sin(e), std::cos(e));
+}
+
+double regulated_speed(double v_max, double curvature, double min_radius, double distance_to_goal,
+                       double approach_distance, double v_min) {
+  double v = v_max;
+  const double k = std::abs(curvature);
+  if (k > 1e-9 && 1.0 / k < min_radius) v *= (1.0 / k) / min_radius;
+  if (distance_to_goal < approach_distance) v *= distance_to_goal / approach_distance;
+  return std::max(v, std::min(v_min, v_max));
+}
+
+double rate_limit(double current, double target, double max_rate, double dt) {
+  const double step = max_rate * dt;
+  return current + std::clamp(target - current, -step, step);
+}
+
+std::pair<double, double> wheel_speeds(double v, double w, double separation, double radius) {
+  return {(v - 0.5 * w * separation) / radius, (v + 0.5 * w * separation) / radius};
+}
+
+}  // namespace snav::sim

@@ -1,0 +1,183 @@
+#include "sim/rollout.h"
+
+#include <chrono>
+#include <cstring>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "geometric/geometric_planner.h"
+#include "sim/mujoco_world.h"
+
+namespace snav::sim {
+
+const char* to_string(RunStatus s) {
+  switch (s) {
+    case RunStatus::Success: return "Success";
+    case RunStatus::Collision: return "Collision";
+    case RunStatus::Timeout: return "Timeout";
+    case RunStatus::Stuck: return "Stuck";
+    case RunStatus::PlanFailed: return "PlanFailed";
+    case RunStatus::NoRoute: return "NoRoute";
+    case RunStatus::SimUnstable: return "SimUnstable";
+  }
+  return "?";
+}
+
+void RunSettings::validate() const {
+  auto need = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("run setting ") + what);
+  };
+  need(std::isfinite(max_time) && max_time > 0 && max_time <= 3600, "max_time must be in (0, 3600] s");
+  need(std::isfinite(control_rate) && control_rate >= 1 && control_rate <= 1000, "control_rate must be in [1, 1000] Hz");
+  need(stuck_time > 0 && stuck_distance > 0, "stuck_time and stuck_distance must be > 0");
+  need(wall_clock_limit > 0, "wall_clock_limit must be > 0 s");
+  tracker.validate();
+  scene.validate();
+}
+
+namespace {
+
+struct RobotIds {
+  int root_body = -1, qpos = -1, left = -1, right = -1;
+};
+
+Pose2 axle_pose(const mjData* d, const RobotIds& ids, const RobotModel& r) {
+  const double* q = d->qpos + ids.qpos;
+  const double w = q[3], x = q[4], y = q[5], z = q[6];
+  const double yaw = std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+  // The axle centre lies axle_x ahead of the root along the heading.
+  return {q[0] + std::cos(yaw) * r.drive.axle_x, q[1] + std::sin(yaw) * r.drive.axle_x, yaw};
+}
+
+bool is_obstacle(const char* name) {
+  return name && (std::strncmp(name, "wall_", 5) == 0 || std::strncmp(name, "door_", 5) == 0);
+}
+
+}  // namespace
+
+RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot, const std::vector<map::Point>& path,
+                     const RunSettings& s) {
+  s.validate();
+  if (path.size() < 2) throw std::invalid_argument("drive_path: the path needs two points or more");
+  RunResult out;
+  out.planned_length = geometric::path_length(path);
+  out.footprint_radius = robot.footprint_radius;
+  const double yaw0 = std::atan2(path[1].y() - path[0].y(), path[1].x() - path[0].x());
+  const std::string xml = build_mjcf(map, s.scene, RobotPlacement{&robot, path[0].x(), path[0].y(), yaw0});
+  std::shared_ptr<const mjModel> model(load_model_from_xml(xml).release(), ModelDeleter());
+  for (const std::string& w : take_mujoco_warnings()) {
+    out.status = RunStatus::SimUnstable;
+    out.message = "MuJoCo warned while compiling: " + w;
+    return out;
+  }
+  MujocoWorld world(model);
+  const mjModel* m = world.model();
+  mjData* d = world.data();
+  RobotIds ids;
+  ids.root_body = world.id(mjOBJ_BODY, "robot_" + robot.bodies.front().link);
+  ids.qpos = m->jnt_qposadr[world.id(mjOBJ_JOINT, "robot_root")];
+  ids.left = world.id(mjOBJ_ACTUATOR, "wheel_left");
+  ids.right = world.id(mjOBJ_ACTUATOR, "wheel_right");
+  if (ids.root_body < 0 || ids.left < 0 || ids.right < 0) throw SimError("the scene has no robot");
+
+  PathTracker tracker(path, s.tracker);
+  const int substeps = std::max(1, static_cast<int>(std::lround(1.0 / (s.control_rate * m->opt.timestep))));
+  const double dt = substeps * m->opt.timestep;
+  const auto wall0 = std::chrono::steady_clock::now();
+  // Contact pairs and when each last touched: a new contact counts once the pair has been
+  // apart for 0.25 s (MuJoCo's contacts flicker while two geoms graze).
+  std::map<std::pair<int, int>, double> last_touch;
+  double xte2 = 0;
+  long samples = 0;
+  Pose2 last = axle_pose(d, ids, robot), stuck_ref = last;
+  double stuck_since = 0;
+  out.min_clearance = map.sdf().distance(last.x, last.y);
+  out.status = RunStatus::Timeout;
+
+  auto check_contacts = [&] {
+    for (int c = 0; c < d->ncon; ++c) {
+      int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
+      const bool r1 = m->body_rootid[m->geom_bodyid[g1]] == ids.root_body;
+      const bool r2 = m->body_rootid[m->geom_bodyid[g2]] == ids.root_body;
+      if (r1 == r2) continue;
+      if (r2) std::swap(g1, g2);
+      const char* other = mj_id2name(m, mjOBJ_GEOM, g2);
+      if (!is_obstacle(other)) continue;
+      auto it = last_touch.find({g1, g2});
+      const bool fresh = it == last_touch.end() || d->time - it->second > 0.25;
+      last_touch[{g1, g2}] = d->time;
+      if (fresh) {
+        ++out.contacts;
+        if (out.contact_events.size() < 20)
+          out.contact_events.push_back({d->time, d->contact[c].pos[0], d->contact[c].pos[1],
+                                        mj_id2name(m, mjOBJ_GEOM, g1), other});
+      }
+    }
+  };
+
+  while (d->time < s.max_time) {
+    const Pose2 pose = axle_pose(d, ids, robot);
+    const VelocityCommand cmd = tracker.update(pose, dt);
+    if (cmd.at_goal && std::abs(cmd.v) < 1e-3 && std::abs(cmd.w) < 1e-3) {
+      out.status = RunStatus::Success;
+      out.time_to_goal = d->time;
+      break;
+    }
+    const auto [wl, wr] = wheel_speeds(cmd.v, cmd.w, robot.drive.separation, robot.drive.wheel_radius);
+    d->ctrl[ids.left] = wl;
+    d->ctrl[ids.right] = wr;
+    try {
+      for (int k = 0; k < substeps; ++k) {
+        world.step();
+        ++out.steps;
+        check_contacts();
+      }
+    } catch (const SimError& e) {
+      out.status = RunStatus::SimUnstable;
+      out.message = e.what();
+      break;
+    }
+    const std::vector<std::string> warnings = take_mujoco_warnings();
+    if (!warnings.empty()) {
+      out.status = RunStatus::SimUnstable;
+      out.message = "MuJoCo: " + warnings.front();
+      break;
+    }
+    const Pose2 now = axle_pose(d, ids, robot);
+    out.driven_length += std::hypot(now.x - last.x, now.y - last.y);
+    last = now;
+    out.trajectory.push_back(now);
+    const double e = cross_track_error(path, map::Point(now.x, now.y));
+    xte2 += e * e;
+    ++samples;
+    out.xte_max = std::max(out.xte_max, e);
+    out.min_clearance = std::min(out.min_clearance, map.sdf().distance(now.x, now.y));
+    if (std::hypot(now.x - stuck_ref.x, now.y - stuck_ref.y) > s.stuck_distance ||
+        std::abs(std::remainder(now.yaw - stuck_ref.yaw, 2 * M_PI)) > 0.2) {
+      stuck_ref = now;
+      stuck_since = d->time;
+    } else if (d->time - stuck_since > s.stuck_time) {
+      out.status = RunStatus::Stuck;
+      out.message = "no progress for " + std::to_string(s.stuck_time) + " s";
+      break;
+    }
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() > s.wall_clock_limit) {
+      out.status = RunStatus::Timeout;
+      out.message = "wall-clock limit reached";
+      break;
+    }
+  }
+  out.sim_time = d->time;
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  out.xte_rms = samples ? std::sqrt(xte2 / samples) : 0;
+  if (out.contacts > 0 && out.status != RunStatus::SimUnstable) {
+    out.status = RunStatus::Collision;
+    const ContactEvent& c = out.contact_events.front();
+    out.message = "robot geom " + c.robot_geom + " touched " + c.other_geom + " at t = " + std::to_string(c.time) + " s";
+  }
+  if (out.status == RunStatus::Timeout && out.message.empty()) out.message = "max_time reached";
+  return out;
+}
+
+}  // namespace snav::sim

@@ -1,0 +1,59 @@
+// One physics-in-the-loop run: the robot tracks a planned path in MuJoCo until it reaches
+// the goal, collides, times out, gets stuck, or the simulation goes unstable.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "map/global_map.h"
+#include "sim/mjcf_builder.h"
+#include "sim/path_tracker.h"
+#include "sim/robot_model.h"
+
+namespace snav::sim {
+
+enum class RunStatus { Success, Collision, Timeout, Stuck, PlanFailed, NoRoute, SimUnstable };
+const char* to_string(RunStatus s);
+
+struct RunSettings {
+  double max_time = 120;        // simulated seconds
+  double control_rate = 50;     // Hz
+  double stuck_time = 10;       // s without stuck_distance of progress ends the run as Stuck
+  double stuck_distance = 0.05; // m
+  double wall_clock_limit = 300;  // s of real time for the whole rollout
+  TrackerSettings tracker;
+  SceneSettings scene;
+
+  void validate() const;  // throws std::invalid_argument
+};
+
+struct ContactEvent {
+  double time = 0;
+  double x = 0, y = 0;
+  std::string robot_geom, other_geom;
+};
+
+struct RunResult {
+  RunStatus status = RunStatus::PlanFailed;
+  std::string message;
+  double time_to_goal = 0;   // simulated s (0 unless Success)
+  double sim_time = 0;
+  double planned_length = 0, driven_length = 0;
+  double xte_rms = 0, xte_max = 0;       // cross-track error to the planned path
+  double min_clearance = 0;              // min SDF distance at the axle centre, m
+  double footprint_radius = 0;           // the robot's, m (clearance above it means no contact)
+  int contacts = 0;                      // contact onsets with a wall or a door
+  std::vector<ContactEvent> contact_events;  // the first few
+  std::vector<Pose2> trajectory;         // at the control rate
+  double wall_seconds = 0;               // real time of the simulation loop
+  long steps = 0;
+  double real_time_factor() const { return wall_seconds > 0 ? sim_time / wall_seconds : 0; }
+};
+
+/// Builds the scene with the robot at the path's start, heading along its first segment,
+/// and drives it along `path`.
+RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot, const std::vector<map::Point>& path,
+                     const RunSettings& settings);
+
+}  // namespace snav::sim
