@@ -38,3 +38,6 @@ snav_add_test(geometric_tests
   LIBS snav_geometric LABELS unit)
 snav_add_test(semantic_tests SOURCES semantic/semantic_graph_test.cc LIBS snav_semantic LABELS unit)
 snav_add_test(snav_tests SOURCES snav/snav_planner_test.cc LIBS snav_planner LABELS unit)
+snav_add_test(sim_tests
+  SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/rollout_test.cc
+  LIBS snav_sim snav_planner LABELS sim)

@@ -12,7 +12,11 @@
 #include "geometric/visibility_graph.h"
 #include "map/map_svg.h"
 #include "semantic/endpoint.h"
+#include "sim/rollout.h"
+#include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
+
+#include <cstdio>
 
 namespace snav::cli {
 namespace {
@@ -51,7 +55,22 @@ int run_demo(const DemoArgs& a) {
   write_file_atomic(plan_path, plan_svg(lm.map, plan, best_path));
   std::cout << "plan drawn to " << plan_path
             << " (F_R tinted, subproblem goals, path in blue, optimum in green)\n";
-  return plan.status == snav::PlanStatus::Success ? kExitDone : kExitFailure;
+  if (plan.status != snav::PlanStatus::Success) return kExitFailure;
+
+  // Drive it: the project's diffbot in MuJoCo, planned with a margin beyond its footprint.
+  const sim::RobotModel robot = sim::import_urdf(std::string(kSourceDir) + "/models/diffbot.urdf");
+  settings.robot_radius = robot.footprint_radius + 0.08;
+  snav::SnavPlanner drive_planner(lm.map, settings);
+  const snav::Plan drive_plan = drive_planner.plan(from, to);
+  if (drive_plan.status != snav::PlanStatus::Success) return kExitFailure;
+  sim::RunSettings rs;
+  rs.scene.wall_height = lm.loaded.scene.wall_height;
+  const sim::RunResult run = sim::drive_path(lm.map, robot, drive_plan.path, rs);
+  std::printf("\ndrive (diffbot in MuJoCo, planned for radius %.2f m): %s, %.2f m in %.2f s simulated, "
+              "cross-track rms %.3f m, %d contact(s), %.0fx real time\n",
+              settings.robot_radius, sim::to_string(run.status), run.driven_length, run.sim_time, run.xte_rms,
+              run.contacts, run.real_time_factor());
+  return run.status == sim::RunStatus::Success ? kExitDone : kExitFailure;
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& r, const s
           {"cross_track_error_m", {{"rms", r.xte_rms}, {"max", r.xte_max}}},
           {"min_clearance_m", r.min_clearance},
           {"footprint_radius_m", r.footprint_radius},
+          {"max_sink_m", r.max_sink},
           {"contacts", r.contacts},
           {"contact_events", contacts},
           {"steps", r.steps},

@@ -91,6 +91,7 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot, const s
   double xte2 = 0;
   long samples = 0;
   Pose2 last = axle_pose(d, ids, robot), stuck_ref = last;
+  const double z0 = d->qpos[ids.qpos + 2];
   double stuck_since = 0;
   out.min_clearance = map.sdf().distance(last.x, last.y);
   out.status = RunStatus::Timeout;
@@ -145,6 +146,7 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot, const s
       break;
     }
     const Pose2 now = axle_pose(d, ids, robot);
+    out.max_sink = std::max(out.max_sink, z0 - d->qpos[ids.qpos + 2]);
     out.driven_length += std::hypot(now.x - last.x, now.y - last.y);
     last = now;
     out.trajectory.push_back(now);
@@ -153,8 +155,8 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot, const s
     ++samples;
     out.xte_max = std::max(out.xte_max, e);
     out.min_clearance = std::min(out.min_clearance, map.sdf().distance(now.x, now.y));
-    if (std::hypot(now.x - stuck_ref.x, now.y - stuck_ref.y) > s.stuck_distance ||
-        std::abs(std::remainder(now.yaw - stuck_ref.yaw, 2 * M_PI)) > 0.2) {
+    // Only translation counts as progress: a robot spinning on the spot is stuck too.
+    if (std::hypot(now.x - stuck_ref.x, now.y - stuck_ref.y) > s.stuck_distance) {
       stuck_ref = now;
       stuck_since = d->time;
     } else if (d->time - stuck_since > s.stuck_time) {

@@ -43,6 +43,7 @@ struct RunResult {
   double xte_rms = 0, xte_max = 0;       // cross-track error to the planned path
   double min_clearance = 0;              // min SDF distance at the axle centre, m
   double footprint_radius = 0;           // the robot's, m (clearance above it means no contact)
+  double max_sink = 0;                   // deepest the root went below its start height, m
   int contacts = 0;                      // contact onsets with a wall or a door
   std::vector<ContactEvent> contact_events;  // the first few
   std::vector<Pose2> trajectory;         // at the control rate

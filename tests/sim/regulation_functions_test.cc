@@ -1,0 +1,68 @@
+#include "sim/regulation_functions.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/path_tracker.h"
+
+namespace snav::sim {
+namespace {
+
+const std::vector<map::Point> kL = {map::Point(0, 0), map::Point(4, 0), map::Point(4, 3)};
+
+TEST(Regulation, CrossTrackAndNearestSegment) {
+  EXPECT_NEAR(cross_track_error(kL, map::Point(2, 0.5)), 0.5, 1e-12);
+  EXPECT_NEAR(cross_track_error(kL, map::Point(5, 2)), 1.0, 1e-12);
+  EXPECT_EQ(nearest_segment(kL, map::Point(2, 0.1), 0), 0u);
+  EXPECT_EQ(nearest_segment(kL, map::Point(4.1, 2), 0), 1u);
+  EXPECT_EQ(nearest_segment(kL, map::Point(2, 0.1), 1), 1u);  // progress never goes back
+}
+
+TEST(Regulation, LookaheadWalksAlongThePath) {
+  const map::Point a = lookahead_point(kL, map::Point(3, 0), 0, 0.5);
+  EXPECT_NEAR(a.x(), 3.5, 1e-12);
+  const map::Point b = lookahead_point(kL, map::Point(3.8, 0), 0, 0.5);  // round the corner
+  EXPECT_NEAR(b.x(), 4.0, 1e-12);
+  EXPECT_NEAR(b.y(), 0.3, 1e-12);
+  const map::Point c = lookahead_point(kL, map::Point(4, 2.9), 1, 1.0);  // clamped to the end
+  EXPECT_NEAR(c.y(), 3.0, 1e-12);
+}
+
+TEST(Regulation, PursuitCurvatureAndHeading) {
+  // A target 1 m ahead and 1 m left: the circle through both has radius 1.
+  EXPECT_NEAR(pursuit_curvature({0, 0, 0}, map::Point(1, 1)), 1.0, 1e-12);
+  EXPECT_NEAR(pursuit_curvature({0, 0, M_PI / 2}, map::Point(-1, 1)), 1.0, 1e-12);
+  EXPECT_NEAR(pursuit_curvature({0, 0, 0}, map::Point(2, 0)), 0.0, 1e-12);
+  EXPECT_NEAR(heading_error({0, 0, 0}, map::Point(-1, 0)), M_PI, 1e-12);
+  EXPECT_NEAR(heading_error({0, 0, 3.0}, map::Point(-1, -0.2)), std::atan2(-0.2, -1) - 3.0 + 2 * M_PI, 1e-12);
+}
+
+TEST(Regulation, SpeedLimitsRatesAndWheels) {
+  EXPECT_DOUBLE_EQ(regulated_speed(0.5, 0.1, 0.5, 10, 0.6, 0.05), 0.5);
+  EXPECT_DOUBLE_EQ(regulated_speed(0.5, 4.0, 0.5, 10, 0.6, 0.05), 0.5 * 0.25 / 0.5);  // radius 0.25 < 0.5
+  EXPECT_DOUBLE_EQ(regulated_speed(0.5, 0.0, 0.5, 0.3, 0.6, 0.05), 0.25);             // approaching the goal
+  EXPECT_DOUBLE_EQ(regulated_speed(0.5, 0.0, 0.5, 0.01, 0.6, 0.05), 0.05);            // not below v_min
+  EXPECT_DOUBLE_EQ(rate_limit(0.0, 1.0, 2.0, 0.1), 0.2);
+  EXPECT_DOUBLE_EQ(rate_limit(1.0, 0.0, 2.0, 0.1), 0.8);
+  const auto [l, r] = wheel_speeds(0.5, 1.0, 0.2, 0.05);
+  EXPECT_DOUBLE_EQ(l, (0.5 - 0.1) / 0.05);
+  EXPECT_DOUBLE_EQ(r, (0.5 + 0.1) / 0.05);
+}
+
+TEST(PathTracker, TurnsOnTheSpotThenDrivesAndStopsAtTheGoal) {
+  TrackerSettings s;
+  PathTracker t({map::Point(0, 0), map::Point(0, 2)}, s);  // the path runs along +y
+  VelocityCommand c = t.update({0, 0, 0}, 0.02);            // facing +x: 90 degrees off
+  EXPECT_DOUBLE_EQ(c.v, 0.0);
+  EXPECT_GT(c.w, 0.0);
+  for (int k = 0; k < 200; ++k) c = t.update({0, 0.5, M_PI / 2}, 0.02);
+  EXPECT_NEAR(c.v, s.max_speed, 1e-9);
+  EXPECT_NEAR(c.w, 0.0, 1e-9);
+  c = t.update({0, 1.95, M_PI / 2}, 0.02);
+  EXPECT_TRUE(c.at_goal);
+  EXPECT_THROW(PathTracker({map::Point(0, 0)}, s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace snav::sim

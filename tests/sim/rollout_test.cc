@@ -1,0 +1,113 @@
+// MJCF extrusion and physics-in-the-loop runs on the bundled scenes.
+#include "sim/rollout.h"
+
+#include <gtest/gtest.h>
+
+#include "geometric/path_shortener.h"
+#include "semantic/endpoint.h"
+#include "sgraph/scene_loader.h"
+#include "sim/mujoco_world.h"
+#include "sim/urdf_importer.h"
+#include "snav/snav_planner.h"
+#include "test_support.h"
+
+namespace snav::sim {
+namespace {
+
+const map::GlobalMap& paper() {
+  static const map::GlobalMap m =
+      map::GlobalMap::build(sgraph::load_scene(test::source_dir() + "/scenes/snav_paper.yaml").scene);
+  return m;
+}
+const RobotModel& diffbot() {
+  static const RobotModel r = import_urdf(test::source_dir() + "/models/diffbot.urdf");
+  return r;
+}
+
+TEST(MjcfBuilder, EveryBundledSceneCompilesWithoutWarnings) {
+  for (const char* scene : {"/scenes/snav_paper.yaml", "/scenes/large_building.yaml", "/scenes/graph/apartment_graph.yaml"}) {
+    const map::GlobalMap m = map::GlobalMap::build(sgraph::load_scene(test::source_dir() + scene).scene);
+    const std::string xml = build_mjcf(m, {}, RobotPlacement{&diffbot(), m.rooms()[0].center.x(), m.rooms()[0].center.y(), 0});
+    ModelPtr model = load_model_from_xml(xml);
+    EXPECT_TRUE(take_mujoco_warnings().empty()) << scene;
+    EXPECT_EQ(model->nmocap, static_cast<int>(m.doorways().size())) << scene;
+    EXPECT_GE(mj_name2id(model.get(), mjOBJ_GEOM, "floor"), 0);
+    EXPECT_GE(mj_name2id(model.get(), mjOBJ_ACTUATOR, "wheel_left"), 0);
+  }
+  const map::GlobalMap& m = paper();
+  ModelPtr model = load_model_from_xml(build_mjcf(m, {}));
+  EXPECT_GE(mj_name2id(model.get(), mjOBJ_GEOM, "room_1_kitchen"), 0);  // room names as MJCF names
+  EXPECT_GE(mj_name2id(model.get(), mjOBJ_BODY, "door_100"), 0);
+}
+
+TEST(MjcfBuilder, MalformedMjcfIsAnErrorNotAnExit) {
+  EXPECT_THROW(load_model_from_xml("<mujoco><worldbody><geom type='box'/></worldbody>"), SimError);
+}
+
+TEST(Rollout, StraightDriveOfAKnownLength) {
+  RunSettings s;
+  const std::vector<map::Point> path = {map::Point(1.0, 3.0), map::Point(5.0, 3.0)};  // 4 m across the kitchen
+  const RunResult r = drive_path(paper(), diffbot(), path, s);
+  ASSERT_EQ(r.status, RunStatus::Success) << r.message;
+  EXPECT_NEAR(r.driven_length, 4.0, 0.15);  // stops within the goal tolerance
+  EXPECT_LT(r.xte_max, 0.02);               // no slip, no drift on a straight line
+  EXPECT_LT(r.max_sink, 0.005);             // the wheels do not sink into the floor
+  EXPECT_EQ(r.contacts, 0);
+  EXPECT_GT(r.time_to_goal, 4.0 / s.tracker.max_speed);
+  EXPECT_LT(r.time_to_goal, 4.0 / s.tracker.max_speed + 4.0);
+}
+
+TEST(Rollout, PathThroughAWallEndsAsCollisionNamingTheWall) {
+  RunSettings s;
+  s.max_time = 20;
+  const std::vector<map::Point> path = {map::Point(3.0, 3.0), map::Point(9.0, 4.5)};  // kitchen into lobby, no door
+  const RunResult r = drive_path(paper(), diffbot(), path, s);
+  EXPECT_EQ(r.status, RunStatus::Collision);
+  ASSERT_FALSE(r.contact_events.empty());
+  EXPECT_EQ(r.contact_events.front().other_geom.rfind("wall_", 0), 0u) << r.contact_events.front().other_geom;
+  EXPECT_NEAR(r.contact_events.front().x, 5.95, 0.1);  // the kitchen's east wall
+  EXPECT_EQ(r.contact_events.front().robot_geom.rfind("robot_", 0), 0u);
+}
+
+RunResult plan_and_drive(const char* from, const char* to, std::uint32_t seed) {
+  const map::GlobalMap& m = paper();
+  snav::PlannerSettings ps;
+  ps.iterations = 1500;
+  ps.seed = seed;
+  ps.robot_radius = diffbot().footprint_radius + 0.08;
+  snav::SnavPlanner planner(m, ps);
+  const snav::Plan plan = planner.plan(semantic::resolve_endpoint(from, m), semantic::resolve_endpoint(to, m));
+  EXPECT_EQ(plan.status, snav::PlanStatus::Success);
+  return drive_path(m, diffbot(), plan.path, RunSettings{});
+}
+
+TEST(Rollout, AcrossThePaperMapWithNoContact) {
+  const RunResult r = plan_and_drive("kitchen", "lounge", 3);
+  ASSERT_EQ(r.status, RunStatus::Success) << r.message;
+  EXPECT_EQ(r.contacts, 0);
+  EXPECT_GT(r.min_clearance, diffbot().footprint_radius);
+  EXPECT_NEAR(r.driven_length, r.planned_length, 0.5);
+}
+
+TEST(Rollout, SameSeedSameResult) {
+  const RunResult a = plan_and_drive("lab", "office", 5);
+  const RunResult b = plan_and_drive("lab", "office", 5);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_DOUBLE_EQ(a.driven_length, b.driven_length);
+  EXPECT_DOUBLE_EQ(a.xte_rms, b.xte_rms);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  EXPECT_DOUBLE_EQ(a.trajectory.back().x, b.trajectory.back().x);
+}
+
+TEST(Rollout, TurtleBot3FixtureDrives) {
+  const std::string shared = test::shared_dir();
+  if (shared.empty()) GTEST_SKIP() << "../shared is absent";
+  const RobotModel tb3 = import_urdf(shared + "/fixtures/turtlebot3_burger.urdf");
+  const RunResult r = drive_path(paper(), tb3, {map::Point(1.0, 3.0), map::Point(4.0, 3.0)}, RunSettings{});
+  ASSERT_EQ(r.status, RunStatus::Success) << r.message;
+  EXPECT_NEAR(r.driven_length, 3.0, 0.15);
+}
+
+}  // namespace
+}  // namespace snav::sim
