@@ -6,3 +6,7 @@ target_compile_definitions(snav_bench_map PRIVATE SNAV_BENCH_SOURCE_DIR="${PROJE
 add_executable(snav_bench_planner planner_benchmark.cc)
 target_link_libraries(snav_bench_planner PRIVATE snav_planner benchmark::benchmark snav_warnings)
 target_compile_definitions(snav_bench_planner PRIVATE SNAV_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(snav_bench_sim sim_benchmark.cc)
+target_link_libraries(snav_bench_sim PRIVATE snav_sim snav_planner benchmark::benchmark snav_warnings)
+target_compile_definitions(snav_bench_sim PRIVATE SNAV_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

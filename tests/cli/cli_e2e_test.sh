@@ -51,5 +51,23 @@ for f in runs.jsonl ompl_benchmark.log results.svg summary.json; do
 done
 [[ $(wc -l <"$tmp/bench/runs.jsonl") -eq 9 ]] || { echo "FAIL bench rows"; fails=$((fails+1)); }
 grep -q "^3 planners$" "$tmp/bench/ompl_benchmark.log" || { echo "FAIL ompl log"; fails=$((fails+1)); }
-echo "$((fails == 0 ? 1 : 0)) passed, $fails failed" >/dev/null
+check scene 0 "$snav" scene "$paper" --robot "$root/models/diffbot.urdf" -o "$tmp/scene.xml"
+grep -q 'name="door_100"' "$tmp/scene.xml" && grep -q 'name="room_1_kitchen"' "$tmp/scene.xml" \
+  || { echo "FAIL scene content"; fails=$((fails+1)); }
+grep -qi "warning" "$tmp/err" && { echo "FAIL scene warned"; cat "$tmp/err"; fails=$((fails+1)); }
+check scene-bad-robot 2 "$snav" scene "$paper" --robot "$tmp/none.urdf" -o "$tmp/x.xml"
+[[ ! -e "$tmp/x.xml" ]] || { echo "FAIL refused robot wrote a scene"; fails=$((fails+1)); }
+check run-json 0 "$snav" run "$paper" --from lab --to office --iterations 800 --json
+cp "$tmp/out" "$tmp/run1.json"
+check run-json-again 0 "$snav" run "$paper" --from lab --to office --iterations 800 --json
+python3 -c "
+import json
+a=json.load(open('$tmp/run1.json')); b=json.load(open('$tmp/out'))
+assert a['status']=='Success' and a['contacts']==0, a['status']
+for j in (a,b): j.pop('wall')
+assert json.dumps(a, sort_keys=True)==json.dumps(b, sort_keys=True), 'runs differ'" \
+  || { echo "FAIL run not reproducible from its seed"; fails=$((fails+1)); }
+check run-no-route 1 "$snav" run "$paper" --from kitchen --to lounge --block-door 109 --json
+grep -q '"status": "NoRoute"' "$tmp/out" || { echo "FAIL run NoRoute"; fails=$((fails+1)); }
+check run-bad-max-time 2 "$snav" run "$paper" --from kitchen --to lounge --max-time 0
 exit $((fails > 0))

@@ -1,0 +1,78 @@
+// Simulation figures for BENCHMARKS.md: a headless rollout's cost per simulated second
+// against a bare mj_step loop on the same compiled model, and a whole cross-building run.
+// Run: build/bench/snav_bench_sim --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include "semantic/endpoint.h"
+#include "sgraph/scene_loader.h"
+#include "sim/mujoco_world.h"
+#include "sim/rollout.h"
+#include "sim/urdf_importer.h"
+#include "snav/snav_planner.h"
+
+namespace {
+
+using namespace snav;
+
+struct Setup {
+  map::GlobalMap map = map::GlobalMap::build(
+      sgraph::load_scene(std::string(SNAV_BENCH_SOURCE_DIR) + "/scenes/snav_paper.yaml").scene);
+  sim::RobotModel robot = sim::import_urdf(std::string(SNAV_BENCH_SOURCE_DIR) + "/models/diffbot.urdf");
+  std::vector<map::Point> path;
+  Setup() {
+    ::snav::snav::PlannerSettings ps;
+    ps.iterations = 1500;
+    ps.robot_radius = robot.footprint_radius + 0.08;
+    ::snav::snav::SnavPlanner planner(map, ps);
+    path = planner.plan(semantic::resolve_endpoint("kitchen", map), semantic::resolve_endpoint("lounge", map)).path;
+  }
+};
+const Setup& setup() {
+  static const Setup s;
+  return s;
+}
+
+// mj_step alone on the rollout's own scene (building, doors and robot), wheels turning.
+void BM_BareMjStepPerSimSecond(benchmark::State& st) {
+  const Setup& s = setup();
+  const std::string xml = sim::build_mjcf(s.map, {}, sim::RobotPlacement{&s.robot, s.path[0].x(), s.path[0].y(), 0});
+  std::shared_ptr<const mjModel> model(sim::load_model_from_xml(xml).release(), sim::ModelDeleter());
+  sim::MujocoWorld world(model);
+  const int steps = static_cast<int>(std::lround(1.0 / model->opt.timestep));
+  for (auto _ : st) {
+    mjData* d = world.data();
+    mj_resetData(model.get(), d);
+    d->ctrl[0] = 4.0;
+    d->ctrl[1] = 6.0;  // a gentle circle inside the kitchen
+    for (int k = 0; k < steps; ++k) mj_step(model.get(), d);
+    benchmark::DoNotOptimize(d->qpos[0]);
+  }
+  st.counters["sim_s"] = 1.0;
+}
+BENCHMARK(BM_BareMjStepPerSimSecond)->Unit(benchmark::kMillisecond);
+
+// The harness's rollout across the paper map; time per simulated second of the loop alone
+// (the scene's compilation is reported by the whole-run figure).
+void BM_RolloutPerSimSecond(benchmark::State& st) {
+  const Setup& s = setup();
+  double per_sim_second = 0, sim_time = 0;
+  for (auto _ : st) {
+    const sim::RunResult r = sim::drive_path(s.map, s.robot, s.path, sim::RunSettings{});
+    per_sim_second = r.wall_seconds / r.sim_time;
+    sim_time = r.sim_time;
+    st.SetIterationTime(per_sim_second);
+  }
+  st.counters["sim_s"] = sim_time;
+}
+BENCHMARK(BM_RolloutPerSimSecond)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// A whole cross-building run: compile the scene, drive to the goal.
+void BM_WholeRollout(benchmark::State& st) {
+  const Setup& s = setup();
+  for (auto _ : st) benchmark::DoNotOptimize(sim::drive_path(s.map, s.robot, s.path, sim::RunSettings{}).steps);
+}
+BENCHMARK(BM_WholeRollout)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();
