@@ -17,14 +17,18 @@ using namespace snav;
 struct Setup {
   map::GlobalMap map = map::GlobalMap::build(
       sgraph::load_scene(std::string(SNAV_BENCH_SOURCE_DIR) + "/scenes/snav_paper.yaml").scene);
-  sim::RobotModel robot = sim::import_urdf(std::string(SNAV_BENCH_SOURCE_DIR) + "/models/diffbot.urdf");
+  sim::RobotModel robot =
+      sim::import_urdf(std::string(SNAV_BENCH_SOURCE_DIR) + "/models/diffbot.urdf");
   std::vector<map::Point> path;
   Setup() {
     ::snav::snav::PlannerSettings ps;
     ps.iterations = 1500;
     ps.robot_radius = robot.footprint_radius + 0.08;
     ::snav::snav::SnavPlanner planner(map, ps);
-    path = planner.plan(semantic::resolve_endpoint("kitchen", map), semantic::resolve_endpoint("lounge", map)).path;
+    path = planner
+               .plan(semantic::resolve_endpoint("kitchen", map),
+                     semantic::resolve_endpoint("lounge", map))
+               .path;
   }
 };
 const Setup& setup() {
@@ -35,8 +39,10 @@ const Setup& setup() {
 // mj_step alone on the rollout's own scene (building, doors and robot), wheels turning.
 void BM_BareMjStepPerSimSecond(benchmark::State& st) {
   const Setup& s = setup();
-  const std::string xml = sim::build_mjcf(s.map, {}, sim::RobotPlacement{&s.robot, s.path[0].x(), s.path[0].y(), 0});
-  std::shared_ptr<const mjModel> model(sim::load_model_from_xml(xml).release(), sim::ModelDeleter());
+  const std::string xml =
+      sim::build_mjcf(s.map, {}, sim::RobotPlacement{&s.robot, s.path[0].x(), s.path[0].y(), 0});
+  std::shared_ptr<const mjModel> model(sim::load_model_from_xml(xml).release(),
+                                       sim::ModelDeleter());
   sim::MujocoWorld world(model);
   const int steps = static_cast<int>(std::lround(1.0 / model->opt.timestep));
   for (auto _ : st) {
@@ -69,7 +75,8 @@ BENCHMARK(BM_RolloutPerSimSecond)->UseManualTime()->Unit(benchmark::kMillisecond
 // A whole cross-building run: compile the scene, drive to the goal.
 void BM_WholeRollout(benchmark::State& st) {
   const Setup& s = setup();
-  for (auto _ : st) benchmark::DoNotOptimize(sim::drive_path(s.map, s.robot, s.path, sim::RunSettings{}).steps);
+  for (auto _ : st)
+    benchmark::DoNotOptimize(sim::drive_path(s.map, s.robot, s.path, sim::RunSettings{}).steps);
 }
 BENCHMARK(BM_WholeRollout)->Unit(benchmark::kMillisecond)->Iterations(3);
 

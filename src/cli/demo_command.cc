@@ -1,5 +1,6 @@
 #include "cli/demo_command.h"
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -15,8 +16,6 @@
 #include "sim/rollout.h"
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
-
-#include <cstdio>
 
 namespace snav::cli {
 namespace {
@@ -66,10 +65,11 @@ int run_demo(const DemoArgs& a) {
   sim::RunSettings rs;
   rs.scene.wall_height = lm.loaded.scene.wall_height;
   const sim::RunResult run = sim::drive_path(lm.map, robot, drive_plan.path, rs);
-  std::printf("\ndrive (diffbot in MuJoCo, planned for radius %.2f m): %s, %.2f m in %.2f s simulated, "
-              "cross-track rms %.3f m, %d contact(s), %.0fx real time\n",
-              settings.robot_radius, sim::to_string(run.status), run.driven_length, run.sim_time, run.xte_rms,
-              run.contacts, run.real_time_factor());
+  std::printf(
+      "\ndrive (diffbot in MuJoCo, planned for radius %.2f m): %s, %.2f m in %.2f s simulated, "
+      "cross-track rms %.3f m, %d contact(s), %.0fx real time\n",
+      settings.robot_radius, sim::to_string(run.status), run.driven_length, run.sim_time,
+      run.xte_rms, run.contacts, run.real_time_factor());
   return run.status == sim::RunStatus::Success ? kExitDone : kExitFailure;
 }
 

@@ -57,18 +57,23 @@ int run_run(const RunArgs& a) {
   j["settings"] = settings_json(settings);
   j["settings"]["max_time_s"] = rs.max_time;
   j["provenance"] = provenance_json();
-  j["wall"] = {{"planning_s", plan.total_seconds}, {"simulation_s", result.wall_seconds},
+  j["wall"] = {{"planning_s", plan.total_seconds},
+               {"simulation_s", result.wall_seconds},
                {"real_time_factor", result.real_time_factor()}};
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
-    std::printf("status %s%s%s\n", sim::to_string(result.status), result.message.empty() ? "" : ": ",
-                result.message.c_str());
-    std::printf("planned %.3f m, driven %.3f m in %.2f s simulated; cross-track rms %.3f m, max %.3f m\n",
-                result.planned_length, result.driven_length, result.sim_time, result.xte_rms, result.xte_max);
-    std::printf("min clearance %.3f m (footprint %.3f m), %d contact(s); planning %.3f s, simulation %.3f s (%.1fx real time)\n",
-                result.min_clearance, result.footprint_radius, result.contacts, plan.total_seconds, result.wall_seconds,
-                result.real_time_factor());
+    std::printf("status %s%s%s\n", sim::to_string(result.status),
+                result.message.empty() ? "" : ": ", result.message.c_str());
+    std::printf(
+        "planned %.3f m, driven %.3f m in %.2f s simulated; cross-track rms %.3f m, max %.3f m\n",
+        result.planned_length, result.driven_length, result.sim_time, result.xte_rms,
+        result.xte_max);
+    std::printf(
+        "min clearance %.3f m (footprint %.3f m), %d contact(s); planning %.3f s, simulation %.3f "
+        "s (%.1fx real time)\n",
+        result.min_clearance, result.footprint_radius, result.contacts, plan.total_seconds,
+        result.wall_seconds, result.real_time_factor());
   }
   return result.status == sim::RunStatus::Success ? kExitDone : kExitFailure;
 }
@@ -77,16 +82,20 @@ int run_run(const RunArgs& a) {
 
 void add_run_command(CLI::App& app, std::function<int()>& run) {
   auto a = std::make_shared<RunArgs>();
-  CLI::App* cmd = app.add_subcommand("run", "Plan with S-Nav, then drive the plan in MuJoCo with a URDF robot");
+  CLI::App* cmd =
+      app.add_subcommand("run", "Plan with S-Nav, then drive the plan in MuJoCo with a URDF robot");
   add_scene_options(*cmd, a->scene);
   cmd->add_option("--from", a->from, "Start: x,y, a room id or a room name")->required();
   cmd->add_option("--to", a->to, "Goal: x,y, a room id or a room name")->required();
   cmd->add_option("--robot", a->robot, "URDF of a differential-drive robot")->capture_default_str();
   add_planner_options(*cmd, a->planner);
   cmd->add_option("--block-door", a->block, "Doorway ids cut from the semantic graph");
-  cmd->add_option("--max-time", a->run.max_time, "Simulated seconds before Timeout")->capture_default_str();
-  cmd->add_option("--margin", a->margin, "Clearance planned beyond the robot's footprint, m")->capture_default_str();
-  cmd->add_option("--max-speed", a->run.tracker.max_speed, "Tracking speed limit, m/s")->capture_default_str();
+  cmd->add_option("--max-time", a->run.max_time, "Simulated seconds before Timeout")
+      ->capture_default_str();
+  cmd->add_option("--margin", a->margin, "Clearance planned beyond the robot's footprint, m")
+      ->capture_default_str();
+  cmd->add_option("--max-speed", a->run.tracker.max_speed, "Tracking speed limit, m/s")
+      ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print the result as one JSON document on stdout");
   cmd->callback([a, &run] { run = [a] { return run_run(*a); }; });
 }

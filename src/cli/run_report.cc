@@ -2,10 +2,14 @@
 
 namespace snav::cli {
 
-nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& r, const sim::RobotModel& robot) {
+nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& r,
+                        const sim::RobotModel& robot) {
   nlohmann::json contacts = nlohmann::json::array();
   for (const sim::ContactEvent& c : r.contact_events)
-    contacts.push_back({{"time_s", c.time}, {"at", {c.x, c.y}}, {"robot_geom", c.robot_geom}, {"other_geom", c.other_geom}});
+    contacts.push_back({{"time_s", c.time},
+                        {"at", {c.x, c.y}},
+                        {"robot_geom", c.robot_geom},
+                        {"other_geom", c.other_geom}});
   return {{"status", sim::to_string(r.status)},
           {"message", r.message},
           {"time_to_goal_s", r.time_to_goal},
@@ -19,13 +23,17 @@ nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& r, const s
           {"contacts", r.contacts},
           {"contact_events", contacts},
           {"steps", r.steps},
-          {"robot", {{"name", robot.name}, {"source", robot.source}, {"wheel_radius_m", robot.drive.wheel_radius},
-                     {"wheel_separation_m", robot.drive.separation}}},
-          {"plan", {{"status", snav::to_string(plan.status)},
-                    {"route_rooms", plan.route.rooms},
-                    {"route_doorways", plan.route.doorways},
-                    {"length_m", plan.length},
-                    {"samples", plan.samples}}}};
+          {"robot",
+           {{"name", robot.name},
+            {"source", robot.source},
+            {"wheel_radius_m", robot.drive.wheel_radius},
+            {"wheel_separation_m", robot.drive.separation}}},
+          {"plan",
+           {{"status", snav::to_string(plan.status)},
+            {"route_rooms", plan.route.rooms},
+            {"route_doorways", plan.route.doorways},
+            {"length_m", plan.length},
+            {"samples", plan.samples}}}};
 }
 
 }  // namespace snav::cli

@@ -10,6 +10,7 @@ namespace snav::cli {
 
 /// `deterministic` holds status, metrics, contacts and the plan's figures (byte-identical
 /// for one seed on one machine with --iterations); `wall` holds real times.
-nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& run, const sim::RobotModel& robot);
+nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& run,
+                        const sim::RobotModel& robot);
 
 }  // namespace snav::cli

@@ -28,20 +28,22 @@ int run_scene(const SceneArgs& a) {
   if (!a.robot.empty()) {
     robot = sim::import_urdf(a.robot);
     for (const std::string& w : robot->warnings) std::cerr << "warning: " << w << "\n";
-    const semantic::Endpoint at = semantic::resolve_endpoint(a.at.empty() ? lm.map.rooms().front().name.empty()
-                                                                                ? std::to_string(lm.map.rooms().front().id)
-                                                                                : lm.map.rooms().front().name
-                                                                          : a.at,
-                                                             lm.map);
+    const semantic::Endpoint at =
+        semantic::resolve_endpoint(a.at.empty() ? lm.map.rooms().front().name.empty()
+                                                      ? std::to_string(lm.map.rooms().front().id)
+                                                      : lm.map.rooms().front().name
+                                                : a.at,
+                                   lm.map);
     place = sim::RobotPlacement{&*robot, at.point.x(), at.point.y(), 0.0};
   }
   const std::string xml = sim::build_mjcf(lm.map, s, place);
   // Compile it here too: a scene that MuJoCo refuses or warns about is not written.
   sim::ModelPtr model = sim::load_model_from_xml(xml);
-  for (const std::string& w : sim::take_mujoco_warnings()) std::cerr << "warning: MuJoCo: " << w << "\n";
+  for (const std::string& w : sim::take_mujoco_warnings())
+    std::cerr << "warning: MuJoCo: " << w << "\n";
   write_file_atomic(a.out, xml);
-  std::cerr << "wrote " << a.out << " (" << model->ngeom << " geoms, " << model->nbody << " bodies, "
-            << model->nmocap << " doors)\n";
+  std::cerr << "wrote " << a.out << " (" << model->ngeom << " geoms, " << model->nbody
+            << " bodies, " << model->nmocap << " doors)\n";
   return kExitDone;
 }
 
@@ -49,10 +51,12 @@ int run_scene(const SceneArgs& a) {
 
 void add_scene_command(CLI::App& app, std::function<int()>& run) {
   auto a = std::make_shared<SceneArgs>();
-  CLI::App* cmd = app.add_subcommand("scene", "Extrude a scene into MJCF (walls, doorways, door bodies, robot)");
+  CLI::App* cmd = app.add_subcommand(
+      "scene", "Extrude a scene into MJCF (walls, doorways, door bodies, robot)");
   add_scene_options(*cmd, a->scene);
   cmd->add_option("--robot", a->robot, "URDF of a differential-drive robot to place in the scene");
-  cmd->add_option("--at", a->at, "Where the robot stands: x,y, a room id or name (default: the first room)");
+  cmd->add_option("--at", a->at,
+                  "Where the robot stands: x,y, a room id or name (default: the first room)");
   cmd->add_option("-o,--out", a->out, "MJCF file to write")->required();
   cmd->callback([a, &run] { run = [a] { return run_scene(*a); }; });
 }

@@ -25,7 +25,8 @@ std::string nums(std::initializer_list<double> v) {
 std::string quat_str(const std::array<double, 4>& q) { return nums({q[0], q[1], q[2], q[3]}); }
 std::string yaw_quat(double yaw) { return nums({std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)}); }
 
-std::array<double, 6> rotated_inertia(const std::array<double, 6>& in, const std::array<double, 4>& q) {
+std::array<double, 6> rotated_inertia(const std::array<double, 6>& in,
+                                      const std::array<double, 4>& q) {
   const double w = q[0], x = q[1], y = q[2], z = q[3];
   const double R[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
                           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
@@ -39,7 +40,9 @@ std::array<double, 6> rotated_inertia(const std::array<double, 6>& in, const std
   return {out[0][0], out[1][1], out[2][2], out[0][1], out[0][2], out[1][2]};
 }
 
-XMLElement* child(XMLElement* parent, const char* tag) { return parent->InsertNewChildElement(tag); }
+XMLElement* child(XMLElement* parent, const char* tag) {
+  return parent->InsertNewChildElement(tag);
+}
 
 // The collision classes: the floor and walls (1/1) touch the robot (1/3); doors (2/2)
 // touch the robot but not the floor, so an open door can wait below it.
@@ -48,7 +51,8 @@ void set_class(XMLElement* g, int contype, int conaffinity) {
   g->SetAttribute("conaffinity", conaffinity);
 }
 
-void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& place, const SceneSettings& s) {
+void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& place,
+               const SceneSettings& s) {
   const RobotModel& r = *place.robot;
   std::vector<XMLElement*> elems(r.bodies.size());
   for (std::size_t k = 0; k < r.bodies.size(); ++k) {
@@ -61,7 +65,8 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
       // The axle centre on the floor at (x, y): the root sits radius - axle height above it.
       const double c = std::cos(place.yaw), sn = std::sin(place.yaw);
       const double z = r.drive.wheel_radius - r.drive.axle_z + 0.001;
-      body->SetAttribute("pos", nums({place.x - c * r.drive.axle_x, place.y - sn * r.drive.axle_x, z}).c_str());
+      body->SetAttribute(
+          "pos", nums({place.x - c * r.drive.axle_x, place.y - sn * r.drive.axle_x, z}).c_str());
       body->SetAttribute("quat", yaw_quat(place.yaw).c_str());
       child(body, "freejoint")->SetAttribute("name", "robot_root");
     } else {
@@ -77,7 +82,9 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
     }
     if (b.mass > 0) {
       XMLElement* in = child(body, "inertial");
-      in->SetAttribute("pos", nums({b.inertial_origin.pos[0], b.inertial_origin.pos[1], b.inertial_origin.pos[2]}).c_str());
+      in->SetAttribute("pos", nums({b.inertial_origin.pos[0], b.inertial_origin.pos[1],
+                                    b.inertial_origin.pos[2]})
+                                  .c_str());
       in->SetAttribute("mass", nums({b.mass}).c_str());
       // MJCF's fullinertia is in the body frame: rotate the URDF's tensor, R I R^T.
       const auto I = rotated_inertia(b.inertia, b.inertial_origin.quat);
@@ -103,14 +110,16 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
           break;
       }
       e->SetAttribute("material", g.wheel ? "wheel" : "robot");
-      e->SetAttribute("friction", nums({g.wheel ? s.wheel_friction : s.body_friction, 0.005, 0.0001}).c_str());
+      e->SetAttribute("friction",
+                      nums({g.wheel ? s.wheel_friction : s.body_friction, 0.005, 0.0001}).c_str());
       e->SetAttribute("mass", "0");  // inertia comes from the URDF's inertials
       set_class(e, 1, 3);
     }
   }
   const double torque = r.drive.max_torque > 0 ? r.drive.max_torque : s.wheel_torque;
   const double speed = r.drive.max_wheel_speed > 0 ? r.drive.max_wheel_speed : s.wheel_speed;
-  for (const auto& [name, joint] : {std::pair{"wheel_left", r.drive.left_joint}, std::pair{"wheel_right", r.drive.right_joint}}) {
+  for (const auto& [name, joint] : {std::pair{"wheel_left", r.drive.left_joint},
+                                    std::pair{"wheel_right", r.drive.right_joint}}) {
     XMLElement* a = child(actuators, "velocity");
     a->SetAttribute("name", name);
     a->SetAttribute("joint", joint.c_str());
@@ -128,10 +137,15 @@ void SceneSettings::validate() const {
   auto need = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("scene setting ") + what);
   };
-  need(std::isfinite(wall_height) && wall_height > 0.1 && wall_height < 100, "wall_height must be in (0.1, 100) m");
-  need(std::isfinite(wall_thickness) && wall_thickness > 0.001 && wall_thickness < 5, "wall_thickness must be in (0.001, 5) m");
-  need(std::isfinite(timestep) && timestep >= 1e-5 && timestep <= 0.05, "timestep must be in [1e-5, 0.05] s");
+  need(std::isfinite(wall_height) && wall_height > 0.1 && wall_height < 100,
+       "wall_height must be in (0.1, 100) m");
+  need(std::isfinite(wall_thickness) && wall_thickness > 0.001 && wall_thickness < 5,
+       "wall_thickness must be in (0.001, 5) m");
+  need(std::isfinite(timestep) && timestep >= 1e-5 && timestep <= 0.05,
+       "timestep must be in [1e-5, 0.05] s");
   need(std::isfinite(wheel_kv) && wheel_kv > 0, "wheel_kv must be > 0");
+  need(integrator == "implicit" || integrator == "Euler" || integrator == "RK4",
+       "integrator must be implicit, Euler or RK4");
   need(std::isfinite(wheel_torque) && wheel_torque > 0, "wheel_torque must be > 0");
   need(std::isfinite(wheel_speed) && wheel_speed > 0, "wheel_speed must be > 0");
   need(std::isfinite(wheel_friction) && wheel_friction > 0, "wheel_friction must be > 0");
@@ -140,7 +154,8 @@ void SceneSettings::validate() const {
 
 double door_open_z(const SceneSettings& s) { return -0.5 * s.wall_height - 1.0; }
 
-std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s, const std::optional<RobotPlacement>& robot) {
+std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
+                       const std::optional<RobotPlacement>& robot) {
   s.validate();
   tinyxml2::XMLDocument doc;
   XMLElement* root = doc.NewElement("mujoco");
@@ -152,7 +167,7 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s, const st
   compiler->SetAttribute("boundinertia", "1e-6");
   XMLElement* option = child(root, "option");
   option->SetAttribute("timestep", nums({s.timestep}).c_str());
-  option->SetAttribute("integrator", "implicit");
+  option->SetAttribute("integrator", s.integrator.c_str());
   XMLElement* size = child(root, "size");
   size->SetAttribute("nconmax", "400");
   size->SetAttribute("njmax", "1200");
@@ -187,8 +202,10 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s, const st
 
   XMLElement* world = child(root, "worldbody");
   const map::Box& b = m.bounds();
-  const double cx = 0.5 * (b.min_corner().x() + b.max_corner().x()), cy = 0.5 * (b.min_corner().y() + b.max_corner().y());
-  const double hx = 0.5 * (b.max_corner().x() - b.min_corner().x()) + 2, hy = 0.5 * (b.max_corner().y() - b.min_corner().y()) + 2;
+  const double cx = 0.5 * (b.min_corner().x() + b.max_corner().x()),
+               cy = 0.5 * (b.min_corner().y() + b.max_corner().y());
+  const double hx = 0.5 * (b.max_corner().x() - b.min_corner().x()) + 2,
+               hy = 0.5 * (b.max_corner().y() - b.min_corner().y()) + 2;
   XMLElement* light = child(world, "light");
   light->SetAttribute("name", "sun");
   light->SetAttribute("directional", "true");
@@ -206,12 +223,14 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s, const st
 
   for (const map::RoomContour& r : m.rooms()) {
     XMLElement* g = child(world, "geom");
-    g->SetAttribute("name", ("room_" + std::to_string(r.id) + (r.name.empty() ? "" : "_" + r.name)).c_str());
+    g->SetAttribute(
+        "name", ("room_" + std::to_string(r.id) + (r.name.empty() ? "" : "_" + r.name)).c_str());
     g->SetAttribute("type", "box");
     g->SetAttribute("pos", nums({r.center.x(), r.center.y(), 0.0005}).c_str());
     // The room's box, tinted: a visual aid (the contour itself lies in the walls).
     g->SetAttribute("size", nums({0.5 * (r.box.max_corner().x() - r.box.min_corner().x()),
-                                  0.5 * (r.box.max_corner().y() - r.box.min_corner().y()), 0.0005}).c_str());
+                                  0.5 * (r.box.max_corner().y() - r.box.min_corner().y()), 0.0005})
+                                .c_str());
     g->SetAttribute("material", "room");
     g->SetAttribute("group", 1);
     set_class(g, 0, 0);
@@ -238,8 +257,10 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s, const st
     XMLElement* g = child(world, "geom");
     g->SetAttribute("name", ("wall_" + std::to_string(k++)).c_str());
     g->SetAttribute("type", "box");
-    g->SetAttribute("pos", nums({0.5 * (seg.first.x() + seg.second.x()) + ox * t / 2,
-                                 0.5 * (seg.first.y() + seg.second.y()) + oy * t / 2, s.wall_height / 2}).c_str());
+    g->SetAttribute("pos",
+                    nums({0.5 * (seg.first.x() + seg.second.x()) + ox * t / 2,
+                          0.5 * (seg.first.y() + seg.second.y()) + oy * t / 2, s.wall_height / 2})
+                        .c_str());
     g->SetAttribute("quat", yaw_quat(std::atan2(dy, dx)).c_str());
     g->SetAttribute("size", nums({len / 2 + t / 2, t / 2, s.wall_height / 2}).c_str());
     g->SetAttribute("material", "wall");
@@ -258,7 +279,8 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s, const st
     XMLElement* g = child(body, "geom");
     g->SetAttribute("name", name.c_str());
     g->SetAttribute("type", "box");
-    g->SetAttribute("size", nums({d.width / 2, std::max(0.025, d.depth / 2), s.wall_height / 2}).c_str());
+    g->SetAttribute("size",
+                    nums({d.width / 2, std::max(0.025, d.depth / 2), s.wall_height / 2}).c_str());
     g->SetAttribute("material", "door");
     set_class(g, 2, 2);
   }

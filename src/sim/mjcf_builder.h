@@ -17,11 +17,12 @@ struct SceneSettings {
   double wall_height = 2.5;     // metres (the scene file's wall_height)
   double wall_thickness = 0.1;  // metres, outside the free space (half a typical 0.2 m wall)
   double timestep = 0.002;      // seconds
-  double wheel_kv = 2.0;        // velocity actuator gain, N m s / rad
-  double wheel_torque = 1.5;    // N m, when the URDF gives no effort limit
-  double wheel_speed = 20.0;    // rad/s, when the URDF gives no velocity limit
-  double wheel_friction = 1.2;  // tangential friction of the wheels on the floor
-  double body_friction = 0.02;  // every other robot geom (casters slide)
+  std::string integrator = "implicit";  // implicit, Euler or RK4 (MuJoCo's names)
+  double wheel_kv = 2.0;                // velocity actuator gain, N m s / rad
+  double wheel_torque = 1.5;            // N m, when the URDF gives no effort limit
+  double wheel_speed = 20.0;            // rad/s, when the URDF gives no velocity limit
+  double wheel_friction = 1.2;          // tangential friction of the wheels on the floor
+  double body_friction = 0.02;          // every other robot geom (casters slide)
 
   void validate() const;  // throws std::invalid_argument
 };

@@ -48,7 +48,9 @@ class MujocoWorld {
   /// Steps once; throws SimError when MuJoCo raises an error (the data is reset then).
   void step();
   /// Id of a named object, or -1.
-  int id(mjtObj type, const std::string& name) const { return mj_name2id(model_.get(), type, name.c_str()); }
+  int id(mjtObj type, const std::string& name) const {
+    return mj_name2id(model_.get(), type, name.c_str());
+  }
   /// Moves door `door_<id>` into its opening (closed) or below the floor (open).
   void set_door(long door_id, bool closed, double closed_z, double open_z);
 

@@ -20,9 +20,11 @@ void TrackerSettings::validate() const {
   need(rotate_in_place > 0 && rotate_in_place <= M_PI, "rotate_in_place must be in (0, pi]");
 }
 
-PathTracker::PathTracker(std::vector<map::Point> path, const TrackerSettings& s) : path_(std::move(path)), s_(s) {
+PathTracker::PathTracker(std::vector<map::Point> path, const TrackerSettings& s)
+    : path_(std::move(path)), s_(s) {
   s_.validate();
-  if (path_.size() < 2) throw std::invalid_argument("path tracker: the path needs two points or more");
+  if (path_.size() < 2)
+    throw std::invalid_argument("path tracker: the path needs two points or more");
 }
 
 VelocityCommand PathTracker::update(const Pose2& pose, double dt) {
@@ -45,7 +47,8 @@ VelocityCommand PathTracker::update(const Pose2& pose, double dt) {
     w = std::copysign(s_.max_turn_rate, err);  // turn on the spot first
   } else {
     const double k = pursuit_curvature(pose, target);
-    v = regulated_speed(s_.max_speed, k, s_.min_turn_radius, to_goal, s_.approach_distance, s_.min_speed);
+    v = regulated_speed(s_.max_speed, k, s_.min_turn_radius, to_goal, s_.approach_distance,
+                        s_.min_speed);
     w = v * k;
     if (std::abs(w) > s_.max_turn_rate) {  // keep the curvature, slow down
       v *= s_.max_turn_rate / std::abs(w);

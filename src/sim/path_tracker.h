@@ -8,16 +8,16 @@
 namespace snav::sim {
 
 struct TrackerSettings {
-  double max_speed = 0.5;           // m/s
-  double min_speed = 0.05;          // m/s, the least speed while tracking (not at the goal)
-  double max_turn_rate = 2.0;       // rad/s
-  double max_accel = 0.5;           // m/s^2 (gentle: a TurtleBot3 tips at 1 m/s^2)
-  double max_turn_accel = 2.0;      // rad/s^2
-  double lookahead = 0.4;           // m
-  double min_turn_radius = 0.5;     // m: slower below it
-  double approach_distance = 0.6;   // m: slow down this close to the goal
-  double goal_tolerance = 0.1;      // m
-  double rotate_in_place = 1.0;     // rad: turn on the spot when the heading error is larger
+  double max_speed = 0.5;          // m/s
+  double min_speed = 0.05;         // m/s, the least speed while tracking (not at the goal)
+  double max_turn_rate = 2.0;      // rad/s
+  double max_accel = 0.5;          // m/s^2 (gentle: a TurtleBot3 tips at 1 m/s^2)
+  double max_turn_accel = 2.0;     // rad/s^2
+  double lookahead = 0.4;          // m
+  double min_turn_radius = 0.5;    // m: slower below it
+  double approach_distance = 0.6;  // m: slow down this close to the goal
+  double goal_tolerance = 0.1;     // m
+  double rotate_in_place = 1.0;    // rad: turn on the spot when the heading error is larger
 
   void validate() const;  // throws std::invalid_argument
 };

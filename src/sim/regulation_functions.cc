@@ -7,17 +7,20 @@
 namespace snav::sim {
 
 namespace {
-double seg_distance2(const map::Point& a, const map::Point& b, const map::Point& p, double* t_out = nullptr) {
+double seg_distance2(const map::Point& a, const map::Point& b, const map::Point& p,
+                     double* t_out = nullptr) {
   const double dx = b.x() - a.x(), dy = b.y() - a.y();
   const double l2 = dx * dx + dy * dy;
-  const double t = l2 > 0 ? std::clamp(((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / l2, 0.0, 1.0) : 0.0;
+  const double t =
+      l2 > 0 ? std::clamp(((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / l2, 0.0, 1.0) : 0.0;
   if (t_out) *t_out = t;
   const double ex = a.x() + t * dx - p.x(), ey = a.y() + t * dy - p.y();
   return ex * ex + ey * ey;
 }
 }  // namespace
 
-std::size_t nearest_segment(const std::vector<map::Point>& path, const map::Point& p, std::size_t from) {
+std::size_t nearest_segment(const std::vector<map::Point>& path, const map::Point& p,
+                            std::size_t from) {
   std::size_t best = std::min(from, path.size() >= 2 ? path.size() - 2 : 0);
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t k = best; k + 1 < path.size(); ++k) {
@@ -33,12 +36,13 @@ std::size_t nearest_segment(const std::vector<map::Point>& path, const map::Poin
 double cross_track_error(const std::vector<map::Point>& path, const map::Point& p) {
   if (path.size() < 2) return path.empty() ? 0.0 : boost::geometry::distance(path.front(), p);
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k + 1 < path.size(); ++k) best = std::min(best, seg_distance2(path[k], path[k + 1], p));
+  for (std::size_t k = 0; k + 1 < path.size(); ++k)
+    best = std::min(best, seg_distance2(path[k], path[k + 1], p));
   return std::sqrt(best);
 }
 
-map::Point lookahead_point(const std::vector<map::Point>& path, const map::Point& p, std::size_t seg,
-                           double lookahead) {
+map::Point lookahead_point(const std::vector<map::Point>& path, const map::Point& p,
+                           std::size_t seg, double lookahead) {
   if (path.size() < 2) return path.empty() ? p : path.front();
   double t = 0;
   seg_distance2(path[seg], path[seg + 1], p, &t);

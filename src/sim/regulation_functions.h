@@ -16,13 +16,14 @@ struct Pose2 {
 
 /// Index of the path segment nearest to `p`, searching from `from` onwards (progress
 /// along the path never goes back). Returns the segment index k (segment k..k+1).
-std::size_t nearest_segment(const std::vector<map::Point>& path, const map::Point& p, std::size_t from);
+std::size_t nearest_segment(const std::vector<map::Point>& path, const map::Point& p,
+                            std::size_t from);
 /// Distance from `p` to the nearest segment of the whole path (cross-track error).
 double cross_track_error(const std::vector<map::Point>& path, const map::Point& p);
 /// The point at arc length `lookahead` ahead of the projection of `p` on segment `seg`,
 /// clamped to the path's end.
-map::Point lookahead_point(const std::vector<map::Point>& path, const map::Point& p, std::size_t seg,
-                           double lookahead);
+map::Point lookahead_point(const std::vector<map::Point>& path, const map::Point& p,
+                           std::size_t seg, double lookahead);
 /// Pure pursuit curvature towards `target` from `pose`: 2 y / (x^2 + y^2) in the robot frame.
 double pursuit_curvature(const Pose2& pose, const map::Point& target);
 /// Heading error towards `target`, in (-pi, pi].

@@ -19,15 +19,15 @@ struct RobotGeom {
   std::string name;
   GeomShape shape = GeomShape::Box;
   std::array<double, 3> size{0, 0, 0};  // box: full sizes; cylinder: radius, length; sphere: radius
-  Pose3 origin;                          // in the link frame
-  bool wheel = false;                    // touches the floor with traction
+  Pose3 origin;                         // in the link frame
+  bool wheel = false;                   // touches the floor with traction
 };
 
 struct RobotBody {
   std::string link;
-  int parent = -1;              // index into RobotModel::bodies; -1 for the root
-  Pose3 origin;                 // link frame in the parent's frame
-  std::string joint;            // "" for a fixed (welded) link
+  int parent = -1;                      // index into RobotModel::bodies; -1 for the root
+  Pose3 origin;                         // link frame in the parent's frame
+  std::string joint;                    // "" for a fixed (welded) link
   std::array<double, 3> axis{0, 0, 1};  // joint axis in the link frame
   double mass = 0;
   Pose3 inertial_origin;
@@ -37,10 +37,10 @@ struct RobotBody {
 
 struct DiffDrive {
   std::string left_joint, right_joint;
-  double wheel_radius = 0;    // from the wheel's collision cylinder
-  double separation = 0;      // distance between the wheels' contact points
-  double max_wheel_speed = 0; // rad/s, from the URDF's limit (0 = none given)
-  double max_torque = 0;      // N m, from the URDF's effort limit (0 = none given)
+  double wheel_radius = 0;        // from the wheel's collision cylinder
+  double separation = 0;          // distance between the wheels' contact points
+  double max_wheel_speed = 0;     // rad/s, from the URDF's limit (0 = none given)
+  double max_torque = 0;          // N m, from the URDF's effort limit (0 = none given)
   double axle_x = 0, axle_z = 0;  // axle centre in the root frame
 };
 
@@ -48,7 +48,7 @@ struct RobotModel {
   std::string name, source;
   std::vector<RobotBody> bodies;  // parents before children; bodies[0] is the root
   DiffDrive drive;
-  double footprint_radius = 0;    // smallest disc about the axle centre holding every geom
+  double footprint_radius = 0;  // smallest disc about the axle centre holding every geom
   std::vector<std::string> warnings;
 };
 

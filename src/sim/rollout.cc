@@ -1,8 +1,8 @@
 #include "sim/rollout.h"
 
 #include <chrono>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <stdexcept>
 
@@ -13,13 +13,20 @@ namespace snav::sim {
 
 const char* to_string(RunStatus s) {
   switch (s) {
-    case RunStatus::Success: return "Success";
-    case RunStatus::Collision: return "Collision";
-    case RunStatus::Timeout: return "Timeout";
-    case RunStatus::Stuck: return "Stuck";
-    case RunStatus::PlanFailed: return "PlanFailed";
-    case RunStatus::NoRoute: return "NoRoute";
-    case RunStatus::SimUnstable: return "SimUnstable";
+    case RunStatus::Success:
+      return "Success";
+    case RunStatus::Collision:
+      return "Collision";
+    case RunStatus::Timeout:
+      return "Timeout";
+    case RunStatus::Stuck:
+      return "Stuck";
+    case RunStatus::PlanFailed:
+      return "PlanFailed";
+    case RunStatus::NoRoute:
+      return "NoRoute";
+    case RunStatus::SimUnstable:
+      return "SimUnstable";
   }
   return "?";
 }
@@ -28,8 +35,10 @@ void RunSettings::validate() const {
   auto need = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("run setting ") + what);
   };
-  need(std::isfinite(max_time) && max_time > 0 && max_time <= 3600, "max_time must be in (0, 3600] s");
-  need(std::isfinite(control_rate) && control_rate >= 1 && control_rate <= 1000, "control_rate must be in [1, 1000] Hz");
+  need(std::isfinite(max_time) && max_time > 0 && max_time <= 3600,
+       "max_time must be in (0, 3600] s");
+  need(std::isfinite(control_rate) && control_rate >= 1 && control_rate <= 1000,
+       "control_rate must be in [1, 1000] Hz");
   need(stuck_time > 0 && stuck_distance > 0, "stuck_time and stuck_distance must be > 0");
   need(wall_clock_limit > 0, "wall_clock_limit must be > 0 s");
   tracker.validate();
@@ -56,15 +65,16 @@ bool is_obstacle(const char* name) {
 
 }  // namespace
 
-RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot, const std::vector<map::Point>& path,
-                     const RunSettings& s) {
+RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
+                     const std::vector<map::Point>& path, const RunSettings& s) {
   s.validate();
   if (path.size() < 2) throw std::invalid_argument("drive_path: the path needs two points or more");
   RunResult out;
   out.planned_length = geometric::path_length(path);
   out.footprint_radius = robot.footprint_radius;
   const double yaw0 = std::atan2(path[1].y() - path[0].y(), path[1].x() - path[0].x());
-  const std::string xml = build_mjcf(map, s.scene, RobotPlacement{&robot, path[0].x(), path[0].y(), yaw0});
+  const std::string xml =
+      build_mjcf(map, s.scene, RobotPlacement{&robot, path[0].x(), path[0].y(), yaw0});
   std::shared_ptr<const mjModel> model(load_model_from_xml(xml).release(), ModelDeleter());
   for (const std::string& w : take_mujoco_warnings()) {
     out.status = RunStatus::SimUnstable;
@@ -82,7 +92,8 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot, const s
   if (ids.root_body < 0 || ids.left < 0 || ids.right < 0) throw SimError("the scene has no robot");
 
   PathTracker tracker(path, s.tracker);
-  const int substeps = std::max(1, static_cast<int>(std::lround(1.0 / (s.control_rate * m->opt.timestep))));
+  const int substeps =
+      std::max(1, static_cast<int>(std::lround(1.0 / (s.control_rate * m->opt.timestep))));
   const double dt = substeps * m->opt.timestep;
   const auto wall0 = std::chrono::steady_clock::now();
   // Contact pairs and when each last touched: a new contact counts once the pair has been
@@ -125,7 +136,8 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot, const s
       out.time_to_goal = d->time;
       break;
     }
-    const auto [wl, wr] = wheel_speeds(cmd.v, cmd.w, robot.drive.separation, robot.drive.wheel_radius);
+    const auto [wl, wr] =
+        wheel_speeds(cmd.v, cmd.w, robot.drive.separation, robot.drive.wheel_radius);
     d->ctrl[ids.left] = wl;
     d->ctrl[ids.right] = wr;
     try {
@@ -164,19 +176,22 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot, const s
       out.message = "no progress for " + std::to_string(s.stuck_time) + " s";
       break;
     }
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() > s.wall_clock_limit) {
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() >
+        s.wall_clock_limit) {
       out.status = RunStatus::Timeout;
       out.message = "wall-clock limit reached";
       break;
     }
   }
   out.sim_time = d->time;
-  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  out.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   out.xte_rms = samples ? std::sqrt(xte2 / samples) : 0;
   if (out.contacts > 0 && out.status != RunStatus::SimUnstable) {
     out.status = RunStatus::Collision;
     const ContactEvent& c = out.contact_events.front();
-    out.message = "robot geom " + c.robot_geom + " touched " + c.other_geom + " at t = " + std::to_string(c.time) + " s";
+    out.message = "robot geom " + c.robot_geom + " touched " + c.other_geom +
+                  " at t = " + std::to_string(c.time) + " s";
   }
   if (out.status == RunStatus::Timeout && out.message.empty()) out.message = "max_time reached";
   return out;

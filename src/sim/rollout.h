@@ -17,10 +17,10 @@ enum class RunStatus { Success, Collision, Timeout, Stuck, PlanFailed, NoRoute, 
 const char* to_string(RunStatus s);
 
 struct RunSettings {
-  double max_time = 120;        // simulated seconds
-  double control_rate = 50;     // Hz
-  double stuck_time = 10;       // s without stuck_distance of progress ends the run as Stuck
-  double stuck_distance = 0.05; // m
+  double max_time = 120;          // simulated seconds
+  double control_rate = 50;       // Hz
+  double stuck_time = 10;         // s without stuck_distance of progress ends the run as Stuck
+  double stuck_distance = 0.05;   // m
   double wall_clock_limit = 300;  // s of real time for the whole rollout
   TrackerSettings tracker;
   SceneSettings scene;
@@ -37,24 +37,24 @@ struct ContactEvent {
 struct RunResult {
   RunStatus status = RunStatus::PlanFailed;
   std::string message;
-  double time_to_goal = 0;   // simulated s (0 unless Success)
+  double time_to_goal = 0;  // simulated s (0 unless Success)
   double sim_time = 0;
   double planned_length = 0, driven_length = 0;
-  double xte_rms = 0, xte_max = 0;       // cross-track error to the planned path
-  double min_clearance = 0;              // min SDF distance at the axle centre, m
-  double footprint_radius = 0;           // the robot's, m (clearance above it means no contact)
-  double max_sink = 0;                   // deepest the root went below its start height, m
-  int contacts = 0;                      // contact onsets with a wall or a door
+  double xte_rms = 0, xte_max = 0;           // cross-track error to the planned path
+  double min_clearance = 0;                  // min SDF distance at the axle centre, m
+  double footprint_radius = 0;               // the robot's, m (clearance above it means no contact)
+  double max_sink = 0;                       // deepest the root went below its start height, m
+  int contacts = 0;                          // contact onsets with a wall or a door
   std::vector<ContactEvent> contact_events;  // the first few
-  std::vector<Pose2> trajectory;         // at the control rate
-  double wall_seconds = 0;               // real time of the simulation loop
+  std::vector<Pose2> trajectory;             // at the control rate
+  double wall_seconds = 0;                   // real time of the simulation loop
   long steps = 0;
   double real_time_factor() const { return wall_seconds > 0 ? sim_time / wall_seconds : 0; }
 };
 
 /// Builds the scene with the robot at the path's start, heading along its first segment,
 /// and drives it along `path`.
-RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot, const std::vector<map::Point>& path,
-                     const RunSettings& settings);
+RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
+                     const std::vector<map::Point>& path, const RunSettings& settings);
 
 }  // namespace snav::sim

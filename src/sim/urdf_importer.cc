@@ -11,8 +11,8 @@
 namespace snav::sim {
 namespace {
 
-[[noreturn]] void refuse(const std::string& file, const std::string& element, const std::string& why,
-                         const std::string& fix) {
+[[noreturn]] void refuse(const std::string& file, const std::string& element,
+                         const std::string& why, const std::string& fix) {
   throw std::invalid_argument(file + ": " + (element.empty() ? "" : element + ": ") + why +
                               (fix.empty() ? "" : " (fix: " + fix + ")"));
 }
@@ -37,8 +37,10 @@ Vec rotate(const Quat& q, const Vec& v) {
 }
 
 Quat multiply(const Quat& a, const Quat& b) {
-  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3], a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1], a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
+  return {a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+          a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+          a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+          a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]};
 }
 
 // Pose of a frame given in `parent` composed onto the parent's world pose.
@@ -59,8 +61,11 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
   } catch (const std::exception& e) {
     refuse(file, "", std::string("not a valid URDF: ") + e.what(), "check the XML");
   }
-  if (!model) refuse(file, "", "not a valid URDF (urdfdom could not parse it)", "check the XML and every link/joint");
-  if (!model->getRoot()) refuse(file, "", "the URDF has no root link", "give the robot one root link");
+  if (!model)
+    refuse(file, "", "not a valid URDF (urdfdom could not parse it)",
+           "check the XML and every link/joint");
+  if (!model->getRoot())
+    refuse(file, "", "the URDF has no root link", "give the robot one root link");
 
   RobotModel robot;
   robot.name = model->getName();
@@ -85,14 +90,16 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
       body.origin = to_pose(j->parent_to_joint_origin_transform);
       here = compose(world.at(j->parent_link_name), body.origin);
       switch (j->type) {
-        case urdf::Joint::FIXED: break;
+        case urdf::Joint::FIXED:
+          break;
         case urdf::Joint::CONTINUOUS:
         case urdf::Joint::REVOLUTE:
           body.joint = j->name;
           body.axis = {j->axis.x, j->axis.y, j->axis.z};
           break;
         default:
-          refuse(file, "joint " + j->name, "joint type not supported for a ground robot (only fixed, continuous, revolute)",
+          refuse(file, "joint " + j->name,
+                 "joint type not supported for a ground robot (only fixed, continuous, revolute)",
                  "make it fixed");
       }
     }
@@ -102,7 +109,8 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
       body.inertial_origin = to_pose(in->origin);
       body.inertia = {in->ixx, in->iyy, in->izz, in->ixy, in->ixz, in->iyz};
       if (!(in->mass >= 0) || !std::isfinite(in->mass))
-        refuse(file, "link " + body.link, "inertial mass is negative or not a number", "give a mass >= 0 kg");
+        refuse(file, "link " + body.link, "inertial mass is negative or not a number",
+               "give a mass >= 0 kg");
     }
     int k = 0;
     for (const auto& c : it.link->collision_array) {
@@ -130,22 +138,27 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
           break;
         }
         default:
-          robot.warnings.push_back(file + ": link " + body.link + ": a mesh collision is not supported; skipped");
+          robot.warnings.push_back(file + ": link " + body.link +
+                                   ": a mesh collision is not supported; skipped");
           continue;
       }
       for (double v : g.size)
-        if (!std::isfinite(v) || v < 0) refuse(file, "link " + body.link, "collision size is not a finite length", "");
+        if (!std::isfinite(v) || v < 0)
+          refuse(file, "link " + body.link, "collision size is not a finite length", "");
       body.geoms.push_back(g);
     }
     for (const auto& v : it.link->visual_array)
       if (v && v->geometry && v->geometry->type == urdf::Geometry::MESH) any_mesh = true;
     const int index = static_cast<int>(robot.bodies.size());
     robot.bodies.push_back(body);
-    for (auto c = it.link->child_links.rbegin(); c != it.link->child_links.rend(); ++c) stack.push_back({*c, index});
+    for (auto c = it.link->child_links.rbegin(); c != it.link->child_links.rend(); ++c)
+      stack.push_back({*c, index});
   }
   if (any_mesh)
-    robot.warnings.push_back(file + ": visual meshes are not loaded (package:// paths are not resolved here); "
-                                    "the collision geometry is drawn instead");
+    robot.warnings.push_back(
+        file +
+        ": visual meshes are not loaded (package:// paths are not resolved here); "
+        "the collision geometry is drawn instead");
 
   // The driven wheels: continuous joints with a collision cylinder on the joint axis,
   // the axis across the robot (root y), one on each side.
@@ -166,39 +179,50 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
     for (RobotGeom& g : body.geoms) {
       if (g.shape != GeomShape::Cylinder) continue;
       const Vec cyl_axis = rotate(w.quat, rotate(g.origin.quat, {0, 0, 1}));
-      if (std::abs(cyl_axis[0] * axis_world[0] + cyl_axis[1] * axis_world[1] + cyl_axis[2] * axis_world[2]) < 0.95)
+      if (std::abs(cyl_axis[0] * axis_world[0] + cyl_axis[1] * axis_world[1] +
+                   cyl_axis[2] * axis_world[2]) < 0.95)
         continue;
       g.wheel = true;
-      wheels.push_back({body.joint, g.size[0], w.pos[1], w.pos[0], w.pos[2], j->limits ? j->limits->velocity : 0.0,
-                        j->limits ? j->limits->effort : 0.0, static_cast<int>(b)});
+      wheels.push_back({body.joint, g.size[0], w.pos[1], w.pos[0], w.pos[2],
+                        j->limits ? j->limits->velocity : 0.0, j->limits ? j->limits->effort : 0.0,
+                        static_cast<int>(b)});
       break;
     }
   }
   if (wheels.size() != 2)
     refuse(file, "robot " + robot.name,
            "not a differential drive: found " + std::to_string(wheels.size()) +
-               " driven wheel(s) (continuous joints across the robot with a collision cylinder), need 2",
-           "give two continuous wheel joints, axis across the robot, each child link with a collision cylinder");
+               " driven wheel(s) (continuous joints across the robot with a collision cylinder), "
+               "need 2",
+           "give two continuous wheel joints, axis across the robot, each child link with a "
+           "collision cylinder");
   const Wheel& a = wheels[0];
   const Wheel& b = wheels[1];
   if ((a.y > 0) == (b.y > 0))
-    refuse(file, "robot " + robot.name, "both driven wheels are on the same side", "put one wheel each side of the base");
+    refuse(file, "robot " + robot.name, "both driven wheels are on the same side",
+           "put one wheel each side of the base");
   const Wheel& left = a.y > 0 ? a : b;
   const Wheel& right = a.y > 0 ? b : a;
   if (std::abs(left.radius - right.radius) > 1e-3)
     refuse(file, "joint " + right.joint, "the wheels' radii differ", "use wheels of one radius");
-  robot.drive = {left.joint, right.joint, left.radius, left.y - right.y, std::min(left.speed, right.speed),
-                 std::min(left.effort, right.effort), 0.5 * (left.x + right.x), 0.5 * (left.z + right.z)};
+  robot.drive = {left.joint,
+                 right.joint,
+                 left.radius,
+                 left.y - right.y,
+                 std::min(left.speed, right.speed),
+                 std::min(left.effort, right.effort),
+                 0.5 * (left.x + right.x),
+                 0.5 * (left.z + right.z)};
 
   // Footprint about the axle centre: the farthest horizontal reach of any geom's bounding sphere.
   for (const RobotBody& body : robot.bodies) {
     for (const RobotGeom& g : body.geoms) {
       const Pose3 gp = compose(world.at(body.link), g.origin);
-      const double reach = g.shape == GeomShape::Box
-                               ? 0.5 * std::hypot(g.size[0], g.size[1])
-                               : g.shape == GeomShape::Cylinder ? std::max(g.size[0], 0.5 * g.size[1]) : g.size[0];
-      robot.footprint_radius =
-          std::max(robot.footprint_radius, std::hypot(gp.pos[0] - robot.drive.axle_x, gp.pos[1]) + reach);
+      const double reach = g.shape == GeomShape::Box        ? 0.5 * std::hypot(g.size[0], g.size[1])
+                           : g.shape == GeomShape::Cylinder ? std::max(g.size[0], 0.5 * g.size[1])
+                                                            : g.size[0];
+      robot.footprint_radius = std::max(
+          robot.footprint_radius, std::hypot(gp.pos[0] - robot.drive.axle_x, gp.pos[1]) + reach);
     }
   }
   return robot;

@@ -35,14 +35,16 @@ TEST(Regulation, PursuitCurvatureAndHeading) {
   EXPECT_NEAR(pursuit_curvature({0, 0, M_PI / 2}, map::Point(-1, 1)), 1.0, 1e-12);
   EXPECT_NEAR(pursuit_curvature({0, 0, 0}, map::Point(2, 0)), 0.0, 1e-12);
   EXPECT_NEAR(heading_error({0, 0, 0}, map::Point(-1, 0)), M_PI, 1e-12);
-  EXPECT_NEAR(heading_error({0, 0, 3.0}, map::Point(-1, -0.2)), std::atan2(-0.2, -1) - 3.0 + 2 * M_PI, 1e-12);
+  EXPECT_NEAR(heading_error({0, 0, 3.0}, map::Point(-1, -0.2)),
+              std::atan2(-0.2, -1) - 3.0 + 2 * M_PI, 1e-12);
 }
 
 TEST(Regulation, SpeedLimitsRatesAndWheels) {
   EXPECT_DOUBLE_EQ(regulated_speed(0.5, 0.1, 0.5, 10, 0.6, 0.05), 0.5);
-  EXPECT_DOUBLE_EQ(regulated_speed(0.5, 4.0, 0.5, 10, 0.6, 0.05), 0.5 * 0.25 / 0.5);  // radius 0.25 < 0.5
-  EXPECT_DOUBLE_EQ(regulated_speed(0.5, 0.0, 0.5, 0.3, 0.6, 0.05), 0.25);             // approaching the goal
-  EXPECT_DOUBLE_EQ(regulated_speed(0.5, 0.0, 0.5, 0.01, 0.6, 0.05), 0.05);            // not below v_min
+  EXPECT_DOUBLE_EQ(regulated_speed(0.5, 4.0, 0.5, 10, 0.6, 0.05),
+                   0.5 * 0.25 / 0.5);                                       // radius 0.25 < 0.5
+  EXPECT_DOUBLE_EQ(regulated_speed(0.5, 0.0, 0.5, 0.3, 0.6, 0.05), 0.25);   // approaching the goal
+  EXPECT_DOUBLE_EQ(regulated_speed(0.5, 0.0, 0.5, 0.01, 0.6, 0.05), 0.05);  // not below v_min
   EXPECT_DOUBLE_EQ(rate_limit(0.0, 1.0, 2.0, 0.1), 0.2);
   EXPECT_DOUBLE_EQ(rate_limit(1.0, 0.0, 2.0, 0.1), 0.8);
   const auto [l, r] = wheel_speeds(0.5, 1.0, 0.2, 0.05);
@@ -53,7 +55,7 @@ TEST(Regulation, SpeedLimitsRatesAndWheels) {
 TEST(PathTracker, TurnsOnTheSpotThenDrivesAndStopsAtTheGoal) {
   TrackerSettings s;
   PathTracker t({map::Point(0, 0), map::Point(0, 2)}, s);  // the path runs along +y
-  VelocityCommand c = t.update({0, 0, 0}, 0.02);            // facing +x: 90 degrees off
+  VelocityCommand c = t.update({0, 0, 0}, 0.02);           // facing +x: 90 degrees off
   EXPECT_DOUBLE_EQ(c.v, 0.0);
   EXPECT_GT(c.w, 0.0);
   for (int k = 0; k < 200; ++k) c = t.update({0, 0.5, M_PI / 2}, 0.02);

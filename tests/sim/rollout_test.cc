@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "geometric/path_shortener.h"
 #include "semantic/endpoint.h"
 #include "sgraph/scene_loader.h"
@@ -15,8 +18,8 @@ namespace snav::sim {
 namespace {
 
 const map::GlobalMap& paper() {
-  static const map::GlobalMap m =
-      map::GlobalMap::build(sgraph::load_scene(test::source_dir() + "/scenes/snav_paper.yaml").scene);
+  static const map::GlobalMap m = map::GlobalMap::build(
+      sgraph::load_scene(test::source_dir() + "/scenes/snav_paper.yaml").scene);
   return m;
 }
 const RobotModel& diffbot() {
@@ -25,9 +28,12 @@ const RobotModel& diffbot() {
 }
 
 TEST(MjcfBuilder, EveryBundledSceneCompilesWithoutWarnings) {
-  for (const char* scene : {"/scenes/snav_paper.yaml", "/scenes/large_building.yaml", "/scenes/graph/apartment_graph.yaml"}) {
-    const map::GlobalMap m = map::GlobalMap::build(sgraph::load_scene(test::source_dir() + scene).scene);
-    const std::string xml = build_mjcf(m, {}, RobotPlacement{&diffbot(), m.rooms()[0].center.x(), m.rooms()[0].center.y(), 0});
+  for (const char* scene : {"/scenes/snav_paper.yaml", "/scenes/large_building.yaml",
+                            "/scenes/graph/apartment_graph.yaml"}) {
+    const map::GlobalMap m =
+        map::GlobalMap::build(sgraph::load_scene(test::source_dir() + scene).scene);
+    const std::string xml = build_mjcf(
+        m, {}, RobotPlacement{&diffbot(), m.rooms()[0].center.x(), m.rooms()[0].center.y(), 0});
     ModelPtr model = load_model_from_xml(xml);
     EXPECT_TRUE(take_mujoco_warnings().empty()) << scene;
     EXPECT_EQ(model->nmocap, static_cast<int>(m.doorways().size())) << scene;
@@ -46,7 +52,8 @@ TEST(MjcfBuilder, MalformedMjcfIsAnErrorNotAnExit) {
 
 TEST(Rollout, StraightDriveOfAKnownLength) {
   RunSettings s;
-  const std::vector<map::Point> path = {map::Point(1.0, 3.0), map::Point(5.0, 3.0)};  // 4 m across the kitchen
+  const std::vector<map::Point> path = {map::Point(1.0, 3.0),
+                                        map::Point(5.0, 3.0)};  // 4 m across the kitchen
   const RunResult r = drive_path(paper(), diffbot(), path, s);
   ASSERT_EQ(r.status, RunStatus::Success) << r.message;
   EXPECT_NEAR(r.driven_length, 4.0, 0.15);  // stops within the goal tolerance
@@ -60,11 +67,13 @@ TEST(Rollout, StraightDriveOfAKnownLength) {
 TEST(Rollout, PathThroughAWallEndsAsCollisionNamingTheWall) {
   RunSettings s;
   s.max_time = 20;
-  const std::vector<map::Point> path = {map::Point(3.0, 3.0), map::Point(9.0, 4.5)};  // kitchen into lobby, no door
+  const std::vector<map::Point> path = {map::Point(3.0, 3.0),
+                                        map::Point(9.0, 4.5)};  // kitchen into lobby, no door
   const RunResult r = drive_path(paper(), diffbot(), path, s);
   EXPECT_EQ(r.status, RunStatus::Collision);
   ASSERT_FALSE(r.contact_events.empty());
-  EXPECT_EQ(r.contact_events.front().other_geom.rfind("wall_", 0), 0u) << r.contact_events.front().other_geom;
+  EXPECT_EQ(r.contact_events.front().other_geom.rfind("wall_", 0), 0u)
+      << r.contact_events.front().other_geom;
   EXPECT_NEAR(r.contact_events.front().x, 5.95, 0.1);  // the kitchen's east wall
   EXPECT_EQ(r.contact_events.front().robot_geom.rfind("robot_", 0), 0u);
 }
@@ -76,7 +85,8 @@ RunResult plan_and_drive(const char* from, const char* to, std::uint32_t seed) {
   ps.seed = seed;
   ps.robot_radius = diffbot().footprint_radius + 0.08;
   snav::SnavPlanner planner(m, ps);
-  const snav::Plan plan = planner.plan(semantic::resolve_endpoint(from, m), semantic::resolve_endpoint(to, m));
+  const snav::Plan plan =
+      planner.plan(semantic::resolve_endpoint(from, m), semantic::resolve_endpoint(to, m));
   EXPECT_EQ(plan.status, snav::PlanStatus::Success);
   return drive_path(m, diffbot(), plan.path, RunSettings{});
 }
@@ -100,11 +110,32 @@ TEST(Rollout, SameSeedSameResult) {
   EXPECT_DOUBLE_EQ(a.trajectory.back().x, b.trajectory.back().x);
 }
 
+TEST(Rollout, NumericalBlowUpEndsAsSimUnstableWithMujocosWarning) {
+  // The diffbot without its torque limit, a huge servo gain and explicit Euler at 50 ms:
+  // MuJoCo reports bad QACC at once; the run must end with that text, not crash or hang.
+  std::ifstream in(test::source_dir() + "/models/diffbot.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t p; (p = urdf.find("<limit")) != std::string::npos;)
+    urdf.erase(p, urdf.find("/>", p) + 2 - p);
+  const RobotModel wild = import_urdf_text(urdf, "diffbot-unlimited.urdf");
+  RunSettings s;
+  s.max_time = 5;
+  s.control_rate = 20;
+  s.scene.timestep = 0.05;
+  s.scene.integrator = "Euler";
+  s.scene.wheel_kv = 1e9;
+  s.scene.wheel_torque = 1e9;
+  const RunResult r = drive_path(paper(), wild, {map::Point(1, 3), map::Point(4, 3)}, s);
+  EXPECT_EQ(r.status, RunStatus::SimUnstable);
+  EXPECT_NE(r.message.find("QACC"), std::string::npos) << r.message;
+}
+
 TEST(Rollout, TurtleBot3FixtureDrives) {
   const std::string shared = test::shared_dir();
   if (shared.empty()) GTEST_SKIP() << "../shared is absent";
   const RobotModel tb3 = import_urdf(shared + "/fixtures/turtlebot3_burger.urdf");
-  const RunResult r = drive_path(paper(), tb3, {map::Point(1.0, 3.0), map::Point(4.0, 3.0)}, RunSettings{});
+  const RunResult r =
+      drive_path(paper(), tb3, {map::Point(1.0, 3.0), map::Point(4.0, 3.0)}, RunSettings{});
   ASSERT_EQ(r.status, RunStatus::Success) << r.message;
   EXPECT_NEAR(r.driven_length, 3.0, 0.15);
 }

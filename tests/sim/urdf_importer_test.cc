@@ -60,7 +60,8 @@ TEST(UrdfImporter, RefusesARobotThatIsNotADiffDrive) {
 }
 
 TEST(UrdfImporter, RefusesBrokenXml) {
-  EXPECT_THROW(import_urdf_text("<robot name='x'><link name='a'>", "broken.urdf"), std::invalid_argument);
+  EXPECT_THROW(import_urdf_text("<robot name='x'><link name='a'>", "broken.urdf"),
+               std::invalid_argument);
   EXPECT_THROW(import_urdf("/nonexistent.urdf"), std::invalid_argument);
 }
 
