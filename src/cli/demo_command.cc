@@ -24,6 +24,8 @@ struct DemoArgs {
   std::string scene = std::string(kSourceDir) + "/scenes/snav_paper.yaml";
   std::string out = "out/demo";
   std::string from = "kitchen", to = "lounge";
+  double time = 0.1;
+  long iterations = 0;
 };
 
 int run_demo(const DemoArgs& a) {
@@ -40,6 +42,8 @@ int run_demo(const DemoArgs& a) {
 
   // Plan across the building with S-Nav (sps) and compare with the exact optimum.
   snav::PlannerSettings settings;
+  settings.time_budget = a.time;
+  settings.iterations = a.iterations;
   snav::SnavPlanner planner(lm.map, settings);
   const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
   const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
@@ -82,6 +86,9 @@ void add_demo_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--out", args->out, "Folder for the outputs")->capture_default_str();
   cmd->add_option("--from", args->from, "Start of the demo's plan")->capture_default_str();
   cmd->add_option("--to", args->to, "Goal of the demo's plan")->capture_default_str();
+  cmd->add_option("--time", args->time, "Planning budget, seconds")->capture_default_str();
+  cmd->add_option("--iterations", args->iterations, "Iteration bound instead of a time (reproducible)")
+      ->capture_default_str();
   cmd->callback([args, &run] { run = [args] { return run_demo(*args); }; });
 }
 

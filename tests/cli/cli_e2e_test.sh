@@ -27,7 +27,7 @@ check bad-scene 2 "$snav" map "$tmp/bad.yaml" --svg "$tmp/bad.svg"
 grep -q "bad.yaml:" "$tmp/err" || { echo "FAIL error names the file"; fails=$((fails+1)); }
 [[ ! -e "$tmp/bad.svg" ]] || { echo "FAIL a refused scene wrote output"; fails=$((fails+1)); }
 check bad-setting 2 "$snav" map "$root/scenes/snav_paper.yaml" --sdf-resolution 0
-check demo 0 "$snav" demo --out "$tmp/demo"
+check demo 0 "$snav" demo --out "$tmp/demo" --iterations 1500
 [[ -s "$tmp/demo/map.svg" && -s "$tmp/demo/plan.svg" ]] || { echo "FAIL demo wrote no map or plan"; fails=$((fails+1)); }
 paper="$root/scenes/snav_paper.yaml"
 check plan-json 0 "$snav" plan "$paper" --from kitchen --to 15,12 --iterations 800 --json --svg "$tmp/plan.svg"
@@ -36,7 +36,7 @@ import json; j=json.load(open('$tmp/out'))
 assert j['status']=='Success' and j['valid_exact'] and j['ratio_to_optimum']>=0.999, j['status']
 assert j['route']['rooms'][0]==1 and j['route']['rooms'][-1]==8
 assert j['settings']['seed']==1 and 'snav_version' in j['provenance']" || { echo "FAIL plan-json content"; fails=$((fails+1)); }
-for m in irrt sgraphs sps; do check plan-$m 0 "$snav" plan "$paper" --from lab --to office --mode $m --time 0.05; done
+for m in irrt sgraphs sps; do check plan-$m 0 "$snav" plan "$paper" --from lab --to office --mode $m --iterations 1500; done
 check plan-no-route 1 "$snav" plan "$paper" --from kitchen --to lounge --block-door 109 --json
 grep -q '"status": "NoRoute"' "$tmp/out" || { echo "FAIL no-route status"; fails=$((fails+1)); }
 check plan-point-in-wall 2 "$snav" plan "$paper" --from 6.0,1.0 --to lounge

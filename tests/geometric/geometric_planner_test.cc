@@ -61,9 +61,7 @@ TEST(GeometricPlanner, EveryNamedPlannerSolves) {
   const PlanningRegion f_r = PlanningRegion::from_map(m, {1, 2}, {100}, 0.5);
   for (const char* name : {"informedrrtstar", "rrtstar", "rrtconnect", "bitstar", "prmstar"}) {
     GeometricProblem p = problem(f_r, Validity::Region);
-    p.planner = name;
-    p.iterations = 0;
-    p.time_budget = 0.2;
+    p.planner = name;  // iteration-bounded: a loaded CI machine must not fail the test
     const GeometricResult r = solve(m, p);
     EXPECT_TRUE(r.solved) << name;
     EXPECT_GT(r.samples, 0) << name;

@@ -111,9 +111,8 @@ TEST(SnavPlanner, NoRouteWhenTheGoalIsCutOff) {
 
 TEST(SnavPlanner, ParallelScheduleSolvesToo) {
   const map::GlobalMap& m = paper();
-  PlannerSettings s;
+  PlannerSettings s = reproducible(Mode::Sps);
   s.schedule = Schedule::Parallel;
-  s.time_budget = 0.1;
   SnavPlanner planner(m, s);
   const Plan p = planner.plan(semantic::resolve_endpoint("kitchen", m),
                               semantic::resolve_endpoint("lounge", m));
