@@ -10,3 +10,9 @@ target_compile_definitions(snav_bench_planner PRIVATE SNAV_BENCH_SOURCE_DIR="${P
 add_executable(snav_bench_sim sim_benchmark.cc)
 target_link_libraries(snav_bench_sim PRIVATE snav_sim snav_planner benchmark::benchmark snav_warnings)
 target_compile_definitions(snav_bench_sim PRIVATE SNAV_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(TARGET snav_render)
+  add_executable(snav_bench_render render_benchmark.cc)
+  target_link_libraries(snav_bench_render PRIVATE snav_render benchmark::benchmark snav_warnings)
+  target_compile_definitions(snav_bench_render PRIVATE SNAV_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

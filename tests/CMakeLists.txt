@@ -24,7 +24,7 @@ snav_add_test(map_tests
   LIBS snav_map LABELS unit)
 snav_add_test(scenes_tests SOURCES scenes/bundled_scenes_test.cc LIBS snav_map LABELS unit)
 if(TARGET snav_render)
-  snav_add_test(render_tests SOURCES render/egl_context_test.cc LIBS snav_render LABELS render)
+  snav_add_test(render_tests SOURCES render/egl_context_test.cc render/run_renderer_test.cc LIBS snav_render LABELS render)
 endif()
 
 # End-to-end checks of the CLI's exit codes and outputs, through the real binary.

@@ -14,6 +14,11 @@
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
 
+#include <cstdio>
+#ifdef SNAV_WITH_RENDER
+#include "snav_render/run_renderer.h"
+#endif
+
 namespace snav::cli {
 namespace {
 
@@ -25,6 +30,8 @@ struct RunArgs {
   std::vector<sgraph::Id> block;
   double margin = 0.08;
   bool json = false;
+  std::string render_dir, video, camera = "top", size = "640x480";
+  double fps = 10;
 };
 
 int run_run(const RunArgs& a) {
@@ -49,7 +56,33 @@ int run_run(const RunArgs& a) {
   } else if (plan.status == snav::PlanStatus::PlanFailed) {
     result.status = sim::RunStatus::PlanFailed;
   } else {
+#ifdef SNAV_WITH_RENDER
+    std::unique_ptr<render::RunRenderer> renderer;
+    if (!a.render_dir.empty() || !a.video.empty()) {
+      render::RenderSettings r;
+      r.frames_dir = a.render_dir.empty() ? "" : a.render_dir + "/frames";
+      r.summary = a.render_dir.empty() ? "" : a.render_dir + "/summary.png";
+      r.video = a.video.empty() && !a.render_dir.empty() ? a.render_dir + "/run.mp4" : a.video;
+      r.camera = render::parse_camera(a.camera);
+      if (std::sscanf(a.size.c_str(), "%dx%d", &r.width, &r.height) != 2)
+        throw std::invalid_argument("--size '" + a.size + "': give WxH, e.g. 640x480");
+      r.fps = a.fps;
+      render::RenderOverlays ov;
+      ov.path = plan.path;
+      ov.route_rooms = plan.route.rooms;
+      for (std::size_t k = 0; k + 1 < plan.subproblems.size(); ++k) ov.subgoals.push_back(plan.subproblems[k].problem.goal);
+      renderer = std::make_unique<render::RunRenderer>(lm.map, ov, r);
+    }
+    result = sim::drive_path(lm.map, robot, plan.path, rs, renderer.get());
+    if (renderer)
+      std::cerr << "render: " << renderer->frames() << " frames"
+                << (a.render_dir.empty() ? "" : " in " + a.render_dir + " (frames/, summary.png, run.mp4)")
+                << (a.video.empty() ? "" : ", video " + a.video) << "\n";
+#else
+    if (!a.render_dir.empty() || !a.video.empty())
+      throw std::invalid_argument("this snav was built without the render library (SNAV_BUILD_RENDER=OFF)");
     result = sim::drive_path(lm.map, robot, plan.path, rs);
+#endif
   }
   nlohmann::json j = run_json(plan, result, robot);
   j["seed"] = settings.seed;
@@ -97,6 +130,11 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--max-speed", a->run.tracker.max_speed, "Tracking speed limit, m/s")
       ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print the result as one JSON document on stdout");
+  cmd->add_option("--render", a->render_dir, "Render the run: DIR/frames/*.png, DIR/summary.png, DIR/run.mp4");
+  cmd->add_option("--video", a->video, "MP4 of the run (H.264, yuv420p)");
+  cmd->add_option("--camera", a->camera, "top, follow or both")->capture_default_str();
+  cmd->add_option("--size", a->size, "Frame size WxH per camera")->capture_default_str();
+  cmd->add_option("--fps", a->fps, "Frames per simulated second")->capture_default_str();
   cmd->callback([a, &run] { run = [a] { return run_run(*a); }; });
 }
 

@@ -175,6 +175,10 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
   XMLElement* global = child(visual, "global");
   global->SetAttribute("offwidth", "1920");
   global->SetAttribute("offheight", "1080");
+  // Software GL (Mesa llvmpipe in CI) pays dearly for shadow maps and multisampling.
+  XMLElement* quality = child(visual, "quality");
+  quality->SetAttribute("shadowsize", "0");
+  quality->SetAttribute("offsamples", "1");
   XMLElement* asset = child(root, "asset");
   XMLElement* tex = child(asset, "texture");
   tex->SetAttribute("name", "grid");
@@ -212,6 +216,7 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
   light->SetAttribute("pos", nums({cx, cy, 20}).c_str());
   light->SetAttribute("dir", "0.2 0.3 -1");
   light->SetAttribute("diffuse", "0.7 0.7 0.7");
+  light->SetAttribute("castshadow", "false");
   XMLElement* floor = child(world, "geom");
   floor->SetAttribute("name", "floor");
   floor->SetAttribute("type", "plane");

@@ -66,7 +66,7 @@ bool is_obstacle(const char* name) {
 }  // namespace
 
 RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
-                     const std::vector<map::Point>& path, const RunSettings& s) {
+                     const std::vector<map::Point>& path, const RunSettings& s, RunObserver* observer) {
   s.validate();
   if (path.size() < 2) throw std::invalid_argument("drive_path: the path needs two points or more");
   RunResult out;
@@ -103,6 +103,7 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   long samples = 0;
   Pose2 last = axle_pose(d, ids, robot), stuck_ref = last;
   const double z0 = d->qpos[ids.qpos + 2];
+  double observer_seconds = 0;
   double stuck_since = 0;
   out.min_clearance = map.sdf().distance(last.x, last.y);
   out.status = RunStatus::Timeout;
@@ -176,7 +177,15 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
       out.message = "no progress for " + std::to_string(s.stuck_time) + " s";
       break;
     }
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() >
+    if (observer) {
+      // The observer's time is not the simulation's: it neither counts towards the wall-clock
+      // limit nor the real-time factor, so rendering never changes a run's result.
+      const auto t_obs = std::chrono::steady_clock::now();
+      RunFrame f{d->time, now, cmd.v, "running", &out.trajectory, &out.contact_events};
+      observer->on_step(m, d, f);
+      observer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_obs).count();
+    }
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - observer_seconds >
         s.wall_clock_limit) {
       out.status = RunStatus::Timeout;
       out.message = "wall-clock limit reached";
@@ -185,7 +194,7 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   }
   out.sim_time = d->time;
   out.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - observer_seconds;
   out.xte_rms = samples ? std::sqrt(xte2 / samples) : 0;
   if (out.contacts > 0 && out.status != RunStatus::SimUnstable) {
     out.status = RunStatus::Collision;
@@ -194,6 +203,10 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
                   " at t = " + std::to_string(c.time) + " s";
   }
   if (out.status == RunStatus::Timeout && out.message.empty()) out.message = "max_time reached";
+  if (observer) {
+    RunFrame f{d->time, axle_pose(d, ids, robot), 0.0, to_string(out.status), &out.trajectory, &out.contact_events};
+    observer->on_end(m, d, f);
+  }
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include "sim/mjcf_builder.h"
 #include "sim/path_tracker.h"
 #include "sim/robot_model.h"
+#include "sim/run_observer.h"
 
 namespace snav::sim {
 
@@ -53,8 +54,10 @@ struct RunResult {
 };
 
 /// Builds the scene with the robot at the path's start, heading along its first segment,
-/// and drives it along `path`.
+/// and drives it along `path`. `observer`, when given, sees every control step (it must not
+/// change the world: a run with and without one gives the same result).
 RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
-                     const std::vector<map::Point>& path, const RunSettings& settings);
+                     const std::vector<map::Point>& path, const RunSettings& settings,
+                     RunObserver* observer = nullptr);
 
 }  // namespace snav::sim

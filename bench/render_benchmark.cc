@@ -1,0 +1,93 @@
+// Rendering figures for BENCHMARKS.md: frames per second of a bare mjr_render +
+// mjr_readPixels loop against the harness's renderer (overlays, text, frame assembly) on
+// the same scene and size, headless EGL.
+// Run: build/bench/snav_bench_render --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
+
+#include <vector>
+
+#include "sgraph/scene_loader.h"
+#include "sim/mjcf_builder.h"
+#include "sim/mujoco_world.h"
+#include "sim/rollout.h"
+#include "sim/urdf_importer.h"
+#include "snav_render/egl_context.h"
+#include "snav_render/run_renderer.h"
+
+namespace {
+
+using namespace snav;
+
+struct Scene {
+  map::GlobalMap map = map::GlobalMap::build(
+      sgraph::load_scene(std::string(SNAV_BENCH_SOURCE_DIR) + "/scenes/snav_paper.yaml").scene);
+  sim::RobotModel robot = sim::import_urdf(std::string(SNAV_BENCH_SOURCE_DIR) + "/models/diffbot.urdf");
+  std::shared_ptr<const mjModel> model;
+  std::unique_ptr<sim::MujocoWorld> world;
+  Scene() {
+    model.reset(sim::load_model_from_xml(sim::build_mjcf(map, {}, sim::RobotPlacement{&robot, 3, 3, 0})).release(),
+                sim::ModelDeleter());
+    world = std::make_unique<sim::MujocoWorld>(model);
+  }
+};
+Scene& scene() {
+  static Scene s;
+  return s;
+}
+
+void BM_BareMjrRender(benchmark::State& st) {
+  Scene& s = scene();
+  const int W = static_cast<int>(st.range(0)), H = static_cast<int>(st.range(1));
+  render::EglContext egl;
+  mjvScene scn;
+  mjrContext con;
+  mjvOption opt;
+  mjvCamera cam;
+  mjv_defaultScene(&scn);
+  mjr_defaultContext(&con);
+  mjv_defaultOption(&opt);
+  mjv_defaultFreeCamera(s.model.get(), &cam);
+  mjv_makeScene(s.model.get(), &scn, 8000);
+  mjr_makeContext(s.model.get(), &con, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &con);
+  std::vector<unsigned char> rgb(static_cast<std::size_t>(W) * H * 3);
+  const mjrRect vp = {0, 0, W, H};
+  for (auto _ : st) {
+    mjv_updateScene(s.model.get(), s.world->data(), &opt, nullptr, &cam, mjCAT_ALL, &scn);
+    mjr_render(vp, &scn, &con);
+    mjr_readPixels(rgb.data(), nullptr, vp, &con);
+    benchmark::DoNotOptimize(rgb[0]);
+  }
+  st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.SetLabel(egl.renderer());
+  mjr_freeContext(&con);
+  mjv_freeScene(&scn);
+}
+BENCHMARK(BM_BareMjrRender)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_HarnessRenderer(benchmark::State& st) {
+  Scene& s = scene();
+  render::RenderSettings rs;
+  rs.width = static_cast<int>(st.range(0));
+  rs.height = static_cast<int>(st.range(1));
+  rs.fps = 120;  // a frame at every step below
+  render::RenderOverlays ov;
+  ov.path = {map::Point(3, 3), map::Point(3, 6.1), map::Point(12, 7.9), map::Point(14, 11), map::Point(15.5, 11.5)};
+  ov.route_rooms = {1, 4, 7, 8};
+  render::RunRenderer r(s.map, ov, rs);
+  std::vector<sim::Pose2> trail(600, sim::Pose2{3, 3, 0});
+  std::vector<sim::ContactEvent> none;
+  double t = 0;
+  for (auto _ : st) {
+    sim::RunFrame f{t, {3, 3, 0}, 0.4, "running", &trail, &none};
+    t += 1.0 / 120;
+    r.on_step(s.model.get(), s.world->data(), f);
+  }
+  st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_HarnessRenderer)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,37 @@
+// MP4 (H.264, yuv420p: plays in a browser) through an ffmpeg pipe, and PNG frames.
+#pragma once
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace snav::render {
+
+/// Writes `rgb` (rows top-down, 3 bytes a pixel) as a PNG. Throws std::runtime_error.
+void write_png(const std::string& path, const std::vector<unsigned char>& rgb, int width, int height);
+
+class VideoWriter {
+ public:
+  /// Starts `ffmpeg` reading raw RGB frames of width x height at `fps`. Throws
+  /// std::runtime_error when ffmpeg cannot be started.
+  VideoWriter(const std::string& path, int width, int height, double fps);
+  ~VideoWriter();  // closes the pipe; the file is complete afterwards
+  VideoWriter(const VideoWriter&) = delete;
+  VideoWriter& operator=(const VideoWriter&) = delete;
+
+  void add_frame(const std::vector<unsigned char>& rgb);
+  /// Waits for ffmpeg; throws std::runtime_error when it failed.
+  void close();
+  int frames() const { return frames_; }
+
+ private:
+  struct PipeCloser {
+    void operator()(FILE* f) const;
+  };
+  std::unique_ptr<FILE, PipeCloser> pipe_;
+  std::string path_;
+  int width_, height_, frames_ = 0;
+};
+
+}  // namespace snav::render

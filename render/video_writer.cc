@@ -1,0 +1,47 @@
+#include "snav_render/video_writer.h"
+
+#include <stb_image_write.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace snav::render {
+
+void write_png(const std::string& path, const std::vector<unsigned char>& rgb, int w, int h) {
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+  if (!stbi_write_png(path.c_str(), w, h, 3, rgb.data(), w * 3)) throw std::runtime_error("cannot write " + path);
+}
+
+void VideoWriter::PipeCloser::operator()(FILE* f) const {
+  if (f) pclose(f);
+}
+
+VideoWriter::VideoWriter(const std::string& path, int w, int h, double fps) : path_(path), width_(w), height_(h) {
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+  // Even sizes for yuv420p; the path is quoted for the shell.
+  const std::string cmd = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::to_string(w) + "x" +
+                          std::to_string(h) + " -r " + std::to_string(fps) +
+                          " -i - -an -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart '" + path +
+                          "'";
+  pipe_.reset(popen(cmd.c_str(), "w"));
+  if (!pipe_) throw std::runtime_error("cannot start ffmpeg for " + path + " (is ffmpeg installed?)");
+}
+
+VideoWriter::~VideoWriter() = default;
+
+void VideoWriter::add_frame(const std::vector<unsigned char>& rgb) {
+  if (!pipe_) throw std::runtime_error("video " + path_ + " is closed");
+  if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_.get()) != rgb.size())
+    throw std::runtime_error("ffmpeg stopped taking frames for " + path_);
+  ++frames_;
+}
+
+void VideoWriter::close() {
+  if (!pipe_) return;
+  const int rc = pclose(pipe_.release());
+  if (rc != 0) throw std::runtime_error("ffmpeg failed writing " + path_ + " (status " + std::to_string(rc) + ")");
+}
+
+}  // namespace snav::render
