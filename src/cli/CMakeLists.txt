@@ -18,5 +18,5 @@ target_link_libraries(snav PRIVATE snav_eval snav_sim nlohmann_json::nlohmann_js
 if(TARGET snav_render)
   target_sources(snav PRIVATE gl_info_command.cc)
   target_link_libraries(snav PRIVATE snav_render)
-  target_compile_definitions(snav PRIVATE SNAV_WITH_RENDER=1)
+  target_compile_definitions(snav PRIVATE SNAV_WITH_RENDER=1)  # run --render/--video, demo's video
 endif()

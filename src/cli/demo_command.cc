@@ -14,6 +14,9 @@
 #include "map/map_svg.h"
 #include "semantic/endpoint.h"
 #include "sim/rollout.h"
+#ifdef SNAV_WITH_RENDER
+#include "snav_render/run_renderer.h"
+#endif
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
 
@@ -68,12 +71,29 @@ int run_demo(const DemoArgs& a) {
   if (drive_plan.status != snav::PlanStatus::Success) return kExitFailure;
   sim::RunSettings rs;
   rs.scene.wall_height = lm.loaded.scene.wall_height;
+#ifdef SNAV_WITH_RENDER
+  render::RenderSettings video;
+  video.video = a.out + "/run.mp4";
+  video.summary = a.out + "/summary.png";
+  render::RenderOverlays ov;
+  ov.path = drive_plan.path;
+  ov.route_rooms = drive_plan.route.rooms;
+  for (std::size_t k = 0; k + 1 < drive_plan.subproblems.size(); ++k)
+    ov.subgoals.push_back(drive_plan.subproblems[k].problem.goal);
+  render::RunRenderer renderer(lm.map, ov, video);
+  const sim::RunResult run = sim::drive_path(lm.map, robot, drive_plan.path, rs, &renderer);
+#else
   const sim::RunResult run = sim::drive_path(lm.map, robot, drive_plan.path, rs);
+#endif
   std::printf(
       "\ndrive (diffbot in MuJoCo, planned for radius %.2f m): %s, %.2f m in %.2f s simulated, "
       "cross-track rms %.3f m, %d contact(s), %.0fx real time\n",
       settings.robot_radius, sim::to_string(run.status), run.driven_length, run.sim_time,
       run.xte_rms, run.contacts, run.real_time_factor());
+#ifdef SNAV_WITH_RENDER
+  std::printf("video of the run: %s (%d frames, top-down); summary image: %s\n", video.video.c_str(),
+              renderer.frames(), video.summary.c_str());
+#endif
   return run.status == sim::RunStatus::Success ? kExitDone : kExitFailure;
 }
 

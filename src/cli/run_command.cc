@@ -32,6 +32,7 @@ struct RunArgs {
   bool json = false;
   std::string render_dir, video, camera = "top", size = "640x480";
   double fps = 10;
+  int png_every = 1;
 };
 
 int run_run(const RunArgs& a) {
@@ -67,6 +68,7 @@ int run_run(const RunArgs& a) {
       if (std::sscanf(a.size.c_str(), "%dx%d", &r.width, &r.height) != 2)
         throw std::invalid_argument("--size '" + a.size + "': give WxH, e.g. 640x480");
       r.fps = a.fps;
+      r.png_every = a.png_every;
       render::RenderOverlays ov;
       ov.path = plan.path;
       ov.route_rooms = plan.route.rooms;
@@ -135,6 +137,7 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--camera", a->camera, "top, follow or both")->capture_default_str();
   cmd->add_option("--size", a->size, "Frame size WxH per camera")->capture_default_str();
   cmd->add_option("--fps", a->fps, "Frames per simulated second")->capture_default_str();
+  cmd->add_option("--png-every", a->png_every, "Keep every k-th frame as PNG under --render")->capture_default_str();
   cmd->callback([a, &run] { run = [a] { return run_run(*a); }; });
 }
 
