@@ -1,7 +1,8 @@
 // Rendering figures for BENCHMARKS.md: frames per second of a bare mjr_render +
 // mjr_readPixels loop against the harness's renderer (overlays, text, frame assembly) on
 // the same scene and size, headless EGL.
-// Run: build/bench/snav_bench_render --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+// Run: build/bench/snav_bench_render --benchmark_repetitions=3
+// --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
@@ -22,12 +23,15 @@ using namespace snav;
 struct Scene {
   map::GlobalMap map = map::GlobalMap::build(
       sgraph::load_scene(std::string(SNAV_BENCH_SOURCE_DIR) + "/scenes/snav_paper.yaml").scene);
-  sim::RobotModel robot = sim::import_urdf(std::string(SNAV_BENCH_SOURCE_DIR) + "/models/diffbot.urdf");
+  sim::RobotModel robot =
+      sim::import_urdf(std::string(SNAV_BENCH_SOURCE_DIR) + "/models/diffbot.urdf");
   std::shared_ptr<const mjModel> model;
   std::unique_ptr<sim::MujocoWorld> world;
   Scene() {
-    model.reset(sim::load_model_from_xml(sim::build_mjcf(map, {}, sim::RobotPlacement{&robot, 3, 3, 0})).release(),
-                sim::ModelDeleter());
+    model.reset(
+        sim::load_model_from_xml(sim::build_mjcf(map, {}, sim::RobotPlacement{&robot, 3, 3, 0}))
+            .release(),
+        sim::ModelDeleter());
     world = std::make_unique<sim::MujocoWorld>(model);
   }
 };
@@ -59,12 +63,17 @@ void BM_BareMjrRender(benchmark::State& st) {
     mjr_readPixels(rgb.data(), nullptr, vp, &con);
     benchmark::DoNotOptimize(rgb[0]);
   }
-  st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["fps"] =
+      benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
   st.SetLabel(egl.renderer());
   mjr_freeContext(&con);
   mjv_freeScene(&scn);
 }
-BENCHMARK(BM_BareMjrRender)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BareMjrRender)
+    ->Args({640, 480})
+    ->Args({1280, 720})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_HarnessRenderer(benchmark::State& st) {
   Scene& s = scene();
@@ -73,7 +82,8 @@ void BM_HarnessRenderer(benchmark::State& st) {
   rs.height = static_cast<int>(st.range(1));
   rs.fps = 120;  // a frame at every step below
   render::RenderOverlays ov;
-  ov.path = {map::Point(3, 3), map::Point(3, 6.1), map::Point(12, 7.9), map::Point(14, 11), map::Point(15.5, 11.5)};
+  ov.path = {map::Point(3, 3), map::Point(3, 6.1), map::Point(12, 7.9), map::Point(14, 11),
+             map::Point(15.5, 11.5)};
   ov.route_rooms = {1, 4, 7, 8};
   render::RunRenderer r(s.map, ov, rs);
   std::vector<sim::Pose2> trail(600, sim::Pose2{3, 3, 0});
@@ -84,9 +94,14 @@ void BM_HarnessRenderer(benchmark::State& st) {
     t += 1.0 / 120;
     r.on_step(s.model.get(), s.world->data(), f);
   }
-  st.counters["fps"] = benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["fps"] =
+      benchmark::Counter(static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_HarnessRenderer)->Args({640, 480})->Args({1280, 720})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_HarnessRenderer)
+    ->Args({640, 480})
+    ->Args({1280, 720})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -24,9 +24,10 @@ CameraMode parse_camera(const std::string& s) {
 void RenderSettings::validate() const {
   // The scene's off-screen buffer is 1920 x 1080 (mjcf_builder's <visual><global>).
   if (width < 16 || height < 16 || width > 1920 || height > 1080 || width % 2 || height % 2)
-    throw std::invalid_argument("render size " + std::to_string(width) + "x" + std::to_string(height) +
-                                ": must be even, from 16x16 to 1920x1080");
-  if (!(fps > 0 && fps <= 120)) throw std::invalid_argument("render fps must be in (0, 120] frames per simulated second");
+    throw std::invalid_argument("render size " + std::to_string(width) + "x" +
+                                std::to_string(height) + ": must be even, from 16x16 to 1920x1080");
+  if (!(fps > 0 && fps <= 120))
+    throw std::invalid_argument("render fps must be in (0, 120] frames per simulated second");
   if (png_every < 1) throw std::invalid_argument("png_every must be >= 1");
 }
 
@@ -52,14 +53,17 @@ struct RunRenderer::Gl {
   }
 };
 
-RunRenderer::RunRenderer(const map::GlobalMap& map, RenderOverlays overlays, const RenderSettings& s)
+RunRenderer::RunRenderer(const map::GlobalMap& map, RenderOverlays overlays,
+                         const RenderSettings& s)
     : map_(map), overlays_(std::move(overlays)), s_(s) {
   s_.validate();
 }
 
 RunRenderer::~RunRenderer() = default;
 
-int RunRenderer::frame_width() const { return s_.camera == CameraMode::Both ? 2 * s_.width : s_.width; }
+int RunRenderer::frame_width() const {
+  return s_.camera == CameraMode::Both ? 2 * s_.width : s_.width;
+}
 
 const std::string& RunRenderer::gl_renderer() const {
   static const std::string none = "(not started)";
@@ -69,18 +73,22 @@ const std::string& RunRenderer::gl_renderer() const {
 void RunRenderer::ensure_gl(const mjModel* m) {
   if (gl_) return;
   gl_ = std::make_unique<Gl>(s_.egl);
-  std::cerr << "render: GL_RENDERER " << gl_->egl.renderer() << " (" << gl_->egl.platform() << ")\n";
+  std::cerr << "render: GL_RENDERER " << gl_->egl.renderer() << " (" << gl_->egl.platform()
+            << ")\n";
   mjv_makeScene(m, &gl_->scn, 8000);
   mjr_makeContext(m, &gl_->con, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);
   for (int b = 1; b < m->nbody; ++b) {
     const char* name = mj_id2name(m, mjOBJ_BODY, b);
-    if (name && std::strncmp(name, "robot_", 6) == 0 && m->body_parentid[b] == 0) gl_->robot_body = b;
+    if (name && std::strncmp(name, "robot_", 6) == 0 && m->body_parentid[b] == 0)
+      gl_->robot_body = b;
   }
   // Top-down over the whole building, x to the right and y up.
   const map::Box& bb = map_.bounds();
-  const double cx = 0.5 * (bb.min_corner().x() + bb.max_corner().x()), cy = 0.5 * (bb.min_corner().y() + bb.max_corner().y());
-  const double ex = bb.max_corner().x() - bb.min_corner().x() + 1.0, ey = bb.max_corner().y() - bb.min_corner().y() + 1.0;
+  const double cx = 0.5 * (bb.min_corner().x() + bb.max_corner().x()),
+               cy = 0.5 * (bb.min_corner().y() + bb.max_corner().y());
+  const double ex = bb.max_corner().x() - bb.min_corner().x() + 1.0,
+               ey = bb.max_corner().y() - bb.min_corner().y() + 1.0;
   const double fovy = m->vis.global.fovy * M_PI / 180.0;
   const double aspect = double(s_.width) / s_.height;
   gl_->top.type = mjCAMERA_FREE;
@@ -89,7 +97,8 @@ void RunRenderer::ensure_gl(const mjModel* m) {
   gl_->top.lookat[2] = 0;
   gl_->top.elevation = -90;
   gl_->top.azimuth = 90;
-  gl_->top.distance = std::max(ey, ex / aspect) / (2 * std::tan(fovy / 2)) + 2.5;  // + the wall height
+  gl_->top.distance =
+      std::max(ey, ex / aspect) / (2 * std::tan(fovy / 2)) + 2.5;  // + the wall height
   gl_->follow.type = mjCAMERA_TRACKING;
   gl_->follow.trackbodyid = gl_->robot_body;
   gl_->follow.distance = 3.0;
@@ -105,7 +114,8 @@ mjvGeom* next_geom(mjvScene& scn) {
 }
 
 // A line segment: far cheaper than a capsule for a software rasteriser. `width` is in pixels.
-void add_connector(mjvScene& scn, double x0, double y0, double x1, double y1, double z, double width, const float rgba[4]) {
+void add_connector(mjvScene& scn, double x0, double y0, double x1, double y1, double z,
+                   double width, const float rgba[4]) {
   mjvGeom* g = next_geom(scn);
   if (!g) return;
   const mjtNum size[3] = {width, width, width};
@@ -123,7 +133,8 @@ void add_sphere(mjvScene& scn, double x, double y, double z, double r, const flo
   g->category = mjCAT_DECOR;
 }
 
-void add_box(mjvScene& scn, double x, double y, double z, double hx, double hy, double hz, const float rgba[4]) {
+void add_box(mjvScene& scn, double x, double y, double z, double hx, double hy, double hz,
+             const float rgba[4]) {
   mjvGeom* g = next_geom(scn);
   if (!g) return;
   const mjtNum size[3] = {hx, hy, hz};
@@ -142,8 +153,10 @@ void RunRenderer::render(const mjModel* m, mjData* d, const sim::RunFrame& f) {
   if (s_.camera != CameraMode::Top) views.push_back(CameraMode::Follow);
   frame_.assign(static_cast<std::size_t>(frame_width()) * H * 3, 0);
   std::vector<unsigned char> view(static_cast<std::size_t>(W) * H * 3);
-  static const float path_rgba[4] = {0.10f, 0.40f, 1.00f, 0.9f}, trail_rgba[4] = {1.00f, 0.55f, 0.05f, 0.9f},
-                     goal_rgba[4] = {1.00f, 0.50f, 0.00f, 1.0f}, room_rgba[4] = {0.20f, 0.80f, 0.30f, 0.30f},
+  static const float path_rgba[4] = {0.10f, 0.40f, 1.00f, 0.9f},
+                     trail_rgba[4] = {1.00f, 0.55f, 0.05f, 0.9f},
+                     goal_rgba[4] = {1.00f, 0.50f, 0.00f, 1.0f},
+                     room_rgba[4] = {0.20f, 0.80f, 0.30f, 0.30f},
                      contact_rgba[4] = {1.00f, 0.05f, 0.05f, 1.0f};
   for (std::size_t v = 0; v < views.size(); ++v) {
     mjvCamera& cam = views[v] == CameraMode::Top ? gl_->top : gl_->follow;
@@ -152,12 +165,14 @@ void RunRenderer::render(const mjModel* m, mjData* d, const sim::RunFrame& f) {
     mjvScene& scn = gl_->scn;
     for (sgraph::Id id : overlays_.route_rooms)
       if (const map::RoomContour* r = map_.room(id))
-        add_box(scn, r->center.x(), r->center.y(), 0.006, 0.5 * (r->box.max_corner().x() - r->box.min_corner().x()),
+        add_box(scn, r->center.x(), r->center.y(), 0.006,
+                0.5 * (r->box.max_corner().x() - r->box.min_corner().x()),
                 0.5 * (r->box.max_corner().y() - r->box.min_corner().y()), 0.002, room_rgba);
     for (std::size_t k = 1; k < overlays_.path.size(); ++k)
-      add_connector(scn, overlays_.path[k - 1].x(), overlays_.path[k - 1].y(), overlays_.path[k].x(),
-                    overlays_.path[k].y(), 0.03, 4, path_rgba);
-    for (const map::Point& g : overlays_.subgoals) add_sphere(scn, g.x(), g.y(), 0.08, 0.08, goal_rgba);
+      add_connector(scn, overlays_.path[k - 1].x(), overlays_.path[k - 1].y(),
+                    overlays_.path[k].x(), overlays_.path[k].y(), 0.03, 4, path_rgba);
+    for (const map::Point& g : overlays_.subgoals)
+      add_sphere(scn, g.x(), g.y(), 0.08, 0.08, goal_rgba);
     if (f.trajectory) {
       const auto& t = *f.trajectory;
       const std::size_t step = std::max<std::size_t>(1, t.size() / 500);
@@ -165,7 +180,8 @@ void RunRenderer::render(const mjModel* m, mjData* d, const sim::RunFrame& f) {
         add_connector(scn, t[k - step].x, t[k - step].y, t[k].x, t[k].y, 0.05, 3, trail_rgba);
     }
     if (f.contacts)
-      for (const sim::ContactEvent& c : *f.contacts) add_sphere(scn, c.x, c.y, 0.2, 0.07, contact_rgba);
+      for (const sim::ContactEvent& c : *f.contacts)
+        add_sphere(scn, c.x, c.y, 0.2, 0.07, contact_rgba);
     const mjrRect vp = {0, 0, W, H};
     mjr_render(vp, &scn, &gl_->con);
     char text[160];
@@ -175,7 +191,8 @@ void RunRenderer::render(const mjModel* m, mjData* d, const sim::RunFrame& f) {
     // OpenGL rows run bottom-up; images top-down. Views sit side by side.
     for (int y = 0; y < H; ++y)
       std::memcpy(&frame_[(static_cast<std::size_t>(y) * frame_width() + v * W) * 3],
-                  &view[static_cast<std::size_t>(H - 1 - y) * W * 3], static_cast<std::size_t>(W) * 3);
+                  &view[static_cast<std::size_t>(H - 1 - y) * W * 3],
+                  static_cast<std::size_t>(W) * 3);
   }
 }
 

@@ -10,23 +10,27 @@ namespace snav::render {
 void write_png(const std::string& path, const std::vector<unsigned char>& rgb, int w, int h) {
   const std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  if (!stbi_write_png(path.c_str(), w, h, 3, rgb.data(), w * 3)) throw std::runtime_error("cannot write " + path);
+  if (!stbi_write_png(path.c_str(), w, h, 3, rgb.data(), w * 3))
+    throw std::runtime_error("cannot write " + path);
 }
 
 void VideoWriter::PipeCloser::operator()(FILE* f) const {
   if (f) pclose(f);
 }
 
-VideoWriter::VideoWriter(const std::string& path, int w, int h, double fps) : path_(path), width_(w), height_(h) {
+VideoWriter::VideoWriter(const std::string& path, int w, int h, double fps)
+    : path_(path), width_(w), height_(h) {
   const std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
   // Even sizes for yuv420p; the path is quoted for the shell.
-  const std::string cmd = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::to_string(w) + "x" +
-                          std::to_string(h) + " -r " + std::to_string(fps) +
-                          " -i - -an -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart '" + path +
-                          "'";
+  const std::string cmd =
+      "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::to_string(w) + "x" +
+      std::to_string(h) + " -r " + std::to_string(fps) +
+      " -i - -an -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart '" + path +
+      "'";
   pipe_.reset(popen(cmd.c_str(), "w"));
-  if (!pipe_) throw std::runtime_error("cannot start ffmpeg for " + path + " (is ffmpeg installed?)");
+  if (!pipe_)
+    throw std::runtime_error("cannot start ffmpeg for " + path + " (is ffmpeg installed?)");
 }
 
 VideoWriter::~VideoWriter() = default;
@@ -41,7 +45,9 @@ void VideoWriter::add_frame(const std::vector<unsigned char>& rgb) {
 void VideoWriter::close() {
   if (!pipe_) return;
   const int rc = pclose(pipe_.release());
-  if (rc != 0) throw std::runtime_error("ffmpeg failed writing " + path_ + " (status " + std::to_string(rc) + ")");
+  if (rc != 0)
+    throw std::runtime_error("ffmpeg failed writing " + path_ + " (status " + std::to_string(rc) +
+                             ")");
 }
 
 }  // namespace snav::render

@@ -9,7 +9,8 @@
 namespace snav::render {
 
 /// Writes `rgb` (rows top-down, 3 bytes a pixel) as a PNG. Throws std::runtime_error.
-void write_png(const std::string& path, const std::vector<unsigned char>& rgb, int width, int height);
+void write_png(const std::string& path, const std::vector<unsigned char>& rgb, int width,
+               int height);
 
 class VideoWriter {
  public:

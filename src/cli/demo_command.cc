@@ -91,8 +91,8 @@ int run_demo(const DemoArgs& a) {
       settings.robot_radius, sim::to_string(run.status), run.driven_length, run.sim_time,
       run.xte_rms, run.contacts, run.real_time_factor());
 #ifdef SNAV_WITH_RENDER
-  std::printf("video of the run: %s (%d frames, top-down); summary image: %s\n", video.video.c_str(),
-              renderer.frames(), video.summary.c_str());
+  std::printf("video of the run: %s (%d frames, top-down); summary image: %s\n",
+              video.video.c_str(), renderer.frames(), video.summary.c_str());
 #endif
   return run.status == sim::RunStatus::Success ? kExitDone : kExitFailure;
 }
@@ -107,7 +107,8 @@ void add_demo_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--from", args->from, "Start of the demo's plan")->capture_default_str();
   cmd->add_option("--to", args->to, "Goal of the demo's plan")->capture_default_str();
   cmd->add_option("--time", args->time, "Planning budget, seconds")->capture_default_str();
-  cmd->add_option("--iterations", args->iterations, "Iteration bound instead of a time (reproducible)")
+  cmd->add_option("--iterations", args->iterations,
+                  "Iteration bound instead of a time (reproducible)")
       ->capture_default_str();
   cmd->callback([args, &run] { run = [args] { return run_demo(*args); }; });
 }

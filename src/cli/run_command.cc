@@ -1,5 +1,6 @@
 #include "cli/run_command.h"
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -13,8 +14,6 @@
 #include "semantic/endpoint.h"
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
-
-#include <cstdio>
 #ifdef SNAV_WITH_RENDER
 #include "snav_render/run_renderer.h"
 #endif
@@ -72,17 +71,21 @@ int run_run(const RunArgs& a) {
       render::RenderOverlays ov;
       ov.path = plan.path;
       ov.route_rooms = plan.route.rooms;
-      for (std::size_t k = 0; k + 1 < plan.subproblems.size(); ++k) ov.subgoals.push_back(plan.subproblems[k].problem.goal);
+      for (std::size_t k = 0; k + 1 < plan.subproblems.size(); ++k)
+        ov.subgoals.push_back(plan.subproblems[k].problem.goal);
       renderer = std::make_unique<render::RunRenderer>(lm.map, ov, r);
     }
     result = sim::drive_path(lm.map, robot, plan.path, rs, renderer.get());
     if (renderer)
       std::cerr << "render: " << renderer->frames() << " frames"
-                << (a.render_dir.empty() ? "" : " in " + a.render_dir + " (frames/, summary.png, run.mp4)")
+                << (a.render_dir.empty()
+                        ? ""
+                        : " in " + a.render_dir + " (frames/, summary.png, run.mp4)")
                 << (a.video.empty() ? "" : ", video " + a.video) << "\n";
 #else
     if (!a.render_dir.empty() || !a.video.empty())
-      throw std::invalid_argument("this snav was built without the render library (SNAV_BUILD_RENDER=OFF)");
+      throw std::invalid_argument(
+          "this snav was built without the render library (SNAV_BUILD_RENDER=OFF)");
     result = sim::drive_path(lm.map, robot, plan.path, rs);
 #endif
   }
@@ -132,12 +135,14 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--max-speed", a->run.tracker.max_speed, "Tracking speed limit, m/s")
       ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print the result as one JSON document on stdout");
-  cmd->add_option("--render", a->render_dir, "Render the run: DIR/frames/*.png, DIR/summary.png, DIR/run.mp4");
+  cmd->add_option("--render", a->render_dir,
+                  "Render the run: DIR/frames/*.png, DIR/summary.png, DIR/run.mp4");
   cmd->add_option("--video", a->video, "MP4 of the run (H.264, yuv420p)");
   cmd->add_option("--camera", a->camera, "top, follow or both")->capture_default_str();
   cmd->add_option("--size", a->size, "Frame size WxH per camera")->capture_default_str();
   cmd->add_option("--fps", a->fps, "Frames per simulated second")->capture_default_str();
-  cmd->add_option("--png-every", a->png_every, "Keep every k-th frame as PNG under --render")->capture_default_str();
+  cmd->add_option("--png-every", a->png_every, "Keep every k-th frame as PNG under --render")
+      ->capture_default_str();
   cmd->callback([a, &run] { run = [a] { return run_run(*a); }; });
 }
 

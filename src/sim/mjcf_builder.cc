@@ -231,7 +231,9 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
     g->SetAttribute(
         "name", ("room_" + std::to_string(r.id) + (r.name.empty() ? "" : "_" + r.name)).c_str());
     g->SetAttribute("type", "box");
-    g->SetAttribute("pos", nums({r.center.x(), r.center.y(), 0.003}).c_str());  // clear of the floor: no z-fighting
+    g->SetAttribute(
+        "pos",
+        nums({r.center.x(), r.center.y(), 0.003}).c_str());  // clear of the floor: no z-fighting
     // The room's box, tinted: a visual aid (the contour itself lies in the walls).
     g->SetAttribute("size", nums({0.5 * (r.box.max_corner().x() - r.box.min_corner().x()),
                                   0.5 * (r.box.max_corner().y() - r.box.min_corner().y()), 0.0005})

@@ -66,7 +66,8 @@ bool is_obstacle(const char* name) {
 }  // namespace
 
 RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
-                     const std::vector<map::Point>& path, const RunSettings& s, RunObserver* observer) {
+                     const std::vector<map::Point>& path, const RunSettings& s,
+                     RunObserver* observer) {
   s.validate();
   if (path.size() < 2) throw std::invalid_argument("drive_path: the path needs two points or more");
   RunResult out;
@@ -183,9 +184,11 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
       const auto t_obs = std::chrono::steady_clock::now();
       RunFrame f{d->time, now, cmd.v, "running", &out.trajectory, &out.contact_events};
       observer->on_step(m, d, f);
-      observer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_obs).count();
+      observer_seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_obs).count();
     }
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - observer_seconds >
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() -
+            observer_seconds >
         s.wall_clock_limit) {
       out.status = RunStatus::Timeout;
       out.message = "wall-clock limit reached";
@@ -194,7 +197,8 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   }
   out.sim_time = d->time;
   out.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - observer_seconds;
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() -
+      observer_seconds;
   out.xte_rms = samples ? std::sqrt(xte2 / samples) : 0;
   if (out.contacts > 0 && out.status != RunStatus::SimUnstable) {
     out.status = RunStatus::Collision;
@@ -204,7 +208,8 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   }
   if (out.status == RunStatus::Timeout && out.message.empty()) out.message = "max_time reached";
   if (observer) {
-    RunFrame f{d->time, axle_pose(d, ids, robot), 0.0, to_string(out.status), &out.trajectory, &out.contact_events};
+    RunFrame f{d->time,         axle_pose(d, ids, robot), 0.0, to_string(out.status),
+               &out.trajectory, &out.contact_events};
     observer->on_end(m, d, f);
   }
   return out;

@@ -28,7 +28,8 @@ bool egl_available() {
 }
 
 struct Fixture {
-  map::GlobalMap map = map::GlobalMap::build(sgraph::load_scene(test::source_dir() + "/scenes/snav_paper.yaml").scene);
+  map::GlobalMap map = map::GlobalMap::build(
+      sgraph::load_scene(test::source_dir() + "/scenes/snav_paper.yaml").scene);
   sim::RobotModel robot = sim::import_urdf(test::source_dir() + "/models/diffbot.urdf");
   std::vector<map::Point> path = {map::Point(1.0, 3.0), map::Point(4.0, 3.0)};
 };
@@ -81,7 +82,8 @@ TEST(RunRenderer, TopAndFollowFramesVideoAndSummary) {
   ov.path = f.path;
   ov.route_rooms = {1};
   RunRenderer renderer(f.map, ov, s);
-  const sim::RunResult with = sim::drive_path(f.map, f.robot, f.path, sim::RunSettings{}, &renderer);
+  const sim::RunResult with =
+      sim::drive_path(f.map, f.robot, f.path, sim::RunSettings{}, &renderer);
   ASSERT_EQ(with.status, sim::RunStatus::Success);
   ASSERT_GT(renderer.frames(), 20);
 
@@ -97,8 +99,10 @@ TEST(RunRenderer, TopAndFollowFramesVideoAndSummary) {
   ASSERT_EQ(W, 640);
   std::vector<unsigned char> left(static_cast<std::size_t>(320) * H * 3), right(left.size());
   for (int y = 0; y < H; ++y) {
-    std::copy_n(&img[(static_cast<std::size_t>(y) * W) * 3], 320 * 3, &left[static_cast<std::size_t>(y) * 320 * 3]);
-    std::copy_n(&img[(static_cast<std::size_t>(y) * W + 320) * 3], 320 * 3, &right[static_cast<std::size_t>(y) * 320 * 3]);
+    std::copy_n(&img[(static_cast<std::size_t>(y) * W) * 3], 320 * 3,
+                &left[static_cast<std::size_t>(y) * 320 * 3]);
+    std::copy_n(&img[(static_cast<std::size_t>(y) * W + 320) * 3], 320 * 3,
+                &right[static_cast<std::size_t>(y) * 320 * 3]);
   }
   const PixelCount walls = count(left, 320, H, is_wall_grey);
   EXPECT_GT(walls.n, 500) << "the top view shows the building's walls";
@@ -117,7 +121,8 @@ TEST(RunRenderer, TopAndFollowFramesVideoAndSummary) {
   // ffprobe: H.264, yuv420p, the size and every frame.
   const std::string probe = run_command(
       "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
-      "stream=codec_name,pix_fmt,width,height,nb_read_frames -of csv=p=0 '" + s.video + "' 2>&1");
+      "stream=codec_name,pix_fmt,width,height,nb_read_frames -of csv=p=0 '" +
+      s.video + "' 2>&1");
   EXPECT_EQ(probe, "h264,640,240,yuv420p," + std::to_string(renderer.frames()) + "\n") << probe;
 }
 
