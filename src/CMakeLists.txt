@@ -62,6 +62,8 @@ add_library(snav_eval
   eval/statistics.cc
   eval/planner_benchmark.cc
   eval/bench_report.cc
+  eval/suite.cc
+  eval/suite_check.cc
 )
 target_link_libraries(snav_eval PUBLIC snav_planner nlohmann_json::nlohmann_json PRIVATE snav_warnings)
 

@@ -41,3 +41,4 @@ snav_add_test(snav_tests SOURCES snav/snav_planner_test.cc LIBS snav_planner LAB
 snav_add_test(sim_tests
   SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/rollout_test.cc
   LIBS snav_sim snav_planner LABELS sim)
+snav_add_test(eval_tests SOURCES eval/suite_test.cc LIBS snav_eval LABELS unit)

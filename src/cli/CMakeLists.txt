@@ -11,6 +11,7 @@ add_executable(snav
   scene_command.cc
   run_report.cc
   run_command.cc
+  regress_command.cc
   demo_command.cc
 )
 target_include_directories(snav PRIVATE ${PROJECT_SOURCE_DIR}/src)

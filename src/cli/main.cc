@@ -9,6 +9,7 @@
 #include "cli/exit_codes.h"
 #include "cli/map_command.h"
 #include "cli/plan_command.h"
+#include "cli/regress_command.h"
 #include "cli/run_command.h"
 #include "cli/scene_command.h"
 #ifdef SNAV_WITH_RENDER
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   add_bench_command(app, run);
   add_scene_command(app, run);
   add_run_command(app, run);
+  add_regress_command(app, run);
   add_demo_command(app, run);
 #ifdef SNAV_WITH_RENDER
   add_gl_info_command(app, run);
