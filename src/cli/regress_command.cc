@@ -20,6 +20,7 @@
 #include "cli/run_report.h"
 #include "eval/suite.h"
 #include "eval/suite_check.h"
+#include "map/map_svg.h"
 #include "semantic/endpoint.h"
 #include "sgraph/scene_loader.h"
 #include "sim/urdf_importer.h"
@@ -86,10 +87,8 @@ nlohmann::json run_case(const eval::SuiteCase& c, Library& lib) {
   const snav::Plan plan =
       planner.plan(semantic::resolve_endpoint(c.from, m), semantic::resolve_endpoint(c.to, m));
   sim::RunResult r;
-  if (plan.status == snav::PlanStatus::NoRoute) {
-    r.status = sim::RunStatus::NoRoute;
-  } else if (plan.status == snav::PlanStatus::PlanFailed) {
-    r.status = sim::RunStatus::PlanFailed;
+  if (const auto status = undrivable(plan)) {
+    r.status = *status;
   } else {
     sim::RunSettings rs;
     rs.max_time = c.max_time;
@@ -99,29 +98,6 @@ nlohmann::json run_case(const eval::SuiteCase& c, Library& lib) {
   nlohmann::json j = run_json(plan, r, robot);
   j["wall"] = {{"planning_s", plan.total_seconds}, {"simulation_s", r.wall_seconds}};
   return j;
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char ch : s) {
-    switch (ch) {
-      case '<':
-        o += "&lt;";
-        break;
-      case '>':
-        o += "&gt;";
-        break;
-      case '&':
-        o += "&amp;";
-        break;
-      case '"':
-        o += "&quot;";
-        break;
-      default:
-        o += ch;
-    }
-  }
-  return o;
 }
 
 int run_regress(const RegressArgs& a) {
@@ -208,18 +184,18 @@ int run_regress(const RegressArgs& a) {
     auto it = done.find(c.id);
     if (it == done.end()) continue;
     ++tests;
-    body += "  <testcase classname=\"" + xml_escape(suite.name) + "\" name=\"" + xml_escape(c.id) +
-            "\"";
+    body += "  <testcase classname=\"" + map::xml_escape(suite.name) + "\" name=\"" +
+            map::xml_escape(c.id) + "\"";
     if (!it->second.value("pass", false)) {
       ++failures;
-      body += "><failure message=\"" + xml_escape(it->second.value("failure", "")) +
+      body += "><failure message=\"" + map::xml_escape(it->second.value("failure", "")) +
               "\"/></testcase>\n";
     } else {
       body += "/>\n";
     }
   }
   junit = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"" +
-          xml_escape(suite.name) + "\" tests=\"" + std::to_string(tests) + "\" failures=\"" +
+          map::xml_escape(suite.name) + "\" tests=\"" + std::to_string(tests) + "\" failures=\"" +
           std::to_string(failures) + "\">\n" + body + "</testsuite>\n";
   write_file_atomic(a.out + "/junit.xml", junit);
   std::printf("%d passed, %d failed\n", tests - failures, failures);

@@ -51,10 +51,8 @@ int run_run(const RunArgs& a) {
   for (sgraph::Id d : a.block) planner.block_doorway(d);
   const snav::Plan plan = planner.plan(from, to);
   sim::RunResult result;
-  if (plan.status == snav::PlanStatus::NoRoute) {
-    result.status = sim::RunStatus::NoRoute;
-  } else if (plan.status == snav::PlanStatus::PlanFailed) {
-    result.status = sim::RunStatus::PlanFailed;
+  if (const auto status = undrivable(plan)) {
+    result.status = *status;
   } else {
 #ifdef SNAV_WITH_RENDER
     std::unique_ptr<render::RunRenderer> renderer;

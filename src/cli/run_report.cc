@@ -2,6 +2,18 @@
 
 namespace snav::cli {
 
+std::optional<sim::RunStatus> undrivable(const snav::Plan& plan) {
+  switch (plan.status) {
+    case snav::PlanStatus::NoRoute:
+      return sim::RunStatus::NoRoute;
+    case snav::PlanStatus::PlanFailed:
+      return sim::RunStatus::PlanFailed;
+    case snav::PlanStatus::Success:
+      return std::nullopt;
+  }
+  return sim::RunStatus::PlanFailed;
+}
+
 nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& r,
                         const sim::RobotModel& robot) {
   nlohmann::json contacts = nlohmann::json::array();

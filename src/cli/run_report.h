@@ -2,11 +2,16 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "sim/rollout.h"
 #include "snav/plan.h"
 
 namespace snav::cli {
+
+/// The run status of a plan that cannot be driven (NoRoute, PlanFailed), or nullopt when it
+/// can.
+std::optional<sim::RunStatus> undrivable(const snav::Plan& plan);
 
 /// `deterministic` holds status, metrics, contacts and the plan's figures (byte-identical
 /// for one seed on one machine with --iterations); `wall` holds real times.

@@ -31,7 +31,9 @@ std::string base64(const std::vector<unsigned char>& in) {
   return out;
 }
 
-std::string escape(const std::string& s) {
+}  // namespace
+
+std::string xml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
@@ -53,8 +55,6 @@ std::string escape(const std::string& s) {
   }
   return o;
 }
-
-}  // namespace
 
 MapSvg::MapSvg(const GlobalMap& map, double ppm) : map_(map), scale_(ppm) {
   const double m = 0.5;
@@ -129,7 +129,7 @@ void MapSvg::add_map() {
     body_ +=
         "<text x=\"" + fmt(sx(r.center.x())) + "\" y=\"" + fmt(sy(r.center.y())) +
         "\" font-size=\"14\" font-family=\"sans-serif\" text-anchor=\"middle\" fill=\"#222\">" +
-        escape(label) + "</text>\n";
+        xml_escape(label) + "</text>\n";
     body_ +=
         "<text x=\"" + fmt(sx(r.center.x())) + "\" y=\"" + fmt(sy(r.center.y()) + 14) +
         "\" font-size=\"10\" font-family=\"sans-serif\" text-anchor=\"middle\" fill=\"#555\">id " +
@@ -157,7 +157,7 @@ void MapSvg::add_marker(const Point& p, const std::string& colour, const std::st
   if (!label.empty())
     body_ += "<text x=\"" + fmt(sx(p.x()) + 7) + "\" y=\"" + fmt(sy(p.y()) - 7) +
              "\" font-size=\"11\" font-family=\"sans-serif\" fill=\"" + colour + "\">" +
-             escape(label) + "</text>\n";
+             xml_escape(label) + "</text>\n";
 }
 
 std::string MapSvg::str() const {

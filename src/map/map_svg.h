@@ -9,6 +9,9 @@
 
 namespace snav::map {
 
+/// `s` with XML's five special characters escaped, for SVG text and XML attributes.
+std::string xml_escape(const std::string& s);
+
 class MapSvg {
  public:
   /// `pixels_per_metre` sets the drawing's scale.
