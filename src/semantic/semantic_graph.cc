@@ -7,6 +7,51 @@
 
 namespace snav::semantic {
 
+namespace {
+
+struct SearchTree {
+  std::vector<double> cost;
+  std::vector<int> parent;
+  bool reached = false;
+  int expanded = 0;
+};
+
+// A* over nodes 0..n-1 from `start` until `goal` is closed. `expand(node, relax)` offers
+// each neighbour through relax(to, edge_cost), which returns true when it improved `to`.
+// Ties in the queue break by node index: the search is deterministic.
+template <typename Heuristic, typename Expand>
+SearchTree best_first(std::size_t n, int start, int goal, Heuristic h, Expand expand) {
+  SearchTree t;
+  t.cost.assign(n, std::numeric_limits<double>::infinity());
+  t.parent.assign(n, -1);
+  std::vector<char> closed(n, 0);
+  using Entry = std::pair<double, int>;  // f, node
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  t.cost[start] = 0;
+  open.emplace(h(start), start);
+  while (!open.empty()) {
+    const int node = open.top().second;
+    open.pop();
+    if (closed[node]) continue;
+    closed[node] = 1;
+    ++t.expanded;
+    if (node == goal) {
+      t.reached = true;
+      break;
+    }
+    expand(node, [&](int to, double c) {
+      if (closed[to] || t.cost[node] + c >= t.cost[to]) return false;
+      t.cost[to] = t.cost[node] + c;
+      t.parent[to] = node;
+      open.emplace(t.cost[to] + h(to), to);
+      return true;
+    });
+  }
+  return t;
+}
+
+}  // namespace
+
 const char* to_string(RouteStatus s) { return s == RouteStatus::Found ? "Found" : "NoRoute"; }
 
 const char* to_string(EdgeCost c) {
@@ -106,36 +151,17 @@ Route SemanticGraph::search_centres(sgraph::Id start_room, sgraph::Id goal_room)
     if (settings_.edge_cost == EdgeCost::Squared) return 0.0;
     return std::hypot(nodes_[n].pos.x() - goal_pos.x(), nodes_[n].pos.y() - goal_pos.y());
   };
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> cost(nodes_.size(), inf);
-  std::vector<int> parent(nodes_.size(), -1);
-  std::vector<char> closed(nodes_.size(), 0);
-  using Entry = std::pair<double, int>;  // f, node; ties broken by node index: deterministic
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  cost[s->second] = 0;
-  open.emplace(h(s->second), s->second);
-  while (!open.empty()) {
-    const int n = open.top().second;
-    open.pop();
-    if (closed[n]) continue;
-    closed[n] = 1;
-    ++route.expanded;
-    if (n == g->second) break;
-    for (const auto& [m, c] : nodes_[n].edges) {
-      if (closed[m] || !passable(nodes_[m])) continue;
-      if (cost[n] + c < cost[m]) {
-        cost[m] = cost[n] + c;
-        parent[m] = n;
-        open.emplace(cost[m] + h(m), m);
-      }
-    }
-  }
-  if (!closed[g->second]) return route;
+  const SearchTree t = best_first(nodes_.size(), s->second, g->second, h, [&](int n, auto&& relax) {
+    for (const auto& [m, c] : nodes_[n].edges)
+      if (passable(nodes_[m])) relax(m, c);
+  });
+  route.expanded = t.expanded;
+  if (!t.reached) return route;
   std::vector<int> chain;
-  for (int n = g->second; n != -1; n = parent[n]) chain.push_back(n);
+  for (int n = g->second; n != -1; n = t.parent[n]) chain.push_back(n);
   for (auto it = chain.rbegin(); it != chain.rend(); ++it)
     (nodes_[*it].is_room ? route.rooms : route.doorways).push_back(nodes_[*it].id);
-  route.cost = cost[g->second];
+  route.cost = t.cost[g->second];
   route.status = RouteStatus::Found;
   return route;
 }
@@ -159,52 +185,35 @@ Route SemanticGraph::search_transit(sgraph::Id start_room, const map::Point& sta
   // its (allowed) rooms to another unblocked doorway of that room, or to G in the goal room.
   const int S = static_cast<int>(nodes_.size()), G = S + 1;
   auto pos = [&](int n) { return n == S ? start : n == G ? goal : nodes_[n].pos; };
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> cost(nodes_.size() + 2, inf);
-  std::vector<int> parent(nodes_.size() + 2, -1);
   std::vector<sgraph::Id> via(nodes_.size() + 2, 0);  // the room crossed to reach the node
-  std::vector<char> closed(nodes_.size() + 2, 0);
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  cost[S] = 0;
-  open.emplace(dist(start, goal), S);
-  auto relax = [&](int from, int to, sgraph::Id room, double c) {
-    if (closed[to] || cost[from] + c >= cost[to]) return;
-    cost[to] = cost[from] + c;
-    parent[to] = from;
-    via[to] = room;
-    open.emplace(cost[to] + dist(pos(to), goal), to);
-  };
-  auto cross = [&](int from, int room_node) {
+  auto cross = [&](int from, int room_node, auto&& relax) {
     const Node& room = nodes_[room_node];
     if (!passable(room)) return;
     for (const auto& [d, unused] : room.edges) {
       (void)unused;
-      if (d != from && passable(nodes_[d]))
-        relax(from, d, room.id, dist(pos(from), nodes_[d].pos) + settings_.doorway_penalty);
+      if (d != from && passable(nodes_[d]) &&
+          relax(d, dist(pos(from), nodes_[d].pos) + settings_.doorway_penalty))
+        via[d] = room.id;
     }
-    if (room.id == goal_room) relax(from, G, room.id, dist(pos(from), goal));
+    if (room.id == goal_room && relax(G, dist(pos(from), goal))) via[G] = room.id;
   };
-  while (!open.empty()) {
-    const int n = open.top().second;
-    open.pop();
-    if (closed[n]) continue;
-    closed[n] = 1;
-    ++route.expanded;
-    if (n == G) break;
-    if (n == S) {
-      cross(S, s->second);
-    } else {
-      // Through the doorway: into its room on the other side from the one crossed to get here.
-      for (const auto& [r, unused] : nodes_[n].edges) {
-        (void)unused;
-        if (nodes_[r].id != via[n]) cross(n, r);
-      }
-    }
-  }
-  if (!closed[G]) return route;
+  const SearchTree t = best_first(
+      nodes_.size() + 2, S, G, [&](int n) { return dist(pos(n), goal); },
+      [&](int n, auto&& relax) {
+        if (n == S) {
+          cross(S, s->second, relax);
+          return;
+        }
+        // Through the doorway: into its room on the other side from the one crossed to get here.
+        for (const auto& [r, unused] : nodes_[n].edges) {
+          (void)unused;
+          if (nodes_[r].id != via[n]) cross(n, r, relax);
+        }
+      });
+  route.expanded = t.expanded;
+  if (!t.reached) return route;
   std::vector<int> chain;
-  for (int n = G; n != S; n = parent[n]) chain.push_back(n);
+  for (int n = G; n != S; n = t.parent[n]) chain.push_back(n);
   for (auto it = chain.rbegin(); it != chain.rend(); ++it)
     if (*it != G) route.doorways.push_back(nodes_[*it].id);
   // Each doorway leads into the room on its other side.
@@ -213,7 +222,7 @@ Route SemanticGraph::search_transit(sgraph::Id start_room, const map::Point& sta
     const map::DoorwayPassage* p = map_.doorway(d);
     route.rooms.push_back(p->room1_id == route.rooms.back() ? p->room2_id : p->room1_id);
   }
-  route.cost = cost[G];
+  route.cost = t.cost[G];
   route.status = RouteStatus::Found;
   return route;
 }
