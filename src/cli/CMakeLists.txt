@@ -17,7 +17,7 @@ add_executable(snav
 target_include_directories(snav PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(snav PRIVATE snav_eval snav_sim nlohmann_json::nlohmann_json CLI11::CLI11 snav_warnings)
 if(TARGET snav_render)
-  target_sources(snav PRIVATE gl_info_command.cc)
+  target_sources(snav PRIVATE gl_info_command.cc plan_overlays.cc)
   target_link_libraries(snav PRIVATE snav_render)
   target_compile_definitions(snav PRIVATE SNAV_WITH_RENDER=1)  # run --render/--video, demo's video
 endif()

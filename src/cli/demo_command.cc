@@ -15,7 +15,7 @@
 #include "semantic/endpoint.h"
 #include "sim/rollout.h"
 #ifdef SNAV_WITH_RENDER
-#include "snav_render/run_renderer.h"
+#include "cli/plan_overlays.h"
 #endif
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
@@ -43,10 +43,13 @@ int run_demo(const DemoArgs& a) {
   write_file_atomic(map_path, svg.str());
   std::cout << "map drawn to " << map_path << " (room contours, doorways, SDF heat map)\n\n";
 
-  // Plan across the building with S-Nav (sps) and compare with the exact optimum.
+  // Plan across the building with S-Nav (sps) for the project's diffbot, with a margin beyond
+  // its footprint, and compare with the exact optimum for that radius.
+  const sim::RobotModel robot = sim::import_urdf(std::string(kSourceDir) + "/models/diffbot.urdf");
   snav::PlannerSettings settings;
   settings.time_budget = a.time;
   settings.iterations = a.iterations;
+  settings.robot_radius = robot.footprint_radius + 0.08;
   snav::SnavPlanner planner(lm.map, settings);
   const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
   const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
@@ -54,42 +57,32 @@ int run_demo(const DemoArgs& a) {
   std::vector<map::Point> best_path;
   const geometric::VisibilityGraph vg(lm.map.free_space(), settings.robot_radius);
   const std::optional<double> best = vg.shortest(from.point, to.point, &best_path);
-  std::cout << "plan " << a.from << " -> " << a.to << " (mode sps, " << settings.time_budget
-            << " s):\n"
-            << plan_text(lm.map, plan, best);
+  std::printf("plan %s -> %s (mode sps, %.3g s, radius %.2f m):\n", a.from.c_str(), a.to.c_str(),
+              settings.time_budget, settings.robot_radius);
+  std::cout << plan_text(lm.map, plan, best);
   const std::string plan_path = a.out + "/plan.svg";
   write_file_atomic(plan_path, plan_svg(lm.map, plan, best_path));
   std::cout << "plan drawn to " << plan_path
             << " (F_R tinted, subproblem goals, path in blue, optimum in green)\n";
   if (plan.status != snav::PlanStatus::Success) return kExitFailure;
 
-  // Drive it: the project's diffbot in MuJoCo, planned with a margin beyond its footprint.
-  const sim::RobotModel robot = sim::import_urdf(std::string(kSourceDir) + "/models/diffbot.urdf");
-  settings.robot_radius = robot.footprint_radius + 0.08;
-  snav::SnavPlanner drive_planner(lm.map, settings);
-  const snav::Plan drive_plan = drive_planner.plan(from, to);
-  if (drive_plan.status != snav::PlanStatus::Success) return kExitFailure;
+  // Drive it in MuJoCo.
   sim::RunSettings rs;
   rs.scene.wall_height = lm.loaded.scene.wall_height;
 #ifdef SNAV_WITH_RENDER
   render::RenderSettings video;
   video.video = a.out + "/run.mp4";
   video.summary = a.out + "/summary.png";
-  render::RenderOverlays ov;
-  ov.path = drive_plan.path;
-  ov.route_rooms = drive_plan.route.rooms;
-  for (std::size_t k = 0; k + 1 < drive_plan.subproblems.size(); ++k)
-    ov.subgoals.push_back(drive_plan.subproblems[k].problem.goal);
-  render::RunRenderer renderer(lm.map, ov, video);
-  const sim::RunResult run = sim::drive_path(lm.map, robot, drive_plan.path, rs, &renderer);
+  render::RunRenderer renderer(lm.map, plan_overlays(plan), video);
+  const sim::RunResult run = sim::drive_path(lm.map, robot, plan.path, rs, &renderer);
 #else
-  const sim::RunResult run = sim::drive_path(lm.map, robot, drive_plan.path, rs);
+  const sim::RunResult run = sim::drive_path(lm.map, robot, plan.path, rs);
 #endif
   std::printf(
-      "\ndrive (diffbot in MuJoCo, planned for radius %.2f m): %s, %.2f m in %.2f s simulated, "
+      "\ndrive (diffbot in MuJoCo): %s, %.2f m in %.2f s simulated, "
       "cross-track rms %.3f m, %d contact(s), %.0fx real time\n",
-      settings.robot_radius, sim::to_string(run.status), run.driven_length, run.sim_time,
-      run.xte_rms, run.contacts, run.real_time_factor());
+      sim::to_string(run.status), run.driven_length, run.sim_time, run.xte_rms, run.contacts,
+      run.real_time_factor());
 #ifdef SNAV_WITH_RENDER
   std::printf("video of the run: %s (%d frames, top-down); summary image: %s\n",
               video.video.c_str(), renderer.frames(), video.summary.c_str());

@@ -15,7 +15,7 @@
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
 #ifdef SNAV_WITH_RENDER
-#include "snav_render/run_renderer.h"
+#include "cli/plan_overlays.h"
 #endif
 
 namespace snav::cli {
@@ -66,12 +66,7 @@ int run_run(const RunArgs& a) {
         throw std::invalid_argument("--size '" + a.size + "': give WxH, e.g. 640x480");
       r.fps = a.fps;
       r.png_every = a.png_every;
-      render::RenderOverlays ov;
-      ov.path = plan.path;
-      ov.route_rooms = plan.route.rooms;
-      for (std::size_t k = 0; k + 1 < plan.subproblems.size(); ++k)
-        ov.subgoals.push_back(plan.subproblems[k].problem.goal);
-      renderer = std::make_unique<render::RunRenderer>(lm.map, ov, r);
+      renderer = std::make_unique<render::RunRenderer>(lm.map, plan_overlays(plan), r);
     }
     result = sim::drive_path(lm.map, robot, plan.path, rs, renderer.get());
     if (renderer)
