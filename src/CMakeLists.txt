@@ -64,6 +64,12 @@ add_library(snav_eval
   eval/bench_report.cc
   eval/suite.cc
   eval/suite_check.cc
+  eval/box_plot.cc
+  eval/baseline.cc
+  eval/result_store.cc
+  eval/junit_report.cc
+  eval/html_report.cc
+  eval/progress.cc
 )
 target_link_libraries(snav_eval PUBLIC snav_planner nlohmann_json::nlohmann_json PRIVATE snav_warnings)
 

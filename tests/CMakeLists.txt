@@ -31,6 +31,9 @@ endif()
 add_test(NAME cli.e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_e2e_test.sh $<TARGET_FILE:snav>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.e2e PROPERTIES LABELS "e2e")
+add_test(NAME cli.regress_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/regress_e2e_test.sh
+         $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.regress_e2e PROPERTIES LABELS "e2e")
 
 snav_add_test(geometric_tests
   SOURCES geometric/planning_region_test.cc geometric/geometric_planner_test.cc geometric/visibility_graph_test.cc
@@ -41,4 +44,6 @@ snav_add_test(snav_tests SOURCES snav/snav_planner_test.cc LIBS snav_planner LAB
 snav_add_test(sim_tests
   SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/rollout_test.cc
   LIBS snav_sim snav_planner LABELS sim)
-snav_add_test(eval_tests SOURCES eval/suite_test.cc LIBS snav_eval LABELS unit)
+snav_add_test(eval_tests
+  SOURCES eval/suite_test.cc eval/baseline_test.cc eval/result_store_test.cc eval/campaign_reports_test.cc
+  LIBS snav_eval LABELS unit)

@@ -11,7 +11,10 @@ add_executable(snav
   scene_command.cc
   run_report.cc
   run_command.cc
+  case_runner.cc
+  campaign_report.cc
   regress_command.cc
+  merge_command.cc
   demo_command.cc
 )
 target_include_directories(snav PRIVATE ${PROJECT_SOURCE_DIR}/src)

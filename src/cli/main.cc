@@ -8,6 +8,7 @@
 #include "cli/demo_command.h"
 #include "cli/exit_codes.h"
 #include "cli/map_command.h"
+#include "cli/merge_command.h"
 #include "cli/plan_command.h"
 #include "cli/regress_command.h"
 #include "cli/run_command.h"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   add_scene_command(app, run);
   add_run_command(app, run);
   add_regress_command(app, run);
+  add_merge_command(app, run);
   add_demo_command(app, run);
 #ifdef SNAV_WITH_RENDER
   add_gl_info_command(app, run);

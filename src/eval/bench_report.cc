@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "eval/box_plot.h"
 #include "eval/statistics.h"
 
 namespace snav::eval {
@@ -127,73 +128,18 @@ nlohmann::json bench_summary(const std::vector<BenchRow>& rows, const BenchSetti
 
 std::string bench_figure_svg(const std::vector<BenchRow>& rows, const BenchSettings& s,
                              const std::string& title) {
-  const double W = 900, H = 420, panel_w = 400, top = 50, bottom = 360;
-  std::string svg =
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(W) + "\" height=\"" + num(H) +
-      "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg += "<text x=\"450\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" + title + "</text>\n";
-  const char* colours[] = {"#d95f02", "#7570b3", "#1b9e77"};
-  struct Panel {
-    const char* label;
-    double (*get)(const BenchRow&);
-    bool all_runs;
-  };
-  const Panel panels[] = {{"samples", samples_of, true},
-                          {"path length / optimum", ratio_of, false}};
-  for (int pi = 0; pi < 2; ++pi) {
-    const double x0 = 70 + pi * (panel_w + 60);
-    std::vector<BoxStats> boxes;
-    double lo = 1e300, hi = -1e300;
-    for (snav::Mode m : s.modes) {
-      std::vector<double> v;
-      for (const BenchRow& r : rows)
-        if (r.mode == m && (panels[pi].all_runs || (r.success() && r.optimum)))
-          v.push_back(panels[pi].get(r));
-      boxes.push_back(box_stats(v));
-      if (!v.empty()) {
-        lo = std::min(lo, boxes.back().lo_whisker);
-        hi = std::max(hi, boxes.back().hi_whisker);
-      }
+  BoxPanel samples{"samples", {}, "%.0f"}, ratio{"path length / optimum", {}, "%.3f"};
+  for (snav::Mode m : s.modes) {
+    BoxSeries all{snav::to_string(m), {}}, solved{snav::to_string(m), {}};
+    for (const BenchRow& r : rows) {
+      if (r.mode != m) continue;
+      all.values.push_back(samples_of(r));
+      if (r.success() && r.optimum) solved.values.push_back(ratio_of(r));
     }
-    if (lo > hi) lo = 0, hi = 1;
-    const double pad = 0.05 * std::max(hi - lo, 1e-9);
-    lo -= pad;
-    hi += pad;
-    auto y = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
-    svg += "<rect x=\"" + num(x0) + "\" y=\"" + num(top) + "\" width=\"" + num(panel_w) +
-           "\" height=\"" + num(bottom - top) + "\" fill=\"none\" stroke=\"#444\"/>\n";
-    svg += "<text x=\"" + num(x0 + panel_w / 2) + "\" y=\"" + num(top - 8) +
-           "\" text-anchor=\"middle\" font-size=\"13\">" + panels[pi].label + "</text>\n";
-    for (int t = 0; t <= 4; ++t) {
-      const double v = lo + (hi - lo) * t / 4.0;
-      svg += "<line x1=\"" + num(x0 - 4) + "\" x2=\"" + num(x0 + panel_w) + "\" y1=\"" + num(y(v)) +
-             "\" y2=\"" + num(y(v)) + "\" stroke=\"#ddd\"/>\n<text x=\"" + num(x0 - 6) + "\" y=\"" +
-             num(y(v) + 4) + "\" text-anchor=\"end\" font-size=\"10\">" +
-             num(v, pi == 0 ? "%.0f" : "%.3f") + "</text>\n";
-    }
-    const double slot = panel_w / s.modes.size();
-    for (std::size_t k = 0; k < s.modes.size(); ++k) {
-      const BoxStats& b = boxes[k];
-      const double cx = x0 + slot * (k + 0.5), bw = slot * 0.4;
-      const std::string c = colours[k % 3];
-      if (b.n > 0) {
-        svg += "<line x1=\"" + num(cx) + "\" x2=\"" + num(cx) + "\" y1=\"" + num(y(b.lo_whisker)) +
-               "\" y2=\"" + num(y(b.hi_whisker)) + "\" stroke=\"" + c + "\"/>\n";
-        svg += "<rect x=\"" + num(cx - bw / 2) + "\" y=\"" + num(y(b.q3)) + "\" width=\"" +
-               num(bw) + "\" height=\"" + num(std::max(1.0, y(b.q1) - y(b.q3))) + "\" fill=\"" + c +
-               "\" fill-opacity=\"0.35\" stroke=\"" + c + "\"/>\n";
-        svg += "<line x1=\"" + num(cx - bw / 2) + "\" x2=\"" + num(cx + bw / 2) + "\" y1=\"" +
-               num(y(b.median)) + "\" y2=\"" + num(y(b.median)) +
-               "\" stroke=\"black\" stroke-width=\"2\"/>\n";
-      }
-      svg += "<text x=\"" + num(cx) + "\" y=\"" + num(bottom + 18) +
-             "\" text-anchor=\"middle\" font-size=\"12\">" + snav::to_string(s.modes[k]) +
-             "</text>\n<text x=\"" + num(cx) + "\" y=\"" + num(bottom + 32) +
-             "\" text-anchor=\"middle\" font-size=\"10\" fill=\"#555\">n=" + std::to_string(b.n) +
-             "</text>\n";
-    }
+    samples.series.push_back(all);
+    ratio.series.push_back(solved);
   }
-  return svg + "</svg>\n";
+  return box_plot_svg({samples, ratio}, title, 2);
 }
 
 }  // namespace snav::eval

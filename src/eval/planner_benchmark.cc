@@ -17,11 +17,11 @@ void BenchSettings::validate() const {
   planner.validate();
 }
 
-std::vector<BenchQuery> make_queries(const map::GlobalMap& map, const BenchSettings& s) {
-  if (map.rooms().size() < 2) throw std::invalid_argument("bench: the map needs two rooms or more");
-  std::mt19937 rng(s.seed);
+std::vector<RandomPair> random_pairs(const map::GlobalMap& map, int count, std::uint32_t seed,
+                                     double need) {
+  if (map.rooms().size() < 2) throw std::invalid_argument("the map needs two rooms or more");
+  std::mt19937 rng(seed);
   std::uniform_int_distribution<std::size_t> pick(0, map.rooms().size() - 1);
-  const double need = s.planner.robot_radius + s.min_clearance;
   auto point_in = [&](const map::RoomContour& r) {
     std::uniform_real_distribution<double> ux(r.box.min_corner().x(), r.box.max_corner().x());
     std::uniform_real_distribution<double> uy(r.box.min_corner().y(), r.box.max_corner().y());
@@ -29,20 +29,39 @@ std::vector<BenchQuery> make_queries(const map::GlobalMap& map, const BenchSetti
       const map::Point p(ux(rng), uy(rng));
       if (boost::geometry::covered_by(p, r.polygon) && map.wall_distance(p) >= need) return p;
     }
-    throw std::invalid_argument("bench: room " + std::to_string(r.id) +
-                                " has no point with clearance " + std::to_string(need) + " m");
+    throw std::invalid_argument("room " + std::to_string(r.id) + " has no point with clearance " +
+                                std::to_string(need) + " m");
   };
-  const geometric::VisibilityGraph vg(map.free_space(), s.planner.robot_radius);
-  std::vector<BenchQuery> out;
-  for (int k = 0; k < s.queries; ++k) {
+  std::vector<RandomPair> out;
+  for (int k = 0; k < count; ++k) {
     std::size_t a = pick(rng), b = pick(rng);
     while (b == a) b = pick(rng);
-    BenchQuery q;
-    q.index = k;
+    RandomPair q;
     q.start_room = map.rooms()[a].id;
     q.goal_room = map.rooms()[b].id;
     q.start = point_in(map.rooms()[a]);
     q.goal = point_in(map.rooms()[b]);
+    out.push_back(q);
+  }
+  return out;
+}
+
+std::vector<BenchQuery> make_queries(const map::GlobalMap& map, const BenchSettings& s) {
+  std::vector<RandomPair> pairs;
+  try {
+    pairs = random_pairs(map, s.queries, s.seed, s.planner.robot_radius + s.min_clearance);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("bench: ") + e.what());
+  }
+  const geometric::VisibilityGraph vg(map.free_space(), s.planner.robot_radius);
+  std::vector<BenchQuery> out;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    BenchQuery q;
+    q.index = static_cast<int>(k);
+    q.start_room = pairs[k].start_room;
+    q.goal_room = pairs[k].goal_room;
+    q.start = pairs[k].start;
+    q.goal = pairs[k].goal;
     q.optimum = vg.shortest(q.start, q.goal);
     out.push_back(q);
   }

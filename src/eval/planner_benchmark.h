@@ -43,7 +43,18 @@ struct BenchSettings {
   void validate() const;  // throws std::invalid_argument
 };
 
-/// Random start/goal pairs in different rooms, reproducible from `seed`.
+struct RandomPair {
+  map::Point start, goal;
+  sgraph::Id start_room = 0, goal_room = 0;
+};
+
+/// `count` random start/goal pairs in different rooms, each point inside its room's contour
+/// with at least `clearance` to every wall, reproducible from `seed`.
+std::vector<RandomPair> random_pairs(const map::GlobalMap& map, int count, std::uint32_t seed,
+                                     double clearance);
+
+/// The benchmark's queries: random_pairs with clearance radius + min_clearance, each with
+/// its exact optimum.
 std::vector<BenchQuery> make_queries(const map::GlobalMap& map, const BenchSettings& settings);
 
 /// Runs every query in every mode; `on_row` sees each row as soon as it exists (for

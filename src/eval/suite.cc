@@ -1,12 +1,29 @@
 #include "eval/suite.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
+#include "eval/planner_benchmark.h"
+#include "map/global_map.h"
 #include "sgraph/scene_error.h"
+#include "sgraph/scene_loader.h"
 #include "sgraph/yaml_document.h"
 
 namespace snav::eval {
+
+std::map<std::string, Tolerance> default_tolerances() {
+  // Runs are deterministic from their seed, so on one machine every metric repeats
+  // exactly; these allow for another compiler or libm, not for behaviour changes.
+  return {{"planned_length_m", {0.0, 0.02}},
+          {"driven_length_m", {0.0, 0.02}},
+          {"time_to_goal_s", {0.5, 0.05}},
+          {"cross_track_error_m.max", {0.03, 0.0}},
+          {"cross_track_error_m.rms", {0.01, 0.0}},
+          {"min_clearance_m", {0.02, 0.0}},
+          {"contacts", {0.0, 0.0}},
+          {"ratio_to_optimum", {0.01, 0.0}}};
+}
 
 namespace {
 using sgraph::SceneError;
@@ -15,6 +32,181 @@ std::string resolve(const std::string& base, const std::string& p) {
   if (p.empty() || std::filesystem::path(p).is_absolute()) return p;
   return (std::filesystem::path(base) / p).lexically_normal().string();
 }
+
+const std::set<std::string>& statuses() {
+  static const std::set<std::string> s = {"Success",    "Collision", "Timeout",    "Stuck",
+                                          "PlanFailed", "NoRoute",   "SimUnstable"};
+  return s;
+}
+
+class CaseReader {
+ public:
+  CaseReader(const sgraph::YamlDocument& doc, const YAML::Node& defaults, std::string base)
+      : doc_(doc), defaults_(defaults), base_(std::move(base)) {}
+
+  /// One case as written (before `modes` and `random` expand it).
+  SuiteCase read(const YAML::Node& c, const std::string& tag) const {
+    SuiteCase k;
+    k.line = doc_.line_of(c);
+    k.id = sgraph::read_string_or(doc_, c, "id", tag, "");
+    k.scene = resolve(base_, field(c, "scene", "", tag));
+    k.robot = resolve(base_, field(c, "robot", "", tag));
+    k.from = field(c, "from", "", tag);
+    k.to = field(c, "to", "", tag);
+    k.mode = field(c, "mode", "sps", tag);
+    k.planner = field(c, "planner", "informedrrtstar", tag);
+    k.expect_status = field(c, "expect", "Success", tag);
+    k.iterations = static_cast<long>(integer(c, "iterations", 1500, 1, 100000000, tag));
+    k.seed = static_cast<std::uint32_t>(integer(c, "seed", 1, 0, 4294967295LL, tag));
+    k.max_time = number(c, "max_time", 120, tag);
+    if (k.scene.empty())
+      throw SceneError(doc_.where(c), tag, "has no `scene`", "name a scene file");
+    if (!(k.max_time > 0 && k.max_time <= 3600))
+      throw SceneError(doc_.where(c), tag, "`max_time` must be in (0, 3600] s", "");
+    if (!statuses().count(k.expect_status))
+      throw SceneError(
+          doc_.where(c), tag, "unknown expected status '" + k.expect_status + "'",
+          "use Success, Collision, Timeout, Stuck, PlanFailed, NoRoute or SimUnstable");
+    for (const YAML::Node& d : sgraph::read_sequence(doc_, c, "block", tag, false)) {
+      try {
+        k.block.push_back(d.as<long>());
+      } catch (const YAML::Exception&) {
+        throw SceneError(doc_.where(d), tag, "`block` holds a non-integer", "list doorway ids");
+      }
+    }
+    for (const YAML::Node& d : sgraph::read_sequence(doc_, c, "doors", tag, false)) {
+      if (!d.IsMap())
+        throw SceneError(doc_.where(d), tag, "a door event must be a map",
+                         "write `- {id: 104, close_at: 2.0, open_at: 8.0}`");
+      const long id = sgraph::read_id(doc_, d, "id", tag + " door event");
+      if (!d["close_at"] && !d["open_at"])
+        throw SceneError(doc_.where(d), tag,
+                         "door event " + std::to_string(id) + " has neither close_at nor open_at",
+                         "give close_at, open_at or both (s)");
+      for (const char* key : {"close_at", "open_at"}) {
+        if (!d[key]) continue;
+        const double t = sgraph::read_number(doc_, d, key, tag + " door " + std::to_string(id));
+        if (t < 0) throw SceneError(doc_.where(d), tag, std::string(key) + " must be >= 0 s", "");
+        k.doors.push_back({id, t, std::string(key) == "close_at"});
+      }
+    }
+    k.bounds = bounds(c, tag);
+    k.tolerances = default_tolerances();
+    read_tolerances(defaults_, "defaults", k.tolerances);
+    read_tolerances(c, tag, k.tolerances);
+    return k;
+  }
+
+  std::string field(const YAML::Node& c, const char* key, const std::string& fallback,
+                    const std::string& tag) const {
+    const std::string d = sgraph::read_string_or(doc_, defaults_, key, "defaults", fallback);
+    return sgraph::read_string_or(doc_, c, key, tag, d);
+  }
+  long long integer(const YAML::Node& c, const char* key, long long fallback, long long min,
+                    long long max, const std::string& tag) const {
+    const long long d =
+        sgraph::read_integer_or(doc_, defaults_, key, "defaults", fallback, min, max);
+    return sgraph::read_integer_or(doc_, c, key, tag, d, min, max);
+  }
+  double number(const YAML::Node& c, const char* key, double fallback,
+                const std::string& tag) const {
+    const double d = sgraph::read_number_or(doc_, defaults_, key, "defaults", fallback);
+    return sgraph::read_number_or(doc_, c, key, tag, d);
+  }
+
+ private:
+  std::map<std::string, Bound> bounds(const YAML::Node& c, const std::string& tag) const {
+    std::map<std::string, Bound> out;
+    const YAML::Node b = c["bounds"];
+    if (!b) return out;
+    if (!b.IsMap())
+      throw SceneError(doc_.where(b), tag, "`bounds` must be a map metric: {min, max}", "");
+    for (const auto& kv : b) {
+      const std::string metric = kv.first.Scalar();
+      Bound bound;
+      if (kv.second["min"])
+        bound.min = sgraph::read_number(doc_, kv.second, "min", tag + " bound " + metric);
+      if (kv.second["max"])
+        bound.max = sgraph::read_number(doc_, kv.second, "max", tag + " bound " + metric);
+      if (!bound.min && !bound.max)
+        throw SceneError(doc_.where(kv.second), tag,
+                         "bound '" + metric + "' has neither min nor max", "give min, max or both");
+      out[metric] = bound;
+    }
+    return out;
+  }
+  void read_tolerances(const YAML::Node& c, const std::string& tag,
+                       std::map<std::string, Tolerance>& out) const {
+    const YAML::Node t = c["tolerances"];
+    if (!t) return;
+    if (!t.IsMap())
+      throw SceneError(doc_.where(t), tag, "`tolerances` must be a map metric: {abs, rel}", "");
+    for (const auto& kv : t) {
+      const std::string metric = kv.first.Scalar();
+      const std::string what = tag + " tolerance " + metric;
+      if (kv.second.IsScalar() && kv.second.Scalar() == "ignore") {
+        out.erase(metric);  // recorded in the baseline, never compared
+        continue;
+      }
+      Tolerance tol;
+      tol.abs = sgraph::read_number_or(doc_, kv.second, "abs", what, 0);
+      tol.rel = sgraph::read_number_or(doc_, kv.second, "rel", what, 0);
+      if (tol.abs < 0 || tol.rel < 0)
+        throw SceneError(doc_.where(kv.second), tag, "tolerance '" + metric + "' is negative",
+                         "give abs and rel >= 0, or `ignore`");
+      out[metric] = tol;
+    }
+  }
+
+  const sgraph::YamlDocument& doc_;
+  YAML::Node defaults_;
+  std::string base_;
+};
+
+std::string xy(const map::Point& p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f,%.3f", p.x(), p.y());
+  return buf;
+}
+
+/// `random: {count, seed, clearance}` pairs on the case's scene.
+std::vector<SuiteCase> expand_random(const sgraph::YamlDocument& doc, const YAML::Node& r,
+                                     const SuiteCase& k, const std::string& tag) {
+  if (!r.IsMap())
+    throw SceneError(doc.where(r), tag, "`random` must be a map",
+                     "write `random: {count: 10, seed: 7, clearance: 0.4}`");
+  if (!r["count"])
+    throw SceneError(doc.where(r), tag, "`random` has no `count`", "give the number of pairs");
+  const long long count = sgraph::read_integer_or(doc, r, "count", tag + " random", 0, 1, 100000);
+  const long long seed =
+      sgraph::read_integer_or(doc, r, "seed", tag + " random", 1, 0, 4294967295LL);
+  const double clearance = sgraph::read_number_or(doc, r, "clearance", tag + " random", 0.4);
+  if (!(clearance >= 0 && clearance < 5))
+    throw SceneError(doc.where(r), tag, "random `clearance` must be in [0, 5) m", "");
+  if (!k.from.empty() || !k.to.empty())
+    throw SceneError(doc.where(r), tag, "has both `random` and `from`/`to`", "give one of them");
+  const map::GlobalMap m = map::GlobalMap::build(sgraph::load_scene(k.scene).scene);
+  std::vector<RandomPair> pairs;
+  try {
+    pairs = random_pairs(m, static_cast<int>(count), static_cast<std::uint32_t>(seed), clearance);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(doc.where(r), tag, e.what(), "lower `clearance`");
+  }
+  std::vector<SuiteCase> out;
+  const int width = count > 1000 ? 5 : 3;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    SuiteCase c = k;
+    char idx[32];
+    std::snprintf(idx, sizeof idx, "%0*zu", width, i);
+    c.id = k.id + "-" + idx;
+    c.from = xy(pairs[i].start);
+    c.to = xy(pairs[i].goal);
+    c.seed = k.seed + static_cast<std::uint32_t>(i);  // each pair its own planner seed
+    out.push_back(c);
+  }
+  return out;
+}
+
 }  // namespace
 
 Suite load_suite(const std::string& path) {
@@ -23,75 +215,58 @@ Suite load_suite(const std::string& path) {
   s.file = path;
   s.name = sgraph::read_string_or(doc, doc.root, "name", "suite",
                                   std::filesystem::path(path).stem().string());
-  const std::string base = std::filesystem::path(path).parent_path().string();
   const YAML::Node defaults =
       doc.root["defaults"] ? doc.root["defaults"] : YAML::Node(YAML::NodeType::Map);
+  if (!defaults.IsMap())
+    throw SceneError(doc.where(defaults), "defaults", "must be a map", "write `defaults: {...}`");
+  const CaseReader reader(doc, defaults, std::filesystem::path(path).parent_path().string());
   std::set<std::string> ids;
+  int index = 0;
   for (const YAML::Node& c : sgraph::read_sequence(doc, doc.root, "cases", "suite", true)) {
-    SuiteCase k;
-    k.line = doc.line_of(c);
+    ++index;
     if (!c.IsMap())
       throw SceneError(doc.where(c), "", "a case must be a map", "write `- id: ..., scene: ...`");
-    k.id = sgraph::read_string_or(doc, c, "id", "case", "");
-    const std::string tag =
-        "case " + (k.id.empty() ? "#" + std::to_string(s.cases.size() + 1) : "'" + k.id + "'");
-    if (k.id.empty())
+    const std::string id = sgraph::read_string_or(doc, c, "id", "case", "");
+    const std::string tag = "case " + (id.empty() ? "#" + std::to_string(index) : "'" + id + "'");
+    if (id.empty())
       throw SceneError(doc.where(c), tag, "has no `id`", "give every case a unique id");
-    if (!ids.insert(k.id).second)
-      throw SceneError(doc.where(c), tag, "duplicate case id", "give every case a unique id");
-    auto field = [&](const char* key, const std::string& fallback) {
-      const std::string d = sgraph::read_string_or(doc, defaults, key, "defaults", fallback);
-      return sgraph::read_string_or(doc, c, key, tag, d);
-    };
-    auto number = [&](const char* key, double fallback) {
-      const double d = sgraph::read_number_or(doc, defaults, key, "defaults", fallback);
-      return sgraph::read_number_or(doc, c, key, tag, d);
-    };
-    k.scene = resolve(base, field("scene", ""));
-    k.robot = resolve(base, field("robot", ""));
-    k.from = field("from", "");
-    k.to = field("to", "");
-    k.mode = field("mode", "sps");
-    k.planner = field("planner", "informedrrtstar");
-    k.expect_status = field("expect", "Success");
-    k.iterations = static_cast<long>(number("iterations", 1500));
-    k.seed = static_cast<std::uint32_t>(number("seed", 1));
-    k.max_time = number("max_time", 120);
-    if (k.scene.empty()) throw SceneError(doc.where(c), tag, "has no `scene`", "name a scene file");
-    if (k.from.empty() || k.to.empty())
-      throw SceneError(doc.where(c), tag, "needs `from` and `to`", "give both");
-    if (k.iterations < 1) throw SceneError(doc.where(c), tag, "`iterations` must be >= 1", "");
-    static const std::set<std::string> statuses = {"Success",    "Collision", "Timeout",    "Stuck",
-                                                   "PlanFailed", "NoRoute",   "SimUnstable"};
-    if (!statuses.count(k.expect_status))
-      throw SceneError(
-          doc.where(c), tag, "unknown expected status '" + k.expect_status + "'",
-          "use Success, Collision, Timeout, Stuck, PlanFailed, NoRoute or SimUnstable");
-    for (const YAML::Node& d : sgraph::read_sequence(doc, c, "block", tag, false)) {
-      try {
-        k.block.push_back(d.as<long>());
-      } catch (const YAML::Exception&) {
-        throw SceneError(doc.where(d), tag, "`block` holds a non-integer", "list doorway ids");
-      }
+    if (id.find_first_of(" \t\n") != std::string::npos)
+      throw SceneError(doc.where(c), tag, "the id holds white space",
+                       "use letters, digits, '-', '_' and '.'");
+    const SuiteCase k = reader.read(c, tag);
+    std::vector<SuiteCase> expanded;
+    if (const YAML::Node r = c["random"]) {
+      expanded = expand_random(doc, r, k, tag);
+    } else {
+      if (k.from.empty() || k.to.empty())
+        throw SceneError(doc.where(c), tag, "needs `from` and `to`, or `random`", "give both");
+      expanded = {k};
     }
-    if (const YAML::Node b = c["bounds"]) {
-      if (!b.IsMap())
-        throw SceneError(doc.where(b), tag, "`bounds` must be a map metric: {min, max}", "");
-      for (const auto& kv : b) {
-        const std::string metric = kv.first.Scalar();
-        Bound bound;
-        if (kv.second["min"])
-          bound.min = sgraph::read_number(doc, kv.second, "min", tag + " bound " + metric);
-        if (kv.second["max"])
-          bound.max = sgraph::read_number(doc, kv.second, "max", tag + " bound " + metric);
-        if (!bound.min && !bound.max)
-          throw SceneError(doc.where(kv.second), tag,
-                           "bound '" + metric + "' has neither min nor max",
-                           "give min, max or both");
-        k.bounds[metric] = bound;
+    if (const YAML::Node modes = c["modes"]) {
+      std::vector<SuiteCase> per_mode;
+      for (const YAML::Node& m : sgraph::read_sequence(doc, c, "modes", tag, false)) {
+        if (!m.IsScalar())
+          throw SceneError(doc.where(m), tag, "`modes` holds a non-name",
+                           "list irrt, sgraphs, sps");
+        for (SuiteCase e : expanded) {
+          e.mode = m.Scalar();
+          e.id += "/" + e.mode;
+          per_mode.push_back(e);
+        }
       }
+      if (per_mode.empty()) throw SceneError(doc.where(modes), tag, "`modes` is empty", "");
+      expanded = per_mode;
     }
-    s.cases.push_back(k);
+    for (const SuiteCase& e : expanded) {
+      static const std::set<std::string> modes = {"irrt", "sgraphs", "sps"};
+      if (!modes.count(e.mode))
+        throw SceneError(doc.where(c), tag, "unknown mode '" + e.mode + "'",
+                         "use irrt, sgraphs or sps");
+      if (!ids.insert(e.id).second)
+        throw SceneError(doc.where(c), tag, "duplicate case id '" + e.id + "'",
+                         "give every case a unique id");
+      s.cases.push_back(e);
+    }
   }
   if (s.cases.empty())
     throw SceneError({path, 0}, "", "the suite has no cases", "list cases under `cases:`");

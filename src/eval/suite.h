@@ -1,7 +1,9 @@
-// A regression suite (issue 6, first slice): cases of scene, robot, start/goal and mode,
-// each with its expected status and metric bounds.
+// A regression suite: cases of scene, robot, start/goal (points, rooms, or random pairs from
+// a seed), mode and planner, budget and door events, each with its expected status, metric
+// bounds and tolerances against a baseline.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -11,6 +13,18 @@ namespace snav::eval {
 
 struct Bound {
   std::optional<double> min, max;
+};
+
+/// A baseline comparison passes when |value - baseline| <= abs + rel * |baseline|.
+struct Tolerance {
+  double abs = 0, rel = 0;
+};
+
+/// A door moving in the simulation (the planner is not told): at `time` simulated seconds.
+struct DoorChange {
+  long door = 0;
+  double time = 0;
+  bool closed = true;
 };
 
 struct SuiteCase {
@@ -23,7 +37,9 @@ struct SuiteCase {
   double max_time = 120;  // simulated seconds
   std::string expect_status = "Success";
   std::vector<long> block;              // doorways blocked on the semantic layer
+  std::vector<DoorChange> doors;        // doors moved in the simulation only
   std::map<std::string, Bound> bounds;  // metric (a dotted path into the run JSON) -> bounds
+  std::map<std::string, Tolerance> tolerances;  // metric -> tolerance against the baseline
   int line = 0;
 };
 
@@ -32,7 +48,13 @@ struct Suite {
   std::vector<SuiteCase> cases;
 };
 
-/// Parses a suite file; throws sgraph::SceneError naming the file, the line and the case.
+/// The tolerances every case starts from (a suite's `tolerances` add to or replace them).
+std::map<std::string, Tolerance> default_tolerances();
+
+/// Parses a suite file and expands it: a case with `modes: [...]` becomes one case per mode
+/// (id `<id>/<mode>`), one with `random: {count, seed, clearance}` one case per random
+/// start/goal pair in different rooms (id `<id>-<k>`), drawn reproducibly from the seed on
+/// the case's scene. Throws sgraph::SceneError naming the file, the line and the case.
 Suite load_suite(const std::string& path);
 
 }  // namespace snav::eval

@@ -1,6 +1,7 @@
-// Checks one case's result JSON against its expectations.
+// Checks one case's result JSON against its expectations: status, bounds, baseline.
 #pragma once
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -13,8 +14,12 @@ struct CaseVerdict {
   std::string message;  // the first failed expectation: the metric, its value and the bound
 };
 
-/// Status must equal the expected one; each bound's metric (a dotted path, e.g.
-/// `cross_track_error_m.max`) must exist and lie within it.
-CaseVerdict check_case(const SuiteCase& c, const nlohmann::json& result);
+/// The value at a dotted path (e.g. `cross_track_error_m.max`), or null when absent.
+const nlohmann::json* metric_at(const nlohmann::json& result, const std::string& dotted);
+
+/// Status must equal the expected one; each bound's metric must exist and lie within it;
+/// with a baseline entry, every compared metric must be within its tolerance.
+CaseVerdict check_case(const SuiteCase& c, const nlohmann::json& result,
+                       const std::map<std::string, std::string>* baseline = nullptr);
 
 }  // namespace snav::eval

@@ -142,6 +142,28 @@ double read_number_or(const YamlDocument& doc, const YAML::Node& parent, const s
   return to_number(doc, parent[key], key, element);
 }
 
+long long read_integer_or(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
+                          const std::string& element, long long fallback, long long min,
+                          long long max) {
+  if (!parent.IsMap() || !parent[key] || parent[key].IsNull()) return fallback;
+  const YAML::Node v = parent[key];
+  long long x = 0;
+  bool ok = v.IsScalar();
+  if (ok) {
+    try {
+      x = v.as<long long>();
+    } catch (const YAML::Exception&) {
+      ok = false;
+    }
+  }
+  if (!ok || x < min || x > max)
+    fail(doc, v, element,
+         "`" + key + "` must be an integer in [" + std::to_string(min) + ", " +
+             std::to_string(max) + "], not '" + (v.IsScalar() ? v.Scalar() : "a non-scalar") + "'",
+         "give a whole number in that range");
+  return x;
+}
+
 Id read_id(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
            const std::string& element) {
   YAML::Node v = required_field(doc, parent, key, element);

@@ -41,6 +41,10 @@ double read_number(const YamlDocument& doc, const YAML::Node& parent, const std:
                    const std::string& element);
 double read_number_or(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
                       const std::string& element, double fallback);
+/// An integer field in [min, max] (counts, seeds: no magnitude limit of lengths).
+long long read_integer_or(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
+                          const std::string& element, long long fallback, long long min,
+                          long long max);
 Id read_id(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
            const std::string& element);
 std::string read_string_or(const YamlDocument& doc, const YAML::Node& parent,

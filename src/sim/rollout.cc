@@ -1,5 +1,6 @@
 #include "sim/rollout.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -41,6 +42,8 @@ void RunSettings::validate() const {
        "control_rate must be in [1, 1000] Hz");
   need(stuck_time > 0 && stuck_distance > 0, "stuck_time and stuck_distance must be > 0");
   need(wall_clock_limit > 0, "wall_clock_limit must be > 0 s");
+  for (const DoorEvent& e : door_events)
+    need(std::isfinite(e.time) && e.time >= 0, "door event times must be finite and >= 0 s");
   tracker.validate();
   scene.validate();
 }
@@ -92,6 +95,19 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   ids.right = world.id(mjOBJ_ACTUATOR, "wheel_right");
   if (ids.root_body < 0 || ids.left < 0 || ids.right < 0) throw SimError("the scene has no robot");
 
+  std::vector<DoorEvent> doors = s.door_events;
+  std::stable_sort(doors.begin(), doors.end(),
+                   [](const DoorEvent& a, const DoorEvent& b) { return a.time < b.time; });
+  for (const DoorEvent& e : doors)
+    if (!map.doorway(e.door))
+      throw std::invalid_argument("door event: the map has no doorway " + std::to_string(e.door));
+  std::size_t next_door = 0;
+  auto apply_doors = [&] {
+    for (; next_door < doors.size() && doors[next_door].time <= d->time + 1e-9; ++next_door)
+      world.set_door(doors[next_door].door, doors[next_door].closed, s.scene.wall_height / 2,
+                     door_open_z(s.scene));
+  };
+
   PathTracker tracker(path, s.tracker);
   const int substeps =
       std::max(1, static_cast<int>(std::lround(1.0 / (s.control_rate * m->opt.timestep))));
@@ -131,6 +147,7 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   };
 
   while (d->time < s.max_time) {
+    apply_doors();
     const Pose2 pose = axle_pose(d, ids, robot);
     const VelocityCommand cmd = tracker.update(pose, dt);
     if (cmd.at_goal && std::abs(cmd.v) < 1e-3 && std::abs(cmd.w) < 1e-3) {

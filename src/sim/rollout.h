@@ -17,6 +17,14 @@ namespace snav::sim {
 enum class RunStatus { Success, Collision, Timeout, Stuck, PlanFailed, NoRoute, SimUnstable };
 const char* to_string(RunStatus s);
 
+/// A doorway's door moving during a run (the planner is not told): at simulated `time` the
+/// door body of doorway `door` fills its opening (`closed`) or drops below the floor.
+struct DoorEvent {
+  long door = 0;
+  double time = 0;
+  bool closed = true;
+};
+
 struct RunSettings {
   double max_time = 120;          // simulated seconds
   double control_rate = 50;       // Hz
@@ -25,6 +33,7 @@ struct RunSettings {
   double wall_clock_limit = 300;  // s of real time for the whole rollout
   TrackerSettings tracker;
   SceneSettings scene;
+  std::vector<DoorEvent> door_events;  // applied in time order
 
   void validate() const;  // throws std::invalid_argument
 };

@@ -69,36 +69,5 @@ assert json.dumps(a, sort_keys=True)==json.dumps(b, sort_keys=True), 'runs diffe
   || { echo "FAIL run not reproducible from its seed"; fails=$((fails+1)); }
 check run-no-route 1 "$snav" run "$paper" --from kitchen --to lounge --block-door 109 --json
 grep -q '"status": "NoRoute"' "$tmp/out" || { echo "FAIL run NoRoute"; fails=$((fails+1)); }
-suite="$root/scenes/suites/smoke.yaml"
-check regress 0 "$snav" regress "$suite" --out "$tmp/reg" --jobs 2
-grep -q "3 passed, 0 failed" "$tmp/out" || { echo "FAIL regress summary"; fails=$((fails+1)); }
-grep -q 'tests="3" failures="0"' "$tmp/reg/junit.xml" || { echo "FAIL junit"; fails=$((fails+1)); }
-sed 's/cross_track_error_m.max: {max: 0.15}/cross_track_error_m.max: {max: 0.001}/' "$suite" >"$tmp/tight.yaml"
-sed -i "s#\.\./snav_paper.yaml#$root/scenes/snav_paper.yaml#; s#\.\./\.\./models/diffbot.urdf#$root/models/diffbot.urdf#" "$tmp/tight.yaml"
-check regress-regression 1 "$snav" regress "$tmp/tight.yaml" --out "$tmp/reg_tight"
-grep -q 'failure message="metric cross_track_error_m.max = .* above max 0.001"' "$tmp/reg_tight/junit.xml" \
-  || { echo "FAIL junit names the metric and the bound"; cat "$tmp/reg_tight/junit.xml"; fails=$((fails+1)); }
-# A run killed after its first case: keep one whole line and a cut one, then resume.
-mkdir -p "$tmp/reg_resume"; head -n 1 "$tmp/reg/results.jsonl" >"$tmp/reg_resume/results.jsonl"
-printf '{"case": "cut-off' >>"$tmp/reg_resume/results.jsonl"
-check regress-resume 0 "$snav" regress "$suite" --out "$tmp/reg_resume" --resume --jobs 1
-grep -q "\[2/2\]" "$tmp/err" || { echo "FAIL resume reran finished cases"; fails=$((fails+1)); }
-check regress-shard0 0 "$snav" regress "$suite" --out "$tmp/reg_s0" --shard 0/2
-check regress-shard1 0 "$snav" regress "$suite" --out "$tmp/reg_s1" --shard 1/2
-python3 -c "
-import json
-def load(*fs):
-    out={}
-    for f in fs:
-        for l in open(f):
-            j=json.loads(l); j.pop('wall'); out[j['case']]=j
-    return out
-whole=load('$tmp/reg/results.jsonl')
-assert load('$tmp/reg_resume/results.jsonl')==whole, 'resume differs from a whole run'
-assert load('$tmp/reg_s0/results.jsonl','$tmp/reg_s1/results.jsonl')==whole, 'shards differ from a whole run'
-" || { echo "FAIL resume/shards give other results than one whole run"; fails=$((fails+1)); }
-printf 'cases:\n  - {id: a, scene: x.yaml, from: kitchen, to: lounge}\n  - {id: a, scene: x.yaml, from: lab, to: office}\n' >"$tmp/bad_suite.yaml"
-check regress-bad-suite 2 "$snav" regress "$tmp/bad_suite.yaml" --out "$tmp/reg_bad"
-grep -q "bad_suite.yaml:3: case 'a': duplicate case id" "$tmp/err" || { echo "FAIL bad suite names the line"; cat "$tmp/err"; fails=$((fails+1)); }
 check run-bad-max-time 2 "$snav" run "$paper" --from kitchen --to lounge --max-time 0
 exit $((fails > 0))

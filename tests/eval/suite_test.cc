@@ -55,5 +55,103 @@ TEST(SuiteCheck, StatusThenEveryBound) {
   EXPECT_EQ(check_case(c, r).message, "metric contacts is missing from the result");
 }
 
+std::string suite_with(const std::string& cases) {
+  return "defaults: {scene: " + test::source_dir() + "/scenes/snav_paper.yaml, robot: r.urdf}\n" +
+         "cases:\n" + cases;
+}
+
+TEST(Suite, RandomPairsAndModesExpandReproducibly) {
+  const std::string path = test::write_temp(
+      "random_suite.yaml",
+      suite_with("  - {id: rnd, random: {count: 4, seed: 9, clearance: 0.4}, seed: 50,"
+                 " modes: [sps, irrt]}\n  - {id: fixed, from: lab, to: office}\n"));
+  const Suite a = load_suite(path), b = load_suite(path);
+  ASSERT_EQ(a.cases.size(), 9u);
+  EXPECT_EQ(a.cases[0].id, "rnd-000/sps");
+  EXPECT_EQ(a.cases[4].id, "rnd-000/irrt");
+  EXPECT_EQ(a.cases[3].id, "rnd-003/sps");
+  EXPECT_EQ(a.cases[0].from, a.cases[4].from);  // the same pairs in each mode
+  EXPECT_EQ(a.cases[4].mode, "irrt");
+  EXPECT_EQ(a.cases[1].seed, 51u);  // each pair its own planner seed
+  EXPECT_NE(a.cases[0].from, a.cases[1].from);
+  EXPECT_NE(a.cases[0].from, a.cases[0].to);
+  for (std::size_t k = 0; k < a.cases.size(); ++k) {
+    EXPECT_EQ(a.cases[k].from, b.cases[k].from);
+    EXPECT_EQ(a.cases[k].to, b.cases[k].to);
+  }
+  // Another seed, other pairs.
+  const Suite c = load_suite(test::write_temp(
+      "random_suite2.yaml", suite_with("  - {id: rnd, random: {count: 4, seed: 10}}\n")));
+  EXPECT_NE(c.cases[0].from, a.cases[0].from);
+}
+
+TEST(Suite, DoorEventsAndTolerances) {
+  const Suite s = load_suite(test::write_temp(
+      "doors_suite.yaml",
+      suite_with("  - id: d\n    from: kitchen\n    to: lounge\n"
+                 "    doors: [{id: 109, close_at: 0, open_at: 12}, {id: 102, close_at: 20}]\n"
+                 "    tolerances: {planned_length_m: {rel: 0.1}, contacts: ignore,"
+                 " plan.samples: {abs: 10}}\n")));
+  const SuiteCase& c = s.cases.at(0);
+  ASSERT_EQ(c.doors.size(), 3u);
+  EXPECT_EQ(c.doors[0].door, 109);
+  EXPECT_TRUE(c.doors[0].closed);
+  EXPECT_DOUBLE_EQ(c.doors[1].time, 12.0);
+  EXPECT_FALSE(c.doors[1].closed);
+  EXPECT_EQ(c.doors[2].door, 102);
+  EXPECT_DOUBLE_EQ(c.tolerances.at("planned_length_m").rel, 0.1);
+  EXPECT_FALSE(c.tolerances.count("contacts"));               // ignored
+  EXPECT_DOUBLE_EQ(c.tolerances.at("plan.samples").abs, 10);  // added
+  EXPECT_TRUE(c.tolerances.count("time_to_goal_s"));          // the defaults stay
+}
+
+TEST(Suite, RefusesBadCountsRandomAndDoors) {
+  auto message = [](const std::string& cases) {
+    try {
+      load_suite(test::write_temp("refused_suite.yaml", suite_with(cases)));
+    } catch (const sgraph::SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("  - {id: a, from: lab, to: office, iterations: 2.5}\n")
+                .find("refused_suite.yaml:3: case 'a': `iterations` must be an integer"),
+            std::string::npos);
+  EXPECT_NE(message("  - {id: a, from: lab, to: office, seed: -1}\n").find("`seed` must be an"),
+            std::string::npos);
+  EXPECT_NE(message("  - {id: a, random: {seed: 3}}\n").find("`random` has no `count`"),
+            std::string::npos);
+  EXPECT_NE(message("  - {id: a, from: lab, to: office, random: {count: 2}}\n")
+                .find("both `random` and `from`/`to`"),
+            std::string::npos);
+  EXPECT_NE(message("  - {id: a, random: {count: 2, clearance: 3}}\n").find("lower `clearance`"),
+            std::string::npos);
+  EXPECT_NE(message("  - {id: a, from: lab, to: office, doors: [{id: 104}]}\n")
+                .find("neither close_at nor open_at"),
+            std::string::npos);
+  EXPECT_NE(
+      message("  - {id: a, from: lab, to: office, modes: [fast]}\n").find("unknown mode 'fast'"),
+      std::string::npos);
+  EXPECT_NE(message("  - {id: a b, from: lab, to: office}\n").find("white space"),
+            std::string::npos);
+  EXPECT_NE(message("  - {id: a, from: lab, to: office, tolerances: {contacts: {abs: -1}}}\n")
+                .find("negative"),
+            std::string::npos);
+}
+
+TEST(SuiteCheck, BaselineToleranceDecides) {
+  SuiteCase c;
+  c.tolerances = {{"planned_length_m", {0.0, 0.02}}};
+  const std::map<std::string, std::string> base = {{"status", "Success"},
+                                                   {"planned_length_m", "10"}};
+  nlohmann::json r = {{"status", "Success"}, {"planned_length_m", 10.19}};
+  EXPECT_TRUE(check_case(c, r, &base).pass);
+  r["planned_length_m"] = 10.21;
+  const CaseVerdict v = check_case(c, r, &base);
+  EXPECT_FALSE(v.pass);
+  EXPECT_EQ(v.message, "metric planned_length_m = 10.21, baseline 10 (tolerance abs 0 + rel 0.02)");
+  EXPECT_TRUE(check_case(c, r).pass);  // without a baseline only status and bounds count
+}
+
 }  // namespace
 }  // namespace snav::eval

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
 
@@ -76,6 +77,44 @@ TEST(Rollout, PathThroughAWallEndsAsCollisionNamingTheWall) {
       << r.contact_events.front().other_geom;
   EXPECT_NEAR(r.contact_events.front().x, 5.95, 0.1);  // the kitchen's east wall
   EXPECT_EQ(r.contact_events.front().robot_geom.rfind("robot_", 0), 0u);
+}
+
+// A straight drive through doorway 100 (kitchen -> lobby), from 1.5 m before its opening to
+// 1.5 m after, with the given door events.
+RunResult drive_through_door_100(const std::vector<DoorEvent>& doors) {
+  const map::DoorwayPassage& d = *paper().doorway(100);
+  const double ux = d.mouth2.x() - d.mouth1.x(), uy = d.mouth2.y() - d.mouth1.y();
+  const double n = std::hypot(ux, uy);
+  const std::vector<map::Point> path = {
+      map::Point(d.center.x() - 1.5 * ux / n, d.center.y() - 1.5 * uy / n),
+      map::Point(d.center.x() + 1.5 * ux / n, d.center.y() + 1.5 * uy / n)};
+  RunSettings s;
+  s.max_time = 20;
+  s.door_events = doors;
+  return drive_path(paper(), diffbot(), path, s);
+}
+
+TEST(Rollout, DoorEvents) {
+  const RunResult open = drive_through_door_100({});
+  ASSERT_EQ(open.status, RunStatus::Success) << open.message;
+  // Closed from the start: the planner's path runs into the door body, named door_100.
+  const RunResult shut = drive_through_door_100({{100, 0.0, true}});
+  EXPECT_EQ(shut.status, RunStatus::Collision);
+  ASSERT_FALSE(shut.contact_events.empty());
+  EXPECT_EQ(shut.contact_events.front().other_geom, "door_100");
+  // Closed, then open again before the robot gets there: as if it had never closed.
+  const RunResult reopened = drive_through_door_100({{100, 0.0, true}, {100, 1.0, false}});
+  EXPECT_EQ(reopened.status, RunStatus::Success) << reopened.message;
+  EXPECT_EQ(reopened.steps, open.steps);
+  // Closing behind the robot once it is through changes nothing either.
+  const RunResult behind = drive_through_door_100({{100, open.time_to_goal - 0.5, true}});
+  EXPECT_EQ(behind.status, RunStatus::Success) << behind.message;
+  EXPECT_EQ(behind.contacts, 0);
+  // A door the map does not have is bad input.
+  EXPECT_THROW(drive_through_door_100({{999, 1.0, true}}), std::invalid_argument);
+  RunSettings bad;
+  bad.door_events = {{100, -1.0, true}};
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
 
 RunResult plan_and_drive(const char* from, const char* to, std::uint32_t seed) {

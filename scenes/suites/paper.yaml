@@ -1,0 +1,82 @@
+# The paper map in depth: named queries and random pairs in each of the paper's three modes,
+# doorways cut from the semantic graph, and doors that move in the simulation while the
+# robot drives (the planner is not told of those: without perception, a door closed ahead
+# ends the run against it). Iteration-bounded, so every case repeats exactly from its seed.
+name: paper
+defaults:
+  scene: ../snav_paper.yaml
+  robot: ../../models/diffbot.urdf
+  iterations: 1500
+  max_time: 120
+cases:
+  # Across the building, in each mode.
+  - id: kitchen-to-lounge
+    from: kitchen
+    to: lounge
+    modes: [irrt, sgraphs, sps]
+    iterations: 4000
+    bounds:
+      contacts: {max: 0}
+  - id: lab-to-office
+    from: lab
+    to: office
+    modes: [irrt, sgraphs, sps]
+    iterations: 4000
+    bounds:
+      contacts: {max: 0}
+  - id: storage-to-lobby
+    from: storage
+    to: lobby
+    modes: [irrt, sgraphs, sps]
+    iterations: 4000
+    bounds:
+      contacts: {max: 0}
+  # Random start/goal pairs in different rooms in S-Nav's own mode, and plain IRRT* on the
+  # same pairs (same random seed) for comparison: over the whole map it needs several times
+  # the iterations to find every pair's path.
+  - id: random
+    random: {count: 20, seed: 11, clearance: 0.45}
+    iterations: 4000
+    seed: 100
+    bounds:
+      contacts: {max: 0}
+      cross_track_error_m.max: {max: 0.2}
+      ratio_to_optimum: {max: 1.10}
+  - id: random-irrt
+    random: {count: 20, seed: 11, clearance: 0.45}
+    mode: irrt
+    iterations: 16000
+    seed: 100
+    bounds:
+      contacts: {max: 0}
+      cross_track_error_m.max: {max: 0.2}
+  # Semantic edits: the direct doorway cut, the route goes round through the lab and storage.
+  - id: detour-106-blocked
+    from: kitchen
+    to: lounge
+    block: [106]
+    bounds:
+      contacts: {max: 0}
+  - id: lounge-cut-off
+    from: kitchen
+    to: lounge
+    block: [109]
+    expect: NoRoute
+  # Doors moving in the simulation.
+  - id: door-closes-behind
+    from: kitchen
+    to: lounge
+    doors: [{id: 102, close_at: 20}]
+    bounds:
+      contacts: {max: 0}
+  - id: door-reopens-in-time
+    from: kitchen
+    to: lounge
+    doors: [{id: 109, close_at: 0, open_at: 12}]
+    bounds:
+      contacts: {max: 0}
+  - id: closed-door-ahead
+    from: kitchen
+    to: lounge
+    doors: [{id: 109, close_at: 0}]
+    expect: Collision

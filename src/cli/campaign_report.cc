@@ -1,0 +1,76 @@
+#include "cli/campaign_report.h"
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+
+#include "cli/exit_codes.h"
+#include "cli/map_summary.h"
+#include "cli/output_file.h"
+#include "eval/baseline.h"
+#include "eval/html_report.h"
+#include "eval/junit_report.h"
+
+namespace snav::cli {
+
+std::string media_folder(const std::string& case_id) {
+  std::string s = case_id;
+  for (char& ch : s)
+    if (ch == '/' || ch == '\\' || ch == ' ') ch = '_';
+  return "media/" + s;
+}
+
+int finish_campaign(const eval::Suite& suite, const std::vector<const eval::SuiteCase*>& cases,
+                    const std::map<std::string, nlohmann::json>& results, const CampaignOutput& o) {
+  std::vector<nlohmann::json> ordered;
+  std::vector<std::string> missing;
+  std::string lines;
+  for (const eval::SuiteCase* c : cases) {
+    auto it = results.find(c->id);
+    if (it == results.end()) {
+      missing.push_back(c->id);
+      continue;
+    }
+    ordered.push_back(it->second);
+    lines += it->second.dump() + "\n";
+  }
+  // The same whole lines, now in suite order (a parallel run appends them as they finish).
+  write_file_atomic(o.out + "/results.jsonl", lines);
+  write_file_atomic(o.out + "/junit.xml", eval::junit_xml(suite.name, ordered, missing));
+
+  eval::ReportInfo info;
+  info.suite_name = suite.name;
+  info.suite_file = suite.file;
+  info.baseline_file = o.baseline;
+  info.missing = missing;
+  info.provenance = provenance_json();
+  char utc[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(utc, sizeof utc, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  info.provenance["utc"] = utc;
+  std::filesystem::create_directories(o.out + "/report");
+  write_file_atomic(o.out + "/report/index.html", eval::html_report(ordered, info));
+
+  if (o.update_baseline && !o.baseline.empty()) {
+    eval::Baseline b;
+    if (std::filesystem::exists(o.baseline)) b = eval::read_baseline(o.baseline);
+    std::map<std::string, const eval::SuiteCase*> in_suite;
+    for (const eval::SuiteCase& c : suite.cases) in_suite[c.id] = &c;
+    for (auto it = b.begin(); it != b.end();)
+      it = in_suite.count(it->first) ? std::next(it) : b.erase(it);  // cases no longer run
+    for (const eval::SuiteCase* c : cases)
+      if (auto it = results.find(c->id); it != results.end())
+        b[c->id] = eval::baseline_entry(*c, it->second);
+    write_file_atomic(o.baseline, eval::baseline_text(suite.name, b));
+    std::fprintf(stderr, "baseline %s rewritten (%zu cases)\n", o.baseline.c_str(), b.size());
+  }
+
+  std::size_t failed = 0;
+  for (const nlohmann::json& r : ordered) failed += !r.value("pass", false);
+  std::printf("%zu passed, %zu failed", ordered.size() - failed, failed);
+  if (!missing.empty()) std::printf(", %zu missing", missing.size());
+  std::printf("; report %s/report/index.html\n", o.out.c_str());
+  return failed || !missing.empty() ? kExitFailure : kExitDone;
+}
+
+}  // namespace snav::cli

@@ -1,0 +1,67 @@
+// Runs regression cases: plans with S-Nav, drives the plan in MuJoCo, measures it against
+// the exact optimum, and renders what a report shows of a case. Maps, robots and optima
+// are built once per file and shared, read-only, by the worker threads.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "eval/suite.h"
+#include "geometric/visibility_graph.h"
+#include "map/global_map.h"
+#include "sim/robot_model.h"
+#include "sim/rollout.h"
+#include "snav/plan.h"
+
+namespace snav::cli {
+
+/// What of a case is rendered for the report.
+enum class RenderPolicy { None, Failures, All };
+RenderPolicy parse_render_policy(const std::string& s);  // throws std::invalid_argument
+
+class CaseRunner {
+ public:
+  struct Outcome {
+    snav::Plan plan;
+    sim::RunResult run;
+    nlohmann::json json;  // the run's result document (no verdict yet)
+  };
+
+  /// Loads every scene and robot the cases name and checks each case against its map
+  /// (endpoints, doorway ids), before anything runs; throws sgraph::SceneError naming the
+  /// suite's file and the case's line.
+  void prepare(const eval::Suite& suite, const std::vector<const eval::SuiteCase*>& cases);
+
+  /// Plans and drives one case (thread-safe).
+  Outcome run(const eval::SuiteCase& c);
+
+  /// Writes the case's media into `dir` (created): plan.svg always, and for a drivable plan
+  /// summary.png and run.mp4 of the same run driven again with a renderer (rendering never
+  /// changes a run). Returns the files written, by kind ("plan", "summary", "video").
+  /// Rendering is serialised: one GL context at a time.
+  std::map<std::string, std::string> render(const eval::SuiteCase& c, const Outcome& o,
+                                            const std::string& dir);
+
+ private:
+  struct Scene {
+    map::GlobalMap map;
+    double wall_height;
+  };
+  const Scene& scene(const std::string& path);
+  const sim::RobotModel& robot(const std::string& path);
+  const geometric::VisibilityGraph& optimum_graph(const std::string& scene, double radius);
+  sim::RunSettings run_settings(const eval::SuiteCase& c);
+
+  std::mutex mu_, render_mu_;
+  std::map<std::string, std::unique_ptr<Scene>> scenes_;
+  std::map<std::string, std::unique_ptr<sim::RobotModel>> robots_;
+  std::map<std::pair<std::string, double>, std::unique_ptr<geometric::VisibilityGraph>> graphs_;
+};
+
+/// The radius a case plans for: the robot's footprint plus the tracking margin.
+double planning_radius(const sim::RobotModel& robot);
+
+}  // namespace snav::cli

@@ -1,0 +1,89 @@
+#include "cli/merge_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "cli/campaign_report.h"
+#include "cli/exit_codes.h"
+#include "eval/result_store.h"
+#include "eval/suite.h"
+#include "sgraph/scene_error.h"
+
+namespace snav::cli {
+namespace {
+
+struct MergeArgs {
+  std::string suite, out = "out/regress", baseline;
+  std::vector<std::string> shards;
+  bool update_baseline = false;
+};
+
+int run_merge(const MergeArgs& a) {
+  const eval::Suite suite = eval::load_suite(a.suite);
+  if (a.update_baseline && a.baseline.empty())
+    throw std::invalid_argument("--update-baseline needs --baseline FILE");
+  std::map<std::string, const eval::SuiteCase*> by_id;
+  for (const eval::SuiteCase& c : suite.cases) by_id[c.id] = &c;
+  const std::filesystem::path out = std::filesystem::absolute(a.out).lexically_normal();
+
+  // Read everything first: a shard of another suite is refused before DIR changes.
+  std::map<std::string, nlohmann::json> results;
+  std::map<std::string, std::string> source;
+  for (const std::string& dir : a.shards) {
+    const std::string file = dir + "/results.jsonl";
+    if (!std::filesystem::exists(file))
+      throw std::invalid_argument("merge: " + file + " does not exist (give shard folders)");
+    std::size_t cut = 0;
+    for (auto& [id, j] : eval::read_results(file, &cut)) {
+      if (!by_id.count(id))
+        throw sgraph::SceneError({file, 0}, "case '" + id + "'", "is not in suite " + a.suite,
+                                 "merge the shards of one suite");
+      if (auto it = source.find(id); it != source.end())
+        // The same case from two folders: the shards overlap, or a task ran twice.
+        throw sgraph::SceneError({file, 0}, "case '" + id + "'",
+                                 "is also in " + it->second + "/results.jsonl: the shards overlap",
+                                 "merge the --shard I/N folders of one campaign, each once");
+      source[id] = dir;
+      results[id] = std::move(j);
+    }
+    if (cut) std::cerr << "merge: " << file << ": skipped " << cut << " cut-off line(s)\n";
+  }
+  std::filesystem::create_directories(out / "report");
+  // Media follow their results into the merged report.
+  for (const auto& [id, dir] : source) {
+    const std::filesystem::path from = std::filesystem::path(dir) / "report" / media_folder(id);
+    const std::filesystem::path to = out / "report" / media_folder(id);
+    if (!std::filesystem::exists(from) || std::filesystem::equivalent(dir, out)) continue;
+    std::filesystem::create_directories(to);
+    std::filesystem::copy(from, to,
+                          std::filesystem::copy_options::recursive |
+                              std::filesystem::copy_options::overwrite_existing);
+  }
+  std::vector<const eval::SuiteCase*> all;
+  for (const eval::SuiteCase& c : suite.cases) all.push_back(&c);
+  const int rc =
+      finish_campaign(suite, all, results, {out.string(), a.baseline, a.update_baseline});
+  if (results.size() < all.size())
+    std::cerr << "merge: " << all.size() - results.size()
+              << " case(s) have no result (listed in junit.xml and the report)\n";
+  return rc;
+}
+
+}  // namespace
+
+void add_merge_command(CLI::App& app, std::function<int()>& run) {
+  auto a = std::make_shared<MergeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "merge", "Join shard folders of `snav regress --shard` into one campaign folder");
+  cmd->add_option("suite", a->suite, "The suite the shards ran")->required();
+  cmd->add_option("shards", a->shards, "Shard folders (each with results.jsonl)")->required();
+  cmd->add_option("--out", a->out, "Merged folder: results.jsonl, junit.xml, report/")
+      ->capture_default_str();
+  cmd->add_option("--baseline", a->baseline, "Baseline file named in the report");
+  cmd->add_flag("--update-baseline", a->update_baseline, "Rewrite --baseline from the merge");
+  cmd->callback([a, &run] { run = [a] { return run_merge(*a); }; });
+}
+
+}  // namespace snav::cli

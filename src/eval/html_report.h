@@ -1,0 +1,23 @@
+// The regression report: one self-contained folder (index.html, inline SVG plots, media/),
+// readable offline and in CI artefact viewers.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace snav::eval {
+
+struct ReportInfo {
+  std::string suite_name, suite_file, baseline_file;
+  nlohmann::json provenance;         // versions and host
+  std::vector<std::string> missing;  // cases with no result
+};
+
+/// index.html: summary by mode, box plots per mode of path length / optimum, time to goal,
+/// cross-track error and planning time, the failed cases with their summary image and video
+/// (a result's "media" paths, relative to the report folder), and every case's row with its
+/// metrics against the baseline. `results` are in suite order.
+std::string html_report(const std::vector<nlohmann::json>& results, const ReportInfo& info);
+
+}  // namespace snav::eval
