@@ -58,6 +58,12 @@ add_library(snav_planner
 )
 target_link_libraries(snav_planner PUBLIC snav_semantic snav_geometric Threads::Threads PRIVATE snav_warnings)
 
+add_library(snav_nav
+  nav/door_detector.cc
+  nav/replanning_navigator.cc
+)
+target_link_libraries(snav_nav PUBLIC snav_planner snav_sim PRIVATE snav_warnings)
+
 add_library(snav_eval
   eval/statistics.cc
   eval/planner_benchmark.cc
@@ -82,6 +88,7 @@ add_library(snav_sim
   sim/mujoco_world.cc
   sim/regulation_functions.cc
   sim/path_tracker.cc
+  sim/lidar.cc
   sim/rollout.cc
 )
 target_include_directories(snav_sim SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})

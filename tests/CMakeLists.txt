@@ -44,6 +44,9 @@ snav_add_test(snav_tests SOURCES snav/snav_planner_test.cc LIBS snav_planner LAB
 snav_add_test(sim_tests
   SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/rollout_test.cc
   LIBS snav_sim snav_planner LABELS sim)
+snav_add_test(nav_tests
+  SOURCES nav/door_detector_test.cc nav/replanning_navigator_test.cc
+  LIBS snav_nav LABELS sim)
 snav_add_test(eval_tests
   SOURCES eval/suite_test.cc eval/baseline_test.cc eval/result_store_test.cc eval/campaign_reports_test.cc
   LIBS snav_eval LABELS unit)

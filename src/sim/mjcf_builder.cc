@@ -113,6 +113,7 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
       e->SetAttribute("friction",
                       nums({g.wheel ? s.wheel_friction : s.body_friction, 0.005, 0.0001}).c_str());
       e->SetAttribute("mass", "0");  // inertia comes from the URDF's inertials
+      e->SetAttribute("group", 2);   // the lidar's rays see group 0 only: never the robot
       set_class(e, 1, 3);
     }
   }

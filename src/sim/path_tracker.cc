@@ -27,6 +27,12 @@ PathTracker::PathTracker(std::vector<map::Point> path, const TrackerSettings& s)
     throw std::invalid_argument("path tracker: the path needs two points or more");
 }
 
+void PathTracker::replace_path(std::vector<map::Point> path) {
+  if (path.size() < 2) throw std::invalid_argument("PathTracker: a path needs two points or more");
+  path_ = std::move(path);
+  seg_ = 0;
+}
+
 VelocityCommand PathTracker::update(const Pose2& pose, double dt) {
   const map::Point here(pose.x, pose.y);
   VelocityCommand cmd;

@@ -34,6 +34,8 @@ class PathTracker {
   /// The command for the robot at `pose`, `dt` seconds after the last one.
   VelocityCommand update(const Pose2& pose, double dt);
   const std::vector<map::Point>& path() const { return path_; }
+  /// Follows `path` from now on, keeping the current speeds (their rate limits still apply).
+  void replace_path(std::vector<map::Point> path);
 
  private:
   std::vector<map::Point> path_;

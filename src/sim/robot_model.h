@@ -49,6 +49,7 @@ struct RobotModel {
   std::vector<RobotBody> bodies;  // parents before children; bodies[0] is the root
   DiffDrive drive;
   double footprint_radius = 0;  // smallest disc about the axle centre holding every geom
+  std::string scan_link;        // the 2D lidar's frame: a link named *scan*, *lidar* or *laser*
   std::vector<std::string> warnings;
 };
 

@@ -42,8 +42,13 @@ void RunSettings::validate() const {
        "control_rate must be in [1, 1000] Hz");
   need(stuck_time > 0 && stuck_distance > 0, "stuck_time and stuck_distance must be > 0");
   need(wall_clock_limit > 0, "wall_clock_limit must be > 0 s");
-  for (const DoorEvent& e : door_events)
+  for (const DoorEvent& e : door_events) {
     need(std::isfinite(e.time) && e.time >= 0, "door event times must be finite and >= 0 s");
+    need(std::isfinite(e.within) && e.within >= 0, "door event distances must be >= 0 m");
+  }
+  need(std::isfinite(stop_time) && stop_time >= 0 && stop_time <= 60,
+       "stop_time must be in [0, 60] s");
+  lidar.validate();
   tracker.validate();
   scene.validate();
 }
@@ -70,7 +75,7 @@ bool is_obstacle(const char* name) {
 
 RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
                      const std::vector<map::Point>& path, const RunSettings& s,
-                     RunObserver* observer) {
+                     RunObserver* observer, Navigator* navigator) {
   s.validate();
   if (path.size() < 2) throw std::invalid_argument("drive_path: the path needs two points or more");
   RunResult out;
@@ -101,11 +106,21 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   for (const DoorEvent& e : doors)
     if (!map.doorway(e.door))
       throw std::invalid_argument("door event: the map has no doorway " + std::to_string(e.door));
-  std::size_t next_door = 0;
-  auto apply_doors = [&] {
-    for (; next_door < doors.size() && doors[next_door].time <= d->time + 1e-9; ++next_door)
-      world.set_door(doors[next_door].door, doors[next_door].closed, s.scene.wall_height / 2,
-                     door_open_z(s.scene));
+  // Door events fire in time order; one waiting for the robot to come near holds back
+  // none of the others.
+  std::vector<bool> fired(doors.size(), false);
+  auto apply_doors = [&](const Pose2& at) {
+    for (std::size_t k = 0; k < doors.size(); ++k) {
+      const DoorEvent& e = doors[k];
+      if (fired[k] || e.time > d->time + 1e-9) continue;
+      if (e.within > 0) {
+        const map::Point c = map.doorway(e.door)->center;
+        if (std::hypot(at.x - c.x(), at.y - c.y()) > e.within) continue;
+      }
+      fired[k] = true;
+      world.set_door(e.door, e.closed, s.scene.wall_height / 2, door_open_z(s.scene));
+      out.door_log.push_back({e.door, d->time, e.closed});
+    }
   };
 
   PathTracker tracker(path, s.tracker);
@@ -146,10 +161,37 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
     }
   };
 
+  const int scan_body = world.id(mjOBJ_BODY, "robot_" + robot.scan_link);
+  if (navigator && scan_body < 0) throw SimError("the robot has no scan link body");
+  const double scan_period = 1.0 / s.lidar.rate;
+  double next_scan = 0;
+  bool stopping = false;  // a navigator said Stop: wheels at rest until stop_until
+  double stop_until = 0;
+  RunStatus stop_status = RunStatus::NoRoute;
+
   while (d->time < s.max_time) {
-    apply_doors();
     const Pose2 pose = axle_pose(d, ids, robot);
-    const VelocityCommand cmd = tracker.update(pose, dt);
+    apply_doors(pose);
+    if (navigator && !stopping && d->time + 1e-9 >= next_scan && navigator->wants_scan(pose)) {
+      next_scan = d->time + scan_period;
+      const LidarScan scan = cast_scan(m, d, scan_body, s.lidar);
+      ++out.scans;
+      NavDecision nd = navigator->on_scan(scan, pose);
+      if (nd.kind == NavDecision::Kind::NewPath) {
+        tracker.replace_path(std::move(nd.path));
+      } else if (nd.kind == NavDecision::Kind::Stop) {
+        stopping = true;
+        stop_until = d->time + s.stop_time;
+        stop_status = nd.stop_status;
+        out.message = nd.message;
+      }
+    }
+    if (stopping && d->time >= stop_until) {
+      out.status = stop_status;
+      break;
+    }
+    VelocityCommand cmd = tracker.update(pose, dt);
+    if (stopping) cmd = VelocityCommand{};  // stop in place, still simulated for contacts
     if (cmd.at_goal && std::abs(cmd.v) < 1e-3 && std::abs(cmd.w) < 1e-3) {
       out.status = RunStatus::Success;
       out.time_to_goal = d->time;

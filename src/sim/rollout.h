@@ -7,19 +7,29 @@
 #include <vector>
 
 #include "map/global_map.h"
+#include "sim/lidar.h"
 #include "sim/mjcf_builder.h"
+#include "sim/navigator.h"
 #include "sim/path_tracker.h"
 #include "sim/robot_model.h"
 #include "sim/run_observer.h"
+#include "sim/run_status.h"
 
 namespace snav::sim {
 
-enum class RunStatus { Success, Collision, Timeout, Stuck, PlanFailed, NoRoute, SimUnstable };
-const char* to_string(RunStatus s);
-
-/// A doorway's door moving during a run (the planner is not told): at simulated `time` the
-/// door body of doorway `door` fills its opening (`closed`) or drops below the floor.
+/// A doorway's door moving during a run (the planner is not told): the door body of
+/// doorway `door` fills its opening (`closed`) or drops below the floor, at simulated `time`,
+/// or (when `within` > 0) once the robot's axle centre first comes within `within` metres
+/// of the doorway's centre, and not before `time`.
 struct DoorEvent {
+  long door = 0;
+  double time = 0;
+  bool closed = true;
+  double within = 0;
+};
+
+/// A door that moved, and when.
+struct DoorChangeLog {
   long door = 0;
   double time = 0;
   bool closed = true;
@@ -34,6 +44,8 @@ struct RunSettings {
   TrackerSettings tracker;
   SceneSettings scene;
   std::vector<DoorEvent> door_events;  // applied in time order
+  LidarSettings lidar;                 // scans for the navigator (none without one)
+  double stop_time = 1.0;  // s simulated with the wheels stopped after a navigator's Stop
 
   void validate() const;  // throws std::invalid_argument
 };
@@ -57,6 +69,8 @@ struct RunResult {
   int contacts = 0;                          // contact onsets with a wall or a door
   std::vector<ContactEvent> contact_events;  // the first few
   std::vector<Pose2> trajectory;             // at the control rate
+  std::vector<DoorChangeLog> door_log;       // every door that moved, when
+  long scans = 0;                            // lidar scans handed to the navigator
   double wall_seconds = 0;                   // real time of the simulation loop
   long steps = 0;
   double real_time_factor() const { return wall_seconds > 0 ? sim_time / wall_seconds : 0; }
@@ -64,9 +78,10 @@ struct RunResult {
 
 /// Builds the scene with the robot at the path's start, heading along its first segment,
 /// and drives it along `path`. `observer`, when given, sees every control step (it must not
-/// change the world: a run with and without one gives the same result).
+/// change the world: a run with and without one gives the same result). `navigator`, when
+/// given, gets a lidar scan at the lidar's rate and may replace the path or stop the robot.
 RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
                      const std::vector<map::Point>& path, const RunSettings& settings,
-                     RunObserver* observer = nullptr);
+                     RunObserver* observer = nullptr, Navigator* navigator = nullptr);
 
 }  // namespace snav::sim

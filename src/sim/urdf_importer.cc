@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -225,6 +226,17 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
           robot.footprint_radius, std::hypot(gp.pos[0] - robot.drive.axle_x, gp.pos[1]) + reach);
     }
   }
+  // The lidar's frame (REP 105 calls it base_scan); without one the scan comes from the root.
+  for (const RobotBody& b : robot.bodies) {
+    std::string lower = b.link;
+    for (char& ch : lower) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (lower.find("scan") != std::string::npos || lower.find("lidar") != std::string::npos ||
+        lower.find("laser") != std::string::npos) {
+      robot.scan_link = b.link;
+      break;
+    }
+  }
+  if (robot.scan_link.empty()) robot.scan_link = robot.bodies.front().link;
   return robot;
 }
 
