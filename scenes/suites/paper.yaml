@@ -1,7 +1,8 @@
 # The paper map in depth: named queries and random pairs in each of the paper's three modes,
 # doorways cut from the semantic graph, and doors that move in the simulation while the
-# robot drives (the planner is not told of those: without perception, a door closed ahead
-# ends the run against it). Iteration-bounded, so every case repeats exactly from its seed.
+# robot drives (the planner is not told: the robot sees a closed door with its lidar, cuts
+# it from the semantic graph and replans; with `replan: false` it is blind and drives into
+# it). Iteration-bounded, so every case repeats exactly from its seed.
 name: paper
 defaults:
   scene: ../snav_paper.yaml
@@ -79,4 +80,29 @@ cases:
     from: kitchen
     to: lounge
     doors: [{id: 109, close_at: 0}]
+    expect: NoRoute  # the lounge's only doorway: seen closed, no route is left, robot stops
+    bounds:
+      contacts: {max: 0}
+      perception.false_detections: {max: 0}
+  - id: closed-door-ahead-blind
+    from: kitchen
+    to: lounge
+    doors: [{id: 109, close_at: 0}]
+    replan: false
     expect: Collision
+  # Closed as the robot comes near: seen, cut, and a detour round through the lab.
+  - id: door-106-closes-ahead
+    from: kitchen
+    to: lounge
+    doors: [{id: 106, close_within: 2.5}]
+    bounds:
+      contacts: {max: 0}
+      perception.detection_count: {min: 1, max: 1}
+      perception.false_detections: {max: 0}
+      detour.ratio: {max: 1.7}  # it learns of the closure at the door and drives back
+  - id: door-106-closes-ahead-reopens
+    from: kitchen
+    to: lounge
+    doors: [{id: 106, close_within: 2.5, open_within: 1.0}]
+    bounds:
+      contacts: {max: 0}

@@ -24,3 +24,11 @@ cases:
     to: lounge
     expect: NoRoute
     block: [109]
+  - id: door-closes-ahead
+    from: kitchen
+    to: lounge
+    doors: [{id: 106, close_within: 2.5}]  # seen with the lidar: cut and a detour
+    bounds:
+      contacts: {max: 0}
+      perception.detection_count: {min: 1, max: 1}
+      perception.false_detections: {max: 0}

@@ -12,6 +12,8 @@
 #include "eval/suite.h"
 #include "geometric/visibility_graph.h"
 #include "map/global_map.h"
+#include "nav/replanning_navigator.h"
+#include "semantic/endpoint.h"
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
 #include "snav/plan.h"
@@ -28,6 +30,7 @@ class CaseRunner {
     snav::Plan plan;
     sim::RunResult run;
     nlohmann::json json;  // the run's result document (no verdict yet)
+    nlohmann::json wall_replan = nlohmann::json::array(), wall_scratch = nlohmann::json::array();
   };
 
   /// Loads every scene and robot the cases name and checks each case against its map
@@ -35,8 +38,10 @@ class CaseRunner {
   /// suite's file and the case's line.
   void prepare(const eval::Suite& suite, const std::vector<const eval::SuiteCase*>& cases);
 
-  /// Plans and drives one case (thread-safe).
-  Outcome run(const eval::SuiteCase& c);
+  /// Plans and drives one case (thread-safe); with `replan` the robot watches the doorways
+  /// ahead with its lidar and mends its plan (nav::ReplanningNavigator). `observer` sees the
+  /// run (the renderer) without changing it.
+  Outcome run(const eval::SuiteCase& c, sim::RunObserver* observer = nullptr);
 
   /// Writes the case's media into `dir` (created): plan.svg always, and for a drivable plan
   /// summary.png and run.mp4 of the same run driven again with a renderer (rendering never
@@ -54,6 +59,11 @@ class CaseRunner {
   const sim::RobotModel& robot(const std::string& path);
   const geometric::VisibilityGraph& optimum_graph(const std::string& scene, double radius);
   sim::RunSettings run_settings(const eval::SuiteCase& c);
+  /// Adds what the robot saw and did about closed doors, and the detour it cost.
+  void perception_json(const eval::SuiteCase& c, const semantic::Endpoint& from,
+                       const semantic::Endpoint& to, double radius,
+                       const std::vector<nav::Detection>& detections,
+                       const std::vector<nav::Replan>& replans, Outcome& o);
 
   std::mutex mu_, render_mu_;
   std::map<std::string, std::unique_ptr<Scene>> scenes_;

@@ -79,17 +79,34 @@ class CaseReader {
         throw SceneError(doc_.where(d), tag, "a door event must be a map",
                          "write `- {id: 104, close_at: 2.0, open_at: 8.0}`");
       const long id = sgraph::read_id(doc_, d, "id", tag + " door event");
-      if (!d["close_at"] && !d["open_at"])
-        throw SceneError(doc_.where(d), tag,
-                         "door event " + std::to_string(id) + " has neither close_at nor open_at",
-                         "give close_at, open_at or both (s)");
-      for (const char* key : {"close_at", "open_at"}) {
-        if (!d[key]) continue;
-        const double t = sgraph::read_number(doc_, d, key, tag + " door " + std::to_string(id));
-        if (t < 0) throw SceneError(doc_.where(d), tag, std::string(key) + " must be >= 0 s", "");
-        k.doors.push_back({id, t, std::string(key) == "close_at"});
+      const std::string what = tag + " door " + std::to_string(id);
+      bool any = false;
+      for (const bool closing : {true, false}) {
+        const std::string verb = closing ? "close" : "open";
+        const bool at = static_cast<bool>(d[verb + "_at"]),
+                   near = static_cast<bool>(d[verb + "_within"]);
+        if (!at && !near) continue;
+        any = true;
+        DoorChange e{id, 0.0, closing, 0.0};
+        if (at) e.time = sgraph::read_number(doc_, d, verb + "_at", what);
+        if (near) e.within = sgraph::read_number(doc_, d, verb + "_within", what);
+        if (e.time < 0 || e.within < 0 || (near && e.within == 0))
+          throw SceneError(doc_.where(d), tag,
+                           "door " + std::to_string(id) + ": " + verb + "_at must be >= 0 s and " +
+                               verb + "_within > 0 m",
+                           "");
+        k.doors.push_back(e);
       }
+      if (!any)
+        throw SceneError(
+            doc_.where(d), tag,
+            "door event " + std::to_string(id) + " has neither close_at nor open_at (nor *_within)",
+            "give close_at / close_within (m), open_at / open_within, or both");
     }
+    const std::string replan = field(c, "replan", "true", tag);
+    if (replan != "true" && replan != "false")
+      throw SceneError(doc_.where(c), tag, "`replan` must be true or false", "");
+    k.replan = replan == "true";
     k.bounds = bounds(c, tag);
     k.tolerances = default_tolerances();
     read_tolerances(defaults_, "defaults", k.tolerances);

@@ -20,11 +20,13 @@ struct Tolerance {
   double abs = 0, rel = 0;
 };
 
-/// A door moving in the simulation (the planner is not told): at `time` simulated seconds.
+/// A door moving in the simulation (the planner is not told): at `time` simulated seconds,
+/// or (with `within` > 0) once the robot comes within `within` metres of the doorway.
 struct DoorChange {
   long door = 0;
   double time = 0;
   bool closed = true;
+  double within = 0;
 };
 
 struct SuiteCase {
@@ -38,6 +40,7 @@ struct SuiteCase {
   std::string expect_status = "Success";
   std::vector<long> block;              // doorways blocked on the semantic layer
   std::vector<DoorChange> doors;        // doors moved in the simulation only
+  bool replan = true;                   // the robot watches doorways with its lidar and replans
   std::map<std::string, Bound> bounds;  // metric (a dotted path into the run JSON) -> bounds
   std::map<std::string, Tolerance> tolerances;  // metric -> tolerance against the baseline
   int line = 0;

@@ -33,9 +33,9 @@ sed "s#\.\./snav_paper.yaml#$root/scenes/snav_paper.yaml#; s#\.\./\.\./models/di
   "$suite" >"$tmp/smoke.yaml"
 
 check regress 0 "$snav" regress "$suite" --out "$tmp/reg" --jobs 2 --baseline "$base"
-grep -q "^3 passed, 0 failed" "$tmp/out" || fail "regress summary: $(cat "$tmp/out")"
-grep -q 'tests="3" failures="0" errors="0"' "$tmp/reg/junit.xml" || fail "junit of a passing suite"
-grep -q ' 3/3 ' "$tmp/err" || fail "progress shows counts"
+grep -q "^4 passed, 0 failed" "$tmp/out" || fail "regress summary: $(cat "$tmp/out")"
+grep -q 'tests="4" failures="0" errors="0"' "$tmp/reg/junit.xml" || fail "junit of a passing suite"
+grep -q ' 4/4 ' "$tmp/err" || fail "progress shows counts"
 [[ -s "$tmp/reg/report/index.html" ]] || fail "no report"
 [[ ! -e "$tmp/reg/report/media" ]] || fail "passing cases are not rendered under --render failures"
 
@@ -72,10 +72,10 @@ for _ in $(seq 1 600); do
 done
 kill -9 "$(cat "$tmp/pid")" 2>/dev/null; wait 2>/dev/null
 done_before=$(wc -l <"$tmp/reg_kill/results.jsonl")
-echo "     killed after $done_before of 3 cases"
-[[ $done_before -lt 3 ]] || fail "the kill came after the run had finished"
+echo "     killed after $done_before of 4 cases"
+[[ $done_before -lt 4 ]] || fail "the kill came after the run had finished"
 check resume-after-kill 0 "$snav" regress "$suite" --out "$tmp/reg_kill" --resume --jobs 1 --render none --baseline "$base"
-grep -q "resume: $done_before case(s) done, $((3 - done_before)) to run" "$tmp/err" \
+grep -q "resume: $done_before case(s) done, $((4 - done_before)) to run" "$tmp/err" \
   || { fail "resume reran finished cases"; cat "$tmp/err"; }
 same_results "$tmp/reg/results.jsonl" "$tmp/reg_kill/results.jsonl" || fail "kill + resume differs from a whole run"
 # A line cut off by a kill is dropped and its case run again.
@@ -90,10 +90,10 @@ check shard0 0 "$snav" regress "$suite" --out "$tmp/s0" --shard 0/2 --render non
 check shard1 0 "$snav" regress "$suite" --out "$tmp/s1" --shard 1/2 --render none --baseline "$base"
 check merge 0 "$snav" merge "$suite" "$tmp/s0" "$tmp/s1" --out "$tmp/merged"
 same_results "$tmp/reg/results.jsonl" "$tmp/merged/results.jsonl" || fail "merged shards differ from a whole run"
-grep -q 'tests="3" failures="0" errors="0"' "$tmp/merged/junit.xml" || fail "merged junit"
+grep -q 'tests="4" failures="0" errors="0"' "$tmp/merged/junit.xml" || fail "merged junit"
 check merge-missing-shard 1 "$snav" merge "$suite" "$tmp/s0" --out "$tmp/merged_part"
-grep -q 'errors="1"' "$tmp/merged_part/junit.xml" || fail "a missing case is an error in junit"
-grep -q "1 missing" "$tmp/out" || fail "merge says what is missing"
+grep -q 'errors="2"' "$tmp/merged_part/junit.xml" || fail "a missing case is an error in junit"
+grep -q "2 missing" "$tmp/out" || fail "merge says what is missing"
 check merge-overlapping 2 "$snav" merge "$suite" "$tmp/s0" "$tmp/reg" --out "$tmp/merged_bad"
 grep -q "the shards overlap" "$tmp/err" || fail "overlapping shards named"
 check merge-wrong-suite 2 "$snav" merge "$root/scenes/suites/paper.yaml" "$tmp/s0" --out "$tmp/merged_bad2"

@@ -12,7 +12,7 @@ namespace {
 TEST(Suite, SmokeSuiteLoadsWithDefaultsAndPathsResolved) {
   const Suite s = load_suite(test::source_dir() + "/scenes/suites/smoke.yaml");
   EXPECT_EQ(s.name, "smoke");
-  ASSERT_EQ(s.cases.size(), 3u);
+  ASSERT_EQ(s.cases.size(), 4u);
   EXPECT_EQ(s.cases[0].iterations, 1000);
   EXPECT_EQ(s.cases[1].iterations, 4000);  // a case overrides the defaults
   EXPECT_EQ(s.cases[1].mode, "sgraphs");
