@@ -76,6 +76,7 @@ add_library(snav_eval
   eval/junit_report.cc
   eval/html_report.cc
   eval/progress.cc
+  eval/stress_summary.cc
 )
 target_link_libraries(snav_eval PUBLIC snav_planner nlohmann_json::nlohmann_json PRIVATE snav_warnings)
 

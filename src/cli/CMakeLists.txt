@@ -13,8 +13,10 @@ add_executable(snav
   run_command.cc
   case_runner.cc
   campaign_report.cc
+  campaign_runner.cc
   regress_command.cc
   merge_command.cc
+  stress_command.cc
   demo_command.cc
 )
 target_include_directories(snav PRIVATE ${PROJECT_SOURCE_DIR}/src)

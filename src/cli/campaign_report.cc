@@ -43,6 +43,7 @@ int finish_campaign(const eval::Suite& suite, const std::vector<const eval::Suit
   info.suite_file = suite.file;
   info.baseline_file = o.baseline;
   info.missing = missing;
+  info.summary = o.summary;
   info.provenance = provenance_json();
   char utc[32];
   const std::time_t now = std::time(nullptr);

@@ -16,6 +16,7 @@ struct CampaignOutput {
   std::string out;       // DIR
   std::string baseline;  // baseline file ("" = none)
   bool update_baseline = false;
+  std::vector<std::pair<std::string, std::string>> summary;  // extra rows for the report
 };
 
 /// Writes the campaign's files for `cases` (the suite's cases this run is answerable for)

@@ -119,7 +119,7 @@ CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* 
   if (const auto status = undrivable(o.plan)) {
     o.run.status = *status;
   } else if (c.replan) {
-    nav::ReplanningNavigator navigator(m, planner, o.plan, {});
+    nav::ReplanningNavigator navigator(m, planner, o.plan, nav_);
     o.run = sim::drive_path(m, bot, o.plan.path, run_settings(c), observer, &navigator);
     detections = navigator.detections();
     replans = navigator.replans();
@@ -128,7 +128,8 @@ CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* 
   }
   nlohmann::json& j = o.json;
   j = run_json(o.plan, o.run, bot);
-  perception_json(c, from, to, ps.robot_radius, detections, replans, o);
+  add_perception_json(j, m, from, to, ps.robot_radius, c.block, c.replan, detections, replans,
+                      o.run);
   j["mode"] = c.mode;
   j["planner"] = c.planner;
   j["from"] = c.from;
@@ -145,87 +146,9 @@ CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* 
         j["ratio_to_optimum"] = o.plan.length / *best;
     }
   }
-  j["wall"] = {{"planning_s", o.plan.total_seconds},
-               {"simulation_s", o.run.wall_seconds},
-               {"replan_s", o.wall_replan}};
-  if (!o.wall_scratch.empty()) j["wall"]["replan_from_scratch_s"] = o.wall_scratch;
+  j["wall"]["planning_s"] = o.plan.total_seconds;
+  j["wall"]["simulation_s"] = o.run.wall_seconds;
   return o;
-}
-
-void CaseRunner::perception_json(const eval::SuiteCase& c, const semantic::Endpoint& from,
-                                 const semantic::Endpoint& to, double radius,
-                                 const std::vector<nav::Detection>& detections,
-                                 const std::vector<nav::Replan>& replans, Outcome& o) {
-  const map::GlobalMap& m = scene(c.scene).map;
-  // Whether the door was closed at time t, from the simulation's log (for grading only:
-  // the navigator never sees it).
-  auto closed_at = [&](long door, double t) {
-    bool closed = !m.doorway(door)->open;
-    for (const sim::DoorChangeLog& e : o.run.door_log)
-      if (e.door == door && e.time <= t + 1e-9) closed = e.closed;
-    return closed;
-  };
-  nlohmann::json dets = nlohmann::json::array(), reps = nlohmann::json::array(),
-                 log = nlohmann::json::array();
-  int false_detections = 0;
-  std::set<sgraph::Id> seen_closed;
-  for (const nav::Detection& d : detections) {
-    const bool real = closed_at(d.doorway, d.time);
-    false_detections += !real;
-    if (real) seen_closed.insert(d.doorway);
-    // Latency: from the door's last closing before the detection.
-    std::optional<double> since;
-    for (const sim::DoorChangeLog& e : o.run.door_log)
-      if (e.door == d.doorway && e.closed && e.time <= d.time + 1e-9) since = d.time - e.time;
-    dets.push_back({{"time_s", d.time},
-                    {"doorway", d.doorway},
-                    {"distance_m", d.distance},
-                    {"rays", d.considered},
-                    {"hits", d.hits},
-                    {"false_detection", !real},
-                    {"latency_s", since ? nlohmann::json(*since) : nlohmann::json()}});
-  }
-  // Wall-clock times live in "wall" only: everything else in a result repeats exactly.
-  nlohmann::json replan_s = nlohmann::json::array(), scratch_s = nlohmann::json::array();
-  for (const nav::Replan& r : replans) {
-    reps.push_back({{"time_s", r.time},
-                    {"doorway", r.doorway},
-                    {"solved", r.solved},
-                    {"reused", r.reused},
-                    {"status", snav::to_string(r.status)},
-                    {"length_m", r.length}});
-    replan_s.push_back(r.wall_seconds);
-    if (r.scratch_seconds) scratch_s.push_back(*r.scratch_seconds);
-  }
-  o.wall_replan = replan_s;
-  o.wall_scratch = scratch_s;
-  for (const sim::DoorChangeLog& e : o.run.door_log)
-    log.push_back({{"time_s", e.time}, {"doorway", e.door}, {"closed", e.closed}});
-  nlohmann::json& j = o.json;
-  j["perception"] = {{"replan", c.replan},
-                     {"scans", o.run.scans},
-                     {"detection_count", detections.size()},
-                     {"replan_count", replans.size()},
-                     {"detections", dets},
-                     {"false_detections", false_detections},
-                     {"replans", reps},
-                     {"door_log", log}};
-  // Was there a way at all with the doors that were shut at the end (and the cut ones)?
-  std::set<sgraph::Id> shut(c.block.begin(), c.block.end());
-  for (const sim::DoorChangeLog& e : o.run.door_log)
-    if (closed_at(e.door, o.run.sim_time)) shut.insert(e.door);
-  semantic::SemanticGraph g(m);
-  for (sgraph::Id d : shut) g.block_doorway(d);
-  j["route_existed"] = g.search(from.room, to.room).found();
-  // The detour: what was driven against the optimum had the closures been known in advance.
-  if (!seen_closed.empty() && o.run.status == sim::RunStatus::Success) {
-    const geometric::VisibilityGraph vg(m.free_space_excluding(seen_closed, {}), radius);
-    if (const std::optional<double> best = vg.shortest(from.point, to.point)) {
-      j["detour"] = {{"driven_m", o.run.driven_length},
-                     {"optimum_with_closures_m", *best},
-                     {"ratio", o.run.driven_length / *best}};
-    }
-  }
 }
 
 std::map<std::string, std::string> CaseRunner::render(const eval::SuiteCase& c, const Outcome& o,

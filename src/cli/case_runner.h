@@ -26,11 +26,13 @@ RenderPolicy parse_render_policy(const std::string& s);  // throws std::invalid_
 
 class CaseRunner {
  public:
+  /// `navigation` configures the robot's door detection and replanning.
+  explicit CaseRunner(const nav::NavigatorSettings& navigation = {}) : nav_(navigation) {}
+
   struct Outcome {
     snav::Plan plan;
     sim::RunResult run;
     nlohmann::json json;  // the run's result document (no verdict yet)
-    nlohmann::json wall_replan = nlohmann::json::array(), wall_scratch = nlohmann::json::array();
   };
 
   /// Loads every scene and robot the cases name and checks each case against its map
@@ -59,12 +61,8 @@ class CaseRunner {
   const sim::RobotModel& robot(const std::string& path);
   const geometric::VisibilityGraph& optimum_graph(const std::string& scene, double radius);
   sim::RunSettings run_settings(const eval::SuiteCase& c);
-  /// Adds what the robot saw and did about closed doors, and the detour it cost.
-  void perception_json(const eval::SuiteCase& c, const semantic::Endpoint& from,
-                       const semantic::Endpoint& to, double radius,
-                       const std::vector<nav::Detection>& detections,
-                       const std::vector<nav::Replan>& replans, Outcome& o);
 
+  nav::NavigatorSettings nav_;
   std::mutex mu_, render_mu_;
   std::map<std::string, std::unique_ptr<Scene>> scenes_;
   std::map<std::string, std::unique_ptr<sim::RobotModel>> robots_;

@@ -13,6 +13,7 @@
 #include "cli/regress_command.h"
 #include "cli/run_command.h"
 #include "cli/scene_command.h"
+#include "cli/stress_command.h"
 #ifdef SNAV_WITH_RENDER
 #include "cli/gl_info_command.h"
 #endif
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   add_run_command(app, run);
   add_regress_command(app, run);
   add_merge_command(app, run);
+  add_stress_command(app, run);
   add_demo_command(app, run);
 #ifdef SNAV_WITH_RENDER
   add_gl_info_command(app, run);

@@ -64,7 +64,7 @@ int run_merge(const MergeArgs& a) {
   std::vector<const eval::SuiteCase*> all;
   for (const eval::SuiteCase& c : suite.cases) all.push_back(&c);
   const int rc =
-      finish_campaign(suite, all, results, {out.string(), a.baseline, a.update_baseline});
+      finish_campaign(suite, all, results, {out.string(), a.baseline, a.update_baseline, {}});
   if (results.size() < all.size())
     std::cerr << "merge: " << all.size() - results.size()
               << " case(s) have no result (listed in junit.xml and the report)\n";

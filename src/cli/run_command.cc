@@ -1,5 +1,6 @@
 #include "cli/run_command.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "cli/planner_options.h"
 #include "cli/run_report.h"
 #include "cli/scene_options.h"
+#include "nav/replanning_navigator.h"
 #include "semantic/endpoint.h"
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
@@ -27,16 +29,35 @@ struct RunArgs {
   sim::RunSettings run;
   std::string from, to, robot = std::string(kSourceDir) + "/models/diffbot.urdf";
   std::vector<sgraph::Id> block;
+  std::vector<std::string> doors;
   double margin = 0.08;
-  bool json = false;
+  bool json = false, no_replan = false;
   std::string render_dir, video, camera = "top", size = "640x480";
   double fps = 10;
   int png_every = 1;
 };
 
+/// "ID:close@T", "ID:close~D", "ID:open@T", "ID:open~D" (@ simulated seconds, ~ metres from
+/// the robot), e.g. 106:close~2.5.
+sim::DoorEvent parse_door_event(const std::string& spec) {
+  sim::DoorEvent e;
+  char verb[8] = {0}, how = 0, tail = 0;
+  double value = 0;
+  if (std::sscanf(spec.c_str(), "%ld:%5[a-z]%c%lf%c", &e.door, verb, &how, &value, &tail) != 4 ||
+      (std::string(verb) != "close" && std::string(verb) != "open") || (how != '@' && how != '~') ||
+      !std::isfinite(value) || value < 0 || (how == '~' && value == 0))
+    throw std::invalid_argument("--door '" + spec +
+                                "': give ID:close@SECONDS, ID:close~METRES, ID:open@... or "
+                                "ID:open~..., e.g. 106:close~2.5");
+  e.closed = std::string(verb) == "close";
+  (how == '@' ? e.time : e.within) = value;
+  return e;
+}
+
 int run_run(const RunArgs& a) {
   snav::PlannerSettings settings = a.planner.resolve();
   sim::RunSettings rs = a.run;
+  for (const std::string& d : a.doors) rs.door_events.push_back(parse_door_event(d));
   rs.validate();
   LoadedMap lm = load_map(a.scene);
   rs.scene.wall_height = lm.loaded.scene.wall_height;
@@ -47,9 +68,18 @@ int run_run(const RunArgs& a) {
   settings.validate();
   const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
   const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
+  for (const sim::DoorEvent& e : rs.door_events)
+    if (!lm.map.doorway(e.door))
+      throw std::invalid_argument("--door: " + a.scene.scene + " has no doorway " +
+                                  std::to_string(e.door));
   snav::SnavPlanner planner(lm.map, settings);
   for (sgraph::Id d : a.block) planner.block_doorway(d);
   const snav::Plan plan = planner.plan(from, to);
+  // The robot watches the doorways ahead with its lidar and replans around closed ones.
+  std::unique_ptr<nav::ReplanningNavigator> navigator;
+  if (!a.no_replan && !undrivable(plan))
+    navigator =
+        std::make_unique<nav::ReplanningNavigator>(lm.map, planner, plan, nav::NavigatorSettings{});
   sim::RunResult result;
   if (const auto status = undrivable(plan)) {
     result.status = *status;
@@ -68,7 +98,7 @@ int run_run(const RunArgs& a) {
       r.png_every = a.png_every;
       renderer = std::make_unique<render::RunRenderer>(lm.map, plan_overlays(plan), r);
     }
-    result = sim::drive_path(lm.map, robot, plan.path, rs, renderer.get());
+    result = sim::drive_path(lm.map, robot, plan.path, rs, renderer.get(), navigator.get());
     if (renderer)
       std::cerr << "render: " << renderer->frames() << " frames"
                 << (a.render_dir.empty()
@@ -79,18 +109,21 @@ int run_run(const RunArgs& a) {
     if (!a.render_dir.empty() || !a.video.empty())
       throw std::invalid_argument(
           "this snav was built without the render library (SNAV_BUILD_RENDER=OFF)");
-    result = sim::drive_path(lm.map, robot, plan.path, rs);
+    result = sim::drive_path(lm.map, robot, plan.path, rs, nullptr, navigator.get());
 #endif
   }
   nlohmann::json j = run_json(plan, result, robot);
+  add_perception_json(j, lm.map, from, to, settings.robot_radius, a.block, navigator != nullptr,
+                      navigator ? navigator->detections() : std::vector<nav::Detection>{},
+                      navigator ? navigator->replans() : std::vector<nav::Replan>{}, result);
   j["seed"] = settings.seed;
   j["scene"] = a.scene.scene;
   j["settings"] = settings_json(settings);
   j["settings"]["max_time_s"] = rs.max_time;
   j["provenance"] = provenance_json();
-  j["wall"] = {{"planning_s", plan.total_seconds},
-               {"simulation_s", result.wall_seconds},
-               {"real_time_factor", result.real_time_factor()}};
+  j["wall"]["planning_s"] = plan.total_seconds;
+  j["wall"]["simulation_s"] = result.wall_seconds;
+  j["wall"]["real_time_factor"] = result.real_time_factor();
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -105,6 +138,17 @@ int run_run(const RunArgs& a) {
         "s (%.1fx real time)\n",
         result.min_clearance, result.footprint_radius, result.contacts, plan.total_seconds,
         result.wall_seconds, result.real_time_factor());
+    if (navigator)
+      for (const nav::Detection& d : navigator->detections())
+        std::printf("t = %.2f s: doorway %ld seen closed from %.2f m (%d of %d rays hit)\n", d.time,
+                    static_cast<long>(d.doorway), d.distance, d.hits, d.considered);
+    if (navigator)
+      for (const nav::Replan& r : navigator->replans())
+        std::printf(
+            "t = %.2f s: replanned without doorway %ld: %s, %.2f m, %d subproblem(s) "
+            "solved, %d reused, %.3f s\n",
+            r.time, static_cast<long>(r.doorway), snav::to_string(r.status), r.length, r.solved,
+            r.reused, r.wall_seconds);
   }
   return result.status == sim::RunStatus::Success ? kExitDone : kExitFailure;
 }
@@ -121,6 +165,11 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--robot", a->robot, "URDF of a differential-drive robot")->capture_default_str();
   add_planner_options(*cmd, a->planner);
   cmd->add_option("--block-door", a->block, "Doorway ids cut from the semantic graph");
+  cmd->add_option("--door", a->doors,
+                  "Door event in the simulation (the planner is not told): ID:close@S, "
+                  "ID:close~M (when the robot comes within M metres), ID:open@S, ID:open~M");
+  cmd->add_flag("--no-replan", a->no_replan,
+                "A blind robot: no lidar, no replanning (it drives into closed doors)");
   cmd->add_option("--max-time", a->run.max_time, "Simulated seconds before Timeout")
       ->capture_default_str();
   cmd->add_option("--margin", a->margin, "Clearance planned beyond the robot's footprint, m")

@@ -1,5 +1,10 @@
 #include "cli/run_report.h"
 
+#include <set>
+
+#include "geometric/visibility_graph.h"
+#include "semantic/semantic_graph.h"
+
 namespace snav::cli {
 
 std::optional<sim::RunStatus> undrivable(const snav::Plan& plan) {
@@ -46,6 +51,81 @@ nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& r,
             {"route_doorways", plan.route.doorways},
             {"length_m", plan.length},
             {"samples", plan.samples}}}};
+}
+
+void add_perception_json(nlohmann::json& j, const map::GlobalMap& m, const semantic::Endpoint& from,
+                         const semantic::Endpoint& to, double radius,
+                         const std::vector<sgraph::Id>& block, bool replan,
+                         const std::vector<nav::Detection>& detections,
+                         const std::vector<nav::Replan>& replans, const sim::RunResult& run) {
+  // Whether the door was closed at time t, from the simulation's log (for grading only:
+  // the navigator never sees it).
+  auto closed_at = [&](long door, double t) {
+    bool closed = !m.doorway(door)->open;
+    for (const sim::DoorChangeLog& e : run.door_log)
+      if (e.door == door && e.time <= t + 1e-9) closed = e.closed;
+    return closed;
+  };
+  nlohmann::json dets = nlohmann::json::array(), reps = nlohmann::json::array(),
+                 log = nlohmann::json::array();
+  int false_detections = 0;
+  std::set<sgraph::Id> seen_closed;
+  for (const nav::Detection& d : detections) {
+    const bool real = closed_at(d.doorway, d.time);
+    false_detections += !real;
+    if (real) seen_closed.insert(d.doorway);
+    // Latency: from the door's last closing before the detection.
+    std::optional<double> since;
+    for (const sim::DoorChangeLog& e : run.door_log)
+      if (e.door == d.doorway && e.closed && e.time <= d.time + 1e-9) since = d.time - e.time;
+    dets.push_back({{"time_s", d.time},
+                    {"doorway", d.doorway},
+                    {"distance_m", d.distance},
+                    {"rays", d.considered},
+                    {"hits", d.hits},
+                    {"false_detection", !real},
+                    {"latency_s", since ? nlohmann::json(*since) : nlohmann::json()}});
+  }
+  // Wall-clock times live in "wall" only: everything else in a result repeats exactly.
+  nlohmann::json replan_s = nlohmann::json::array(), scratch_s = nlohmann::json::array();
+  for (const nav::Replan& r : replans) {
+    reps.push_back({{"time_s", r.time},
+                    {"doorway", r.doorway},
+                    {"solved", r.solved},
+                    {"reused", r.reused},
+                    {"status", snav::to_string(r.status)},
+                    {"length_m", r.length}});
+    replan_s.push_back(r.wall_seconds);
+    if (r.scratch_seconds) scratch_s.push_back(*r.scratch_seconds);
+  }
+  j["wall"]["replan_s"] = replan_s;
+  if (!scratch_s.empty()) j["wall"]["replan_from_scratch_s"] = scratch_s;
+  for (const sim::DoorChangeLog& e : run.door_log)
+    log.push_back({{"time_s", e.time}, {"doorway", e.door}, {"closed", e.closed}});
+  j["perception"] = {{"replan", replan},
+                     {"scans", run.scans},
+                     {"detection_count", detections.size()},
+                     {"replan_count", replans.size()},
+                     {"detections", dets},
+                     {"false_detections", false_detections},
+                     {"replans", reps},
+                     {"door_log", log}};
+  // Was there a way at all with the doors that were shut at the end (and the cut ones)?
+  std::set<sgraph::Id> shut(block.begin(), block.end());
+  for (const sim::DoorChangeLog& e : run.door_log)
+    if (closed_at(e.door, run.sim_time)) shut.insert(e.door);
+  semantic::SemanticGraph g(m);
+  for (sgraph::Id d : shut) g.block_doorway(d);
+  j["route_existed"] = g.search(from.room, to.room).found();
+  // The detour: what was driven against the optimum had the closures been known in advance.
+  if (!seen_closed.empty() && run.status == sim::RunStatus::Success) {
+    const geometric::VisibilityGraph vg(m.free_space_excluding(seen_closed, {}), radius);
+    if (const std::optional<double> best = vg.shortest(from.point, to.point)) {
+      j["detour"] = {{"driven_m", run.driven_length},
+                     {"optimum_with_closures_m", *best},
+                     {"ratio", run.driven_length / *best}};
+    }
+  }
 }
 
 }  // namespace snav::cli

@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "nav/replanning_navigator.h"
+#include "semantic/endpoint.h"
 #include "sim/rollout.h"
 #include "snav/plan.h"
 
@@ -17,5 +19,15 @@ std::optional<sim::RunStatus> undrivable(const snav::Plan& plan);
 /// for one seed on one machine with --iterations); `wall` holds real times.
 nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& run,
                         const sim::RobotModel& robot);
+
+/// Adds what the robot saw and did about closed doors ("perception": detections with their
+/// latency and whether the door really was closed, replans, the door log), whether a route
+/// existed with the doors shut at the end ("route_existed"), the detour against the optimum
+/// had the closures been known ("detour"), and the replans' wall times under "wall".
+void add_perception_json(nlohmann::json& j, const map::GlobalMap& map,
+                         const semantic::Endpoint& from, const semantic::Endpoint& to,
+                         double radius, const std::vector<sgraph::Id>& block, bool replan,
+                         const std::vector<nav::Detection>& detections,
+                         const std::vector<nav::Replan>& replans, const sim::RunResult& run);
 
 }  // namespace snav::cli

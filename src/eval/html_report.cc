@@ -93,6 +93,13 @@ std::string html_report(const std::vector<nlohmann::json>& results, const Report
     h += "</p>\n";
   }
 
+  if (!info.summary.empty()) {
+    h += "<h2>Summary</h2>\n<table id=\"figures\">\n";
+    for (const auto& [k, v] : info.summary)
+      h += "<tr><td class=\"l\">" + xml_escape(k) + "</td><td>" + xml_escape(v) + "</td></tr>\n";
+    h += "</table>\n";
+  }
+
   // By mode: counts and medians; the same numbers the plots show.
   h += "<h2>By mode</h2>\n<table id=\"modes\"><tr><th class=\"l\">mode</th><th>cases</th>"
        "<th>passed</th><th>reached goal</th>";

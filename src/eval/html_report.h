@@ -4,14 +4,16 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace snav::eval {
 
 struct ReportInfo {
   std::string suite_name, suite_file, baseline_file;
-  nlohmann::json provenance;         // versions and host
-  std::vector<std::string> missing;  // cases with no result
+  nlohmann::json provenance;                                 // versions and host
+  std::vector<std::string> missing;                          // cases with no result
+  std::vector<std::pair<std::string, std::string>> summary;  // extra figures (stress runs)
 };
 
 /// index.html: summary by mode, box plots per mode of path length / optimum, time to goal,

@@ -223,7 +223,8 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
     out.driven_length += std::hypot(now.x - last.x, now.y - last.y);
     last = now;
     out.trajectory.push_back(now);
-    const double e = cross_track_error(path, map::Point(now.x, now.y));
+    // Against the path being tracked now (a replan replaces it).
+    const double e = cross_track_error(tracker.path(), map::Point(now.x, now.y));
     xte2 += e * e;
     ++samples;
     out.xte_max = std::max(out.xte_max, e);

@@ -1,0 +1,123 @@
+#include "cli/campaign_runner.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "cli/campaign_report.h"
+#include "cli/output_file.h"
+#include "eval/progress.h"
+#include "eval/result_store.h"
+
+namespace snav::cli {
+
+std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const std::string& text) {
+  int shard = 0, shards = 1;
+  char tail = 0;
+  if (!text.empty() && (std::sscanf(text.c_str(), "%d/%d%c", &shard, &shards, &tail) != 2 ||
+                        shards < 1 || shard < 0 || shard >= shards))
+    throw std::invalid_argument("--shard '" + text + "': give I/N with 0 <= I < N");
+  std::vector<const eval::SuiteCase*> out;
+  for (std::size_t k = 0; k < suite.cases.size(); ++k)
+    if (static_cast<int>(k % shards) == shard) out.push_back(&suite.cases[k]);
+  return out;
+}
+
+void attach_media(CaseRunner& runner, const eval::SuiteCase& c, const CaseRunner::Outcome& o,
+                  const std::string& out, nlohmann::json& j) {
+  const std::string folder = media_folder(c.id);
+  try {
+    nlohmann::json media = nlohmann::json::object();
+    for (const auto& [kind, file] : runner.render(c, o, out + "/report/" + folder))
+      media[kind] = folder + "/" + file;
+    j["media"] = media;
+  } catch (const std::exception& e) {
+    j["media_error"] = e.what();  // the verdict stands; the report says why there is no video
+  }
+}
+
+std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval::SuiteCase*>& mine,
+                                                   CaseRunner& runner, const CampaignRun& a,
+                                                   const Judge& judge) {
+  if (a.jobs < 0) throw std::invalid_argument("--jobs must be >= 0 (0 = all cores)");
+  std::filesystem::create_directories(a.out);
+  const std::string results_path = a.out + "/results.jsonl";
+  // With --resume the cases already in DIR are not run again; a line cut off by a kill is
+  // dropped (and its case run again). Without it DIR's results start empty.
+  std::map<std::string, nlohmann::json> done;
+  if (a.resume) {
+    std::size_t cut = 0;
+    done = eval::read_results(results_path, &cut);
+    if (cut) std::fprintf(stderr, "resume: dropped %zu cut-off line(s)\n", cut);
+    std::map<std::string, nlohmann::json> keep;  // only the cases of this campaign
+    for (const eval::SuiteCase* c : mine)
+      if (auto it = done.find(c->id); it != done.end()) keep.insert(*it);
+    done.swap(keep);
+  }
+  {
+    std::string lines;
+    for (const auto& [id, j] : done) lines += j.dump() + "\n";
+    write_file_atomic(results_path, lines);
+  }
+  std::vector<const eval::SuiteCase*> todo;
+  for (const eval::SuiteCase* c : mine)
+    if (!done.count(c->id)) todo.push_back(c);
+  if (a.resume)
+    std::fprintf(stderr, "resume: %zu case(s) done, %zu to run\n", done.size(), todo.size());
+
+  eval::ResultAppender appender(results_path);
+  eval::Progress progress(todo.size(), stderr, ::isatty(STDERR_FILENO));
+  std::mutex mu;
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr fatal;  // a results file that cannot be written stops every worker
+  auto worker = [&] {
+    for (std::size_t i = next++; i < todo.size(); i = next++) {
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        if (fatal) return;
+      }
+      const eval::SuiteCase& c = *todo[i];
+      nlohmann::json j;
+      CaseRunner::Outcome o;
+      bool ran = false;
+      try {
+        o = runner.run(c);
+        j = o.json;
+        ran = true;
+      } catch (const std::exception& e) {
+        j = {{"status", "Error"}, {"message", e.what()}, {"mode", c.mode}, {"seed", c.seed}};
+      }
+      const eval::CaseVerdict v = judge(c, j);
+      j["case"] = c.id;
+      j["pass"] = v.pass;
+      j["failure"] = v.message;
+      if (ran && (a.render == RenderPolicy::All || (a.render == RenderPolicy::Failures && !v.pass)))
+        attach_media(runner, c, o, a.out, j);
+      std::lock_guard<std::mutex> lock(mu);
+      try {
+        appender.append(j);  // durable before the case counts as done
+      } catch (...) {
+        fatal = std::current_exception();
+        return;
+      }
+      done[c.id] = j;
+      progress.finished(c.id, v.pass, v.message);
+    }
+  };
+  const int jobs =
+      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int w = 0; w < std::min<int>(jobs, static_cast<int>(todo.size())); ++w)
+    pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  progress.done();
+  if (fatal) std::rethrow_exception(fatal);
+  return done;
+}
+
+}  // namespace snav::cli

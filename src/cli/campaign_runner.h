@@ -1,0 +1,42 @@
+// Runs a campaign's cases in parallel into DIR: one result line per finished case, appended
+// durably; --resume semantics; progress on stderr; media of the cases the render policy
+// picks. Shared by `snav regress` and `snav stress`, which differ only in how a result is
+// judged.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli/case_runner.h"
+#include "eval/suite.h"
+#include "eval/suite_check.h"
+
+namespace snav::cli {
+
+struct CampaignRun {
+  std::string out;  // DIR
+  int jobs = 0;     // 0 = all cores
+  bool resume = false;
+  RenderPolicy render = RenderPolicy::Failures;
+};
+
+/// Judges one result (adds what it likes to it, e.g. the baseline comparison).
+using Judge = std::function<eval::CaseVerdict(const eval::SuiteCase&, nlohmann::json&)>;
+
+/// The cases of slice `shard` ("I/N", "" = all): those whose index mod N is I.
+std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const std::string& shard);
+
+/// Runs the `cases` not yet in DIR (all of them without `resume`) and returns every result
+/// of `cases` that DIR now holds, by case id. Throws when DIR's results cannot be written.
+std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval::SuiteCase*>& cases,
+                                                   CaseRunner& runner, const CampaignRun& run,
+                                                   const Judge& judge);
+
+/// Renders `c` again into DIR/report/media/<case> and records the files in `result`.
+void attach_media(CaseRunner& runner, const eval::SuiteCase& c, const CaseRunner::Outcome& o,
+                  const std::string& out, nlohmann::json& result);
+
+}  // namespace snav::cli
