@@ -34,6 +34,9 @@ set_tests_properties(cli.e2e PROPERTIES LABELS "e2e")
 add_test(NAME cli.regress_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/regress_e2e_test.sh
          $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.regress_e2e PROPERTIES LABELS "e2e")
+add_test(NAME cli.stress_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/stress_e2e_test.sh
+         $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.stress_e2e PROPERTIES LABELS "e2e")
 
 snav_add_test(geometric_tests
   SOURCES geometric/planning_region_test.cc geometric/geometric_planner_test.cc geometric/visibility_graph_test.cc
@@ -48,5 +51,5 @@ snav_add_test(nav_tests
   SOURCES nav/door_detector_test.cc nav/replanning_navigator_test.cc
   LIBS snav_nav LABELS sim)
 snav_add_test(eval_tests
-  SOURCES eval/suite_test.cc eval/baseline_test.cc eval/result_store_test.cc eval/campaign_reports_test.cc
+  SOURCES eval/suite_test.cc eval/baseline_test.cc eval/result_store_test.cc eval/campaign_reports_test.cc eval/stress_summary_test.cc
   LIBS snav_eval LABELS unit)

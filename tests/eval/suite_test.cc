@@ -89,7 +89,8 @@ TEST(Suite, DoorEventsAndTolerances) {
   const Suite s = load_suite(test::write_temp(
       "doors_suite.yaml",
       suite_with("  - id: d\n    from: kitchen\n    to: lounge\n"
-                 "    doors: [{id: 109, close_at: 0, open_at: 12}, {id: 102, close_at: 20}]\n"
+                 "    doors: [{id: 109, close_at: 0, open_at: 12}, {id: 102, close_within: 2.5}]\n"
+                 "    replan: false\n"
                  "    tolerances: {planned_length_m: {rel: 0.1}, contacts: ignore,"
                  " plan.samples: {abs: 10}}\n")));
   const SuiteCase& c = s.cases.at(0);
@@ -99,6 +100,8 @@ TEST(Suite, DoorEventsAndTolerances) {
   EXPECT_DOUBLE_EQ(c.doors[1].time, 12.0);
   EXPECT_FALSE(c.doors[1].closed);
   EXPECT_EQ(c.doors[2].door, 102);
+  EXPECT_DOUBLE_EQ(c.doors[2].within, 2.5);
+  EXPECT_FALSE(c.replan);
   EXPECT_DOUBLE_EQ(c.tolerances.at("planned_length_m").rel, 0.1);
   EXPECT_FALSE(c.tolerances.count("contacts"));               // ignored
   EXPECT_DOUBLE_EQ(c.tolerances.at("plan.samples").abs, 10);  // added

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# End-to-end checks of `snav stress` (issue 7): a small campaign passes, is reproducible from
+# its seed, resumes, and refuses bad arguments.
+set -u
+snav="$1"; root="$(cd "$2" && pwd)"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fails=0
+fail() { echo "FAIL $*"; fails=$((fails+1)); }
+check() {  # check NAME EXPECTED_RC CMD...
+  local name=$1 want=$2; shift 2
+  "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
+  if [[ $rc -ne $want ]]; then fail "$name: exit $rc, want $want"; cat "$tmp/err"; else echo "ok   $name"; fi
+}
+strip_wall() {  # the results without wall-clock times
+  python3 -c "
+import json, sys
+for l in open(sys.argv[1]):
+    j = json.loads(l); j.pop('wall', None); print(json.dumps(j, sort_keys=True))" "$1"
+}
+paper="$root/scenes/snav_paper.yaml"
+check stress 0 "$snav" stress "$paper" --runs 4 --seed 5 --closures 1 --jobs 2 --render-worst 0 --out "$tmp/a"
+grep -q "^success where a route existed" "$tmp/out" || fail "stress prints its summary"
+grep -q "^contacts  *0$" "$tmp/out" || fail "stress: contacts must be zero"
+grep -q "^crashes  *0$" "$tmp/out" || fail "stress: crashes must be zero"
+python3 -c "
+import json; s = json.load(open('$tmp/a/summary.json'))['summary']
+assert s['runs'] == 4 and s['replans'] >= 1, s" || fail "summary.json: $(cat "$tmp/a/summary.json")"
+[[ -s "$tmp/a/junit.xml" && -s "$tmp/a/report/index.html" ]] || fail "stress writes junit and report"
+# The same seed, the same campaign (here with one job: results do not depend on it).
+check stress-again 0 "$snav" stress "$paper" --runs 4 --seed 5 --closures 1 --jobs 1 --render-worst 0 --out "$tmp/b"
+diff <(strip_wall "$tmp/a/results.jsonl") <(strip_wall "$tmp/b/results.jsonl") >/dev/null \
+  || fail "a stressed campaign is not reproducible from its seed"
+# Another seed, other runs.
+check stress-other-seed 0 "$snav" stress "$paper" --runs 4 --seed 6 --closures 1 --render-worst 0 --out "$tmp/c"
+! diff -q <(strip_wall "$tmp/a/results.jsonl") <(strip_wall "$tmp/c/results.jsonl") >/dev/null \
+  || fail "another seed gave the same runs"
+# Resume of a finished campaign runs nothing and keeps every result.
+check stress-resume 0 "$snav" stress "$paper" --runs 4 --seed 5 --closures 1 --render-worst 0 --out "$tmp/a" --resume
+grep -q "resume: 4 case(s) done, 0 to run" "$tmp/err" || fail "resume reran stressed runs"
+check stress-bad-runs 2 "$snav" stress "$paper" --runs 0 --out "$tmp/bad"
+check stress-bad-near 2 "$snav" stress "$paper" --near 3 --near-max 1 --out "$tmp/bad"
+check stress-bad-scene 2 "$snav" stress "$tmp/none.yaml" --out "$tmp/bad"
+[[ ! -e "$tmp/bad" ]] || fail "refused stress arguments wrote output"
+exit $((fails > 0))
