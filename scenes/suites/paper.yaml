@@ -106,3 +106,12 @@ cases:
     doors: [{id: 106, close_within: 2.5, open_within: 1.0}]
     bounds:
       contacts: {max: 0}
+  # Two doorways of the building closing at random times (a Poisson process, 0.05 per s),
+  # each open again 20 s later; the robot deals with whatever it meets.
+  - id: random-closures
+    from: kitchen
+    to: lounge
+    random_doors: {count: 2, rate: 0.05, seed: 6, reopen_after: 20}  # 100 shut at 0.9 s: seen, detour
+    bounds:
+      contacts: {max: 0}
+      perception.false_detections: {max: 0}

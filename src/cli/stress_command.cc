@@ -29,6 +29,7 @@ struct StressArgs {
   long iterations = 1500;
   std::uint32_t seed = 1;
   double near_min = 1.5, near_max = 3.0, max_time = 180;
+  double rate = 0, reopen_after = 0;  // closures at random times (per simulated second)
   bool resume = false;
 };
 
@@ -74,8 +75,18 @@ eval::Suite stress_suite(const StressArgs& a, const map::GlobalMap& m) {
     std::shuffle(others.begin(), others.end(), rng);
     route.insert(route.end(), others.begin(), others.end());
     std::uniform_real_distribution<double> near(a.near_min, a.near_max);
-    for (int j = 0; j < std::min<int>(a.closures, static_cast<int>(route.size())); ++j)
-      c.doors.push_back({route[j], 0.0, true, near(rng)});
+    std::exponential_distribution<double> gap(a.rate > 0 ? a.rate : 1.0);
+    double t = 0;
+    for (int j = 0; j < std::min<int>(a.closures, static_cast<int>(route.size())); ++j) {
+      if (a.rate > 0) {
+        // A Poisson process of closures; each door may reopen a fixed time later.
+        t += gap(rng);
+        c.doors.push_back({route[j], t, true, 0.0});
+        if (a.reopen_after > 0) c.doors.push_back({route[j], t + a.reopen_after, false, 0.0});
+      } else {
+        c.doors.push_back({route[j], 0.0, true, near(rng)});
+      }
+    }
     s.cases.push_back(c);
   }
   return s;
@@ -100,6 +111,10 @@ int run_stress(const StressArgs& a) {
   if (a.closures < 0) throw std::invalid_argument("--closures must be >= 0");
   if (a.iterations < 1) throw std::invalid_argument("--iterations must be >= 1");
   if (a.worst < 0) throw std::invalid_argument("--render-worst must be >= 0");
+  if (!(a.rate >= 0 && a.rate <= 100) || !(a.reopen_after >= 0))
+    throw std::invalid_argument("--rate must be in [0, 100] per s and --reopen-after >= 0 s");
+  if (a.reopen_after > 0 && a.rate == 0)
+    throw std::invalid_argument("--reopen-after needs --rate (closures at known times)");
   if (!(a.near_min > 0 && a.near_min <= a.near_max))
     throw std::invalid_argument("--near MIN MAX: give 0 < MIN <= MAX metres");
   snav::parse_mode(a.mode);
@@ -148,6 +163,8 @@ int run_stress(const StressArgs& a) {
                         {"mode", a.mode},
                         {"iterations", a.iterations},
                         {"near_m", {a.near_min, a.near_max}},
+                        {"rate_per_s", a.rate},
+                        {"reopen_after_s", a.reopen_after},
                         {"shard", a.shard},
                         {"summary", s}};
   write_file_atomic(a.out + "/summary.json", doc.dump(2) + "\n");
@@ -197,6 +214,11 @@ void add_stress_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--near", a->near_min, "A door closes when the robot is this near, min m")
       ->capture_default_str();
   cmd->add_option("--near-max", a->near_max, "... max m")->capture_default_str();
+  cmd->add_option("--rate", a->rate,
+                  "Close the doors at random times instead, a Poisson process of this rate (1/s)")
+      ->capture_default_str();
+  cmd->add_option("--reopen-after", a->reopen_after, "With --rate: each door reopens S s later")
+      ->capture_default_str();
   cmd->add_option("--max-time", a->max_time, "Simulated seconds per run")->capture_default_str();
   cmd->add_option("--render-worst", a->worst, "Videos of the K worst runs")->capture_default_str();
   cmd->add_flag("--resume", a->resume, "Run only the runs missing from --out");

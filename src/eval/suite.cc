@@ -1,6 +1,8 @@
 #include "eval/suite.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <random>
 #include <filesystem>
 #include <set>
 
@@ -224,6 +226,35 @@ std::vector<SuiteCase> expand_random(const sgraph::YamlDocument& doc, const YAML
   return out;
 }
 
+/// `random_doors: {count, rate, seed, reopen_after}`: `count` distinct doorways of the scene,
+/// closing at the times of a Poisson process of `rate` per simulated second.
+void add_random_doors(const sgraph::YamlDocument& doc, const YAML::Node& r, SuiteCase& k,
+                      const std::string& tag) {
+  if (!r.IsMap() || !r["count"] || !r["rate"])
+    throw SceneError(doc.where(r), tag, "`random_doors` needs `count` and `rate`",
+                     "write `random_doors: {count: 2, rate: 0.05, seed: 3}`");
+  const long long count = sgraph::read_integer_or(doc, r, "count", tag + " random_doors", 0, 1, 1000);
+  const long long seed =
+      sgraph::read_integer_or(doc, r, "seed", tag + " random_doors", 1, 0, 4294967295LL);
+  const double rate = sgraph::read_number(doc, r, "rate", tag + " random_doors");
+  const double reopen = sgraph::read_number_or(doc, r, "reopen_after", tag + " random_doors", 0);
+  if (!(rate > 0 && rate <= 100) || reopen < 0)
+    throw SceneError(doc.where(r), tag, "random_doors: `rate` must be in (0, 100] per s and "
+                     "`reopen_after` >= 0 s", "");
+  const map::GlobalMap m = map::GlobalMap::build(sgraph::load_scene(k.scene).scene);
+  std::vector<long> ids;
+  for (const map::DoorwayPassage& d : m.doorways()) ids.push_back(d.id);
+  std::mt19937 rng(static_cast<std::uint32_t>(seed));
+  std::shuffle(ids.begin(), ids.end(), rng);
+  std::exponential_distribution<double> gap(rate);
+  double t = 0;
+  for (long long j = 0; j < std::min<long long>(count, static_cast<long long>(ids.size())); ++j) {
+    t += gap(rng);
+    k.doors.push_back({ids[j], t, true, 0.0});
+    if (reopen > 0) k.doors.push_back({ids[j], t + reopen, false, 0.0});
+  }
+}
+
 }  // namespace
 
 Suite load_suite(const std::string& path) {
@@ -250,7 +281,8 @@ Suite load_suite(const std::string& path) {
     if (id.find_first_of(" \t\n") != std::string::npos)
       throw SceneError(doc.where(c), tag, "the id holds white space",
                        "use letters, digits, '-', '_' and '.'");
-    const SuiteCase k = reader.read(c, tag);
+    SuiteCase k = reader.read(c, tag);
+    if (const YAML::Node rd = c["random_doors"]) add_random_doors(doc, rd, k, tag);
     std::vector<SuiteCase> expanded;
     if (const YAML::Node r = c["random"]) {
       expanded = expand_random(doc, r, k, tag);

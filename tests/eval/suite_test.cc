@@ -108,6 +108,24 @@ TEST(Suite, DoorEventsAndTolerances) {
   EXPECT_TRUE(c.tolerances.count("time_to_goal_s"));          // the defaults stay
 }
 
+TEST(Suite, RandomDoorsFromASeed) {
+  const std::string path = test::write_temp(
+      "random_doors_suite.yaml",
+      suite_with("  - {id: rd, from: lab, to: office,"
+                 " random_doors: {count: 3, rate: 0.1, seed: 4, reopen_after: 5}}\n"));
+  const SuiteCase a = load_suite(path).cases.at(0), b = load_suite(path).cases.at(0);
+  ASSERT_EQ(a.doors.size(), 6u);  // three closings, each reopened 5 s later
+  EXPECT_TRUE(a.doors[0].closed);
+  EXPECT_FALSE(a.doors[1].closed);
+  EXPECT_DOUBLE_EQ(a.doors[1].time, a.doors[0].time + 5);
+  EXPECT_LT(a.doors[0].time, a.doors[2].time);  // a Poisson process: increasing times
+  EXPECT_NE(a.doors[0].door, a.doors[2].door);  // distinct doorways
+  for (std::size_t k = 0; k < a.doors.size(); ++k) {
+    EXPECT_EQ(a.doors[k].door, b.doors[k].door);
+    EXPECT_DOUBLE_EQ(a.doors[k].time, b.doors[k].time);
+  }
+}
+
 TEST(Suite, RefusesBadCountsRandomAndDoors) {
   auto message = [](const std::string& cases) {
     try {
@@ -135,6 +153,9 @@ TEST(Suite, RefusesBadCountsRandomAndDoors) {
   EXPECT_NE(
       message("  - {id: a, from: lab, to: office, modes: [fast]}\n").find("unknown mode 'fast'"),
       std::string::npos);
+  EXPECT_NE(message("  - {id: a, from: lab, to: office, random_doors: {count: 2}}\n")
+                .find("needs `count` and `rate`"),
+            std::string::npos);
   EXPECT_NE(message("  - {id: a b, from: lab, to: office}\n").find("white space"),
             std::string::npos);
   EXPECT_NE(message("  - {id: a, from: lab, to: office, tolerances: {contacts: {abs: -1}}}\n")
