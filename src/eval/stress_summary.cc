@@ -71,10 +71,15 @@ nlohmann::json stress_summary(const std::vector<nlohmann::json>& results) {
     }
     const nlohmann::json* w = metric_at(r, "wall.replan_s");
     const nlohmann::json* sc = metric_at(r, "wall.replan_from_scratch_s");
+    const nlohmann::json* rps = metric_at(r, "perception.replans");
     if (w && w->is_array())
       for (std::size_t k = 0; k < w->size(); ++k) {
         replan_s.push_back((*w)[k].get<double>());
-        if (sc && sc->is_array() && k < sc->size() && (*sc)[k].get<double>() > 0) {
+        // Against a fresh plan only where a path came out: a NoRoute answer is a graph
+        // search of microseconds either way, and its ratio says nothing.
+        const bool solved =
+            rps && rps->is_array() && k < rps->size() && (*rps)[k].value("status", "") == "Success";
+        if (solved && sc && sc->is_array() && k < sc->size() && (*sc)[k].get<double>() > 0) {
           scratch_s.push_back((*sc)[k].get<double>());
           ratio_to_scratch.push_back((*w)[k].get<double>() / (*sc)[k].get<double>());
         }

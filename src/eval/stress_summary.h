@@ -15,7 +15,8 @@ namespace snav::eval {
 CaseVerdict stress_verdict(const nlohmann::json& result);
 
 /// Over the results: success rate among runs where a route existed, NoRoute correctly and
-/// wrongly declared, detection latency, replan time (and against a from-scratch plan),
+/// wrongly declared, detection latency, replan time (and, for replans that found a path,
+/// against a from-scratch plan of the same query),
 /// detour ratio (median, p95, max), contacts, crashes and false detections.
 nlohmann::json stress_summary(const std::vector<nlohmann::json>& results);
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <random>
 #include <filesystem>
+#include <random>
 #include <set>
 
 #include "eval/planner_benchmark.h"
@@ -233,14 +233,17 @@ void add_random_doors(const sgraph::YamlDocument& doc, const YAML::Node& r, Suit
   if (!r.IsMap() || !r["count"] || !r["rate"])
     throw SceneError(doc.where(r), tag, "`random_doors` needs `count` and `rate`",
                      "write `random_doors: {count: 2, rate: 0.05, seed: 3}`");
-  const long long count = sgraph::read_integer_or(doc, r, "count", tag + " random_doors", 0, 1, 1000);
+  const long long count =
+      sgraph::read_integer_or(doc, r, "count", tag + " random_doors", 0, 1, 1000);
   const long long seed =
       sgraph::read_integer_or(doc, r, "seed", tag + " random_doors", 1, 0, 4294967295LL);
   const double rate = sgraph::read_number(doc, r, "rate", tag + " random_doors");
   const double reopen = sgraph::read_number_or(doc, r, "reopen_after", tag + " random_doors", 0);
   if (!(rate > 0 && rate <= 100) || reopen < 0)
-    throw SceneError(doc.where(r), tag, "random_doors: `rate` must be in (0, 100] per s and "
-                     "`reopen_after` >= 0 s", "");
+    throw SceneError(doc.where(r), tag,
+                     "random_doors: `rate` must be in (0, 100] per s and "
+                     "`reopen_after` >= 0 s",
+                     "");
   const map::GlobalMap m = map::GlobalMap::build(sgraph::load_scene(k.scene).scene);
   std::vector<long> ids;
   for (const map::DoorwayPassage& d : m.doorways()) ids.push_back(d.id);

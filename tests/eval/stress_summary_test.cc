@@ -13,7 +13,7 @@ nlohmann::json run(const std::string& status, bool route, int contacts = 0, int 
           {"perception",
            {{"false_detections", false_det},
             {"detections", {{{"latency_s", 0.2}}}},
-            {"replans", {{{"solved", 3}, {"reused", 1}}}}}},
+            {"replans", {{{"solved", 3}, {"reused", 1}, {"status", "Success"}}}}}},
           {"wall", {{"replan_s", {0.01}}, {"replan_from_scratch_s", {0.04}}}},
           {"detour", {{"ratio", 1.2}}}};
 }
@@ -23,7 +23,8 @@ TEST(StressVerdict, RouteDecidesTheStatusAndNothingMayTouch) {
   EXPECT_TRUE(stress_verdict(run("NoRoute", false)).pass);
   EXPECT_EQ(stress_verdict(run("NoRoute", true)).message.rfind("status NoRoute though a route", 0),
             0u);
-  EXPECT_EQ(stress_verdict(run("Success", false)).message, "status Success though no route existed");
+  EXPECT_EQ(stress_verdict(run("Success", false)).message,
+            "status Success though no route existed");
   EXPECT_EQ(stress_verdict(run("Success", true, 2)).message, "2 contact(s)");
   EXPECT_EQ(stress_verdict(run("Success", true, 0, 1)).message, "1 false detection(s)");
   EXPECT_EQ(stress_verdict(run("SimUnstable", true)).message.rfind("crashed: SimUnstable", 0), 0u);
