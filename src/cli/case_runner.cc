@@ -105,6 +105,7 @@ CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* 
   ps.mode = snav::parse_mode(c.mode);
   ps.planner = c.planner;
   ps.iterations = c.iterations;
+  if (c.time_budget > 0) ps.time_budget = c.time_budget;
   ps.seed = c.seed;
   ps.robot_radius = planning_radius(bot);
   ps.validate();
@@ -135,6 +136,7 @@ CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* 
   j["from"] = c.from;
   j["to"] = c.to;
   j["iterations"] = c.iterations;
+  if (c.time_budget > 0) j["time_budget_s"] = c.time_budget;
   j["seed"] = c.seed;
   // The optimum of the query with the closures the planner knows of is not the free map's;
   // the ratio is reported for unblocked cases only.

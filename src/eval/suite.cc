@@ -59,6 +59,12 @@ class CaseReader {
     k.planner = field(c, "planner", "informedrrtstar", tag);
     k.expect_status = field(c, "expect", "Success", tag);
     k.iterations = static_cast<long>(integer(c, "iterations", 1500, 1, 100000000, tag));
+    // A time budget is honest wall time (what a robot gets) but not reproducible: a case
+    // with `time:` and no `iterations:` of its own plans against the clock.
+    k.time_budget = number(c, "time", 0, tag);
+    if (k.time_budget < 0 || k.time_budget > 600)
+      throw SceneError(doc_.where(c), tag, "`time` must be in (0, 600] s", "");
+    if (k.time_budget > 0 && !c["iterations"]) k.iterations = 0;
     k.seed = static_cast<std::uint32_t>(integer(c, "seed", 1, 0, 4294967295LL, tag));
     k.max_time = number(c, "max_time", 120, tag);
     if (k.scene.empty())

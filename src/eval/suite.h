@@ -34,7 +34,8 @@ struct SuiteCase {
   std::string scene, robot;  // paths, relative to the suite file's folder
   std::string from, to;      // x,y, room id or name
   std::string mode = "sps", planner = "informedrrtstar";
-  long iterations = 1500;  // reproducible by default
+  long iterations = 1500;  // reproducible by default; 0 when the case gives a time budget
+  double time_budget = 0;  // s for the whole query (`time:`), instead of iterations
   std::uint32_t seed = 1;
   double max_time = 120;  // simulated seconds
   std::string expect_status = "Success";

@@ -108,6 +108,16 @@ TEST(Suite, DoorEventsAndTolerances) {
   EXPECT_TRUE(c.tolerances.count("time_to_goal_s"));          // the defaults stay
 }
 
+TEST(Suite, TimeBudgetReplacesIterations) {
+  const Suite s = load_suite(test::write_temp(
+      "time_suite.yaml",
+      suite_with("  - {id: t, from: lab, to: office, time: 0.05}\n"
+                 "  - {id: ti, from: lab, to: office, time: 0.05, iterations: 900}\n")));
+  EXPECT_DOUBLE_EQ(s.cases[0].time_budget, 0.05);
+  EXPECT_EQ(s.cases[0].iterations, 0);    // against the clock
+  EXPECT_EQ(s.cases[1].iterations, 900);  // both given: the iterations bound it
+}
+
 TEST(Suite, RandomDoorsFromASeed) {
   const std::string path = test::write_temp(
       "random_doors_suite.yaml",
