@@ -74,7 +74,7 @@ std::string html_report(const std::vector<nlohmann::json>& results, const Report
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>snav "
       "regression: " +
       xml_escape(info.suite_name) + "</title>\n" + kStyle + "\n" + kScript + "\n</head><body>\n";
-  h += "<h1>Regression suite <code>" + xml_escape(info.suite_name) + "</code></h1>\n<p>Suite " +
+  h += "<h1>snav report: <code>" + xml_escape(info.suite_name) + "</code></h1>\n<p>From " +
        xml_escape(info.suite_file) +
        (info.baseline_file.empty() ? ", no baseline"
                                    : ", baseline " + xml_escape(info.baseline_file)) +

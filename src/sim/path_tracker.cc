@@ -31,6 +31,7 @@ void PathTracker::replace_path(std::vector<map::Point> path) {
   if (path.size() < 2) throw std::invalid_argument("PathTracker: a path needs two points or more");
   path_ = std::move(path);
   seg_ = 0;
+  brake_first_ = true;
 }
 
 VelocityCommand PathTracker::update(const Pose2& pose, double dt) {
@@ -45,11 +46,28 @@ VelocityCommand PathTracker::update(const Pose2& pose, double dt) {
     cmd.at_goal = true;
     return cmd;
   }
+  if (brake_first_) {
+    // A new path may point anywhere, backwards too: turning while still rolling sweeps an
+    // arc into whatever is beside the robot. Stop straight along the old path first (it was
+    // clear ahead), then take up the new one.
+    v_ = rate_limit(v_, 0, s_.max_accel, dt);
+    w_ = rate_limit(w_, 0, s_.max_turn_accel, dt);
+    if (std::abs(v_) > 0.01 || std::abs(w_) > 0.05) {
+      cmd.v = v_;
+      cmd.w = w_;
+      return cmd;
+    }
+    brake_first_ = false;
+    align_first_ = true;
+  }
   seg_ = nearest_segment(path_, here, seg_);
   const map::Point target = lookahead_point(path_, here, seg_, s_.lookahead);
   const double err = heading_error(pose, target);
   double v = 0, w = 0;
-  if (std::abs(err) > s_.rotate_in_place) {
+  // From rest on a new path, face it squarely before rolling: an arc started 1 rad off the
+  // path cuts inside the next corner, and a replan's next corner is often a doorway's jamb.
+  if (align_first_ && std::abs(err) < 0.2) align_first_ = false;
+  if (std::abs(err) > (align_first_ ? 0.2 : s_.rotate_in_place)) {
     w = std::copysign(s_.max_turn_rate, err);  // turn on the spot first
   } else {
     const double k = pursuit_curvature(pose, target);

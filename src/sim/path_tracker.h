@@ -34,7 +34,8 @@ class PathTracker {
   /// The command for the robot at `pose`, `dt` seconds after the last one.
   VelocityCommand update(const Pose2& pose, double dt);
   const std::vector<map::Point>& path() const { return path_; }
-  /// Follows `path` from now on, keeping the current speeds (their rate limits still apply).
+  /// Follows `path` from now on: first brakes to a stop along the old one (within the
+  /// acceleration limits), turns on the spot to face it, then takes up the new one.
   void replace_path(std::vector<map::Point> path);
 
  private:
@@ -42,6 +43,7 @@ class PathTracker {
   TrackerSettings s_;
   std::size_t seg_ = 0;
   double v_ = 0, w_ = 0;
+  bool brake_first_ = false, align_first_ = false;
 };
 
 }  // namespace snav::sim

@@ -66,5 +66,29 @@ TEST(PathTracker, TurnsOnTheSpotThenDrivesAndStopsAtTheGoal) {
   EXPECT_THROW(PathTracker({map::Point(0, 0)}, s), std::invalid_argument);
 }
 
+TEST(PathTracker, ANewPathBehindIsTakenUpStoppedAndFacingIt) {
+  TrackerSettings s;
+  PathTracker t({map::Point(0, 0), map::Point(5, 0)}, s);  // along +x
+  VelocityCommand c;
+  for (int k = 0; k < 200; ++k) c = t.update({1, 0, 0}, 0.02);
+  ASSERT_NEAR(c.v, s.max_speed, 1e-9);
+  // A replan: the new path goes back along -x, then turns off 45 degrees (a doorway).
+  t.replace_path({map::Point(1, 0), map::Point(-1, 0), map::Point(-2, 1)});
+  // First it brakes straight (no turning while it still rolls) ...
+  int braking = 0;
+  for (c = t.update({1, 0, 0}, 0.02); c.v > 0.01; c = t.update({1, 0, 0}, 0.02), ++braking)
+    EXPECT_NEAR(c.w, 0.0, 1e-9);
+  EXPECT_NEAR(braking, s.max_speed / s.max_accel / 0.02, 2);
+  // ... then turns on the spot until it faces the new path within 0.2 rad ...
+  c = t.update({1, 0, 0.3}, 0.02);
+  EXPECT_DOUBLE_EQ(c.v, 0.0);
+  c = t.update({1, 0, M_PI - 0.5}, 0.02);  // 0.5 rad off: still turning, not rolling
+  EXPECT_DOUBLE_EQ(c.v, 0.0);
+  EXPECT_GT(std::abs(c.w), 0.0);
+  // ... and drives once it does.
+  for (int k = 0; k < 50; ++k) c = t.update({1, 0, M_PI}, 0.02);
+  EXPECT_GT(c.v, 0.1);
+}
+
 }  // namespace
 }  // namespace snav::sim
