@@ -15,6 +15,9 @@ void TrackerSettings::validate() const {
   need(max_turn_rate > 0, "max_turn_rate must be > 0");
   need(max_accel > 0 && max_turn_accel > 0, "accelerations must be > 0");
   need(lookahead > 0.01, "lookahead must be > 0.01 m");
+  need(min_lookahead > 0.01 && min_lookahead <= lookahead,
+       "min_lookahead must be in (0.01 m, lookahead]");
+  need(lookahead_time > 0, "lookahead_time must be > 0 s");
   need(min_turn_radius >= 0 && approach_distance >= 0, "radii and distances must be >= 0");
   need(goal_tolerance > 0, "goal_tolerance must be > 0");
   need(rotate_in_place > 0 && rotate_in_place <= M_PI, "rotate_in_place must be in (0, pi]");
@@ -59,9 +62,19 @@ VelocityCommand PathTracker::update(const Pose2& pose, double dt) {
     }
     brake_first_ = false;
     align_first_ = true;
+    // Braking carried the robot past the new path's start: go back to it along the way it
+    // came (clear: it was just driven) rather than cutting across to the path.
+    if (boost::geometry::distance(here, path_.front()) > 0.02) {
+      path_.insert(path_.begin(), here);
+      seg_ = 0;
+    }
   }
   seg_ = nearest_segment(path_, here, seg_);
-  const map::Point target = lookahead_point(path_, here, seg_, s_.lookahead);
+  // Slow (starting, or slowed for a tight turn) means a short lookahead: a long one cuts
+  // inside the corner, and the corner of a doorway is its jamb.
+  const double lookahead =
+      std::clamp(s_.lookahead_time * std::abs(v_), s_.min_lookahead, s_.lookahead);
+  const map::Point target = lookahead_point(path_, here, seg_, lookahead);
   const double err = heading_error(pose, target);
   double v = 0, w = 0;
   // From rest on a new path, face it squarely before rolling: an arc started 1 rad off the

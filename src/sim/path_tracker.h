@@ -13,7 +13,9 @@ struct TrackerSettings {
   double max_turn_rate = 2.0;      // rad/s
   double max_accel = 0.5;          // m/s^2 (gentle: a TurtleBot3 tips at 1 m/s^2)
   double max_turn_accel = 2.0;     // rad/s^2
-  double lookahead = 0.4;          // m
+  double lookahead = 0.4;          // m, at speed
+  double min_lookahead = 0.25;     // m, from rest: the lookahead scales with speed between
+  double lookahead_time = 0.8;     // s of travel at the current speed (Nav2's velocity-scaled)
   double min_turn_radius = 0.5;    // m: slower below it
   double approach_distance = 0.6;  // m: slow down this close to the goal
   double goal_tolerance = 0.1;     // m
@@ -35,7 +37,8 @@ class PathTracker {
   VelocityCommand update(const Pose2& pose, double dt);
   const std::vector<map::Point>& path() const { return path_; }
   /// Follows `path` from now on: first brakes to a stop along the old one (within the
-  /// acceleration limits), turns on the spot to face it, then takes up the new one.
+  /// acceleration limits), goes back to the new path's start the way it came, turning on
+  /// the spot to face it first, then follows the new path.
   void replace_path(std::vector<map::Point> path);
 
  private:
