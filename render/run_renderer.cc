@@ -157,7 +157,8 @@ void RunRenderer::render(const mjModel* m, mjData* d, const sim::RunFrame& f) {
                      trail_rgba[4] = {1.00f, 0.55f, 0.05f, 0.9f},
                      goal_rgba[4] = {1.00f, 0.50f, 0.00f, 1.0f},
                      room_rgba[4] = {0.20f, 0.80f, 0.30f, 0.30f},
-                     contact_rgba[4] = {1.00f, 0.05f, 0.05f, 1.0f};
+                     contact_rgba[4] = {1.00f, 0.05f, 0.05f, 1.0f},
+                     mended_rgba[4] = {0.85f, 0.10f, 0.85f, 0.9f};
   for (std::size_t v = 0; v < views.size(); ++v) {
     mjvCamera& cam = views[v] == CameraMode::Top ? gl_->top : gl_->follow;
     if (views[v] == CameraMode::Follow) cam.azimuth = f.pose.yaw * 180.0 / M_PI;
@@ -171,6 +172,14 @@ void RunRenderer::render(const mjModel* m, mjData* d, const sim::RunFrame& f) {
     for (std::size_t k = 1; k < overlays_.path.size(); ++k)
       add_connector(scn, overlays_.path[k - 1].x(), overlays_.path[k - 1].y(),
                     overlays_.path[k].x(), overlays_.path[k].y(), 0.03, 4, path_rgba);
+    // A replan's path, once it differs from the first plan's, in magenta.
+    if (f.path && f.path->size() >= 2 &&
+        (overlays_.path.empty() || f.path->size() != overlays_.path.size() ||
+         boost::geometry::distance(f.path->back(), overlays_.path.back()) > 1e-9 ||
+         boost::geometry::distance(f.path->front(), overlays_.path.front()) > 1e-9))
+      for (std::size_t k = 1; k < f.path->size(); ++k)
+        add_connector(scn, (*f.path)[k - 1].x(), (*f.path)[k - 1].y(), (*f.path)[k].x(),
+                      (*f.path)[k].y(), 0.03, 5, mended_rgba);
     for (const map::Point& g : overlays_.subgoals)
       add_sphere(scn, g.x(), g.y(), 0.08, 0.08, goal_rgba);
     if (f.trajectory) {

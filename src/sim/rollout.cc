@@ -242,7 +242,8 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
       // The observer's time is not the simulation's: it neither counts towards the wall-clock
       // limit nor the real-time factor, so rendering never changes a run's result.
       const auto t_obs = std::chrono::steady_clock::now();
-      RunFrame f{d->time, now, cmd.v, "running", &out.trajectory, &out.contact_events};
+      RunFrame f{d->time,        now, cmd.v, "running", &out.trajectory, &out.contact_events,
+                 &tracker.path()};
       observer->on_step(m, d, f);
       observer_seconds +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t_obs).count();
@@ -268,8 +269,13 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   }
   if (out.status == RunStatus::Timeout && out.message.empty()) out.message = "max_time reached";
   if (observer) {
-    RunFrame f{d->time,         axle_pose(d, ids, robot), 0.0, to_string(out.status),
-               &out.trajectory, &out.contact_events};
+    RunFrame f{d->time,
+               axle_pose(d, ids, robot),
+               0.0,
+               to_string(out.status),
+               &out.trajectory,
+               &out.contact_events,
+               &tracker.path()};
     observer->on_end(m, d, f);
   }
   return out;

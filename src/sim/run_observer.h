@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "map/geometry.h"
 #include "sim/regulation_functions.h"
 
 namespace snav::sim {
@@ -19,6 +20,7 @@ struct RunFrame {
   const char* status = "";
   const std::vector<Pose2>* trajectory = nullptr;
   const std::vector<ContactEvent>* contacts = nullptr;
+  const std::vector<map::Point>* path = nullptr;  // tracked now (a replan replaces the first)
 };
 
 class RunObserver {
