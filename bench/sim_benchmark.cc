@@ -3,6 +3,7 @@
 // Run: build/bench/snav_bench_sim --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include "nav/replanning_navigator.h"
 #include "semantic/endpoint.h"
 #include "sgraph/scene_loader.h"
 #include "sim/mujoco_world.h"
@@ -20,15 +21,15 @@ struct Setup {
   sim::RobotModel robot =
       sim::import_urdf(std::string(SNAV_BENCH_SOURCE_DIR) + "/models/diffbot.urdf");
   std::vector<map::Point> path;
+  ::snav::snav::Plan plan;
+  ::snav::snav::PlannerSettings settings;
   Setup() {
-    ::snav::snav::PlannerSettings ps;
-    ps.iterations = 1500;
-    ps.robot_radius = robot.footprint_radius + 0.08;
-    ::snav::snav::SnavPlanner planner(map, ps);
-    path = planner
-               .plan(semantic::resolve_endpoint("kitchen", map),
-                     semantic::resolve_endpoint("lounge", map))
-               .path;
+    settings.iterations = 1500;
+    settings.robot_radius = robot.footprint_radius + 0.08;
+    ::snav::snav::SnavPlanner planner(map, settings);
+    plan = planner.plan(semantic::resolve_endpoint("kitchen", map),
+                        semantic::resolve_endpoint("lounge", map));
+    path = plan.path;
   }
 };
 const Setup& setup() {
@@ -71,6 +72,30 @@ void BM_RolloutPerSimSecond(benchmark::State& st) {
   st.counters["sim_s"] = sim_time;
 }
 BENCHMARK(BM_RolloutPerSimSecond)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The same rollout with the robot's lidar and door watching on (no door closes: the cost of
+// perceiving, i.e. the scans while a doorway ahead is in range, and the door rule).
+void BM_RolloutWithLidarPerSimSecond(benchmark::State& st) {
+  const Setup& s = setup();
+  double per_sim_second = 0, sim_time = 0;
+  long scans = 0;
+  for (auto _ : st) {
+    ::snav::snav::SnavPlanner planner(s.map, s.settings);
+    nav::ReplanningNavigator navigator(s.map, planner, s.plan, {});
+    const sim::RunResult r =
+        sim::drive_path(s.map, s.robot, s.path, sim::RunSettings{}, nullptr, &navigator);
+    per_sim_second = r.wall_seconds / r.sim_time;
+    sim_time = r.sim_time;
+    scans = r.scans;
+    st.SetIterationTime(per_sim_second);
+  }
+  st.counters["sim_s"] = sim_time;
+  st.counters["scans"] = static_cast<double>(scans);
+}
+BENCHMARK(BM_RolloutWithLidarPerSimSecond)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 // A whole cross-building run: compile the scene, drive to the goal.
 void BM_WholeRollout(benchmark::State& st) {
