@@ -16,6 +16,7 @@
 #include "cli/run_report.h"
 #include "eval/planner_benchmark.h"
 #include "eval/stress_summary.h"
+#include "semantic/endpoint.h"
 #include "semantic/semantic_graph.h"
 #include "sgraph/scene_loader.h"
 
@@ -32,12 +33,6 @@ struct StressArgs {
   double rate = 0, reopen_after = 0;  // closures at random times (per simulated second)
   bool resume = false;
 };
-
-std::string xy(const map::Point& p) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.3f,%.3f", p.x(), p.y());
-  return b;
-}
 
 /// The campaign as a suite: run k is a random pair (from the seed) whose first `closures`
 /// doorways on its route, then others at random, close when the robot comes within a random
@@ -59,8 +54,8 @@ eval::Suite stress_suite(const StressArgs& a, const map::GlobalMap& m) {
     c.id = id;
     c.scene = a.scene;
     c.robot = a.robot;
-    c.from = xy(p.start);
-    c.to = xy(p.goal);
+    c.from = semantic::format_point(p.start);
+    c.to = semantic::format_point(p.goal);
     c.mode = a.mode;
     c.iterations = a.iterations;
     c.seed = a.seed * 1000003u + static_cast<std::uint32_t>(k);

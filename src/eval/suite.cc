@@ -8,6 +8,7 @@
 
 #include "eval/planner_benchmark.h"
 #include "map/global_map.h"
+#include "semantic/endpoint.h"
 #include "sgraph/scene_error.h"
 #include "sgraph/scene_loader.h"
 #include "sgraph/yaml_document.h"
@@ -188,12 +189,6 @@ class CaseReader {
   std::string base_;
 };
 
-std::string xy(const map::Point& p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f,%.3f", p.x(), p.y());
-  return buf;
-}
-
 /// `random: {count, seed, clearance}` pairs on the case's scene.
 std::vector<SuiteCase> expand_random(const sgraph::YamlDocument& doc, const YAML::Node& r,
                                      const SuiteCase& k, const std::string& tag) {
@@ -224,8 +219,8 @@ std::vector<SuiteCase> expand_random(const sgraph::YamlDocument& doc, const YAML
     char idx[32];
     std::snprintf(idx, sizeof idx, "%0*zu", width, i);
     c.id = k.id + "-" + idx;
-    c.from = xy(pairs[i].start);
-    c.to = xy(pairs[i].goal);
+    c.from = semantic::format_point(pairs[i].start);
+    c.to = semantic::format_point(pairs[i].goal);
     c.seed = k.seed + static_cast<std::uint32_t>(i);  // each pair its own planner seed
     out.push_back(c);
   }

@@ -52,4 +52,10 @@ Endpoint resolve_endpoint(const std::string& text, const map::GlobalMap& map) {
   return e;
 }
 
+std::string format_point(const map::Point& p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f,%.3f", p.x(), p.y());
+  return buf;
+}
+
 }  // namespace snav::semantic

@@ -18,5 +18,7 @@ struct Endpoint {
 /// a wall is refused); otherwise a room id, then a room name. Throws std::invalid_argument
 /// with what was tried.
 Endpoint resolve_endpoint(const std::string& text, const map::GlobalMap& map);
+/// "x,y" in millimetres' precision: the text resolve_endpoint reads back as `p`.
+std::string format_point(const map::Point& p);
 
 }  // namespace snav::semantic

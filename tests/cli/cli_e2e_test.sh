@@ -1,14 +1,6 @@
 #!/usr/bin/env bash
 # End-to-end: the snav binary's outputs and exit codes (0 done, 2 bad input).
-set -u
-snav="$1"; root="$(cd "$2" && pwd)"
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0
-check() {  # check NAME EXPECTED_RC CMD...
-  local name=$1 want=$2; shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
-  if [[ $rc -ne $want ]]; then echo "FAIL $name: exit $rc, want $want"; cat "$tmp/err"; fails=$((fails+1)); else echo "ok   $name"; fi
-}
+source "$(dirname "${BASH_SOURCE[0]}")/e2e_lib.sh" "$1" "$2"
 check map-text 0 "$snav" map "$root/scenes/snav_paper.yaml"
 grep -q "8 rooms, 10 doorways" "$tmp/out" || { echo "FAIL map-text summary"; fails=$((fails+1)); }
 check map-json 0 "$snav" map "$root/scenes/snav_paper.yaml" --json --svg "$tmp/m.svg" --sdf

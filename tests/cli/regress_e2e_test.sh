@@ -3,29 +3,9 @@
 # committed baseline, a made-up regression (a bound, a baseline value) failing with the right
 # JUnit message and media in the report, kill and --resume, shards merged, bad input, and the
 # HTML report rendered by headless Chromium.
-set -u
-snav="$1"; root="$(cd "$2" && pwd)"
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
-check() {  # check NAME EXPECTED_RC CMD...
-  local name=$1 want=$2; shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
-  if [[ $rc -ne $want ]]; then fail "$name: exit $rc, want $want"; cat "$tmp/err"; else echo "ok   $name"; fi
-}
-# Results without their wall-clock times (the only part of a result that may differ).
-same_results() {  # same_results A B: the case lines of A and B are equal, in order
-  python3 - "$1" "$2" <<'PY'
-import json, sys
-def load(f):
-    out = []
-    for l in open(f):
-        j = json.loads(l); j.pop('wall', None); out.append(json.dumps(j, sort_keys=True))
-    return out
-a, b = load(sys.argv[1]), load(sys.argv[2])
-sys.exit(0 if a == b else 1)
-PY
-}
+source "$(dirname "${BASH_SOURCE[0]}")/e2e_lib.sh" "$1" "$2"
+# The case lines of A and B are equal, in order, wall-clock times aside.
+same_results() { diff <(strip_wall "$1") <(strip_wall "$2") >/dev/null; }
 suite="$root/scenes/suites/smoke.yaml"
 base="$root/scenes/suites/smoke.baseline"
 # A copy of the smoke suite that can be edited, with absolute paths.

@@ -1,22 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end checks of `snav stress` (issue 7): a small campaign passes, is reproducible from
 # its seed, resumes, and refuses bad arguments.
-set -u
-snav="$1"; root="$(cd "$2" && pwd)"
-tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-fails=0
-fail() { echo "FAIL $*"; fails=$((fails+1)); }
-check() {  # check NAME EXPECTED_RC CMD...
-  local name=$1 want=$2; shift 2
-  "$@" >"$tmp/out" 2>"$tmp/err"; local rc=$?
-  if [[ $rc -ne $want ]]; then fail "$name: exit $rc, want $want"; cat "$tmp/err"; else echo "ok   $name"; fi
-}
-strip_wall() {  # the results without wall-clock times
-  python3 -c "
-import json, sys
-for l in open(sys.argv[1]):
-    j = json.loads(l); j.pop('wall', None); print(json.dumps(j, sort_keys=True))" "$1"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/e2e_lib.sh" "$1" "$2"
 paper="$root/scenes/snav_paper.yaml"
 check stress 0 "$snav" stress "$paper" --runs 4 --seed 5 --closures 1 --jobs 2 --render-worst 0 --out "$tmp/a"
 grep -q "^success where a route existed" "$tmp/out" || fail "stress prints its summary"
