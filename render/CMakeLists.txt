@@ -3,4 +3,4 @@
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 add_library(snav_render egl_context.cc video_writer.cc run_renderer.cc)
 target_include_directories(snav_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(snav_render PUBLIC snav_sim OpenGL::EGL OpenGL::OpenGL PRIVATE PkgConfig::STB snav_warnings)
+target_link_libraries(snav_render PUBLIC snav_sim OpenGL::EGL OpenGL::OpenGL PRIVATE PkgConfig::STB ${CMAKE_DL_LIBS} snav_warnings)

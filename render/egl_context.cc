@@ -3,6 +3,8 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/gl.h>
+#include <dlfcn.h>
+#include <link.h>
 
 #include <cstdlib>
 #include <stdexcept>
@@ -18,6 +20,7 @@ struct EglContext::Handles {
     eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
     eglTerminate(display);
+    eglReleaseThread();  // this thread's EGL state, which eglTerminate leaves behind
   }
 };
 
@@ -55,6 +58,22 @@ EGLDisplay surfaceless_display(std::string& why) {
     return EGL_NO_DISPLAY;
   }
   return get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+}
+
+/// Keeps the GL driver modules EGL loaded (Mesa's dri/gallium drivers) mapped until the
+/// process exits. eglTerminate unloads them, and LeakSanitizer then reports the driver's
+/// still-referenced allocations as leaks it cannot even name ("<unknown module>"). Pinned,
+/// their globals stay visible and nothing is reported; a normal run loses nothing either.
+void pin_driver_modules() {
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void*) {
+        const std::string name = info->dlpi_name ? info->dlpi_name : "";
+        if (name.find("/dri/") != std::string::npos || name.find("gallium") != std::string::npos ||
+            name.find("nvidia") != std::string::npos)
+          dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+        return 0;
+      },
+      nullptr);
 }
 
 bool initialise(EGLDisplay d) {
@@ -126,6 +145,7 @@ EglContext::EglContext(const EglOptions& options) : h_(std::make_unique<Handles>
   const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   renderer_ = r ? r : "?";
   version_ = v ? v : "?";
+  pin_driver_modules();
 }
 
 EglContext::~EglContext() = default;

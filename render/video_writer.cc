@@ -37,6 +37,11 @@ VideoWriter::~VideoWriter() = default;
 
 void VideoWriter::add_frame(const std::vector<unsigned char>& rgb) {
   if (!pipe_) throw std::runtime_error("video " + path_ + " is closed");
+  // A frame of another size would shear every frame after it in the raw stream.
+  if (rgb.size() != static_cast<std::size_t>(width_) * height_ * 3)
+    throw std::invalid_argument("video " + path_ + ": a frame of " + std::to_string(rgb.size()) +
+                                " bytes, want " + std::to_string(width_) + "x" +
+                                std::to_string(height_) + " RGB");
   if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_.get()) != rgb.size())
     throw std::runtime_error("ffmpeg stopped taking frames for " + path_);
   ++frames_;

@@ -25,7 +25,7 @@ add_library(snav_map
 )
 target_link_libraries(snav_map PUBLIC snav_sgraph Boost::headers PRIVATE PkgConfig::STB snav_warnings)
 # Boost.Geometry 1.74 rescale_policy trips GCC 12 -Wmaybe-uninitialized (a false positive in its headers).
-target_compile_options(snav_map PRIVATE -Wno-maybe-uninitialized)
+target_compile_options(snav_map PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 # Floating-point set operations without integer rescaling: rescaling cost micrometres of
 # precision on contour corners. PUBLIC, so every TU sees the same Boost.Geometry policy.
 target_compile_definitions(snav_map PUBLIC BOOST_GEOMETRY_NO_ROBUSTNESS)
@@ -49,7 +49,7 @@ add_library(snav_geometric
 )
 target_include_directories(snav_geometric SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(snav_geometric PUBLIC snav_map ${OMPL_LIBRARIES} PRIVATE snav_warnings)
-target_compile_options(snav_geometric PRIVATE -Wno-maybe-uninitialized)
+target_compile_options(snav_geometric PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
 add_library(snav_planner
   snav/planner_settings.cc
@@ -83,6 +83,7 @@ target_link_libraries(snav_eval PUBLIC snav_planner nlohmann_json::nlohmann_json
 find_package(mujoco REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(snav_sim
   sim/urdf_importer.cc
   sim/mjcf_builder.cc
@@ -93,4 +94,4 @@ add_library(snav_sim
   sim/rollout.cc
 )
 target_include_directories(snav_sim SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(snav_sim PUBLIC snav_geometric mujoco::mujoco ${urdfdom_LIBRARIES} PRIVATE tinyxml2::tinyxml2 snav_warnings)
+target_link_libraries(snav_sim PUBLIC snav_geometric mujoco::mujoco ${urdfdom_LIBRARIES} PRIVATE tinyxml2::tinyxml2 Eigen3::Eigen snav_warnings)

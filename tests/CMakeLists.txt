@@ -34,6 +34,12 @@ set_tests_properties(cli.e2e PROPERTIES LABELS "e2e")
 add_test(NAME cli.regress_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/regress_e2e_test.sh
          $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.regress_e2e PROPERTIES LABELS "e2e")
+add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
+         $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bad_input PROPERTIES LABELS "e2e")
+add_test(NAME cli.determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh
+         $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.determinism PROPERTIES LABELS "e2e;determinism")
 add_test(NAME cli.stress_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/stress_e2e_test.sh
          $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.stress_e2e PROPERTIES LABELS "e2e")

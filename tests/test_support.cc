@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 namespace snav::test {
@@ -31,6 +32,11 @@ struct TempRoot {
 std::filesystem::path temp_dir() {
   static TempRoot root;
   return root.path;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {

@@ -14,6 +14,8 @@ std::string shared_dir();
 
 /// A fresh empty folder under the system temp dir, removed at exit of the test binary.
 std::filesystem::path temp_dir();
+/// The whole file at `path` (empty when it cannot be read).
+std::string read_file(const std::string& path);
 /// Writes `text` to `name` in temp_dir() and returns the path.
 std::string write_temp(const std::string& name, const std::string& text);
 

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cli/campaign_report.h"
+#include "cli/map_summary.h"
 #include "cli/output_file.h"
 #include "eval/progress.h"
 #include "eval/result_store.h"
@@ -71,6 +72,9 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
     std::fprintf(stderr, "resume: %zu case(s) done, %zu to run\n", done.size(), todo.size());
 
   eval::ResultAppender appender(results_path);
+  // Versions, build and host in every line: a line read on its own says what produced it
+  // (no clock time here, so that a rerun writes the same file).
+  const nlohmann::json provenance = provenance_json();
   eval::Progress progress(todo.size(), stderr, ::isatty(STDERR_FILENO));
   std::mutex mu;
   std::atomic<std::size_t> next{0};
@@ -96,6 +100,7 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
       j["case"] = c.id;
       j["pass"] = v.pass;
       j["failure"] = v.message;
+      j["provenance"] = provenance;
       if (ran && (a.render == RenderPolicy::All || (a.render == RenderPolicy::Failures && !v.pass)))
         attach_media(runner, c, o, a.out, j);
       std::lock_guard<std::mutex> lock(mu);

@@ -1,5 +1,6 @@
 // snav: the command-line entry point. The one place that turns exceptions into exit codes.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <functional>
 #include <iostream>
 
@@ -38,6 +39,20 @@ int main(int argc, char** argv) {
 #ifdef SNAV_WITH_RENDER
   add_gl_info_command(app, run);
 #endif
+  // CLI11 would call an unknown first word "A subcommand is required"; name it instead.
+  const std::vector<const CLI::App*> subs =
+      static_cast<const CLI::App&>(app).get_subcommands([](const CLI::App*) { return true; });
+  const auto known = [&subs](const std::string& w) {
+    return std::any_of(subs.begin(), subs.end(),
+                       [&w](const CLI::App* sub) { return sub->check_name(w); });
+  };
+  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+    std::string names;
+    for (const CLI::App* sub : subs) names += (names.empty() ? "" : ", ") + sub->get_name();
+    std::cerr << "error: unknown subcommand '" << argv[1] << "' (fix: use one of " << names
+              << "; see snav --help)\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

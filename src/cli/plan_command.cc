@@ -1,5 +1,6 @@
 #include "cli/plan_command.h"
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -30,6 +31,14 @@ int run_plan(const PlanArgs& a) {
   LoadedMap lm = load_map(a.scene);
   const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
   const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
+  // A forbidden room may not be entered, so a query that starts or ends in one is a
+  // contradiction in the input, not a NoRoute.
+  for (const semantic::Endpoint* e : {&from, &to})
+    if (std::find(a.avoid.begin(), a.avoid.end(), e->room) != a.avoid.end())
+      throw std::invalid_argument(std::string(e == &from ? "--from" : "--to") + " '" + e->text +
+                                  "' lies in room " + std::to_string(e->room) +
+                                  ", which --avoid-room forbids (fix: drop --avoid-room " +
+                                  std::to_string(e->room) + " or move the endpoint)");
   snav::SnavPlanner planner(lm.map, settings);
   for (sgraph::Id d : a.block) planner.block_doorway(d);
   for (sgraph::Id r : a.avoid) planner.forbid_room(r);

@@ -50,7 +50,8 @@ nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p,
                     {"length_m", s.result.length},
                     {"samples", s.result.samples},
                     {"validity_checks", s.result.validity_checks},
-                    {"seconds", s.result.seconds}});
+                    {"seconds", s.result.seconds},
+                    {"wall_limited", s.result.wall_limited}});
   nlohmann::json j = {{"status", snav::to_string(p.status)},
                       {"start",
                        {{"text", p.start.text},

@@ -172,6 +172,9 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
                 "A blind robot: no lidar, no replanning (it drives into closed doors)");
   cmd->add_option("--max-time", a->run.max_time, "Simulated seconds before Timeout")
       ->capture_default_str();
+  cmd->add_option("--wall-limit", a->run.wall_clock_limit,
+                  "Real seconds the simulation may take before it ends as Timeout")
+      ->capture_default_str();
   cmd->add_option("--margin", a->margin, "Clearance planned beyond the robot's footprint, m")
       ->capture_default_str();
   cmd->add_option("--max-speed", a->run.tracker.max_speed, "Tracking speed limit, m/s")

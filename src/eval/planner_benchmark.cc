@@ -26,7 +26,10 @@ std::vector<RandomPair> random_pairs(const map::GlobalMap& map, int count, std::
     std::uniform_real_distribution<double> ux(r.box.min_corner().x(), r.box.max_corner().x());
     std::uniform_real_distribution<double> uy(r.box.min_corner().y(), r.box.max_corner().y());
     for (int k = 0; k < 10000; ++k) {
-      const map::Point p(ux(rng), uy(rng));
+      // y first, in sequence: the pairs GCC drew before, now from every compiler.
+      const double y = uy(rng);
+      const double x = ux(rng);
+      const map::Point p(x, y);
       if (boost::geometry::covered_by(p, r.polygon) && map.wall_distance(p) >= need) return p;
     }
     throw std::invalid_argument("room " + std::to_string(r.id) + " has no point with clearance " +

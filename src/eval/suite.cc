@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "eval/planner_benchmark.h"
 #include "map/global_map.h"
@@ -12,6 +13,7 @@
 #include "sgraph/scene_error.h"
 #include "sgraph/scene_loader.h"
 #include "sgraph/yaml_document.h"
+#include "snav/planner_settings.h"
 
 namespace snav::eval {
 
@@ -29,6 +31,13 @@ std::map<std::string, Tolerance> default_tolerances() {
 }
 
 namespace {
+
+/// A number as a person would write it (2, 0.5, 1e+30).
+std::string shortest(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
 using sgraph::SceneError;
 
 std::string resolve(const std::string& base, const std::string& p) {
@@ -59,12 +68,14 @@ class CaseReader {
     k.mode = field(c, "mode", "sps", tag);
     k.planner = field(c, "planner", "informedrrtstar", tag);
     k.expect_status = field(c, "expect", "Success", tag);
-    k.iterations = static_cast<long>(integer(c, "iterations", 1500, 1, 100000000, tag));
+    k.iterations = static_cast<long>(integer(c, "iterations", 1500, 1, snav::kMaxIterations, tag));
     // A time budget is honest wall time (what a robot gets) but not reproducible: a case
     // with `time:` and no `iterations:` of its own plans against the clock.
     k.time_budget = number(c, "time", 0, tag);
-    if (k.time_budget < 0 || k.time_budget > 600)
-      throw SceneError(doc_.where(c), tag, "`time` must be in (0, 600] s", "");
+    const bool has_time = c["time"] || defaults_["time"];
+    if ((has_time && !(k.time_budget > 0)) || k.time_budget > 600)
+      throw SceneError(doc_.where(c), tag, "`time` must be in (0, 600] s",
+                       "give the planning budget in seconds, or drop `time` to plan by iterations");
     if (k.time_budget > 0 && !c["iterations"]) k.iterations = 0;
     k.seed = static_cast<std::uint32_t>(integer(c, "seed", 1, 0, 4294967295LL, tag));
     k.max_time = number(c, "max_time", 120, tag);
@@ -149,6 +160,9 @@ class CaseReader {
       throw SceneError(doc_.where(b), tag, "`bounds` must be a map metric: {min, max}", "");
     for (const auto& kv : b) {
       const std::string metric = kv.first.Scalar();
+      if (!kv.second.IsMap())
+        throw SceneError(doc_.where(kv.second), tag, "bound '" + metric + "' must be a map",
+                         "write `" + metric + ": {min: ..., max: ...}`");
       Bound bound;
       if (kv.second["min"])
         bound.min = sgraph::read_number(doc_, kv.second, "min", tag + " bound " + metric);
@@ -157,6 +171,11 @@ class CaseReader {
       if (!bound.min && !bound.max)
         throw SceneError(doc_.where(kv.second), tag,
                          "bound '" + metric + "' has neither min nor max", "give min, max or both");
+      if (bound.min && bound.max && *bound.min > *bound.max)
+        throw SceneError(doc_.where(kv.second), tag,
+                         "bound '" + metric + "' has min " + shortest(*bound.min) + " above max " +
+                             shortest(*bound.max),
+                         "no value can pass: swap them or widen the range");
       out[metric] = bound;
     }
     return out;
@@ -174,6 +193,10 @@ class CaseReader {
         out.erase(metric);  // recorded in the baseline, never compared
         continue;
       }
+      if (!kv.second.IsMap())
+        throw SceneError(
+            doc_.where(kv.second), tag, "tolerance '" + metric + "' must be a map or `ignore`",
+            "write `" + metric + ": {abs: ..., rel: ...}` or `" + metric + ": ignore`");
       Tolerance tol;
       tol.abs = sgraph::read_number_or(doc_, kv.second, "abs", what, 0);
       tol.rel = sgraph::read_number_or(doc_, kv.second, "rel", what, 0);
@@ -259,10 +282,7 @@ void add_random_doors(const sgraph::YamlDocument& doc, const YAML::Node& r, Suit
   }
 }
 
-}  // namespace
-
-Suite load_suite(const std::string& path) {
-  const sgraph::YamlDocument doc = sgraph::read_last_document(path);
+Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& path) {
   Suite s;
   s.file = path;
   s.name = sgraph::read_string_or(doc, doc.root, "name", "suite",
@@ -285,7 +305,14 @@ Suite load_suite(const std::string& path) {
     if (id.find_first_of(" \t\n") != std::string::npos)
       throw SceneError(doc.where(c), tag, "the id holds white space",
                        "use letters, digits, '-', '_' and '.'");
-    SuiteCase k = reader.read(c, tag);
+    SuiteCase k;
+    try {
+      k = reader.read(c, tag);
+    } catch (const YAML::Exception& e) {
+      // A shape the reader did not foresee (found by fuzzing): refused with its line.
+      throw SceneError(doc.where(c), tag, "unexpected structure: " + e.msg,
+                       "compare the case with the suite format in the README");
+    }
     if (const YAML::Node rd = c["random_doors"]) add_random_doors(doc, rd, k, tag);
     std::vector<SuiteCase> expanded;
     if (const YAML::Node r = c["random"]) {
@@ -324,6 +351,16 @@ Suite load_suite(const std::string& path) {
   if (s.cases.empty())
     throw SceneError({path, 0}, "", "the suite has no cases", "list cases under `cases:`");
   return s;
+}
+
+}  // namespace
+
+Suite load_suite(const std::string& path) {
+  return parse_suite_document(sgraph::read_last_document(path), path);
+}
+
+Suite parse_suite(const std::string& text, const std::string& path) {
+  return parse_suite_document(sgraph::parse_last_document(text, path), path);
 }
 
 }  // namespace snav::eval

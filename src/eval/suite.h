@@ -60,5 +60,8 @@ std::map<std::string, Tolerance> default_tolerances();
 /// start/goal pair in different rooms (id `<id>-<k>`), drawn reproducibly from the seed on
 /// the case's scene. Throws sgraph::SceneError naming the file, the line and the case.
 Suite load_suite(const std::string& path);
+/// Same, from suite text already in memory; `path` names it in messages and its folder is
+/// where the cases' scene and robot paths are resolved.
+Suite parse_suite(const std::string& text, const std::string& path);
 
 }  // namespace snav::eval

@@ -35,6 +35,7 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
   if (!(pb.radius >= 0)) throw std::invalid_argument("robot radius must be >= 0");
   if (!(pb.time_budget > 0) && pb.iterations <= 0)
     throw std::invalid_argument("time budget must be > 0 s (or give an iteration count)");
+  if (!(pb.wall_limit > 0)) throw std::invalid_argument("wall_limit must be > 0 s");
   init_ompl();
   GeometricResult out;
   SpaceSetup setup =
@@ -86,8 +87,16 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
     // Counts evaluations of the condition (once per planner iteration); atomic because PRM*
     // evaluates it from its roadmap thread too.
     std::atomic<long> left{pb.iterations};
-    status =
-        planner->solve(ob::PlannerTerminationCondition([&] { return left-- <= 0 || converged(); }));
+    std::atomic<bool> over_wall{false};
+    const auto wall_deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(pb.wall_limit);
+    status = planner->solve(ob::PlannerTerminationCondition([&] {
+      if (left-- <= 0 || converged()) return true;
+      // The clock is read once per 256 iterations: cheap, and still within a millisecond.
+      if ((left & 255) == 0 && std::chrono::steady_clock::now() >= wall_deadline) over_wall = true;
+      return over_wall.load();
+    }));
+    out.wall_limited = over_wall;
   } else {
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(pb.time_budget);

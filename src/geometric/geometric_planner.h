@@ -27,6 +27,9 @@ struct GeometricProblem {
   std::uint32_t seed = 1;
   double motion_resolution = 0.02;  // metres between motion validity checks
   bool stop_when_straight = true;   // end early once the path is the straight line (optimal)
+  /// Wall-clock safety net, s: an iteration-bounded solve stops here too (then it is no
+  /// longer reproducible and says so in `wall_limited`). Never reached in normal use.
+  double wall_limit = 60;
 };
 
 struct GeometricResult {
@@ -35,7 +38,8 @@ struct GeometricResult {
   double length = 0;
   long samples = 0;  // states created by the samplers
   long validity_checks = 0;
-  double seconds = 0;  // wall time of the solve call
+  double seconds = 0;         // wall time of the solve call
+  bool wall_limited = false;  // an iteration-bounded solve stopped at wall_limit instead
 };
 
 /// Solves `problem` on `map`; never throws for an unsolved problem (solved = false), only for

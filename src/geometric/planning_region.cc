@@ -254,8 +254,11 @@ Point PlanningRegion::sample(ompl::RNG& rng) const {
             cumulative_area_.begin(),
         pieces_.size() - 1);
     const Piece& q = pieces_[k];
-    const Point p(rng.uniformReal(q.box.min_corner().x(), q.box.max_corner().x()),
-                  rng.uniformReal(q.box.min_corner().y(), q.box.max_corner().y()));
+    // Draws in sequence, y first: the order GCC gave the arguments before, so that every
+    // compiler draws the same points from a seed (argument order is unspecified).
+    const double y = rng.uniformReal(q.box.min_corner().y(), q.box.max_corner().y());
+    const double x = rng.uniformReal(q.box.min_corner().x(), q.box.max_corner().x());
+    const Point p(x, y);
     if (inside(q, p.x(), p.y()) && piece_of(p) == static_cast<int>(k)) return p;
   }
 }

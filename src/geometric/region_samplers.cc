@@ -35,7 +35,11 @@ void RegionStateSampler::sampleUniformNear(ompl::base::State* state, const ompl:
                                            double d) {
   const map::Point c = to_point(near);
   for (int k = 0; k < 100; ++k) {
-    const map::Point p(c.x() + rng_.uniformReal(-d, d), c.y() + rng_.uniformReal(-d, d));
+    // y first, in sequence: the same draws from a seed whatever the compiler (see
+    // PlanningRegion::sample).
+    const double dy = rng_.uniformReal(-d, d);
+    const double dx = rng_.uniformReal(-d, d);
+    const map::Point p(c.x() + dx, c.y() + dy);
     if (region_.contains(p)) {
       set_point(state, p);
       ++counter_->samples;
@@ -49,7 +53,9 @@ void RegionStateSampler::sampleGaussian(ompl::base::State* state, const ompl::ba
                                         double sd) {
   const map::Point c = to_point(mean);
   for (int k = 0; k < 100; ++k) {
-    const map::Point p(rng_.gaussian(c.x(), sd), rng_.gaussian(c.y(), sd));
+    const double y = rng_.gaussian(c.y(), sd);  // y first, in sequence (as above)
+    const double x = rng_.gaussian(c.x(), sd);
+    const map::Point p(x, y);
     if (region_.contains(p)) {
       set_point(state, p);
       ++counter_->samples;

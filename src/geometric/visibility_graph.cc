@@ -126,7 +126,9 @@ std::optional<double> VisibilityGraph::shortest(const Point& s, const Point& g,
   dist[S] = 0;
   open.emplace(0.0, S);
   while (!open.empty()) {
-    const auto [d, u] = open.top();
+    // Plain variables, not a structured binding: C++17 lambdas cannot capture those.
+    const double d = open.top().first;
+    const int u = open.top().second;
     open.pop();
     if (d > dist[u]) continue;
     if (u == G) break;

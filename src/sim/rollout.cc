@@ -41,7 +41,8 @@ void RunSettings::validate() const {
   need(std::isfinite(control_rate) && control_rate >= 1 && control_rate <= 1000,
        "control_rate must be in [1, 1000] Hz");
   need(stuck_time > 0 && stuck_distance > 0, "stuck_time and stuck_distance must be > 0");
-  need(wall_clock_limit > 0, "wall_clock_limit must be > 0 s");
+  need(std::isfinite(wall_clock_limit) && wall_clock_limit > 0 && wall_clock_limit <= 86400,
+       "wall_clock_limit must be in (0, 86400] s (every run has one)");
   for (const DoorEvent& e : door_events) {
     need(std::isfinite(e.time) && e.time >= 0, "door event times must be finite and >= 0 s");
     need(std::isfinite(e.within) && e.within >= 0, "door event distances must be >= 0 m");

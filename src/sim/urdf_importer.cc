@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <Eigen/Eigenvalues>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -55,6 +56,30 @@ Pose3 compose(const Pose3& parent, const Pose3& child) {
 
 }  // namespace
 
+namespace {
+
+/// Why an inertia tensor {ixx, iyy, izz, ixy, ixz, iyz} is not one of a physical body (empty
+/// when it is): every entry finite, principal moments >= 0 (> 0 with mass) and each at most
+/// the sum of the other two (the triangle inequality MuJoCo's compiler enforces; found by fuzzing).
+std::string inertia_problem(double mass, const std::array<double, 6>& in) {
+  for (double v : in)
+    if (!std::isfinite(v)) return "has an entry that is not a finite number";
+  Eigen::Matrix3d m;
+  m << in[0], in[3], in[4], in[3], in[1], in[5], in[4], in[5], in[2];
+  const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(m).eigenvalues();
+  const double tol = 1e-9 * std::max(1.0, p.cwiseAbs().maxCoeff());
+  if (p.minCoeff() < -tol) return "has a negative principal moment";
+  // A body with mass needs every principal moment above MuJoCo's mjMINVAL (1e-15).
+  if (mass > 0 && p.minCoeff() <= 1e-15)
+    return "has a zero principal moment for a mass of " + std::to_string(mass) + " kg";
+  for (int k = 0; k < 3; ++k)
+    if (p[k] > p[(k + 1) % 3] + p[(k + 2) % 3] + tol)
+      return "violates the triangle inequality of principal moments (A + B >= C)";
+  return {};
+}
+
+}  // namespace
+
 RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
   urdf::ModelInterfaceSharedPtr model;
   try {
@@ -80,6 +105,7 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
   };
   std::vector<Item> stack{{model->getRoot(), -1}};
   bool any_mesh = false;
+  int skipped_meshes = 0;  // collision meshes: not loaded, so they cannot be wheels
   while (!stack.empty()) {
     const Item it = stack.back();
     stack.pop_back();
@@ -112,6 +138,9 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
       if (!(in->mass >= 0) || !std::isfinite(in->mass))
         refuse(file, "link " + body.link, "inertial mass is negative or not a number",
                "give a mass >= 0 kg");
+      if (const std::string why = inertia_problem(body.mass, body.inertia); !why.empty())
+        refuse(file, "link " + body.link, "inertia " + why,
+               "give the link's inertia tensor about its centre of mass (kg m^2)");
     }
     int k = 0;
     for (const auto& c : it.link->collision_array) {
@@ -141,6 +170,7 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
         default:
           robot.warnings.push_back(file + ": link " + body.link +
                                    ": a mesh collision is not supported; skipped");
+          ++skipped_meshes;
           continue;
       }
       for (double v : g.size)
@@ -194,7 +224,10 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
     refuse(file, "robot " + robot.name,
            "not a differential drive: found " + std::to_string(wheels.size()) +
                " driven wheel(s) (continuous joints across the robot with a collision cylinder), "
-               "need 2",
+               "need 2" +
+               (skipped_meshes ? "; " + std::to_string(skipped_meshes) +
+                                     " collision mesh(es) were skipped (meshes are not loaded)"
+                               : std::string()),
            "give two continuous wheel joints, axis across the robot, each child link with a "
            "collision cylinder");
   const Wheel& a = wheels[0];

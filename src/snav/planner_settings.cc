@@ -39,7 +39,9 @@ void PlannerSettings::validate() const {
     throw std::invalid_argument("planner setting " + what);
   };
   geometric::check_planner_name(planner);
-  if (iterations < 0) fail("iterations = " + std::to_string(iterations) + ": must be >= 0");
+  if (iterations < 0 || iterations > kMaxIterations)
+    fail("iterations = " + std::to_string(iterations) + ": must be in [0, " +
+         std::to_string(kMaxIterations) + "]");
   if (iterations == 0 && !(std::isfinite(time_budget) && time_budget > 0 && time_budget <= 3600))
     fail("time_budget = " + std::to_string(time_budget) + " s: must be in (0, 3600]");
   if (!(std::isfinite(robot_radius) && robot_radius >= 0 && robot_radius <= 2))

@@ -24,6 +24,9 @@ const char* to_string(Schedule s);
 Mode parse_mode(const std::string& s);
 Schedule parse_schedule(const std::string& s);
 
+/// Most iterations one geometric problem may be given: beyond it a query runs for minutes.
+inline constexpr long kMaxIterations = 10'000'000;
+
 struct PlannerSettings {
   Mode mode = Mode::Sps;
   std::string planner = "informedrrtstar";  // any name of geometric::planner_names()

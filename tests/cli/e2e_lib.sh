@@ -2,7 +2,7 @@
 # $1 and $2. Sets snav, root, tmp (removed on exit) and fails; defines fail, check and
 # strip_wall.
 set -u
-snav="$1"; root="$(cd "$2" && pwd)"
+snav="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; root="$(cd "$2" && pwd)"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fails=0
 fail() { echo "FAIL $*"; fails=$((fails+1)); }

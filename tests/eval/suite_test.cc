@@ -171,6 +171,29 @@ TEST(Suite, RefusesBadCountsRandomAndDoors) {
   EXPECT_NE(message("  - {id: a, from: lab, to: office, tolerances: {contacts: {abs: -1}}}\n")
                 .find("negative"),
             std::string::npos);
+  // Found by fuzzing or by the bad-input table: each was accepted or escaped as a yaml-cpp
+  // exception before.
+  EXPECT_NE(message("  - {id: a, from: lab, to: office, bounds: {contacts: 0}}\n")
+                .find("bound 'contacts' must be a map"),
+            std::string::npos);
+  EXPECT_NE(message("  - {id: a, from: lab, to: office, bounds: {contacts: {min: 2, max: 1}}}\n")
+                .find("min 2 above max 1"),
+            std::string::npos);
+  EXPECT_NE(message("  - {id: a, from: lab, to: office, tolerances: {contacts: 5}}\n")
+                .find("must be a map or `ignore`"),
+            std::string::npos);
+  EXPECT_NE(message("  - {id: a, from: lab, to: office, time: 0}\n").find("`time` must be in"),
+            std::string::npos);
+}
+
+TEST(Suite, ParsesTextInMemoryLikeAFile) {
+  const std::string path = test::source_dir() + "/scenes/suites/smoke.yaml";
+  const Suite a = load_suite(path), b = parse_suite(test::read_file(path), path);
+  ASSERT_EQ(a.cases.size(), b.cases.size());
+  for (std::size_t k = 0; k < a.cases.size(); ++k) {
+    EXPECT_EQ(a.cases[k].id, b.cases[k].id);
+    EXPECT_EQ(a.cases[k].scene, b.cases[k].scene);
+  }
 }
 
 TEST(SuiteCheck, BaselineToleranceDecides) {

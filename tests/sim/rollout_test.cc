@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "geometric/path_shortener.h"
 #include "semantic/endpoint.h"
@@ -115,6 +116,83 @@ TEST(Rollout, DoorEvents) {
   RunSettings bad;
   bad.door_events = {{100, -1.0, true}};
   EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
+// Numerical trouble ends a run with a status and a finite state, never a crash or a hang.
+bool finite_pose(const RunResult& r) {
+  return !r.trajectory.empty() && std::isfinite(r.trajectory.back().x) &&
+         std::isfinite(r.trajectory.back().y) && std::isfinite(r.trajectory.back().yaw);
+}
+
+TEST(NumericalTrouble, DoorClosingOnTheRobotInItsPassage) {
+  // The door body appears where the robot's chassis is: deep penetration at once.
+  const RunResult open = drive_through_door_100({});
+  ASSERT_EQ(open.status, RunStatus::Success) << open.message;
+  const map::DoorwayPassage& d = *paper().doorway(100);
+  double t_in = -1;  // when the axle centre is in the opening
+  for (std::size_t k = 0; k < open.trajectory.size() && t_in < 0; ++k)
+    if (std::hypot(open.trajectory[k].x - d.center.x(), open.trajectory[k].y - d.center.y()) < 0.05)
+      t_in = (k + 1) / RunSettings{}.control_rate;
+  ASSERT_GT(t_in, 0);
+  const RunResult r = drive_through_door_100({{100, t_in, true}});
+  EXPECT_TRUE(r.status == RunStatus::Collision || r.status == RunStatus::SimUnstable)
+      << to_string(r.status) << ": " << r.message;
+  EXPECT_GT(r.contacts, 0);
+  EXPECT_TRUE(finite_pose(r));
+  EXPECT_LT(r.sim_time, 20.0);  // it ended, by contact or by being stuck, before max_time
+}
+
+TEST(NumericalTrouble, RobotDrivenIntoACornerEndsStuckAsACollision) {
+  // A path that ends beyond the kitchen's south-west corner: the robot presses into it.
+  RunSettings s;
+  s.max_time = 60;
+  s.stuck_time = 3;
+  const RunResult r =
+      drive_path(paper(), diffbot(), {map::Point(1.5, 1.5), map::Point(-1.0, -1.0)}, s);
+  EXPECT_EQ(r.status, RunStatus::Collision) << r.message;
+  EXPECT_TRUE(finite_pose(r));
+  EXPECT_LT(r.sim_time, 20.0);  // stuck against the walls well before max_time
+  EXPECT_LT(r.max_sink, 0.05);  // not pushed through the floor
+}
+
+TEST(NumericalTrouble, TheLargestTimestepAcceptedStillEndsWithAStatus) {
+  // 0.05 s, the most SceneSettings accept (beyond it is refused as bad input).
+  RunSettings s;
+  s.max_time = 20;
+  s.scene.timestep = 0.05;
+  s.control_rate = 20;
+  const RunResult r = drive_path(paper(), diffbot(), {map::Point(1, 3), map::Point(4, 3)}, s);
+  EXPECT_NE(r.status, RunStatus::PlanFailed);  // some physics outcome, reported
+  EXPECT_FALSE(r.message.empty() && r.status != RunStatus::Success);
+  if (r.status != RunStatus::SimUnstable) EXPECT_TRUE(finite_pose(r));
+  RunSettings huge = s;
+  huge.scene.timestep = 0.5;
+  EXPECT_THROW(huge.validate(), std::invalid_argument);
+}
+
+TEST(NumericalTrouble, NonFiniteStateIsReportedByMujocoNotPropagated) {
+  MujocoWorld world(std::shared_ptr<const mjModel>(
+      load_model_from_xml(build_mjcf(paper(), {}, RobotPlacement{&diffbot(), 3, 3, 0})).release(),
+      ModelDeleter()));
+  take_mujoco_warnings();
+  world.data()->qvel[0] = std::nan("");
+  world.step();
+  const std::vector<std::string> w = take_mujoco_warnings();
+  ASSERT_FALSE(w.empty());
+  EXPECT_TRUE(std::isfinite(world.data()->qvel[0]));  // MuJoCo reset the state
+}
+
+TEST(NumericalTrouble, EveryRunHasAWallClockLimit) {
+  RunSettings s;
+  s.max_time = 3600;
+  s.wall_clock_limit = 0.05;
+  const RunResult r = drive_path(paper(), diffbot(), {map::Point(1, 3), map::Point(4, 3)}, s);
+  EXPECT_EQ(r.status, RunStatus::Timeout);
+  EXPECT_EQ(r.message, "wall-clock limit reached");
+  EXPECT_LT(r.wall_seconds, 1.0);
+  RunSettings none = s;
+  none.wall_clock_limit = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(none.validate(), std::invalid_argument);
 }
 
 RunResult plan_and_drive(const char* from, const char* to, std::uint32_t seed) {

@@ -59,6 +59,34 @@ TEST(UrdfImporter, RefusesARobotThatIsNotADiffDrive) {
   }
 }
 
+TEST(UrdfImporter, RefusesAnInertiaNoBodyHas) {
+  // Found by fuzzing: MuJoCo refused these at compile time, after the importer had accepted.
+  const std::string good = test::read_file(test::source_dir() + "/models/diffbot.urdf");
+  auto with = [&good](const std::string& from, const std::string& to) {
+    std::string u = good;
+    u.replace(u.find(from), from.size(), to);
+    return u;
+  };
+  const std::string base = R"(iyy="0.0321" iyz="0" izz="0.0492")";
+  auto message = [](const std::string& urdf) {
+    try {
+      import_urdf_text(urdf, "x.urdf");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message(good), "accepted");
+  EXPECT_NE(message(with(base, R"(iyy="0.0321" iyz="0" izz="0.1")")).find("triangle inequality"),
+            std::string::npos);
+  EXPECT_NE(message(with(base, R"(iyy="-0.0321" iyz="0" izz="0.0492")")).find("negative principal"),
+            std::string::npos);
+  EXPECT_NE(message(with(R"(ixx="0.0214" ixy="0" ixz="0" iyy="0.0321" iyz="0" izz="0.0492")",
+                         R"(ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0")"))
+                .find("zero principal moment"),
+            std::string::npos);
+}
+
 TEST(UrdfImporter, RefusesBrokenXml) {
   EXPECT_THROW(import_urdf_text("<robot name='x'><link name='a'>", "broken.urdf"),
                std::invalid_argument);

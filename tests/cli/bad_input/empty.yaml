@@ -1,0 +1,1 @@
+# Bad input fixture: nothing but this comment (README, "Bad input").

@@ -1,0 +1,3 @@
+# Bad input fixture: an empty rooms list (README, "Bad input").
+rooms: []
+doorways: []

@@ -1,0 +1,1 @@
+robot: this is YAML, not a URDF

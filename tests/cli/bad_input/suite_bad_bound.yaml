@@ -1,0 +1,8 @@
+# Bad input fixture: a bound whose min exceeds its max (README, "Bad input").
+name: bad
+defaults:
+  scene: two_rooms.yaml
+  robot: ../../../models/diffbot.urdf
+  iterations: 500
+cases:
+  - {id: w, from: west, to: east, bounds: {contacts: {min: 2, max: 1}}}

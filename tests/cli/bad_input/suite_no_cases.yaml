@@ -1,0 +1,8 @@
+# Bad input fixture: a suite whose cases list is empty (README, "Bad input").
+name: bad
+defaults:
+  scene: two_rooms.yaml
+  robot: ../../../models/diffbot.urdf
+  iterations: 500
+cases:
+  []

@@ -1,0 +1,8 @@
+# Bad input fixture: a case in mode `fast` (README, "Bad input").
+name: bad
+defaults:
+  scene: two_rooms.yaml
+  robot: ../../../models/diffbot.urdf
+  iterations: 500
+cases:
+  - {id: w, from: west, to: east, mode: fast}

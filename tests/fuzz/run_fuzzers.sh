@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer targets of a SNAV_FUZZ build, each from its seed corpus (the bundled
+# scenes, suites, robots and the bad-input fixtures), plus the committed crash reproducers.
+#   tests/fuzz/run_fuzzers.sh BUILD_DIR [--seconds S] [--target NAME] [--corpus DIR] [--jobs N]
+# --seconds: per target (default 10); --corpus: where the grown corpus and any crash
+# artifacts are kept (default a temporary folder); exit 1 when a target crashed, leaked,
+# timed out or ran out of memory. Prints each target's executions, coverage and corpus size.
+set -uo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+build="${1:?usage: run_fuzzers.sh BUILD_DIR [--seconds S] [--target NAME] [--corpus DIR]}"; shift
+seconds=10; only=""; corpus=""; jobs=1
+while (($#)); do
+  case "$1" in
+    --seconds) seconds=$2; shift 2 ;;
+    --target) only=$2; shift 2 ;;
+    --corpus) corpus=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
+    *) echo "run_fuzzers.sh: unknown argument $1" >&2; exit 2 ;;
+  esac
+done
+if [[ -z "$corpus" ]]; then corpus=$(mktemp -d); trap 'rm -rf "$corpus"' EXIT; fi
+shared="$root/../shared/fixtures"
+
+seeds() {  # seeds TARGET: the seed files of a target, one per line
+  case "$1" in
+    scene_loader_fuzzer)
+      ls "$root"/scenes/*.yaml "$root"/scenes/graph/*.yaml "$root"/scenes/sgraphs_realistic/*.yaml \
+         "$root"/tests/cli/bad_input/*.yaml | grep -v '/suite_' ;;
+    graph_dump_fuzzer) ls "$root"/scenes/graph/*.yaml "$root"/tests/cli/bad_input/graph_*.yaml ;;
+    urdf_importer_fuzzer)
+      ls "$root"/models/*.urdf "$root"/tests/cli/bad_input/*.urdf
+      [[ -d "$shared" ]] && ls "$shared"/*.urdf ;;
+    suite_parser_fuzzer) ls "$root"/scenes/suites/*.yaml "$root"/tests/cli/bad_input/suite_*.yaml ;;
+  esac
+}
+dict_of() {
+  case "$1" in
+    urdf_importer_fuzzer) echo "$here/urdf.dict" ;;
+    suite_parser_fuzzer) echo "$here/suite.dict" ;;
+    *) echo "$here/scene.dict" ;;
+  esac
+}
+
+status=0
+for t in scene_loader_fuzzer graph_dump_fuzzer urdf_importer_fuzzer suite_parser_fuzzer; do
+  [[ -n "$only" && "$only" != "$t" ]] && continue
+  bin="$build/tests/fuzz/$t"
+  [[ -x "$bin" ]] || { echo "run_fuzzers: $bin is not built (configure with -DSNAV_FUZZ=ON, clang)" >&2; exit 2; }
+  work="$corpus/$t"; art="$corpus/artifacts/$t"; mkdir -p "$work" "$art"
+  seeds "$t" | while read -r f; do cp "$f" "$work/seed_$(basename "$f")"; done
+  # The reproducers of crashes found and fixed: each must now run clean.
+  reg="$here/regressions/$t"
+  if [[ -d "$reg" ]] && compgen -G "$reg/*" >/dev/null; then
+    if ! "$bin" "$reg"/* >"$corpus/$t.regressions.log" 2>&1; then
+      echo "FAIL $t: a committed reproducer crashes again:"; tail -30 "$corpus/$t.regressions.log"; status=1
+    fi
+  fi
+  log="$corpus/$t.log"
+  parallel=()  # libFuzzer's -jobs writes fuzz-<k>.log into the current folder: the corpus's
+  ((jobs > 1)) && parallel=(-jobs="$jobs" -workers="$jobs")
+  (cd "$corpus" && "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=3072 \
+    -max_len=16384 -dict="$(dict_of "$t")" -artifact_prefix="$art/" -print_final_stats=1 \
+    "${parallel[@]}" "$work") >"$log" 2>&1
+  rc=$?
+  ((jobs > 1)) && cat "$corpus"/fuzz-*.log >>"$log" 2>/dev/null
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | awk '{s+=$2} END {print s+0}')
+  cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | awk '{print $2}')
+  ft=$(grep -oE 'ft: [0-9]+' "$log" | tail -1 | awk '{print $2}')
+  printf '%-22s %4ss  %9s execs  cov %5s  ft %6s  corpus %5s files  rc %s\n' "$t" "$seconds" \
+    "$execs" "${cov:-?}" "${ft:-?}" "$(ls "$work" | wc -l)" "$rc"
+  if [[ $rc -ne 0 ]] || compgen -G "$art/*" >/dev/null; then
+    echo "FAIL $t: see $log and the inputs in $art"; grep -E 'ERROR|SUMMARY|==[0-9]+==' "$log" | head -20
+    status=1
+  fi
+done
+exit $status
