@@ -9,6 +9,7 @@ set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 build="${1:?usage: run_fuzzers.sh BUILD_DIR [--seconds S] [--target NAME] [--corpus DIR]}"; shift
+build="$(cd "$build" && pwd)" || exit 2
 seconds=10; only=""; corpus=""; jobs=1
 while (($#)); do
   case "$1" in
@@ -20,6 +21,7 @@ while (($#)); do
   esac
 done
 if [[ -z "$corpus" ]]; then corpus=$(mktemp -d); trap 'rm -rf "$corpus"' EXIT; fi
+mkdir -p "$corpus" && corpus="$(cd "$corpus" && pwd)"
 shared="$root/../shared/fixtures"
 
 seeds() {  # seeds TARGET: the seed files of a target, one per line

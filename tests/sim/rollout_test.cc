@@ -162,8 +162,13 @@ TEST(NumericalTrouble, TheLargestTimestepAcceptedStillEndsWithAStatus) {
   s.scene.timestep = 0.05;
   s.control_rate = 20;
   const RunResult r = drive_path(paper(), diffbot(), {map::Point(1, 3), map::Point(4, 3)}, s);
-  EXPECT_NE(r.status, RunStatus::PlanFailed);  // some physics outcome, reported
-  EXPECT_FALSE(r.message.empty() && r.status != RunStatus::Success);
+  // At 0.05 s the diffbot's wheel contacts are too coarse to drive it (Timeout here): an
+  // outcome with a finite state and within max_time, never a crash or a hang.
+  EXPECT_TRUE(r.status == RunStatus::Timeout || r.status == RunStatus::Stuck ||
+              r.status == RunStatus::Success || r.status == RunStatus::SimUnstable)
+      << to_string(r.status) << ": " << r.message;
+  EXPECT_LE(r.sim_time, s.max_time + 0.05 + 1e-9);
+  EXPECT_FALSE(r.message.empty() && r.status != RunStatus::Success);  // says why it ended
   if (r.status != RunStatus::SimUnstable) EXPECT_TRUE(finite_pose(r));
   RunSettings huge = s;
   huge.scene.timestep = 0.5;
