@@ -40,6 +40,12 @@ set_tests_properties(cli.bad_input PROPERTIES LABELS "e2e")
 add_test(NAME cli.determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh
          $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.determinism PROPERTIES LABELS "e2e;determinism")
+# A real one-node Slurm cluster (munged, slurmctld, slurmd on loopback): skipped (77)
+# without root or the packages. RUN_SERIAL: it owns ports 6817/6818 and /run/munge.
+add_test(NAME slurm.regress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_regress_test.sh
+         $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm.regress PROPERTIES LABELS "slurm" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+                                              TIMEOUT 900)
 add_test(NAME cli.stress_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/stress_e2e_test.sh
          $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.stress_e2e PROPERTIES LABELS "e2e")

@@ -12,15 +12,8 @@
 #include "sgraph/scene_error.h"
 
 namespace snav::cli {
-namespace {
 
-struct MergeArgs {
-  std::string suite, out = "out/regress", baseline;
-  std::vector<std::string> shards;
-  bool update_baseline = false;
-};
-
-int run_merge(const MergeArgs& a) {
+int merge_shards(const MergeArgs& a) {
   const eval::Suite suite = eval::load_suite(a.suite);
   if (a.update_baseline && a.baseline.empty())
     throw std::invalid_argument("--update-baseline needs --baseline FILE");
@@ -71,8 +64,6 @@ int run_merge(const MergeArgs& a) {
   return rc;
 }
 
-}  // namespace
-
 void add_merge_command(CLI::App& app, std::function<int()>& run) {
   auto a = std::make_shared<MergeArgs>();
   CLI::App* cmd = app.add_subcommand(
@@ -83,7 +74,7 @@ void add_merge_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_option("--baseline", a->baseline, "Baseline file named in the report");
   cmd->add_flag("--update-baseline", a->update_baseline, "Rewrite --baseline from the merge");
-  cmd->callback([a, &run] { run = [a] { return run_merge(*a); }; });
+  cmd->callback([a, &run] { run = [a] { return merge_shards(*a); }; });
 }
 
 }  // namespace snav::cli

@@ -10,6 +10,7 @@
 #include "cli/campaign_runner.h"
 #include "cli/case_runner.h"
 #include "cli/exit_codes.h"
+#include "cli/slurm_campaign.h"
 #include "eval/baseline.h"
 #include "eval/suite.h"
 #include "eval/suite_check.h"
@@ -21,9 +22,15 @@ struct RegressArgs {
   std::string suite, out = "out/regress", shard, baseline, render = "failures";
   int jobs = 0;
   bool resume = false, update_baseline = false;
+  bool slurm = false;
+  SlurmOptions slurm_options;
+  std::string status_dir, finish_dir;
 };
 
 int run_regress(const RegressArgs& a) {
+  if (!a.status_dir.empty()) return print_slurm_status(a.status_dir, std::cout);
+  if (!a.finish_dir.empty()) return finish_slurm_campaign(a.finish_dir);
+  if (a.suite.empty()) throw std::invalid_argument("regress: give a SUITE (or --status DIR)");
   // Everything that can refuse the input does so before DIR is touched.
   const eval::Suite suite = eval::load_suite(a.suite);
   const std::vector<const eval::SuiteCase*> mine = shard_cases(suite, a.shard);
@@ -35,6 +42,14 @@ int run_regress(const RegressArgs& a) {
     baseline = eval::read_baseline(a.baseline);
   CaseRunner runner;
   runner.prepare(suite, mine);
+  if (a.slurm) {
+    if (!a.shard.empty() || a.resume)
+      throw std::invalid_argument(
+          "--slurm makes its own shards and resumes them: drop --shard "
+          "and --resume");
+    return submit_slurm_campaign({a.suite, a.out, a.baseline, a.render, a.update_baseline, a.jobs},
+                                 a.slurm_options);
+  }
 
   const Judge judge = [&](const eval::SuiteCase& c, nlohmann::json& j) {
     const auto base = baseline.find(c.id);
@@ -61,7 +76,7 @@ void add_regress_command(CLI::App& app, std::function<int()>& run) {
   auto a = std::make_shared<RegressArgs>();
   CLI::App* cmd = app.add_subcommand(
       "regress", "Run a regression suite into --out: results.jsonl, junit.xml, report/");
-  cmd->add_option("suite", a->suite, "Suite file (YAML)")->required();
+  cmd->add_option("suite", a->suite, "Suite file (YAML)");
   cmd->add_option("--out", a->out, "Folder for everything the run makes")->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "Cases run in parallel (0 = all cores)")
       ->capture_default_str();
@@ -72,6 +87,24 @@ void add_regress_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_flag("--resume", a->resume, "Run only the cases missing from --out");
   cmd->add_option("--shard", a->shard, "Run the slice I/N (cases whose index mod N is I)");
+  cmd->add_flag("--slurm", a->slurm,
+                "Submit the suite to Slurm as a job array of --shards tasks and a finish job "
+                "(which resubmits incomplete shards, then merges into --out); returns at once");
+  cmd->add_option("--shards", a->slurm_options.shards, "--slurm: array tasks")
+      ->capture_default_str();
+  cmd->add_option("--partition", a->slurm_options.partition, "--slurm: sbatch --partition");
+  cmd->add_option("--time-limit", a->slurm_options.time_limit,
+                  "--slurm: sbatch --time per task, e.g. 30:00");
+  cmd->add_option("--sbatch-arg", a->slurm_options.sbatch_args,
+                  "--slurm: one more sbatch argument, as it is (repeatable)")
+      ->allow_extra_args(false);
+  cmd->add_option("--retries", a->slurm_options.retries,
+                  "--slurm: resubmissions of shards that did not complete")
+      ->capture_default_str();
+  cmd->add_option("--status", a->status_dir,
+                  "How far the Slurm campaign in DIR is (from Slurm and the shard results)");
+  cmd->add_option("--slurm-finish", a->finish_dir, "Internal: run by the campaign's finish job")
+      ->group("");
   cmd->callback([a, &run] { run = [a] { return run_regress(*a); }; });
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <stdexcept>
 
 namespace snav::cli {
 
@@ -20,7 +21,13 @@ LoadedMap load_map(const SceneOptions& opts) {
   const auto t0 = Clock::now();
   sgraph::LoadedScene loaded = sgraph::load_scene(opts.scene, opts.doorways);
   const auto t1 = Clock::now();
-  map::GlobalMap m = map::GlobalMap::build(loaded.scene, opts.map);
+  map::GlobalMap m = [&] {
+    try {
+      return map::GlobalMap::build(loaded.scene, opts.map);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(opts.scene + ": " + e.what());  // name the file
+    }
+  }();
   const auto t2 = Clock::now();
   for (const std::string& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
   return {std::move(loaded), std::move(m), std::chrono::duration<double>(t1 - t0).count(),

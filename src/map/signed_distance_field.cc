@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace snav::map {
@@ -100,6 +101,17 @@ SignedDistanceField SignedDistanceField::build(const MultiPolygon& free, const B
       std::ceil((bounds.max_corner().y() - bounds.min_corner().y()) / resolution));
   f.nx_ = std::max<std::size_t>(f.nx_, 2);
   f.ny_ = std::max<std::size_t>(f.ny_, 2);
+  // Refused before anything is allocated: a map of kilometres at centimetres would take
+  // gigabytes (found while fuzzing; mostly a scene in the wrong units).
+  if (static_cast<double>(f.nx_) * static_cast<double>(f.ny_) > kMaxCells) {
+    std::ostringstream m;
+    m << "the SDF would need " << f.nx_ << " x " << f.ny_ << " cells at " << resolution
+      << " m (more than " << kMaxCells << "): the map spans "
+      << bounds.max_corner().x() - bounds.min_corner().x() << " m x "
+      << bounds.max_corner().y() - bounds.min_corner().y()
+      << " m (fix: check the scene's units, or a coarser --sdf-resolution)";
+    throw std::invalid_argument(m.str());
+  }
   const std::vector<char> inside = rasterise(free, f.x0_, f.y0_, resolution, f.nx_, f.ny_);
   f.data_.resize(inside.size());
   // The wall lies between a cell centre and its nearest opposite-side centre: half a cell

@@ -14,8 +14,12 @@ class SignedDistanceField {
  public:
   SignedDistanceField() = default;
 
+  /// Most cells a field may have (about 700 MB while it is built).
+  static constexpr double kMaxCells = 5e7;
+
   /// Builds the field over `bounds` with square cells of `resolution` metres.
-  /// Error against the exact distance is below one cell.
+  /// Error against the exact distance is below one cell. Throws std::invalid_argument
+  /// when it would need more than kMaxCells.
   static SignedDistanceField build(const MultiPolygon& free_space, const Box& bounds,
                                    double resolution);
 

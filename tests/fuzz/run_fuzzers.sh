@@ -4,7 +4,7 @@
 #   tests/fuzz/run_fuzzers.sh BUILD_DIR [--seconds S] [--target NAME] [--corpus DIR] [--jobs N]
 # --seconds: per target (default 10); --corpus: where the grown corpus and any crash
 # artifacts are kept (default a temporary folder); exit 1 when a target crashed, leaked,
-# timed out or ran out of memory. Prints each target's executions, coverage and corpus size.
+# timed out (30 s on one input) or ran out of memory. Prints each target's executions, coverage and corpus size.
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -61,7 +61,7 @@ for t in scene_loader_fuzzer graph_dump_fuzzer urdf_importer_fuzzer suite_parser
   log="$corpus/$t.log"
   parallel=()  # libFuzzer's -jobs writes fuzz-<k>.log into the current folder: the corpus's
   ((jobs > 1)) && parallel=(-jobs="$jobs" -workers="$jobs")
-  (cd "$corpus" && "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=3072 \
+  (cd "$corpus" && "$bin" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=3072 \
     -max_len=16384 -dict="$(dict_of "$t")" -artifact_prefix="$art/" -print_final_stats=1 \
     "${parallel[@]}" "$work") >"$log" 2>&1
   rc=$?

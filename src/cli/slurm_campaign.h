@@ -1,0 +1,43 @@
+// A regression campaign on a Slurm cluster: one job array whose task i runs shard i/N of
+// the suite into DIR/shards/<i> (with --resume), and a finish job that depends on the array
+// (afterany). The finish job resubmits the shards that did not complete (a task that
+// failed, was cancelled or timed out; preempted tasks are requeued by Slurm itself), up to
+// a number of retries, and otherwise merges DIR/shards/* into DIR as a local run writes it.
+// DIR/slurm/campaign.json records the campaign and every attempt's job ids.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace snav::cli {
+
+/// What each shard runs (the regress arguments that travel to the tasks).
+struct RegressSpec {
+  std::string suite, out, baseline, render = "failures";
+  bool update_baseline = false;
+  int jobs = 0;  // per task; 0 = the CPUs Slurm gave the task
+};
+
+struct SlurmOptions {
+  int shards = 4;
+  std::string partition, time_limit;     // sbatch --partition, --time ("" = the cluster's default)
+  std::vector<std::string> sbatch_args;  // passed to every sbatch as they are
+  int retries = 2;                       // resubmissions of incomplete shards
+  void validate() const;                 // throws std::invalid_argument
+};
+
+/// Writes DIR/slurm/ (campaign.json, task.sh, finish.sh), submits the array and the finish
+/// job, prints their ids and returns 0 without waiting. The suite must already be checked.
+int submit_slurm_campaign(const RegressSpec& spec, const SlurmOptions& options);
+
+/// Run by the finish job: resubmits incomplete shards while retries last, else merges.
+/// Returns the merge's exit status (0 all passed, 1 failures or missing cases), or 0 when it
+/// resubmitted.
+int finish_slurm_campaign(const std::string& dir);
+
+/// Prints how far the campaign in DIR is: per shard its cases done, the jobs Slurm still
+/// holds and their states, and whether the merge has been written. Returns 0.
+int print_slurm_status(const std::string& dir, std::ostream& out);
+
+}  // namespace snav::cli
