@@ -47,8 +47,20 @@ int run_regress(const RegressArgs& a) {
       throw std::invalid_argument(
           "--slurm makes its own shards and resumes them: drop --shard "
           "and --resume");
-    return submit_slurm_campaign({a.suite, a.out, a.baseline, a.render, a.update_baseline, a.jobs},
-                                 a.slurm_options);
+    CampaignSpec spec;
+    spec.kind = "regress";
+    spec.name = suite.name;
+    spec.out = a.out;
+    spec.suite = std::filesystem::absolute(a.suite).lexically_normal().string();
+    spec.baseline =
+        a.baseline.empty() ? "" : std::filesystem::absolute(a.baseline).lexically_normal().string();
+    spec.update_baseline = a.update_baseline;
+    spec.jobs = a.jobs;
+    spec.task_args = {"regress", spec.suite, "--render", a.render};
+    // While the baseline is rewritten the shards do not judge by it; the merge rewrites it.
+    if (!spec.baseline.empty() && !a.update_baseline)
+      spec.task_args.insert(spec.task_args.end(), {"--baseline", spec.baseline});
+    return submit_slurm_campaign(spec, a.slurm_options);
   }
 
   const Judge judge = [&](const eval::SuiteCase& c, nlohmann::json& j) {
@@ -90,17 +102,7 @@ void add_regress_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_flag("--slurm", a->slurm,
                 "Submit the suite to Slurm as a job array of --shards tasks and a finish job "
                 "(which resubmits incomplete shards, then merges into --out); returns at once");
-  cmd->add_option("--shards", a->slurm_options.shards, "--slurm: array tasks")
-      ->capture_default_str();
-  cmd->add_option("--partition", a->slurm_options.partition, "--slurm: sbatch --partition");
-  cmd->add_option("--time-limit", a->slurm_options.time_limit,
-                  "--slurm: sbatch --time per task, e.g. 30:00");
-  cmd->add_option("--sbatch-arg", a->slurm_options.sbatch_args,
-                  "--slurm: one more sbatch argument, as it is (repeatable)")
-      ->allow_extra_args(false);
-  cmd->add_option("--retries", a->slurm_options.retries,
-                  "--slurm: resubmissions of shards that did not complete")
-      ->capture_default_str();
+  add_slurm_options(*cmd, a->slurm_options);
   cmd->add_option("--status", a->status_dir,
                   "How far the Slurm campaign in DIR is (from Slurm and the shard results)");
   cmd->add_option("--slurm-finish", a->finish_dir, "Internal: run by the campaign's finish job")

@@ -8,12 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cli/campaign_runner.h"
 #include "cli/merge_command.h"
 #include "cli/output_file.h"
 #include "cli/subprocess.h"
 #include "eval/result_store.h"
-#include "eval/suite.h"
 
 namespace snav::cli {
 
@@ -23,6 +21,16 @@ using nlohmann::json;
 void SlurmOptions::validate() const {
   if (shards < 1 || shards > 100000) throw std::invalid_argument("--shards must be in [1, 100000]");
   if (retries < 0 || retries > 100) throw std::invalid_argument("--retries must be in [0, 100]");
+}
+
+void add_slurm_options(CLI::App& cmd, SlurmOptions& o) {
+  cmd.add_option("--shards", o.shards, "--slurm: array tasks")->capture_default_str();
+  cmd.add_option("--partition", o.partition, "--slurm: sbatch --partition");
+  cmd.add_option("--time-limit", o.time_limit, "--slurm: sbatch --time per task, e.g. 30:00");
+  cmd.add_option("--sbatch-arg", o.sbatch_args,
+                 "--slurm: one more sbatch argument, as it is (repeatable; --sbatch-arg=--qos=x)");
+  cmd.add_option("--retries", o.retries, "--slurm: resubmissions of shards that did not complete")
+      ->capture_default_str();
 }
 
 namespace {
@@ -108,26 +116,24 @@ void submit_attempt(json& c, const std::vector<int>& shards) {
             << " (shards " << array_list(shards) << "), finish job " << finish_job << "\n";
 }
 
-/// Shard index -> (cases done, cases expected), from the shard folders.
-std::vector<std::pair<std::size_t, std::size_t>> shard_progress(const json& c,
-                                                                const eval::Suite& suite) {
-  const int n = c["shards"].get<int>();
-  std::vector<std::pair<std::size_t, std::size_t>> out;
-  for (int i = 0; i < n; ++i) {
-    const std::string slice = std::to_string(i) + "/" + std::to_string(n);
-    const auto mine = shard_cases(suite, slice);
-    const auto done = eval::read_results(c["out"].get<std::string>() + "/shards/" +
-                                         std::to_string(i) + "/results.jsonl");
-    std::size_t have = 0;
-    for (const eval::SuiteCase* k : mine) have += done.count(k->id);
-    out.emplace_back(have, mine.size());
+struct ShardState {
+  std::size_t results = 0;  // result lines written
+  bool complete = false;    // its task's snav ended having run every case
+};
+
+std::vector<ShardState> shard_states(const json& c) {
+  std::vector<ShardState> out;
+  for (int i = 0; i < c["shards"].get<int>(); ++i) {
+    const std::string d = c["out"].get<std::string>() + "/shards/" + std::to_string(i);
+    out.push_back(
+        {eval::read_results(d + "/results.jsonl").size(), fs::exists(d + "/complete.json")});
   }
   return out;
 }
 
 }  // namespace
 
-int submit_slurm_campaign(const RegressSpec& spec, const SlurmOptions& o) {
+int submit_slurm_campaign(const CampaignSpec& spec, const SlurmOptions& o) {
   o.validate();
   if (run_process({"sbatch", "--version"}).status != 0)
     throw std::invalid_argument(
@@ -139,19 +145,16 @@ int submit_slurm_campaign(const RegressSpec& spec, const SlurmOptions& o) {
                                 " already holds a Slurm campaign (fix: give a new "
                                 "--out, or follow it with `snav regress --status " +
                                 out.string() + "`)");
-  const eval::Suite suite = eval::load_suite(spec.suite);
   const std::string snav = snav_binary();
-  const std::string suite_path = fs::absolute(spec.suite).lexically_normal().string();
-  const std::string baseline =
-      spec.baseline.empty() ? "" : fs::absolute(spec.baseline).lexically_normal().string();
-  json c = {{"kind", "regress"},
-            {"name", suite.name},
-            {"suite", suite_path},
+  json c = {{"kind", spec.kind},
+            {"name", spec.name},
             {"out", out.string()},
             {"shards", o.shards},
-            {"baseline", baseline},
+            {"task_args", spec.task_args},
+            {"merge_args", spec.merge_args},
+            {"suite", spec.suite},
+            {"baseline", spec.baseline},
             {"update_baseline", spec.update_baseline},
-            {"render", spec.render},
             {"snav", snav},
             {"retries", o.retries},
             {"sbatch",
@@ -159,23 +162,27 @@ int submit_slurm_campaign(const RegressSpec& spec, const SlurmOptions& o) {
             {"attempts", json::array()}};
   fs::create_directories(out / "slurm");
   fs::create_directories(out / "shards");
-  // Task i runs shard i into shards/<i>, resuming whatever an earlier try of it finished.
-  // While the baseline is being rewritten the shards do not judge by it; the finish job
-  // rewrites it once, from the merge.
-  std::string task =
-      "#!/bin/bash\n# Written by snav regress --slurm: shard $SLURM_ARRAY_TASK_ID of " +
+  // Task i runs shard i into shards/<i>, resuming whatever an earlier try of it finished;
+  // complete.json says its snav ended having run every case (exit 0 or 1), so that a task
+  // killed or cancelled on the way leaves none.
+  std::string cmd = quoted(snav);
+  for (const std::string& arg : spec.task_args) cmd += " " + quoted(arg);
+  const std::string shard_dir = quoted(out.string()) + "/shards/$i";
+  cmd += " --out " + shard_dir + " --shard $i/" + std::to_string(o.shards) + " --resume --jobs " +
+         (spec.jobs > 0 ? std::to_string(spec.jobs) : "\"${SLURM_CPUS_ON_NODE:-1}\"");
+  const std::string task =
+      "#!/bin/bash\n# Written by snav --slurm: shard $SLURM_ARRAY_TASK_ID of " +
       std::to_string(o.shards) +
-      ".\nset -eu\ni=$SLURM_ARRAY_TASK_ID\n"
+      ".\nset -u\ni=$SLURM_ARRAY_TASK_ID\n"
       "echo \"snav-task-start $(date +%s.%N)\"  # scheduling latency, for bench\n"
-      "exec " +
-      quoted(snav) + " regress " + quoted(suite_path) + " --out " + quoted(out.string()) +
-      "/shards/$i --shard $i/" + std::to_string(o.shards) + " --resume --render " +
-      quoted(spec.render) + " --jobs " +
-      (spec.jobs > 0 ? std::to_string(spec.jobs) : "${SLURM_CPUS_ON_NODE:-1}");
-  if (!baseline.empty() && !spec.update_baseline) task += " --baseline " + quoted(baseline);
-  write_file_atomic((out / "slurm" / "task.sh").string(), task + "\n");
+      "rm -f " +
+      shard_dir + "/complete.json\n" + cmd +
+      "\nrc=$?\n"
+      "if [[ $rc -le 1 ]]; then echo \"{\\\"exit_status\\\": $rc}\" > " +
+      shard_dir + "/complete.json; fi\nexit $rc\n";
+  write_file_atomic((out / "slurm" / "task.sh").string(), task);
   write_file_atomic((out / "slurm" / "finish.sh").string(),
-                    "#!/bin/bash\n# Written by snav regress --slurm: resubmit or merge.\nexec " +
+                    "#!/bin/bash\n# Written by snav --slurm: resubmit or merge.\nexec " +
                         quoted(snav) + " regress --slurm-finish " + quoted(out.string()) + "\n");
   for (const char* f : {"task.sh", "finish.sh"})
     fs::permissions(out / "slurm" / f, fs::perms::owner_exec | fs::perms::group_exec,
@@ -190,31 +197,45 @@ int submit_slurm_campaign(const RegressSpec& spec, const SlurmOptions& o) {
 
 int finish_slurm_campaign(const std::string& dir) {
   json c = read_campaign(dir);
-  const eval::Suite suite = eval::load_suite(c["suite"].get<std::string>());
-  const auto progress = shard_progress(c, suite);
+  const std::vector<ShardState> states = shard_states(c);
   std::vector<int> incomplete;
-  for (std::size_t i = 0; i < progress.size(); ++i)
-    if (progress[i].first < progress[i].second) incomplete.push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < states.size(); ++i)
+    if (!states[i].complete) incomplete.push_back(static_cast<int>(i));
   const int attempts = static_cast<int>(c["attempts"].size());
   if (!incomplete.empty() && attempts <= c["retries"].get<int>()) {
     std::cout << "finish: " << incomplete.size() << " shard(s) incomplete ("
-              << array_list(incomplete) << "): resubmitting them, attempt " << attempts + 1 << "\n";
+              << array_list(incomplete) << "): resubmitting them, attempt " << attempts + 1
+              << std::endl;
     submit_attempt(c, incomplete);
     return 0;
   }
   if (!incomplete.empty())
     std::cout << "finish: shard(s) " << array_list(incomplete) << " still incomplete after "
-              << attempts << " attempt(s): merging what there is\n";
-  MergeArgs m;
-  m.suite = c["suite"].get<std::string>();
-  m.out = c["out"].get<std::string>();
-  m.baseline = c["baseline"].get<std::string>();
-  m.update_baseline = c["update_baseline"].get<bool>();
+              << attempts << " attempt(s): merging what there is" << std::endl;
+  const std::string out = c["out"].get<std::string>();
+  std::vector<std::string> shards;
   for (int i = 0; i < c["shards"].get<int>(); ++i) {
-    const std::string s = m.out + "/shards/" + std::to_string(i);
-    if (fs::exists(s + "/results.jsonl")) m.shards.push_back(s);
+    const std::string s = out + "/shards/" + std::to_string(i);
+    if (fs::exists(s + "/results.jsonl")) shards.push_back(s);
   }
-  const int rc = merge_shards(m);
+  int rc = 0;
+  if (c["kind"] == "stress") {
+    // The stress command regenerates its cases from its arguments and finishes there.
+    std::vector<std::string> argv = {c["snav"].get<std::string>()};
+    for (const json& a : c["merge_args"]) argv.push_back(a.get<std::string>());
+    argv.insert(argv.end(), {"--out", out, "--merge-shards", out + "/shards"});
+    const ProcessResult r = run_process(argv);
+    std::cout << r.output;
+    rc = r.status;
+  } else {
+    MergeArgs m;
+    m.suite = c["suite"].get<std::string>();
+    m.out = out;
+    m.baseline = c["baseline"].get<std::string>();
+    m.update_baseline = c["update_baseline"].get<bool>();
+    m.shards = shards;
+    rc = merge_shards(m);
+  }
   c["merged"] = {{"exit_status", rc}, {"attempts", attempts}};
   write_campaign(c);
   return rc;
@@ -222,16 +243,15 @@ int finish_slurm_campaign(const std::string& dir) {
 
 int print_slurm_status(const std::string& dir, std::ostream& out) {
   const json c = read_campaign(dir);
-  const eval::Suite suite = eval::load_suite(c["suite"].get<std::string>());
-  const auto progress = shard_progress(c, suite);
-  std::size_t done = 0, total = 0, complete = 0;
-  for (const auto& [have, want] : progress) {
-    done += have;
-    total += want;
-    complete += have == want;
+  const std::vector<ShardState> states = shard_states(c);
+  std::size_t results = 0, complete = 0;
+  for (const ShardState& st : states) {
+    results += st.results;
+    complete += st.complete;
   }
-  out << "campaign " << c["out"].get<std::string>() << ": suite " << c["name"].get<std::string>()
-      << ", " << progress.size() << " shards, " << c["attempts"].size() << " attempt(s)\n";
+  out << "campaign " << c["out"].get<std::string>() << ": " << c["kind"].get<std::string>() << " "
+      << c["name"].get<std::string>() << ", " << states.size() << " shards, "
+      << c["attempts"].size() << " attempt(s)\n";
   std::string ids;
   for (const json& a : c["attempts"]) {
     out << "  array job " << a["array_job"].get<std::string>() << " (shards "
@@ -248,10 +268,10 @@ int print_slurm_status(const std::string& dir, std::ostream& out) {
   } else {
     out << "  no job of it is queued or running\n";
   }
-  for (std::size_t i = 0; i < progress.size(); ++i)
-    out << "  shard " << i << ": " << progress[i].first << "/" << progress[i].second << " cases\n";
-  out << done << "/" << total << " cases done, " << complete << "/" << progress.size()
-      << " shards complete; ";
+  for (std::size_t i = 0; i < states.size(); ++i)
+    out << "  shard " << i << ": " << states[i].results << " result(s), "
+        << (states[i].complete ? "complete" : "not complete") << "\n";
+  out << results << " results, " << complete << "/" << states.size() << " shards complete; ";
   if (c.contains("merged"))
     out << "merged into " << c["out"].get<std::string>() << " (exit status "
         << c["merged"]["exit_status"].get<int>() << ")\n";

@@ -6,17 +6,24 @@
 // DIR/slurm/campaign.json records the campaign and every attempt's job ids.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace snav::cli {
 
-/// What each shard runs (the regress arguments that travel to the tasks).
-struct RegressSpec {
-  std::string suite, out, baseline, render = "failures";
+/// What each shard runs: `snav <task_args> --out DIR/shards/<i> --shard <i>/N --resume
+/// --jobs J`, and how the finish job merges the shards.
+struct CampaignSpec {
+  std::string kind;  // "regress" (merged by snav merge's logic) or "stress"
+  std::string name, out;
+  std::vector<std::string> task_args;   // e.g. {"regress", SUITE, "--render", "none"}
+  std::vector<std::string> merge_args;  // stress: the finish job runs these + --merge-shards
+  int jobs = 0;                         // per task; 0 = the CPUs Slurm gave the task
+  // regress: the suite and baseline the merge uses
+  std::string suite, baseline;
   bool update_baseline = false;
-  int jobs = 0;  // per task; 0 = the CPUs Slurm gave the task
 };
 
 struct SlurmOptions {
@@ -27,11 +34,15 @@ struct SlurmOptions {
   void validate() const;                 // throws std::invalid_argument
 };
 
+/// Adds --shards, --partition, --time-limit, --sbatch-arg and --retries to `cmd`.
+void add_slurm_options(CLI::App& cmd, SlurmOptions& options);
+
 /// Writes DIR/slurm/ (campaign.json, task.sh, finish.sh), submits the array and the finish
 /// job, prints their ids and returns 0 without waiting. The suite must already be checked.
-int submit_slurm_campaign(const RegressSpec& spec, const SlurmOptions& options);
+int submit_slurm_campaign(const CampaignSpec& spec, const SlurmOptions& options);
 
-/// Run by the finish job: resubmits incomplete shards while retries last, else merges.
+/// Run by the finish job: resubmits incomplete shards (a shard is complete when its task's
+/// snav exited 0 or 1: every case ran) while retries last, else merges.
 /// Returns the merge's exit status (0 all passed, 1 failures or missing cases), or 0 when it
 /// resubmitted.
 int finish_slurm_campaign(const std::string& dir);

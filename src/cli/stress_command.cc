@@ -6,6 +6,8 @@
 #include <iostream>
 #include <memory>
 #include <random>
+#include <set>
+#include <sstream>
 
 #include "build_info.h"
 #include "cli/campaign_report.h"
@@ -14,7 +16,9 @@
 #include "cli/exit_codes.h"
 #include "cli/output_file.h"
 #include "cli/run_report.h"
+#include "cli/slurm_campaign.h"
 #include "eval/planner_benchmark.h"
+#include "eval/result_store.h"
 #include "eval/stress_summary.h"
 #include "semantic/endpoint.h"
 #include "semantic/semantic_graph.h"
@@ -32,6 +36,9 @@ struct StressArgs {
   double near_min = 1.5, near_max = 3.0, max_time = 180;
   double rate = 0, reopen_after = 0;  // closures at random times (per simulated second)
   bool resume = false;
+  bool slurm = false;
+  SlurmOptions slurm_options;
+  std::string merge_dir;  // --merge-shards: join DIR/<i> folders instead of running
 };
 
 /// The campaign as a suite: run k is a random pair (from the seed) whose first `closures`
@@ -101,6 +108,65 @@ std::string stats_text(const nlohmann::json& s, double scale = 1, const char* un
          ")";
 }
 
+/// The results of the shard folders DIR/<i> (a Slurm stress campaign's), by case id; a case
+/// in two folders means the shards overlap, which is refused.
+std::map<std::string, nlohmann::json> read_shards(const eval::Suite& suite,
+                                                  const std::string& dir) {
+  std::set<std::string> ids;
+  for (const eval::SuiteCase& c : suite.cases) ids.insert(c.id);
+  std::map<std::string, nlohmann::json> done;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string file = entry.path().string() + "/results.jsonl";
+    for (auto& [id, j] : eval::read_results(file)) {
+      if (!ids.count(id))
+        throw std::invalid_argument(file + ": run '" + id + "' is not one of this campaign's " +
+                                    "(fix: merge the shards of one stress campaign)");
+      if (!done.emplace(id, std::move(j)).second)
+        throw std::invalid_argument(file + ": run '" + id + "' is in two shard folders");
+    }
+  }
+  return done;
+}
+
+/// `--slurm`: the same arguments travel to every shard; the merge renders the worst runs.
+int submit_stress(const StressArgs& a, const eval::Suite& suite) {
+  if (!a.shard.empty() || a.resume || !a.merge_dir.empty())
+    throw std::invalid_argument(
+        "--slurm makes its own shards and resumes them: drop --shard "
+        "and --resume");
+  auto abs = [](const std::string& p) {
+    return std::filesystem::absolute(p).lexically_normal().string();
+  };
+  auto num = [](double v) {
+    std::ostringstream o;
+    o.precision(17);
+    o << v;
+    return o.str();
+  };
+  const std::vector<std::string> common = {"stress",         abs(a.scene),
+                                           "--runs",         std::to_string(a.runs),
+                                           "--closures",     std::to_string(a.closures),
+                                           "--seed",         std::to_string(a.seed),
+                                           "--robot",        abs(a.robot),
+                                           "--mode",         a.mode,
+                                           "--iterations",   std::to_string(a.iterations),
+                                           "--near",         num(a.near_min),
+                                           "--near-max",     num(a.near_max),
+                                           "--rate",         num(a.rate),
+                                           "--reopen-after", num(a.reopen_after),
+                                           "--max-time",     num(a.max_time)};
+  CampaignSpec spec;
+  spec.kind = "stress";
+  spec.name = suite.name;
+  spec.out = a.out;
+  spec.jobs = a.jobs;
+  spec.task_args = common;
+  spec.task_args.insert(spec.task_args.end(), {"--render-worst", "0"});
+  spec.merge_args = common;
+  spec.merge_args.insert(spec.merge_args.end(), {"--render-worst", std::to_string(a.worst)});
+  return submit_slurm_campaign(spec, a.slurm_options);
+}
+
 int run_stress(const StressArgs& a) {
   if (a.runs < 1 || a.runs > 10000000) throw std::invalid_argument("--runs must be in [1, 1e7]");
   if (a.closures < 0) throw std::invalid_argument("--closures must be >= 0");
@@ -120,11 +186,14 @@ int run_stress(const StressArgs& a) {
   nav.measure_scratch = true;  // every replan is timed against a fresh plan of the same query
   CaseRunner runner(nav);
   runner.prepare(suite, mine);
+  if (a.slurm) return submit_stress(a, suite);
   const Judge judge = [](const eval::SuiteCase&, nlohmann::json& j) {
     return eval::stress_verdict(j);
   };
   std::map<std::string, nlohmann::json> done =
-      run_campaign(mine, runner, {a.out, a.jobs, a.resume, RenderPolicy::None}, judge);
+      a.merge_dir.empty()
+          ? run_campaign(mine, runner, {a.out, a.jobs, a.resume, RenderPolicy::None}, judge)
+          : read_shards(suite, a.merge_dir);
 
   // The worst runs as videos: failures first, then the longest detours.
   std::vector<const eval::SuiteCase*> ranked;
@@ -218,6 +287,13 @@ void add_stress_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--render-worst", a->worst, "Videos of the K worst runs")->capture_default_str();
   cmd->add_flag("--resume", a->resume, "Run only the runs missing from --out");
   cmd->add_option("--shard", a->shard, "Run the slice I/N");
+  cmd->add_flag("--slurm", a->slurm,
+                "Submit to Slurm as a job array of --shards tasks and a finish job (as "
+                "`snav regress --slurm`); follow it with `snav regress --status DIR`");
+  add_slurm_options(*cmd, a->slurm_options);
+  cmd->add_option("--merge-shards", a->merge_dir,
+                  "Internal: join the shard folders DIR/<i> into --out (the finish job)")
+      ->group("");
   cmd->callback([a, &run] { run = [a] { return run_stress(*a); }; });
 }
 

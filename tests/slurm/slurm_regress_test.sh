@@ -2,7 +2,7 @@
 # Issue 9 on a real one-node Slurm cluster (label slurm): the smoke suite through
 # `snav regress --slurm` as 4 shards equals a local run; then one array task is cancelled
 # mid-run (scancel of its index, after its first case) and the finish job's resubmission
-# completes the campaign with no case lost or run twice. Skips (exit 77) without root or
+# completes the campaign with no case lost or run twice; a stress campaign likewise. Skips (exit 77) without root or
 # without the Slurm and munge packages; stops every daemon it started, also on failure.
 source "$(dirname "${BASH_SOURCE[0]}")/../cli/e2e_lib.sh" "$1" "$2"
 source "$(dirname "${BASH_SOURCE[0]}")/one_node_cluster.sh"
@@ -26,7 +26,7 @@ same "$tmp/local/results.jsonl" "$tmp/slurm/results.jsonl" || fail "4 Slurm shar
 grep -q 'tests="4" failures="0" errors="0"' "$tmp/slurm/junit.xml" || fail "merged junit"
 [[ -s "$tmp/slurm/report/index.html" ]] || fail "no merged report"
 check status 0 "$snav" regress --status "$tmp/slurm"
-grep -q "4/4 cases done, 4/4 shards complete; merged" "$tmp/out" || fail "status: $(cat "$tmp/out")"
+grep -q "4 results, 4/4 shards complete; merged" "$tmp/out" || fail "status: $(cat "$tmp/out")"
 
 # Cancel one task mid-run: 2 shards of 2 cases; shard 1 (lab-to-office, then the long
 # door-closes-ahead run) is cancelled once its first case is written.
@@ -50,4 +50,12 @@ c = json.load(open('$tmp/cancel/slurm/campaign.json'))
 assert len(c['attempts']) == 2 and c['attempts'][1]['shards'] == [1], c['attempts']" \
   || fail "a case was lost or run twice, or shard 1 was not resubmitted alone"
 grep -q "resume: 1 case(s) done, 1 to run" "$tmp"/cancel/slurm/task-*_1.out || fail "the resubmitted task did not resume"
+
+# A stress campaign through Slurm: 2 shards merged equal a local run of the same arguments.
+stress=("$root/scenes/snav_paper.yaml" --runs 4 --seed 3 --iterations 800 --render-worst 0)
+check stress-local 0 "$snav" stress "${stress[@]}" --out "$tmp/stress-local" --jobs 2
+check stress-submit 0 "$snav" stress "${stress[@]}" --out "$tmp/stress-slurm" --slurm --shards 2
+cluster_wait_idle 300 || fail "the stress campaign did not end within 300 s"
+same "$tmp/stress-local/results.jsonl" "$tmp/stress-slurm/results.jsonl" || fail "stress: Slurm shards differ from the local run"
+[[ -s "$tmp/stress-slurm/summary.json" && -s "$tmp/stress-slurm/junit.xml" ]] || fail "stress merge wrote no summary or junit"
 exit $((fails > 0))
