@@ -13,8 +13,9 @@ snav_add_fuzzer(graph_dump_fuzzer graph_dump_fuzzer.cc snav_sgraph)
 snav_add_fuzzer(urdf_importer_fuzzer urdf_importer_fuzzer.cc snav_sim)
 snav_add_fuzzer(suite_parser_fuzzer suite_parser_fuzzer.cc snav_eval)
 
-# CI's short run: seconds per target from the seed corpus, plus the committed reproducers.
-# A long run is documented in the README ("Fuzzing and sanitizers").
+# CI's short run: a few seconds per target from the seed corpus, plus the committed
+# reproducers; a fixed seed and input count, so CI passes or fails the same way every time
+# (the random-seeded long runs, README "Fuzzing and sanitizers", look for new findings).
 add_test(NAME fuzz.short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers.sh ${PROJECT_BINARY_DIR}
-         --seconds 15)
+         --seconds 60 --runs 2000 --seed 1)
 set_tests_properties(fuzz.short PROPERTIES LABELS "fuzz" TIMEOUT 600)

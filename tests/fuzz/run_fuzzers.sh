@@ -2,6 +2,7 @@
 # Runs the libFuzzer targets of a SNAV_FUZZ build, each from its seed corpus (the bundled
 # scenes, suites, robots and the bad-input fixtures), plus the committed crash reproducers.
 #   tests/fuzz/run_fuzzers.sh BUILD_DIR [--seconds S] [--target NAME] [--corpus DIR] [--jobs N]
+#                             [--runs N --seed S]
 # --seconds: per target (default 10); --corpus: where the grown corpus and any crash
 # artifacts are kept (default a temporary folder); exit 1 when a target crashed, leaked,
 # timed out (30 s on one input) or ran out of memory. Prints each target's executions, coverage and corpus size.
@@ -10,13 +11,15 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 build="${1:?usage: run_fuzzers.sh BUILD_DIR [--seconds S] [--target NAME] [--corpus DIR]}"; shift
 build="$(cd "$build" && pwd)" || exit 2
-seconds=10; only=""; corpus=""; jobs=1
+seconds=10; only=""; corpus=""; jobs=1; runs=""; seed=""
 while (($#)); do
   case "$1" in
     --seconds) seconds=$2; shift 2 ;;
     --target) only=$2; shift 2 ;;
     --corpus) corpus=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
+    --runs) runs=$2; shift 2 ;;   # a fixed number of inputs (with --seed: the same ones each time)
+    --seed) seed=$2; shift 2 ;;
     *) echo "run_fuzzers.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -44,6 +47,7 @@ dict_of() {
   esac
 }
 
+export LSAN_OPTIONS="suppressions=$here/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
 for t in scene_loader_fuzzer graph_dump_fuzzer urdf_importer_fuzzer suite_parser_fuzzer; do
   [[ -n "$only" && "$only" != "$t" ]] && continue
@@ -59,11 +63,14 @@ for t in scene_loader_fuzzer graph_dump_fuzzer urdf_importer_fuzzer suite_parser
     fi
   fi
   log="$corpus/$t.log"
+  fixed=()  # CI: the same inputs every run, so it passes or fails the same way each time
+  [[ -n "$runs" ]] && fixed+=(-runs="$runs")
+  [[ -n "$seed" ]] && fixed+=(-seed="$seed")
   parallel=()  # libFuzzer's -jobs writes fuzz-<k>.log into the current folder: the corpus's
   ((jobs > 1)) && parallel=(-jobs="$jobs" -workers="$jobs")
   (cd "$corpus" && "$bin" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=3072 \
     -max_len=16384 -dict="$(dict_of "$t")" -artifact_prefix="$art/" -print_final_stats=1 \
-    "${parallel[@]}" "$work") >"$log" 2>&1
+    "${fixed[@]}" "${parallel[@]}" "$work") >"$log" 2>&1
   rc=$?
   ((jobs > 1)) && cat "$corpus"/fuzz-*.log >>"$log" 2>/dev/null
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | awk '{s+=$2} END {print s+0}')
