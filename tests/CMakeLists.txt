@@ -27,28 +27,23 @@ if(TARGET snav_render)
   snav_add_test(render_tests SOURCES render/egl_context_test.cc render/run_renderer_test.cc LIBS snav_render LABELS render)
 endif()
 
+# snav_add_script_test(NAME SCRIPT LABELS): a script run on the built snav and the source root.
+function(snav_add_script_test name script labels)
+  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:snav>
+                                ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+endfunction()
+
 # End-to-end checks of the CLI's exit codes and outputs, through the real binary.
-add_test(NAME cli.e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_e2e_test.sh $<TARGET_FILE:snav>
-         ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.e2e PROPERTIES LABELS "e2e")
-add_test(NAME cli.regress_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/regress_e2e_test.sh
-         $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.regress_e2e PROPERTIES LABELS "e2e")
-add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
-         $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.bad_input PROPERTIES LABELS "e2e")
-add_test(NAME cli.determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism_test.sh
-         $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.determinism PROPERTIES LABELS "e2e;determinism")
+snav_add_script_test(cli.e2e cli/cli_e2e_test.sh "e2e")
+snav_add_script_test(cli.regress_e2e cli/regress_e2e_test.sh "e2e")
+snav_add_script_test(cli.bad_input cli/bad_input_test.sh "e2e")
+snav_add_script_test(cli.determinism cli/determinism_test.sh "e2e;determinism")
 # A real one-node Slurm cluster (munged, slurmctld, slurmd on loopback): skipped (77)
 # without root or the packages. RUN_SERIAL: it owns ports 6817/6818 and /run/munge.
-add_test(NAME slurm.regress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_regress_test.sh
-         $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm.regress PROPERTIES LABELS "slurm" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
-                                              TIMEOUT 900)
-add_test(NAME cli.stress_e2e COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/stress_e2e_test.sh
-         $<TARGET_FILE:snav> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.stress_e2e PROPERTIES LABELS "e2e")
+snav_add_script_test(slurm.regress slurm/slurm_regress_test.sh "slurm")
+set_tests_properties(slurm.regress PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900)
+snav_add_script_test(cli.stress_e2e cli/stress_e2e_test.sh "e2e")
 
 snav_add_test(geometric_tests
   SOURCES geometric/planning_region_test.cc geometric/geometric_planner_test.cc geometric/visibility_graph_test.cc

@@ -213,11 +213,6 @@ int finish_slurm_campaign(const std::string& dir) {
     std::cout << "finish: shard(s) " << array_list(incomplete) << " still incomplete after "
               << attempts << " attempt(s): merging what there is" << std::endl;
   const std::string out = c["out"].get<std::string>();
-  std::vector<std::string> shards;
-  for (int i = 0; i < c["shards"].get<int>(); ++i) {
-    const std::string s = out + "/shards/" + std::to_string(i);
-    if (fs::exists(s + "/results.jsonl")) shards.push_back(s);
-  }
   int rc = 0;
   if (c["kind"] == "stress") {
     // The stress command regenerates its cases from its arguments and finishes there.
@@ -233,7 +228,10 @@ int finish_slurm_campaign(const std::string& dir) {
     m.out = out;
     m.baseline = c["baseline"].get<std::string>();
     m.update_baseline = c["update_baseline"].get<bool>();
-    m.shards = shards;
+    for (int i = 0; i < c["shards"].get<int>(); ++i) {
+      const std::string s = out + "/shards/" + std::to_string(i);
+      if (fs::exists(s + "/results.jsonl")) m.shards.push_back(s);
+    }
     rc = merge_shards(m);
   }
   c["merged"] = {{"exit_status", rc}, {"attempts", attempts}};

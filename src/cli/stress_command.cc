@@ -137,7 +137,7 @@ int submit_stress(const StressArgs& a, const eval::Suite& suite) {
   auto abs = [](const std::string& p) {
     return std::filesystem::absolute(p).lexically_normal().string();
   };
-  auto num = [](double v) {
+  auto exact = [](double v) {  // every digit, so each task draws the same runs
     std::ostringstream o;
     o.precision(17);
     o << v;
@@ -150,11 +150,11 @@ int submit_stress(const StressArgs& a, const eval::Suite& suite) {
                                            "--robot",        abs(a.robot),
                                            "--mode",         a.mode,
                                            "--iterations",   std::to_string(a.iterations),
-                                           "--near",         num(a.near_min),
-                                           "--near-max",     num(a.near_max),
-                                           "--rate",         num(a.rate),
-                                           "--reopen-after", num(a.reopen_after),
-                                           "--max-time",     num(a.max_time)};
+                                           "--near",         exact(a.near_min),
+                                           "--near-max",     exact(a.near_max),
+                                           "--rate",         exact(a.rate),
+                                           "--reopen-after", exact(a.reopen_after),
+                                           "--max-time",     exact(a.max_time)};
   CampaignSpec spec;
   spec.kind = "stress";
   spec.name = suite.name;
