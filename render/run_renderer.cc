@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "sim/rollout.h"
+#include "snav_render/overlay_raster.h"
 #include "snav_render/video_writer.h"
 
 namespace snav::render {
@@ -37,7 +38,6 @@ struct RunRenderer::Gl {
   mjrContext con;
   mjvOption opt;
   mjvCamera top, follow;
-  std::optional<VideoWriter> video;
   int robot_body = -1;
 
   explicit Gl(const EglOptions& o) : egl(o) {
@@ -103,47 +103,55 @@ void RunRenderer::ensure_gl(const mjModel* m) {
   gl_->follow.trackbodyid = gl_->robot_body;
   gl_->follow.distance = 3.0;
   gl_->follow.elevation = -35;
-  if (!s_.video.empty()) gl_->video.emplace(s_.video, frame_width(), s_.height, s_.fps);
 }
 
-namespace {
-
-mjvGeom* next_geom(mjvScene& scn) {
-  if (scn.ngeom >= scn.maxgeom) return nullptr;
-  return &scn.geoms[scn.ngeom++];
+void RunRenderer::draw_overlays(const mjvGLCamera& camera, int v, const sim::RunFrame& f) {
+  const int W = s_.width, H = s_.height;
+  ImageView img{frame_.data() + static_cast<std::size_t>(v) * W * 3, W, H, frame_width() * 3};
+  const Projector project(camera, W, H);
+  static const Rgba path_rgba{0.10f, 0.40f, 1.00f, 0.9f}, trail_rgba{1.00f, 0.55f, 0.05f, 0.9f},
+      goal_rgba{1.00f, 0.50f, 0.00f, 1.0f}, room_rgba{0.20f, 0.80f, 0.30f, 0.30f},
+      contact_rgba{1.00f, 0.05f, 0.05f, 1.0f}, mended_rgba{0.85f, 0.10f, 0.85f, 0.9f};
+  auto polyline = [&](const std::vector<map::Point>& p, double z, double width, const Rgba& c) {
+    for (std::size_t k = 1; k < p.size(); ++k) {
+      const auto a = project(p[k - 1].x(), p[k - 1].y(), z), b = project(p[k].x(), p[k].y(), z);
+      if (a && b) draw_line(img, *a, *b, width, c);
+    }
+  };
+  // A radius in pixels: the projected distance of a point `r` metres to its side.
+  auto disc = [&](double x, double y, double z, double r, const Rgba& c) {
+    const auto p = project(x, y, z), q = project(x + r, y, z);
+    if (p && q) draw_disc(img, *p, std::max(1.5, std::hypot(q->x - p->x, q->y - p->y)), c);
+  };
+  // The rooms' tint only from above: drawn over the scene, it would cover the walls of a
+  // view from the side.
+  const bool above = camera.forward[2] < -0.99f;
+  for (sgraph::Id id : overlays_.route_rooms)
+    if (const map::RoomContour* r = above ? map_.room(id) : nullptr) {
+      std::vector<Pixel> quad;
+      for (const map::Point& c : r->polygon.outer())
+        if (const auto px = project(c.x(), c.y(), 0.006)) quad.push_back(*px);
+      fill_convex(img, quad, room_rgba);
+    }
+  polyline(overlays_.path, 0.03, 4, path_rgba);
+  // A replan's path, once it differs from the first plan's, in magenta.
+  if (f.path && f.path->size() >= 2 &&
+      (overlays_.path.empty() || f.path->size() != overlays_.path.size() ||
+       boost::geometry::distance(f.path->back(), overlays_.path.back()) > 1e-9 ||
+       boost::geometry::distance(f.path->front(), overlays_.path.front()) > 1e-9))
+    polyline(*f.path, 0.03, 5, mended_rgba);
+  for (const map::Point& g : overlays_.subgoals) disc(g.x(), g.y(), 0.08, 0.08, goal_rgba);
+  if (f.trajectory) {
+    const auto& t = *f.trajectory;
+    const std::size_t step = std::max<std::size_t>(1, t.size() / 500);
+    for (std::size_t k = step; k < t.size(); k += step) {
+      const auto a = project(t[k - step].x, t[k - step].y, 0.05), b = project(t[k].x, t[k].y, 0.05);
+      if (a && b) draw_line(img, *a, *b, 3, trail_rgba);
+    }
+  }
+  if (f.contacts)
+    for (const sim::ContactEvent& c : *f.contacts) disc(c.x, c.y, 0.2, 0.07, contact_rgba);
 }
-
-// A line segment: far cheaper than a capsule for a software rasteriser. `width` is in pixels.
-void add_connector(mjvScene& scn, double x0, double y0, double x1, double y1, double z,
-                   double width, const float rgba[4]) {
-  mjvGeom* g = next_geom(scn);
-  if (!g) return;
-  const mjtNum size[3] = {width, width, width};
-  mjv_initGeom(g, mjGEOM_LINE, size, nullptr, nullptr, rgba);
-  mjv_makeConnector(g, mjGEOM_LINE, width, x0, y0, z, x1, y1, z);
-  g->category = mjCAT_DECOR;
-}
-
-void add_sphere(mjvScene& scn, double x, double y, double z, double r, const float rgba[4]) {
-  mjvGeom* g = next_geom(scn);
-  if (!g) return;
-  const mjtNum size[3] = {r, r, r};
-  const mjtNum pos[3] = {x, y, z};
-  mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, rgba);
-  g->category = mjCAT_DECOR;
-}
-
-void add_box(mjvScene& scn, double x, double y, double z, double hx, double hy, double hz,
-             const float rgba[4]) {
-  mjvGeom* g = next_geom(scn);
-  if (!g) return;
-  const mjtNum size[3] = {hx, hy, hz};
-  const mjtNum pos[3] = {x, y, z};
-  mjv_initGeom(g, mjGEOM_BOX, size, pos, nullptr, rgba);
-  g->category = mjCAT_DECOR;
-}
-
-}  // namespace
 
 void RunRenderer::render(const mjModel* m, mjData* d, const sim::RunFrame& f) {
   ensure_gl(m);
@@ -151,57 +159,24 @@ void RunRenderer::render(const mjModel* m, mjData* d, const sim::RunFrame& f) {
   std::vector<CameraMode> views;
   if (s_.camera != CameraMode::Follow) views.push_back(CameraMode::Top);
   if (s_.camera != CameraMode::Top) views.push_back(CameraMode::Follow);
-  frame_.assign(static_cast<std::size_t>(frame_width()) * H * 3, 0);
-  std::vector<unsigned char> view(static_cast<std::size_t>(W) * H * 3);
-  static const float path_rgba[4] = {0.10f, 0.40f, 1.00f, 0.9f},
-                     trail_rgba[4] = {1.00f, 0.55f, 0.05f, 0.9f},
-                     goal_rgba[4] = {1.00f, 0.50f, 0.00f, 1.0f},
-                     room_rgba[4] = {0.20f, 0.80f, 0.30f, 0.30f},
-                     contact_rgba[4] = {1.00f, 0.05f, 0.05f, 1.0f},
-                     mended_rgba[4] = {0.85f, 0.10f, 0.85f, 0.9f};
+  frame_.resize(static_cast<std::size_t>(frame_width()) * H * 3);
+  view_.resize(static_cast<std::size_t>(W) * H * 3);
   for (std::size_t v = 0; v < views.size(); ++v) {
     mjvCamera& cam = views[v] == CameraMode::Top ? gl_->top : gl_->follow;
     if (views[v] == CameraMode::Follow) cam.azimuth = f.pose.yaw * 180.0 / M_PI;
     mjv_updateScene(m, d, &gl_->opt, nullptr, &cam, mjCAT_ALL, &gl_->scn);
-    mjvScene& scn = gl_->scn;
-    for (sgraph::Id id : overlays_.route_rooms)
-      if (const map::RoomContour* r = map_.room(id))
-        add_box(scn, r->center.x(), r->center.y(), 0.006,
-                0.5 * (r->box.max_corner().x() - r->box.min_corner().x()),
-                0.5 * (r->box.max_corner().y() - r->box.min_corner().y()), 0.002, room_rgba);
-    for (std::size_t k = 1; k < overlays_.path.size(); ++k)
-      add_connector(scn, overlays_.path[k - 1].x(), overlays_.path[k - 1].y(),
-                    overlays_.path[k].x(), overlays_.path[k].y(), 0.03, 4, path_rgba);
-    // A replan's path, once it differs from the first plan's, in magenta.
-    if (f.path && f.path->size() >= 2 &&
-        (overlays_.path.empty() || f.path->size() != overlays_.path.size() ||
-         boost::geometry::distance(f.path->back(), overlays_.path.back()) > 1e-9 ||
-         boost::geometry::distance(f.path->front(), overlays_.path.front()) > 1e-9))
-      for (std::size_t k = 1; k < f.path->size(); ++k)
-        add_connector(scn, (*f.path)[k - 1].x(), (*f.path)[k - 1].y(), (*f.path)[k].x(),
-                      (*f.path)[k].y(), 0.03, 5, mended_rgba);
-    for (const map::Point& g : overlays_.subgoals)
-      add_sphere(scn, g.x(), g.y(), 0.08, 0.08, goal_rgba);
-    if (f.trajectory) {
-      const auto& t = *f.trajectory;
-      const std::size_t step = std::max<std::size_t>(1, t.size() / 500);
-      for (std::size_t k = step; k < t.size(); k += step)
-        add_connector(scn, t[k - step].x, t[k - step].y, t[k].x, t[k].y, 0.05, 3, trail_rgba);
-    }
-    if (f.contacts)
-      for (const sim::ContactEvent& c : *f.contacts)
-        add_sphere(scn, c.x, c.y, 0.2, 0.07, contact_rgba);
     const mjrRect vp = {0, 0, W, H};
-    mjr_render(vp, &scn, &gl_->con);
+    mjr_render(vp, &gl_->scn, &gl_->con);
     char text[160];
     std::snprintf(text, sizeof text, "t %.1f s   %s   v %.2f m/s", f.time, f.status, f.speed);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, vp, text, nullptr, &gl_->con);
-    mjr_readPixels(view.data(), nullptr, vp, &gl_->con);
+    mjr_readPixels(view_.data(), nullptr, vp, &gl_->con);
     // OpenGL rows run bottom-up; images top-down. Views sit side by side.
     for (int y = 0; y < H; ++y)
       std::memcpy(&frame_[(static_cast<std::size_t>(y) * frame_width() + v * W) * 3],
-                  &view[static_cast<std::size_t>(H - 1 - y) * W * 3],
+                  &view_[static_cast<std::size_t>(H - 1 - y) * W * 3],
                   static_cast<std::size_t>(W) * 3);
+    draw_overlays(mjv_averageCamera(gl_->scn.camera, gl_->scn.camera + 1), static_cast<int>(v), f);
   }
 }
 
@@ -209,11 +184,16 @@ void RunRenderer::on_step(const mjModel* m, mjData* d, const sim::RunFrame& f) {
   if (f.time + 1e-9 < next_time_) return;
   next_time_ += 1.0 / s_.fps;
   render(m, d, f);
-  if (gl_->video) gl_->video->add_frame(frame_);
+  std::string png;
   if (!s_.frames_dir.empty() && frames_ % s_.png_every == 0) {
     char name[64];
     std::snprintf(name, sizeof name, "/frame_%06d.png", frames_);
-    write_png(s_.frames_dir + name, frame_, frame_width(), s_.height);
+    png = s_.frames_dir + name;
+  }
+  if (!s_.video.empty() || !png.empty()) {
+    if (!encoder_)
+      encoder_ = std::make_unique<FrameEncoder>(s_.video, frame_width(), s_.height, s_.fps);
+    encoder_->submit(frame_, std::move(png));  // a copy: the next frame reuses frame_
   }
   ++frames_;
 }
@@ -226,7 +206,7 @@ void RunRenderer::on_end(const mjModel* m, mjData* d, const sim::RunFrame& f) {
     write_png(s_.summary, frame_, frame_width(), s_.height);
     s_.camera = mode;
   }
-  if (gl_ && gl_->video) gl_->video->close();
+  if (encoder_) encoder_->finish();
 }
 
 }  // namespace snav::render

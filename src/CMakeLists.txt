@@ -45,6 +45,8 @@ add_library(snav_geometric
   geometric/space_setup.cc
   geometric/geometric_planner.cc
   geometric/path_shortener.cc
+  geometric/path_tightening.cc
+  geometric/opening_goal.cc
   geometric/visibility_graph.cc
 )
 target_include_directories(snav_geometric SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})

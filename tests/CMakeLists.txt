@@ -24,7 +24,9 @@ snav_add_test(map_tests
   LIBS snav_map LABELS unit)
 snav_add_test(scenes_tests SOURCES scenes/bundled_scenes_test.cc LIBS snav_map LABELS unit)
 if(TARGET snav_render)
-  snav_add_test(render_tests SOURCES render/egl_context_test.cc render/run_renderer_test.cc LIBS snav_render LABELS render)
+  snav_add_test(render_tests
+    SOURCES render/egl_context_test.cc render/run_renderer_test.cc render/overlay_raster_test.cc
+    LIBS snav_render LABELS render)
 endif()
 
 # snav_add_script_test(NAME SCRIPT LABELS): a script run on the built snav and the source root.
@@ -47,7 +49,7 @@ snav_add_script_test(cli.stress_e2e cli/stress_e2e_test.sh "e2e")
 
 snav_add_test(geometric_tests
   SOURCES geometric/planning_region_test.cc geometric/geometric_planner_test.cc geometric/visibility_graph_test.cc
-          geometric/region_samplers_test.cc
+          geometric/region_samplers_test.cc geometric/path_tightening_test.cc
   LIBS snav_geometric LABELS unit)
 snav_add_test(semantic_tests SOURCES semantic/semantic_graph_test.cc LIBS snav_semantic LABELS unit)
 snav_add_test(snav_tests SOURCES snav/snav_planner_test.cc LIBS snav_planner LABELS unit)

@@ -1,8 +1,10 @@
 // Renders a run off-screen with MuJoCo's renderer on a headless EGL context: a top-down view
 // of the whole building and/or a camera that follows the robot, with overlays (planned path,
 // the route's rooms F_R tinted, subproblem goals, the driven trail, contact points; closed
-// doors are red in the scene) and a text line with time, status and speed. Frames go to PNG
-// files and an MP4; a summary image of the whole run is written at the end.
+// doors are red in the scene) and a text line with time, status and speed. The overlays are
+// drawn on the CPU over the read-back frame (overlay_raster.h), on top of the scene; frames
+// go to PNG files and an MP4 from an encoder thread; a summary image of the whole run is
+// written at the end.
 #pragma once
 
 #include <memory>
@@ -12,6 +14,7 @@
 #include "map/global_map.h"
 #include "sim/run_observer.h"
 #include "snav_render/egl_context.h"
+#include "snav_render/frame_encoder.h"
 
 namespace snav::render {
 
@@ -57,12 +60,14 @@ class RunRenderer : public sim::RunObserver {
   struct Gl;
   void ensure_gl(const mjModel* model);
   void render(const mjModel* model, mjData* data, const sim::RunFrame& frame);
+  void draw_overlays(const mjvGLCamera& camera, int view, const sim::RunFrame& frame);
 
   const map::GlobalMap& map_;
   RenderOverlays overlays_;
   RenderSettings s_;
   std::unique_ptr<Gl> gl_;
-  std::vector<unsigned char> frame_;
+  std::unique_ptr<FrameEncoder> encoder_;  // video and PNG frames, on its own thread
+  std::vector<unsigned char> frame_, view_;
   double next_time_ = 0;
   int frames_ = 0;
 };

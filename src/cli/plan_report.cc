@@ -32,6 +32,9 @@ nlohmann::json settings_json(const snav::PlannerSettings& s) {
           {"threads", s.threads},
           {"shorten", s.shorten},
           {"shorten_rounds", s.shorten_rounds},
+          {"tighten", s.tighten},
+          {"doorway_goals", s.doorway_goals},
+          {"irrt_validity", snav::irrt_validity_name(s.irrt_validity)},
           {"motion_resolution_m", s.motion_resolution},
           {"edge_cost", semantic::to_string(s.semantic.edge_cost)},
           {"doorway_penalty", s.semantic.doorway_penalty}};

@@ -8,6 +8,7 @@ snav::PlannerSettings PlannerOptions::resolve() const {
   snav::PlannerSettings s = settings;
   s.mode = snav::parse_mode(mode);
   s.schedule = snav::parse_schedule(schedule);
+  s.irrt_validity = snav::parse_irrt_validity(irrt_validity);
   if (edge_cost == "euclidean") {
     s.semantic.edge_cost = semantic::EdgeCost::Euclidean;
   } else if (edge_cost == "squared") {
@@ -37,6 +38,10 @@ void add_planner_options(CLI::App& cmd, PlannerOptions& o, bool with_mode) {
       ->capture_default_str();
   cmd.add_option("--schedule", o.schedule, "Subproblems: sequential or parallel")
       ->capture_default_str();
+  cmd.add_option("--irrt-validity", o.irrt_validity,
+                 "irrt's validity test: contours (exact, every room and doorway) or sdf (the "
+                 "SDF, motions checked every 2 cm)")
+      ->capture_default_str();
   cmd.add_option("--threads", o.settings.threads, "Parallel schedule's threads (0 = all cores)")
       ->capture_default_str();
   cmd.add_option("--edge-cost", o.edge_cost,
@@ -47,6 +52,12 @@ void add_planner_options(CLI::App& cmd, PlannerOptions& o, bool with_mode) {
       ->capture_default_str();
   cmd.add_flag("!--no-shorten", o.settings.shorten,
                "Keep the joined path as the subproblems gave it");
+  cmd.add_flag("!--centre-goals", o.settings.doorway_goals,
+               "sps: end every subproblem at its doorway's centre (the paper's version) instead "
+               "of anywhere on the doorway's opening");
+  cmd.add_flag("!--no-tighten", o.settings.tighten,
+               "Shortcutting only: skip the final optimisation that pulls the path taut around "
+               "the corners it turns at");
   cmd.add_flag("!--full-budget", o.settings.stop_when_straight,
                "Spend every budget to the end, even once a path is the straight line (the paper's "
                "protocol)");

@@ -9,7 +9,8 @@
 namespace snav::cli {
 
 struct PlannerOptions {
-  std::string mode = "sps", schedule = "sequential", edge_cost = "transit";
+  std::string mode = "sps", schedule = "sequential", edge_cost = "transit",
+              irrt_validity = "contours";
   snav::PlannerSettings settings;
 
   /// The settings with the textual options parsed; throws std::invalid_argument.

@@ -95,6 +95,8 @@ void add_perception_json(nlohmann::json& j, const map::GlobalMap& m, const seman
                     {"reused", r.reused},
                     {"status", snav::to_string(r.status)},
                     {"length_m", r.length}});
+    // A from-scratch plan's length, where one was made for comparison (stress runs).
+    if (r.scratch_length) reps.back()["scratch_length_m"] = *r.scratch_length;
     replan_s.push_back(r.wall_seconds);
     if (r.scratch_seconds) scratch_s.push_back(*r.scratch_seconds);
   }

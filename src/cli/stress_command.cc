@@ -35,6 +35,7 @@ struct StressArgs {
   std::uint32_t seed = 1;
   double near_min = 1.5, near_max = 3.0, max_time = 180;
   double rate = 0, reopen_after = 0;  // closures at random times (per simulated second)
+  double replan_effort = nav::NavigatorSettings{}.replan_effort;
   bool resume = false;
   bool slurm = false;
   SlurmOptions slurm_options;
@@ -143,18 +144,19 @@ int submit_stress(const StressArgs& a, const eval::Suite& suite) {
     o << v;
     return o.str();
   };
-  const std::vector<std::string> common = {"stress",         abs(a.scene),
-                                           "--runs",         std::to_string(a.runs),
-                                           "--closures",     std::to_string(a.closures),
-                                           "--seed",         std::to_string(a.seed),
-                                           "--robot",        abs(a.robot),
-                                           "--mode",         a.mode,
-                                           "--iterations",   std::to_string(a.iterations),
-                                           "--near",         exact(a.near_min),
-                                           "--near-max",     exact(a.near_max),
-                                           "--rate",         exact(a.rate),
-                                           "--reopen-after", exact(a.reopen_after),
-                                           "--max-time",     exact(a.max_time)};
+  const std::vector<std::string> common = {"stress",          abs(a.scene),
+                                           "--runs",          std::to_string(a.runs),
+                                           "--closures",      std::to_string(a.closures),
+                                           "--seed",          std::to_string(a.seed),
+                                           "--robot",         abs(a.robot),
+                                           "--mode",          a.mode,
+                                           "--iterations",    std::to_string(a.iterations),
+                                           "--near",          exact(a.near_min),
+                                           "--near-max",      exact(a.near_max),
+                                           "--rate",          exact(a.rate),
+                                           "--reopen-after",  exact(a.reopen_after),
+                                           "--max-time",      exact(a.max_time),
+                                           "--replan-effort", exact(a.replan_effort)};
   CampaignSpec spec;
   spec.kind = "stress";
   spec.name = suite.name;
@@ -184,6 +186,8 @@ int run_stress(const StressArgs& a) {
   const std::vector<const eval::SuiteCase*> mine = shard_cases(suite, a.shard);
   nav::NavigatorSettings nav;
   nav.measure_scratch = true;  // every replan is timed against a fresh plan of the same query
+  nav.replan_effort = a.replan_effort;
+  nav.validate();
   CaseRunner runner(nav);
   runner.prepare(suite, mine);
   if (a.slurm) return submit_stress(a, suite);
@@ -245,6 +249,7 @@ int run_stress(const StressArgs& a) {
       {"replan time", stats_text(s["replan_s"], 1000, " ms")},
       {"from-scratch plan time", stats_text(s["replan_from_scratch_s"], 1000, " ms")},
       {"replan / from scratch", stats_text(s["replan_over_scratch"])},
+      {"replan length / from-scratch length", stats_text(s["replan_length_over_scratch"])},
       {"subproblems solved / reused", std::to_string(s["subproblems_solved"].get<int>()) + " / " +
                                           std::to_string(s["subproblems_reused"].get<int>())},
       {"detour ratio", stats_text(s["detour_ratio"])},
@@ -284,6 +289,9 @@ void add_stress_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--reopen-after", a->reopen_after, "With --rate: each door reopens S s later")
       ->capture_default_str();
   cmd->add_option("--max-time", a->max_time, "Simulated seconds per run")->capture_default_str();
+  cmd->add_option("--replan-effort", a->replan_effort,
+                  "A replan's share of the planner's iterations, in (0, 1]")
+      ->capture_default_str();
   cmd->add_option("--render-worst", a->worst, "Videos of the K worst runs")->capture_default_str();
   cmd->add_flag("--resume", a->resume, "Run only the runs missing from --out");
   cmd->add_option("--shard", a->shard, "Run the slice I/N");

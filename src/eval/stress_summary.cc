@@ -42,7 +42,7 @@ nlohmann::json stress_summary(const std::vector<nlohmann::json>& results) {
   std::size_t with_route = 0, reached = 0, without = 0, declared = 0, wrongly = 0, crashes = 0,
               contacts = 0, contact_runs = 0, false_det = 0, replans = 0, solved = 0, reused = 0,
               passed = 0;
-  std::vector<double> latency, replan_s, scratch_s, ratio_to_scratch, detour;
+  std::vector<double> latency, replan_s, scratch_s, ratio_to_scratch, length_ratio, detour;
   for (const nlohmann::json& r : results) {
     const std::string status = r.value("status", "");
     passed += r.value("pass", false);
@@ -67,6 +67,10 @@ nlohmann::json stress_summary(const std::vector<nlohmann::json>& results) {
         ++replans;
         solved += rp.value("solved", 0);
         reused += rp.value("reused", 0);
+        // Quality at the replan's effort against a from-scratch plan's, path for path.
+        if (rp.value("status", "") == "Success" && rp.contains("scratch_length_m") &&
+            rp["scratch_length_m"].get<double>() > 0)
+          length_ratio.push_back(rp.value("length_m", 0.0) / rp["scratch_length_m"].get<double>());
       }
     }
     const nlohmann::json* w = metric_at(r, "wall.replan_s");
@@ -105,6 +109,7 @@ nlohmann::json stress_summary(const std::vector<nlohmann::json>& results) {
           {"replan_s", stats(replan_s)},
           {"replan_from_scratch_s", stats(scratch_s)},
           {"replan_over_scratch", stats(ratio_to_scratch)},
+          {"replan_length_over_scratch", stats(length_ratio)},
           {"detour_ratio", stats(detour)}};
 }
 

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometric/opening_goal.h"
 #include "geometric/planner_registry.h"
 #include "geometric/region_samplers.h"
 #include "geometric/space_setup.h"
@@ -38,17 +39,27 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
   if (!(pb.wall_limit > 0)) throw std::invalid_argument("wall_limit must be > 0 s");
   init_ompl();
   GeometricResult out;
-  SpaceSetup setup =
-      make_space(map, *pb.region, pb.validity, pb.radius, pb.motion_resolution, pb.seed);
+  SpaceSetup setup = make_space(map, *pb.region, pb.validity, pb.radius, pb.motion_resolution,
+                                pb.seed, pb.validity_region);
   const ob::SpaceInformationPtr& si = setup.si;
   const ob::StateSpacePtr& space = si->getStateSpace();
   ob::ScopedState<> start(space), goal(space);
   start[0] = pb.start.x();
   start[1] = pb.start.y();
-  goal[0] = pb.goal.x();
-  goal[1] = pb.goal.y();
+  // The goal's point nearest the start: the end of the straight line, the optimum's bound.
+  const map::Point nearest =
+      pb.goal_opening ? closest_on_segment(pb.start, pb.goal_opening->a, pb.goal_opening->b)
+                      : pb.goal;
+  goal[0] = nearest.x();
+  goal[1] = nearest.y();
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(start, goal);
+  pdef->addStartState(start);
+  if (pb.goal_opening) {
+    pdef->setGoal(std::make_shared<OpeningGoal>(si, pb.goal_opening->a, pb.goal_opening->b,
+                                                pb.seed + 104729u));
+  } else {
+    pdef->setGoalState(goal);
+  }
   pdef->setOptimizationObjective(
       std::make_shared<RegionPathLengthObjective>(si, *pb.region, setup.counter, pb.seed));
 
@@ -60,15 +71,26 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
     collect_checks();
     return out;  // an endpoint without clearance: unsolvable, not a set-up error
   }
+  const auto t0 = std::chrono::steady_clock::now();
+  // The cheapest exact test first: a valid straight line to the goal's nearest point is the
+  // optimum, found without sampling (and out of reach of RRT*'s goal bias when the tree's
+  // nearest vertex to a doorway cannot see it).
+  if (pb.stop_when_straight && si->checkMotion(start.get(), goal.get())) {
+    out.path = {pb.start, nearest};
+    out.length = path_length(out.path);
+    out.solved = out.straight = true;
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    collect_checks();
+    return out;
+  }
 
   ob::PlannerPtr planner = make_planner(pb.planner, si, pb.seed);
   planner->setProblemDefinition(pdef);
   planner->setup();
 
-  const auto t0 = std::chrono::steady_clock::now();
   // Stop early once the solution is the straight line: nothing is left to improve, and
   // the rest of the budget is better spent elsewhere (the next subproblem).
-  const double lower_bound = std::hypot(pb.goal.x() - pb.start.x(), pb.goal.y() - pb.start.y());
+  const double lower_bound = std::hypot(nearest.x() - pb.start.x(), nearest.y() - pb.start.y());
   // RRT* and BIT* hand their solution to the problem definition only when solve() returns,
   // so their best cost is read from the planner itself.
   const auto* rrt = dynamic_cast<const ompl::geometric::RRTstar*>(planner.get());
@@ -100,8 +122,14 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
   } else {
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(pb.time_budget);
-    status = planner->solve(ob::PlannerTerminationCondition(
-        [&] { return std::chrono::steady_clock::now() >= deadline || converged(); }));
+    // OMPL evaluates the condition several times per iteration: the clock is read on every
+    // fourth evaluation (a few microseconds apart), which was a tenth of the planning time.
+    unsigned calls = 0;
+    bool over = false;
+    status = planner->solve(ob::PlannerTerminationCondition([&] {
+      if (!over && (calls++ & 3u) == 0) over = std::chrono::steady_clock::now() >= deadline;
+      return over || converged();
+    }));
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   collect_checks();

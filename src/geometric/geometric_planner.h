@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,14 +13,25 @@ namespace snav::geometric {
 
 enum class Validity {
   Sdf,    // the map's signed distance field (clearance >= radius + one cell)
-  Region  // inside the planning region with exact clearance (room contours)
+  Region  // inside a planning region with exact clearance (room contours)
+};
+
+/// A segment the robot's centre may end on: a doorway's opening.
+struct GoalOpening {
+  map::Point a, b;
 };
 
 struct GeometricProblem {
   map::Point start, goal;
+  /// When set, the goal is this segment instead of the point `goal` (which then names it in
+  /// reports: the doorway's centre). It must be valid all along.
+  std::optional<GoalOpening> goal_opening;
   const PlanningRegion* region =
       nullptr;  // where samples are drawn (and, for Region, what is valid)
   Validity validity = Validity::Region;
+  /// Region validity: the contours tested against (null: `region`'s). Plain IRRT* samples
+  /// the map's box but tests against the whole free space's contours.
+  const PlanningRegion* validity_region = nullptr;
   double radius = 0.2;
   std::string planner = "informedrrtstar";
   double time_budget = 0.1;  // seconds of wall time
@@ -39,6 +51,7 @@ struct GeometricResult {
   long samples = 0;  // states created by the samplers
   long validity_checks = 0;
   double seconds = 0;         // wall time of the solve call
+  bool straight = false;      // the straight line was valid: solved without sampling
   bool wall_limited = false;  // an iteration-bounded solve stopped at wall_limit instead
 };
 

@@ -23,9 +23,12 @@ class SeededSimplifier : public ompl::geometric::PathSimplifier {
 
 std::vector<map::Point> shorten_path(const map::GlobalMap& map, const std::vector<map::Point>& path,
                                      const PlanningRegion& region, Validity validity, double radius,
-                                     double motion_resolution, int rounds, std::uint32_t seed) {
-  if (path.size() < 3 || rounds <= 0) return path;
-  SpaceSetup setup = make_space(map, region, validity, radius, motion_resolution, seed);
+                                     double motion_resolution, int rounds, std::uint32_t seed,
+                                     const TightenSettings* tighten, const Deadline& deadline,
+                                     const PlanningRegion* valid_region) {
+  if (path.size() < 3 || (rounds <= 0 && !tighten)) return path;
+  SpaceSetup setup =
+      make_space(map, region, validity, radius, motion_resolution, seed, valid_region);
   ompl::geometric::PathGeometric p(setup.si);
   ompl::base::ScopedState<> s(setup.si->getStateSpace());
   for (const map::Point& q : path) {
@@ -41,6 +44,18 @@ std::vector<map::Point> shorten_path(const map::GlobalMap& map, const std::vecto
   }
   std::vector<map::Point> out;
   for (std::size_t k = 0; k < p.getStateCount(); ++k) out.push_back(to_point(p.getState(k)));
+  if (tighten) {
+    // The planner's own motion test, on two states allocated once.
+    ompl::base::ScopedState<> a(setup.si->getStateSpace()), b(setup.si->getStateSpace());
+    const SegmentTest clear = [&](const map::Point& u, const map::Point& w) {
+      a[0] = u.x();
+      a[1] = u.y();
+      b[0] = w.x();
+      b[1] = w.y();
+      return setup.si->checkMotion(a.get(), b.get());
+    };
+    out = tighten_path(out, clear, *tighten, deadline);
+  }
   return path_length(out) <= path_length(path) ? out : path;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geometric/opening_goal.h"
 #include "geometric/validity_checkers.h"
 
 namespace snav::geometric {
@@ -71,36 +72,57 @@ RegionInformedSampler::RegionInformedSampler(const ompl::base::ProblemDefinition
                                              std::uint32_t seed)
     : ompl::base::InformedSampler(pdef, max_calls), region_(region), counter_(std::move(counter)) {
   rng_.setLocalSeed(seed);
-  f1_ = to_point(pdef->getStartState(0));
-  const auto goal = pdef->getGoal()->as<ompl::base::GoalState>();
-  f2_ = to_point(goal->getState());
+  start_ = to_point(pdef->getStartState(0));
+  if (const auto* opening = dynamic_cast<const OpeningGoal*>(pdef->getGoal().get())) {
+    g1_ = opening->a();
+    g2_ = opening->b();
+  } else {
+    g1_ = g2_ = to_point(pdef->getGoal()->as<ompl::base::GoalState>()->getState());
+  }
+  mid_ = map::Point(0.5 * (g1_.x() + g2_.x()), 0.5 * (g1_.y() + g2_.y()));
+  half_ = 0.5 * std::hypot(g2_.x() - g1_.x(), g2_.y() - g1_.y());
+  const map::Point q = closest_on_segment(start_, g1_, g2_);
+  c_min_ = std::hypot(q.x() - start_.x(), q.y() - start_.y());
+}
+
+double RegionInformedSampler::heuristic(const map::Point& p) const {
+  const map::Point q = closest_on_segment(p, g1_, g2_);
+  return std::hypot(p.x() - start_.x(), p.y() - start_.y()) +
+         std::hypot(p.x() - q.x(), p.y() - q.y());
+}
+
+RegionInformedSampler::Ellipse RegionInformedSampler::bounding_ellipse(double c) const {
+  // |p - start| + d(p, goal) < c implies |p - start| + |p - mid| < c + half: an ellipse with
+  // foci start and the goal's middle (exactly the informed ellipse for a point goal).
+  Ellipse e;
+  const double fd = std::hypot(mid_.x() - start_.x(), mid_.y() - start_.y());
+  e.a = 0.5 * (c + half_);
+  e.b = std::sqrt(std::max(0.0, e.a * e.a - 0.25 * fd * fd));
+  e.cx = 0.5 * (start_.x() + mid_.x());
+  e.cy = 0.5 * (start_.y() + mid_.y());
+  e.ux = fd > 0 ? (mid_.x() - start_.x()) / fd : 1.0;
+  e.uy = fd > 0 ? (mid_.y() - start_.y()) / fd : 0.0;
+  return e;
 }
 
 bool RegionInformedSampler::sample_within(map::Point& p, double c) {
-  const double fd = std::hypot(f2_.x() - f1_.x(), f2_.y() - f1_.y());
   if (!std::isfinite(c)) {
     p = region_.sample(rng_);
     return true;
   }
-  if (c <= fd * (1.0 + 1e-9)) return false;  // the straight line: nothing left to sample
-  const double a = 0.5 * c, b = std::sqrt(a * a - 0.25 * fd * fd);
-  const double ellipse = M_PI * a * b;
-  const double cx = 0.5 * (f1_.x() + f2_.x()), cy = 0.5 * (f1_.y() + f2_.y());
-  const double ux = fd > 0 ? (f2_.x() - f1_.x()) / fd : 1.0,
-               uy = fd > 0 ? (f2_.y() - f1_.y()) / fd : 0.0;
+  if (c <= c_min_ * (1.0 + 1e-9)) return false;  // the straight line: nothing left to sample
+  const Ellipse e = bounding_ellipse(c);
+  const double ellipse = M_PI * e.a * e.b;
   // Rejection from whichever set is smaller: the ellipse or the region.
   for (unsigned k = 0; k < numIters_; ++k) {
     if (ellipse < region_.area()) {
       const double r = std::sqrt(rng_.uniform01()), t = rng_.uniformReal(0, 2 * M_PI);
-      const double ex = a * r * std::cos(t), ey = b * r * std::sin(t);
-      p = map::Point(cx + ux * ex - uy * ey, cy + uy * ex + ux * ey);
-      if (region_.contains(p)) return true;
+      const double ex = e.a * r * std::cos(t), ey = e.b * r * std::sin(t);
+      p = map::Point(e.cx + e.ux * ex - e.uy * ey, e.cy + e.uy * ex + e.ux * ey);
+      if (region_.contains(p) && (half_ == 0 || heuristic(p) < c)) return true;
     } else {
       p = region_.sample(rng_);
-      if (std::hypot(p.x() - f1_.x(), p.y() - f1_.y()) +
-              std::hypot(p.x() - f2_.x(), p.y() - f2_.y()) <
-          c)
-        return true;
+      if (heuristic(p) < c) return true;
     }
   }
   return false;
@@ -121,9 +143,7 @@ bool RegionInformedSampler::sampleUniform(ompl::base::State* state,
   for (unsigned k = 0; k < numIters_; ++k) {
     map::Point p;
     if (!sample_within(p, max_cost.value())) return false;
-    const double h =
-        std::hypot(p.x() - f1_.x(), p.y() - f1_.y()) + std::hypot(p.x() - f2_.x(), p.y() - f2_.y());
-    if (h >= min_cost.value()) {
+    if (heuristic(p) >= min_cost.value()) {
       set_point(state, p);
       ++counter_->samples;
       return true;
@@ -134,11 +154,10 @@ bool RegionInformedSampler::sampleUniform(ompl::base::State* state,
 
 double RegionInformedSampler::getInformedMeasure(const ompl::base::Cost& current) const {
   const double c = current.value();
-  const double fd = std::hypot(f2_.x() - f1_.x(), f2_.y() - f1_.y());
   if (!std::isfinite(c)) return region_.area();
-  if (c <= fd) return 0.0;
-  const double a = 0.5 * c, b = std::sqrt(a * a - 0.25 * fd * fd);
-  return std::min(M_PI * a * b, region_.area());
+  if (c <= c_min_) return 0.0;
+  const Ellipse e = bounding_ellipse(c);
+  return std::min(M_PI * e.a * e.b, region_.area());
 }
 
 RegionPathLengthObjective::RegionPathLengthObjective(const ompl::base::SpaceInformationPtr& si,

@@ -39,7 +39,8 @@ class RegionStateSampler : public ompl::base::StateSampler {
   std::shared_ptr<SampleCounter> counter_;
 };
 
-/// Samples in {x in region : |x - start| + |x - goal| < c} (c: the current best cost).
+/// Samples in {x in region : |x - start| + d(x, goal) < c} (c: the current best cost; the goal
+/// a point, or a doorway's opening: an OpeningGoal).
 class RegionInformedSampler : public ompl::base::InformedSampler {
  public:
   RegionInformedSampler(const ompl::base::ProblemDefinitionPtr& pdef, unsigned int max_calls,
@@ -52,11 +53,19 @@ class RegionInformedSampler : public ompl::base::InformedSampler {
   double getInformedMeasure(const ompl::base::Cost& current_cost) const override;
 
  private:
+  struct Ellipse {
+    double a, b, cx, cy, ux, uy;  // semi-axes, centre, major axis direction
+  };
   bool sample_within(map::Point& p, double max_cost);
+  /// |p - start| + d(p, goal): a lower bound on any path's cost through p.
+  double heuristic(const map::Point& p) const;
+  Ellipse bounding_ellipse(double cost) const;
   const PlanningRegion& region_;
   std::shared_ptr<SampleCounter> counter_;
   ompl::RNG rng_;
-  map::Point f1_, f2_;  // the foci: start and goal
+  map::Point start_, g1_, g2_, mid_;  // the goal runs from g1 to g2
+  double half_ = 0;                   // half the goal's length
+  double c_min_ = 0;                  // the straight line's cost to the goal
 };
 
 /// Path length, with the region's informed sampler.

@@ -11,7 +11,8 @@ namespace snav::geometric {
 namespace ob = ompl::base;
 
 SpaceSetup make_space(const map::GlobalMap& map, const PlanningRegion& region, Validity validity,
-                      double radius, double motion_resolution, std::uint32_t seed) {
+                      double radius, double motion_resolution, std::uint32_t seed,
+                      const PlanningRegion* valid_region) {
   SpaceSetup out;
   out.counter = std::make_shared<SampleCounter>();
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -36,9 +37,10 @@ SpaceSetup make_space(const map::GlobalMap& map, const PlanningRegion& region, V
     out.si->setStateValidityChecker(c);
     out.validity_checks = [c] { return c->checks(); };
   } else {
-    auto c = std::make_shared<RegionValidityChecker>(out.si, region, radius);
+    const PlanningRegion& valid = valid_region ? *valid_region : region;
+    auto c = std::make_shared<RegionValidityChecker>(out.si, valid, radius);
     out.si->setStateValidityChecker(c);
-    out.si->setMotionValidator(std::make_shared<RegionMotionValidator>(out.si, region, radius));
+    out.si->setMotionValidator(std::make_shared<RegionMotionValidator>(out.si, valid, radius));
     out.validity_checks = [c] { return c->checks(); };
   }
   out.si->setup();

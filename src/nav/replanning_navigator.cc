@@ -3,8 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace snav::nav {
+
+void NavigatorSettings::validate() const {
+  detector.validate();
+  if (!(replan_effort > 0 && replan_effort <= 1))
+    throw std::invalid_argument("navigator setting replan_effort = " +
+                                std::to_string(replan_effort) + ": must be in (0, 1]");
+}
 
 ReplanningNavigator::ReplanningNavigator(const map::GlobalMap& map, snav::SnavPlanner& planner,
                                          const snav::Plan& initial,
@@ -91,7 +100,7 @@ sim::NavDecision ReplanningNavigator::mend(const sim::LidarScan& scan, const sim
   const semantic::Endpoint start{last_room_, plannable(here), ""};
   const auto t0 = std::chrono::steady_clock::now();
   planner_.block_doorway(cut);
-  snav::Plan next = planner_.plan(start, plan_.goal);
+  snav::Plan next = planner_.plan(start, plan_.goal, s_.replan_effort);
   rp.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rp.status = next.status;
   rp.solved = next.solved_subproblems;
@@ -101,9 +110,10 @@ sim::NavDecision ReplanningNavigator::mend(const sim::LidarScan& scan, const sim
     snav::SnavPlanner fresh(map_, planner_.settings());
     for (sgraph::Id d : planner_.graph().blocked_doorways()) fresh.block_doorway(d);
     const auto t1 = std::chrono::steady_clock::now();
-    fresh.plan(start, plan_.goal);
+    const snav::Plan scratch = fresh.plan(start, plan_.goal);
     rp.scratch_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    if (scratch.status == snav::PlanStatus::Success) rp.scratch_length = scratch.length;
   }
   replans_.push_back(rp);
   if (next.status != snav::PlanStatus::Success) {

@@ -30,13 +30,19 @@ struct Replan {
   snav::PlanStatus status = snav::PlanStatus::PlanFailed;
   double length = 0;
   std::optional<double> scratch_seconds;  // a fresh planner's time for the same query
+  std::optional<double> scratch_length;   // and its path's length (Success only)
 };
 
 struct NavigatorSettings {
   DetectorSettings detector;
   bool measure_scratch = false;  // also time a from-scratch plan at each replan (benchmarks)
+  /// A replan's share of the planner's budget (time or iterations) for the subproblems it
+  /// solves again; the rest of the route is reused and the final optimisation restores the
+  /// quality (BENCHMARKS.md measures both against a from-scratch plan).
+  double replan_effort = 0.1;
 
-  void validate() const { detector.validate(); }
+  /// Throws std::invalid_argument naming the setting.
+  void validate() const;
 };
 
 class ReplanningNavigator : public sim::Navigator {

@@ -1,6 +1,7 @@
 // What S-Nav hands on: the semantic route, the subproblems and the joined path.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ struct Subproblem {
   map::Point start, goal;
   sgraph::Id room = 0;
   std::vector<sgraph::Id> doorways;
+  /// The doorways it enters and leaves by; none: it starts at the query's start (or ends
+  /// at its goal). A subproblem between two doorways is the same whatever the query.
+  std::optional<sgraph::Id> entry, exit;
+  /// When set, the subproblem may end anywhere on this part of its last doorway's opening
+  /// (`goal` is then the doorway's centre, for reports).
+  std::optional<geometric::GoalOpening> goal_opening;
 };
 
 struct SubproblemResult {

@@ -1,5 +1,6 @@
 #include "snav/planner_settings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -34,6 +35,16 @@ Schedule parse_schedule(const std::string& s) {
   throw std::invalid_argument("unknown schedule '" + s + "': use sequential or parallel");
 }
 
+geometric::Validity parse_irrt_validity(const std::string& s) {
+  if (s == "sdf") return geometric::Validity::Sdf;
+  if (s == "contours") return geometric::Validity::Region;
+  throw std::invalid_argument("unknown irrt validity '" + s + "': use contours or sdf");
+}
+
+const char* irrt_validity_name(geometric::Validity v) {
+  return v == geometric::Validity::Sdf ? "sdf" : "contours";
+}
+
 void PlannerSettings::validate() const {
   auto fail = [](const std::string& what) {
     throw std::invalid_argument("planner setting " + what);
@@ -53,7 +64,15 @@ void PlannerSettings::validate() const {
   if (!(std::isfinite(motion_resolution) && motion_resolution >= 0.001 && motion_resolution <= 0.5))
     fail("motion_resolution = " + std::to_string(motion_resolution) +
          " m: must be in [0.001, 0.5]");
+  if (!(tighten_share >= 0 && tighten_share <= 0.5))
+    fail("tighten_share = " + std::to_string(tighten_share) + ": must be in [0, 0.5]");
+  tightening.validate();
   semantic.validate();
+}
+
+long scaled_iterations(long iterations, double effort) {
+  if (iterations <= 0) return 0;
+  return std::max(1L, std::lround(static_cast<double>(iterations) * effort));
 }
 
 geometric::GeometricProblem geometric_problem(const PlannerSettings& s, const map::Point& start,

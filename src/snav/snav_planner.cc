@@ -1,6 +1,9 @@
 #include "snav/snav_planner.h"
 
 #include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "geometric/path_shortener.h"
 
@@ -30,6 +33,11 @@ const char* to_string(PlanStatus s) {
   return "?";
 }
 
+double SnavPlanner::planning_budget(double effort) const {
+  const bool reserve = settings_.shorten && settings_.tighten;
+  return effort * settings_.time_budget * (reserve ? 1.0 - settings_.tighten_share : 1.0);
+}
+
 SnavPlanner::SnavPlanner(const map::GlobalMap& map, const PlannerSettings& settings)
     : map_(map),
       settings_(validated(settings)),
@@ -38,12 +46,21 @@ SnavPlanner::SnavPlanner(const map::GlobalMap& map, const PlannerSettings& setti
 
 geometric::GeometricResult SnavPlanner::solve_whole(const map::Point& start, const map::Point& goal,
                                                     const geometric::PlanningRegion& region,
-                                                    geometric::Validity validity) const {
-  return geometric::solve(map_, geometric_problem(settings_, start, goal, region, validity,
-                                                  settings_.time_budget, settings_.seed));
+                                                    geometric::Validity validity,
+                                                    const geometric::PlanningRegion* valid_region,
+                                                    double effort) const {
+  geometric::GeometricProblem gp = geometric_problem(settings_, start, goal, region, validity,
+                                                     planning_budget(effort), settings_.seed);
+  gp.iterations = scaled_iterations(settings_.iterations, effort);
+  gp.validity_region = valid_region;
+  return geometric::solve(map_, gp);
 }
 
-Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint& goal) {
+Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint& goal,
+                       double effort) {
+  if (!(effort > 0 && effort <= 1))
+    throw std::invalid_argument("planning effort " + std::to_string(effort) +
+                                ": must be in (0, 1]");
   const auto t0 = Clock::now();
   Plan plan;
   plan.start = start;
@@ -66,17 +83,35 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
           ? geometric::PlanningRegion::from_map(map_, plan.route.rooms, plan.route.doorways, keep,
                                                 graph_.blocked_doorways())
           : whole;
-  const geometric::Validity validity =
-      settings_.mode == Mode::Irrt ? geometric::Validity::Sdf : geometric::Validity::Region;
-  const geometric::PlanningRegion& region = settings_.mode == Mode::Irrt ? whole : f_r;
+  const bool irrt = settings_.mode == Mode::Irrt;
+  const geometric::Validity validity = irrt ? settings_.irrt_validity : geometric::Validity::Region;
+  const geometric::PlanningRegion& region = irrt ? whole : f_r;
+  // Plain IRRT* samples the map's box; with contour validity its tests are exact against the
+  // whole free space (every room and open doorway), not the SDF's checks every 2 cm.
+  std::optional<geometric::PlanningRegion> free_space;
+  if (irrt && validity == geometric::Validity::Region) {
+    std::vector<sgraph::Id> rooms, doors;
+    for (const map::RoomContour& r : map_.rooms()) rooms.push_back(r.id);
+    for (const map::DoorwayPassage& d : map_.doorways()) doors.push_back(d.id);
+    free_space =
+        geometric::PlanningRegion::from_map(map_, rooms, doors, keep, graph_.blocked_doorways());
+  }
+  const geometric::PlanningRegion* valid_region = free_space ? &*free_space : nullptr;
 
   if (settings_.mode == Mode::Sps) {
-    plan.subproblems = solver_.solve(split_route(plan.route, map_, start.point, goal.point),
-                                     settings_.time_budget, graph_.blocked_doorways());
+    // The opening keeps a centimetre more than the radius from the jambs: valid all along.
+    const double opening = settings_.doorway_goals ? settings_.robot_radius + 0.01 : -1;
+    plan.subproblems =
+        solver_.solve(split_route(plan.route, map_, start.point, goal.point, opening),
+                      planning_budget(effort), graph_.blocked_doorways(), effort);
   } else {
     SubproblemResult one;
-    one.problem = {start.point, goal.point, 0, plan.route.doorways};
-    one.result = solve_whole(start.point, goal.point, region, validity);
+    one.problem.start = start.point;
+    one.problem.goal = goal.point;
+    one.problem.doorways = plan.route.doorways;
+    one.result = solve_whole(start.point, goal.point, region, validity, valid_region, effort);
+    if (!one.result.solved && effort < 1)  // as the Subproblem Solver: never lose a path to it
+      one.result = solve_whole(start.point, goal.point, region, validity, valid_region, 1.0);
     plan.subproblems.push_back(one);
   }
   plan.geometric_seconds = since(t1);
@@ -98,10 +133,16 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
   }
   plan.raw_length = geometric::path_length(plan.raw_path);
   const auto t2 = Clock::now();
+  // A time-bounded query ends at its budget, the final optimisation included.
+  geometric::Deadline deadline;
+  if (settings_.iterations <= 0)
+    deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                        std::chrono::duration<double>(effort * settings_.time_budget));
   plan.path = settings_.shorten
-                  ? geometric::shorten_path(map_, plan.raw_path, region, validity,
-                                            settings_.robot_radius, settings_.motion_resolution,
-                                            settings_.shorten_rounds, settings_.seed)
+                  ? geometric::shorten_path(
+                        map_, plan.raw_path, region, validity, settings_.robot_radius,
+                        settings_.motion_resolution, settings_.shorten_rounds, settings_.seed,
+                        settings_.tighten ? &settings_.tightening : nullptr, deadline, valid_region)
                   : plan.raw_path;
   plan.shorten_seconds = since(t2);
   plan.length = geometric::path_length(plan.path);

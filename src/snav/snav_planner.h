@@ -16,7 +16,9 @@ class SnavPlanner {
 
   /// Plans from `start` to `goal`. Expected outcomes (NoRoute, PlanFailed) are statuses.
   /// In `sps` mode subproblems solved by an earlier call and unchanged since are reused.
-  Plan plan(const semantic::Endpoint& start, const semantic::Endpoint& goal);
+  /// `effort` in (0, 1] scales the budget (time or iterations) of this query's geometric
+  /// planning: a replan gets a share, the final optimisation makes up the quality.
+  Plan plan(const semantic::Endpoint& start, const semantic::Endpoint& goal, double effort = 1);
 
   /// Semantic edits: cut a doorway or a room out of every later route. `irrt` has no
   /// semantic layer and plans on the map as built.
@@ -28,9 +30,13 @@ class SnavPlanner {
   const PlannerSettings& settings() const { return settings_; }
 
  private:
+  /// The geometric planners' share of the time budget (the rest is the final optimisation's).
+  double planning_budget(double effort) const;
   geometric::GeometricResult solve_whole(const map::Point& start, const map::Point& goal,
                                          const geometric::PlanningRegion& region,
-                                         geometric::Validity validity) const;
+                                         geometric::Validity validity,
+                                         const geometric::PlanningRegion* valid_region,
+                                         double effort) const;
 
   const map::GlobalMap& map_;
   PlannerSettings settings_;

@@ -8,8 +8,21 @@
 
 namespace snav::snav {
 
+std::optional<geometric::GoalOpening> doorway_opening(const map::DoorwayPassage& door,
+                                                      double clearance) {
+  const double dx = door.mouth2.x() - door.mouth1.x(), dy = door.mouth2.y() - door.mouth1.y();
+  const double len = std::hypot(dx, dy), half = 0.5 * door.width - clearance;
+  if (!(len > 0) || !(half > 1e-3)) return std::nullopt;
+  // Across the passage: perpendicular to the line from one mouth to the other.
+  const double ux = -dy / len, uy = dx / len;
+  const map::Point& c = door.center;
+  return geometric::GoalOpening{map::Point(c.x() - half * ux, c.y() - half * uy),
+                                map::Point(c.x() + half * ux, c.y() + half * uy)};
+}
+
 std::vector<Subproblem> split_route(const semantic::Route& route, const map::GlobalMap& map,
-                                    const map::Point& start, const map::Point& goal) {
+                                    const map::Point& start, const map::Point& goal,
+                                    double opening_clearance) {
   std::vector<Subproblem> out;
   if (!route.found()) return out;
   map::Point from = start;
@@ -17,10 +30,16 @@ std::vector<Subproblem> split_route(const semantic::Route& route, const map::Glo
     Subproblem p;
     p.room = route.rooms[k];
     p.start = from;
-    if (k > 0) p.doorways.push_back(route.doorways[k - 1]);
+    if (k > 0) {
+      p.doorways.push_back(route.doorways[k - 1]);
+      p.entry = route.doorways[k - 1];
+    }
     if (k < route.doorways.size()) {
       p.doorways.push_back(route.doorways[k]);
-      p.goal = map.doorway(route.doorways[k])->center;
+      p.exit = route.doorways[k];
+      const map::DoorwayPassage& door = *map.doorway(route.doorways[k]);
+      p.goal = door.center;
+      if (opening_clearance >= 0) p.goal_opening = doorway_opening(door, opening_clearance);
     } else {
       p.goal = goal;
     }
@@ -41,33 +60,36 @@ SubproblemSolver::Key SubproblemSolver::key_of(const Subproblem& p,
     const map::DoorwayPassage* dp = map_.doorway(d);
     if (dp && (dp->room1_id == p.room || dp->room2_id == p.room)) shut.push_back(d);
   }
-  return {p.room, p.start.x(), p.start.y(), p.goal.x(), p.goal.y(), shut};
+  // Entered by a doorway: where on its opening does not matter (a kept path is joined to
+  // the new crossing along the opening), so the key is the doorway, not the point.
+  const bool by_door = p.entry.has_value();
+  return {p.room,
+          by_door ? -1.0 : p.start.x(),
+          by_door ? static_cast<double>(*p.entry) : p.start.y(),
+          p.goal.x(),
+          p.goal.y(),
+          p.goal_opening.has_value(),
+          shut};
 }
 
 geometric::GeometricResult SubproblemSolver::solve_one(const Subproblem& p, double budget,
                                                        std::uint32_t seed,
-                                                       const std::set<sgraph::Id>& blocked) const {
+                                                       const std::set<sgraph::Id>& blocked,
+                                                       double effort) const {
   const geometric::PlanningRegion region = geometric::PlanningRegion::from_map(
       map_, {p.room}, p.doorways, settings_.robot_radius + 0.1, blocked);
-  return geometric::solve(map_, geometric_problem(settings_, p.start, p.goal, region,
-                                                  geometric::Validity::Region, budget, seed));
+  geometric::GeometricProblem gp = geometric_problem(settings_, p.start, p.goal, region,
+                                                     geometric::Validity::Region, budget, seed);
+  gp.goal_opening = p.goal_opening;
+  gp.iterations = scaled_iterations(settings_.iterations, effort);
+  return geometric::solve(map_, gp);
 }
 
 std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subproblem>& problems,
                                                       double budget,
-                                                      const std::set<sgraph::Id>& blocked) {
+                                                      const std::set<sgraph::Id>& blocked,
+                                                      double effort) {
   std::vector<SubproblemResult> out(problems.size());
-  std::vector<std::size_t> todo;
-  for (std::size_t k = 0; k < problems.size(); ++k) {
-    out[k].problem = problems[k];
-    auto it = cache_.find(key_of(problems[k], blocked));
-    if (it != cache_.end()) {
-      out[k].result = it->second;
-      out[k].reused = true;
-    } else {
-      todo.push_back(k);
-    }
-  }
   // Seeds follow the subproblem, not its position in the route, so a re-solved plan is
   // reproducible whatever was reused.
   auto seed_of = [&](const Subproblem& p) {
@@ -76,43 +98,69 @@ std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subprobl
         static_cast<std::uint32_t>(std::llround(p.start.x() * 1000) * 31 +
                                    std::llround(p.goal.y() * 1000)));
   };
-  if (!todo.empty()) {
-    if (settings_.schedule == Schedule::Sequential) {
-      // The paper's protocol divides the query's budget equally; with carry_budget, what a
-      // converged subproblem leaves over goes to the ones after it.
-      const auto t0 = std::chrono::steady_clock::now();
-      for (std::size_t i = 0; i < todo.size(); ++i) {
-        const std::size_t k = todo[i];
-        double each = budget / static_cast<double>(problems.size());
-        if (settings_.carry_budget) {
-          const double spent =
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          const double reused_share = budget / problems.size() * (problems.size() - todo.size());
-          each = std::max(1e-4,
-                          (budget - reused_share - spent) / static_cast<double>(todo.size() - i));
-        }
-        out[k].result = solve_one(problems[k], each, seed_of(problems[k]), blocked);
-      }
-    } else {
-      const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-      const std::size_t workers =
-          std::min<std::size_t>(settings_.threads > 0 ? settings_.threads : hw, todo.size());
-      // Each worker runs ceil(n / workers) subproblems one after another within the wall budget.
-      const double each = budget / std::ceil(double(todo.size()) / double(workers));
-      std::atomic<std::size_t> next{0};
-      std::vector<std::thread> pool;
-      for (std::size_t w = 0; w < workers; ++w)
-        pool.emplace_back([&] {
-          for (std::size_t i = next++; i < todo.size(); i = next++) {
-            const std::size_t k = todo[i];
-            out[k].result = solve_one(problems[k], each, seed_of(problems[k]), blocked);
-          }
-        });
-      for (auto& t : pool) t.join();
+  // A kept result for the same subproblem, if any.
+  auto reuse = [&](std::size_t k) {
+    out[k].problem = problems[k];
+    if (k > 0 && settings_.schedule == Schedule::Sequential && out[k - 1].result.solved)
+      out[k].problem.start = out[k - 1].result.path.back();  // where the last one crossed
+    auto it = cache_.find(key_of(out[k].problem, blocked));
+    if (it == cache_.end()) return false;
+    out[k].result = it->second;
+    out[k].reused = true;
+    // Kept from a plan that crossed the entry doorway elsewhere: join the new crossing to
+    // the old one along the opening (both lie on it, so the step is valid).
+    std::vector<map::Point>& path = out[k].result.path;
+    if (!path.empty() && !boost::geometry::equals(path.front(), out[k].problem.start)) {
+      path.insert(path.begin(), out[k].problem.start);
+      out[k].result.length = geometric::path_length(path);
     }
-    for (std::size_t k : todo)
-      if (out[k].result.solved) cache_[key_of(problems[k], blocked)] = out[k].result;
+    return true;
+  };
+  auto keep = [&](std::size_t k) {
+    if (out[k].result.solved) cache_[key_of(out[k].problem, blocked)] = out[k].result;
+  };
+  const std::size_t n = problems.size();
+  if (settings_.schedule == Schedule::Sequential) {
+    // The paper's protocol divides the query's budget equally; with carry_budget, what a
+    // converged or reused subproblem leaves over goes to the ones after it.
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < n; ++k) {
+      if (reuse(k)) continue;
+      double each = budget / static_cast<double>(n);
+      if (settings_.carry_budget) {
+        const double spent =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        each = std::max(1e-4, (budget - spent) / static_cast<double>(n - k));
+      }
+      out[k].result = solve_one(out[k].problem, each, seed_of(out[k].problem), blocked, effort);
+      // A reduced effort must not cost a path: what it could not solve gets the full one.
+      if (!out[k].result.solved && effort < 1)
+        out[k].result =
+            solve_one(out[k].problem, each / effort, seed_of(out[k].problem), blocked, 1.0);
+      keep(k);
+    }
+    return out;
   }
+  std::vector<std::size_t> todo;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!reuse(k)) todo.push_back(k);
+  if (todo.empty()) return out;
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers =
+      std::min<std::size_t>(settings_.threads > 0 ? settings_.threads : hw, todo.size());
+  // Each worker runs ceil(n / workers) subproblems one after another within the wall budget.
+  const double each = budget / std::ceil(double(todo.size()) / double(workers));
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (std::size_t w = 0; w < workers; ++w)
+    pool.emplace_back([&] {
+      for (std::size_t i = next++; i < todo.size(); i = next++) {
+        const std::size_t k = todo[i];
+        out[k].result = solve_one(out[k].problem, each, seed_of(out[k].problem), blocked, effort);
+      }
+    });
+  for (auto& t : pool) t.join();
+  for (std::size_t k : todo) keep(k);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <vector>
@@ -17,9 +18,17 @@
 namespace snav::snav {
 
 /// Eq. 3: p_s -> d_k via R_s, d_k -> d_k+1 via R_i+1, ..., d_k+n -> p_g via R_g. A route
-/// inside one room gives one subproblem.
+/// inside one room gives one subproblem. With `opening_clearance` >= 0 a subproblem that
+/// ends at a doorway may end anywhere on its opening that keeps this clearance from the
+/// jambs (where the opening is too narrow for it: at the centre).
 std::vector<Subproblem> split_route(const semantic::Route& route, const map::GlobalMap& map,
-                                    const map::Point& start, const map::Point& goal);
+                                    const map::Point& start, const map::Point& goal,
+                                    double opening_clearance = -1);
+
+/// The part of a doorway's opening (across the passage, through its centre) that keeps
+/// `clearance` from both jambs; nullopt when the doorway is narrower than that.
+std::optional<geometric::GoalOpening> doorway_opening(const map::DoorwayPassage& door,
+                                                      double clearance);
 
 class SubproblemSolver {
  public:
@@ -27,18 +36,21 @@ class SubproblemSolver {
 
   /// Solves every subproblem not already solved identically before (same room, start, goal
   /// and blocked doorways of that room); `budget` is the whole query's time. Results are in
-  /// the order of `problems`.
+  /// the order of `problems`. `effort` scales the iteration bound (a replan's share of
+  /// the budget; `budget` is already scaled); a subproblem unsolved at a reduced effort is
+  /// solved again at the full one. On the sequential schedule a subproblem starts where the one
+  /// before it ended (on its doorway's opening); results say where.
   std::vector<SubproblemResult> solve(const std::vector<Subproblem>& problems, double budget,
-                                      const std::set<sgraph::Id>& blocked);
+                                      const std::set<sgraph::Id>& blocked, double effort = 1);
 
   /// Forgets every kept result.
   void clear() { cache_.clear(); }
 
  private:
-  using Key = std::tuple<sgraph::Id, double, double, double, double, std::vector<sgraph::Id>>;
+  using Key = std::tuple<sgraph::Id, double, double, double, double, bool, std::vector<sgraph::Id>>;
   Key key_of(const Subproblem& p, const std::set<sgraph::Id>& blocked) const;
   geometric::GeometricResult solve_one(const Subproblem& p, double budget, std::uint32_t seed,
-                                       const std::set<sgraph::Id>& blocked) const;
+                                       const std::set<sgraph::Id>& blocked, double effort) const;
 
   const map::GlobalMap& map_;
   PlannerSettings settings_;

@@ -80,5 +80,50 @@ TEST(GeometricPlanner, EndpointWithoutClearanceIsUnsolvedNotAnError) {
   EXPECT_THROW(solve(m, p), std::invalid_argument);
 }
 
+// The doorway at x = 4.1 is 0.9 m wide (y 1.05..1.95): a 0.2 m robot's centre crosses it
+// anywhere on y 1.26..1.74 with a centimetre to spare.
+const GoalOpening kOpening{map::Point(4.1, 1.26), map::Point(4.1, 1.74)};
+
+TEST(GeometricPlanner, AVisibleGoalIsTheStraightLineWithoutSampling) {
+  const map::GlobalMap m = two_rooms();
+  const PlanningRegion f_r = PlanningRegion::from_map(m, {1}, {100}, 0.5);
+  GeometricProblem p = problem(f_r, Validity::Region);
+  p.start = map::Point(2.0, 1.4);
+  p.goal = map::Point(4.1, 1.5);
+  p.goal_opening = kOpening;
+  const GeometricResult r = solve(m, p);
+  ASSERT_TRUE(r.solved);
+  EXPECT_TRUE(r.straight);
+  EXPECT_EQ(r.samples, 0);
+  ASSERT_EQ(r.path.size(), 2u);
+  EXPECT_NEAR(r.path.back().x(), 4.1, 1e-12);
+  EXPECT_NEAR(r.path.back().y(), 1.4, 1e-12) << "the opening's nearest point, not its centre";
+  p.stop_when_straight = false;  // the paper's protocol samples anyway
+  const GeometricResult sampled = solve(m, p);
+  EXPECT_FALSE(sampled.straight);
+  EXPECT_GT(sampled.samples, 0);
+}
+
+TEST(GeometricPlanner, AGoalOpeningIsReachedAnywhereAlongIt) {
+  const map::GlobalMap m = two_rooms();
+  const PlanningRegion f_r = PlanningRegion::from_map(m, {1}, {100}, 0.5);
+  GeometricProblem p = problem(f_r, Validity::Region);
+  p.start = map::Point(1.0, 0.3);  // low in the room: the jamb hides the opening's bottom end
+  p.goal = map::Point(4.1, 1.5);
+  p.goal_opening = kOpening;
+  const GeometricResult r = solve(m, p);
+  ASSERT_TRUE(r.solved);
+  EXPECT_FALSE(r.straight);
+  EXPECT_NEAR(r.path.back().x(), 4.1, 1e-9);
+  EXPECT_GE(r.path.back().y(), 1.26 - 1e-9);
+  EXPECT_LE(r.path.back().y(), 1.74 + 1e-9);
+  EXPECT_TRUE(path_is_valid(m, r.path, 0.2 - 1e-3));
+  // Never longer than the same problem ending at the centre, by more than sampling noise.
+  p.goal_opening.reset();
+  const GeometricResult centre = solve(m, p);
+  ASSERT_TRUE(centre.solved);
+  EXPECT_LT(r.length, centre.length + 0.05);
+}
+
 }  // namespace
 }  // namespace snav::geometric

@@ -169,7 +169,9 @@ TEST(NumericalTrouble, TheLargestTimestepAcceptedStillEndsWithAStatus) {
       << to_string(r.status) << ": " << r.message;
   EXPECT_LE(r.sim_time, s.max_time + 0.05 + 1e-9);
   EXPECT_FALSE(r.message.empty() && r.status != RunStatus::Success);  // says why it ended
-  if (r.status != RunStatus::SimUnstable) EXPECT_TRUE(finite_pose(r));
+  if (r.status != RunStatus::SimUnstable) {
+    EXPECT_TRUE(finite_pose(r));
+  }
   RunSettings huge = s;
   huge.scene.timestep = 0.5;
   EXPECT_THROW(huge.validate(), std::invalid_argument);

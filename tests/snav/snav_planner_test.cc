@@ -46,6 +46,56 @@ TEST(SplitRoute, OneSubproblemPerRoomThroughDoorwayCentres) {
   }
 }
 
+TEST(SplitRoute, DoorwayGoalsAreTheOpeningsClearOfTheJambs) {
+  const map::GlobalMap& m = paper();
+  semantic::SemanticGraph g(m);
+  const semantic::Route r = g.search(1, 8);
+  const auto subs = split_route(r, m, map::Point(1, 1), map::Point(16, 12), 0.21);
+  ASSERT_EQ(subs.size(), r.rooms.size());
+  for (std::size_t k = 0; k + 1 < subs.size(); ++k) {
+    ASSERT_TRUE(subs[k].goal_opening) << k;
+    const map::DoorwayPassage* d = m.doorway(r.doorways[k]);
+    const auto& o = *subs[k].goal_opening;
+    EXPECT_NEAR(std::hypot(o.b.x() - o.a.x(), o.b.y() - o.a.y()), d->width - 0.42, 1e-9);
+    EXPECT_TRUE(m.disc_fits(o.a, 0.2) && m.disc_fits(o.b, 0.2));
+  }
+  EXPECT_FALSE(subs.back().goal_opening) << "the query's goal is a point";
+  // Too narrow for the clearance: the centre stays the goal.
+  EXPECT_FALSE(doorway_opening(*m.doorway(r.doorways[0]), 1.0));
+}
+
+TEST(SnavPlanner, EachSubproblemStartsWhereTheLastCrossed) {
+  const map::GlobalMap& m = paper();
+  SnavPlanner planner(m, reproducible(Mode::Sps));
+  const Plan p = planner.plan(semantic::resolve_endpoint("kitchen", m),
+                              semantic::resolve_endpoint("lounge", m));
+  ASSERT_EQ(p.status, PlanStatus::Success);
+  ASSERT_GT(p.subproblems.size(), 2u);
+  for (std::size_t k = 0; k + 1 < p.subproblems.size(); ++k) {
+    const auto& end = p.subproblems[k].result.path.back();
+    EXPECT_TRUE(boost::geometry::equals(p.subproblems[k + 1].problem.start, end)) << k;
+    EXPECT_TRUE(boost::geometry::equals(p.subproblems[k + 1].result.path.front(), end)) << k;
+  }
+}
+
+TEST(SnavPlanner, TheFinalOptimisationComesWithinHalfAPercentOfTheOptimum) {
+  const map::GlobalMap& m = paper();
+  const auto from = semantic::resolve_endpoint("kitchen", m),
+             to = semantic::resolve_endpoint("14.5,2", m);
+  const geometric::VisibilityGraph vg(m.free_space(), 0.2);
+  const double best = *vg.shortest(from.point, to.point);
+  PlannerSettings s = reproducible(Mode::Sps);
+  const Plan tight = SnavPlanner(m, s).plan(from, to);
+  s.tighten = false;
+  s.doorway_goals = false;
+  const Plan paper_version = SnavPlanner(m, s).plan(from, to);
+  ASSERT_EQ(tight.status, PlanStatus::Success);
+  ASSERT_EQ(paper_version.status, PlanStatus::Success);
+  EXPECT_LT(tight.length, best * 1.005);
+  EXPECT_LT(tight.length, paper_version.length);
+  EXPECT_TRUE(geometric::path_is_valid(m, tight.path, 0.2 - 1e-3));
+}
+
 class EveryMode : public ::testing::TestWithParam<Mode> {};
 
 TEST_P(EveryMode, PathIsValidAndNeverShorterThanTheOptimum) {
@@ -126,6 +176,9 @@ TEST(PlannerSettings, RefusedLoudly) {
   EXPECT_THROW(s.validate(), std::invalid_argument);
   s = {};
   s.planner = "astar";
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = {};
+  s.tighten_share = 0.9;
   EXPECT_THROW(s.validate(), std::invalid_argument);
   s = {};
   s.robot_radius = -1;

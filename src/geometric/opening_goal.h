@@ -1,0 +1,35 @@
+// A goal region along a doorway's opening (issue 10): a subproblem may end anywhere the
+// robot's centre can cross the doorway, not only at its centre, so the joined path is not
+// forced through every doorway's middle.
+#pragma once
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "map/geometry.h"
+
+namespace snav::geometric {
+
+/// The closest point of segment a-b to p.
+map::Point closest_on_segment(const map::Point& p, const map::Point& a, const map::Point& b);
+
+/// The segment a-b (a point when a == b), sampled uniformly along its length.
+class OpeningGoal : public ompl::base::GoalSampleableRegion {
+ public:
+  OpeningGoal(const ompl::base::SpaceInformationPtr& si, const map::Point& a, const map::Point& b,
+              std::uint32_t seed);
+  double distanceGoal(const ompl::base::State* st) const override;
+  void sampleGoal(ompl::base::State* st) const override;
+  /// Goal states are drawn afresh each time: RRT* keeps sampling them (each reaches the
+  /// opening at another point).
+  unsigned int maxSampleCount() const override { return 1u << 20; }
+
+  const map::Point& a() const { return a_; }
+  const map::Point& b() const { return b_; }
+
+ private:
+  map::Point a_, b_;
+  mutable ompl::RNG rng_;
+};
+
+}  // namespace snav::geometric
