@@ -1,11 +1,14 @@
-// Rendering figures for BENCHMARKS.md: frames per second of a bare mjr_render +
-// mjr_readPixels loop against the harness's renderer (overlays, text, frame assembly) on
-// the same scene and size, headless EGL.
+// Rendering figures for BENCHMARKS.md: frames per second of a bare mjv_updateScene +
+// mjr_render + mjr_readPixels loop against the harness's renderer (overlays, text, frame
+// assembly; and with PNG + MP4 output) on the same scene, camera and size, headless EGL.
 // Run: build/bench/snav_bench_render --benchmark_repetitions=3
 // --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <filesystem>
 #include <vector>
 
 #include "sgraph/scene_loader.h"
@@ -51,7 +54,7 @@ void BM_BareMjrRender(benchmark::State& st) {
   mjv_defaultScene(&scn);
   mjr_defaultContext(&con);
   mjv_defaultOption(&opt);
-  mjv_defaultFreeCamera(s.model.get(), &cam);
+  cam = render::top_camera(s.model.get(), s.map.bounds(), W, H);  // the harness's view
   mjv_makeScene(s.model.get(), &scn, 8000);
   mjr_makeContext(s.model.get(), &con, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &con);
@@ -100,6 +103,53 @@ void BM_HarnessRenderer(benchmark::State& st) {
 BENCHMARK(BM_HarnessRenderer)
     ->Args({640, 480})
     ->Args({1280, 720})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The whole output path: every frame as PNG and into the MP4, encoded on the renderer's
+// encoder thread. "ms_per_frame" includes draining the queue and closing the video at the
+// end, so it is the frame rate a run with --render sustains.
+void BM_HarnessToPngAndMp4(benchmark::State& st) {
+  Scene& s = scene();
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("snav_bench_render_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  render::RenderSettings rs;
+  rs.width = static_cast<int>(st.range(0));
+  rs.height = static_cast<int>(st.range(1));
+  rs.fps = 120;
+  // range(2): 3 both, 1 PNG frames only, 2 the MP4 only.
+  if (st.range(2) & 1) rs.frames_dir = (dir / "frames").string();
+  if (st.range(2) & 2) rs.video = (dir / "run.mp4").string();
+  render::RenderOverlays ov;
+  ov.path = {map::Point(3, 3), map::Point(3, 6.1), map::Point(12, 7.9), map::Point(14, 11),
+             map::Point(15.5, 11.5)};
+  ov.route_rooms = {1, 4, 7, 8};
+  std::vector<sim::Pose2> trail(600, sim::Pose2{3, 3, 0});
+  std::vector<sim::ContactEvent> none;
+  const auto t0 = std::chrono::steady_clock::now();
+  double t = 0;
+  {
+    render::RunRenderer r(s.map, ov, rs);
+    for (auto _ : st) {
+      sim::RunFrame f{t, {3, 3, 0}, 0.4, "running", &trail, &none};
+      t += 1.0 / 120;
+      r.on_step(s.model.get(), s.world->data(), f);
+    }
+    sim::RunFrame f{t, {3, 3, 0}, 0.4, "done", &trail, &none};
+    r.on_end(s.model.get(), s.world->data(), f);  // drains the encoder, closes the MP4
+  }
+  const double ms = 1e3 *
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+                    static_cast<double>(st.iterations());
+  st.counters["ms_per_frame"] = ms;
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_HarnessToPngAndMp4)
+    ->Args({640, 480, 3})
+    ->Args({640, 480, 1})
+    ->Args({640, 480, 2})
+    ->Args({1280, 720, 3})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -13,20 +13,36 @@ void normalize(double v[3]) {
     for (int k = 0; k < 3; ++k) v[k] /= n;
 }
 
-void blend(ImageView& img, int x, int y, const Rgba& c) {
+// The colour premultiplied by its alpha and the alpha's complement, in 1/256ths: a blend
+// is then three multiply-adds per pixel (rounding to the channel's nearest step).
+struct Blend {
+  unsigned src[3];
+  unsigned keep;
+  explicit Blend(const Rgba& c) {
+    const double a = std::clamp(static_cast<double>(c[3]), 0.0, 1.0);
+    keep = static_cast<unsigned>(std::lround((1.0 - a) * 256.0));
+    for (int k = 0; k < 3; ++k)
+      src[k] = static_cast<unsigned>(
+          std::lround(a * 256.0 * 255.0 * std::clamp(static_cast<double>(c[k]), 0.0, 1.0)));
+  }
+  void operator()(unsigned char* p) const {
+    for (int k = 0; k < 3; ++k)
+      p[k] = static_cast<unsigned char>((src[k] + keep * p[k] + 128) >> 8);
+  }
+};
+
+void blend(ImageView& img, int x, int y, const Blend& b) {
   if (x < 0 || y < 0 || x >= img.width || y >= img.height) return;
-  unsigned char* p = img.data + static_cast<std::size_t>(y) * img.stride + 3 * x;
-  for (int k = 0; k < 3; ++k)
-    p[k] = static_cast<unsigned char>(
-        std::lround(c[3] * 255.0 * c[k] + (1.0 - c[3]) * static_cast<double>(p[k])));
+  b(img.data + static_cast<std::size_t>(y) * img.stride + 3 * x);
 }
 
 // Blends the pixels x0..x1 (inclusive, clipped) of row y.
-void span(ImageView& img, int y, int x0, int x1, const Rgba& c) {
+void span(ImageView& img, int y, int x0, int x1, const Blend& b) {
   if (y < 0 || y >= img.height) return;
   x0 = std::max(x0, 0);
   x1 = std::min(x1, img.width - 1);
-  for (int x = x0; x <= x1; ++x) blend(img, x, y, c);
+  unsigned char* row = img.data + static_cast<std::size_t>(y) * img.stride;
+  for (int x = x0; x <= x1; ++x) b(row + 3 * x);
 }
 
 }  // namespace
@@ -76,6 +92,7 @@ void draw_line(ImageView& img, Pixel a, Pixel b, double width, const Rgba& c) {
   // Half the width, measured along the minor axis.
   const double thick = 0.5 * std::max(1.0, width) * std::hypot(run, rise) / std::max(run, 1e-9);
   const int limit = (steep ? img.height : img.width) - 1;
+  const Blend paint(c);
   const int m0 = std::max(0, static_cast<int>(std::lround(major(a))));
   const int m1 = std::min(limit, static_cast<int>(std::lround(major(b))));
   for (int m = m0; m <= m1; ++m) {
@@ -83,25 +100,27 @@ void draw_line(ImageView& img, Pixel a, Pixel b, double width, const Rgba& c) {
     const int lo = static_cast<int>(std::lround(centre - thick + 0.5)),
               hi = static_cast<int>(std::lround(centre + thick - 0.5));
     if (steep) {
-      span(img, m, lo, hi, c);
+      span(img, m, lo, hi, paint);
     } else {
-      for (int k = lo; k <= hi; ++k) blend(img, m, k, c);
+      for (int k = lo; k <= hi; ++k) blend(img, m, k, paint);
     }
   }
 }
 
 void draw_disc(ImageView& img, Pixel p, double r, const Rgba& c) {
+  const Blend b(c);
   const int y0 = static_cast<int>(std::floor(p.y - r)), y1 = static_cast<int>(std::ceil(p.y + r));
   for (int y = y0; y <= y1; ++y) {
     const double h = r * r - (y - p.y) * (y - p.y);
     if (h < 0) continue;
     const double w = std::sqrt(h);
-    span(img, y, static_cast<int>(std::ceil(p.x - w)), static_cast<int>(std::floor(p.x + w)), c);
+    span(img, y, static_cast<int>(std::ceil(p.x - w)), static_cast<int>(std::floor(p.x + w)), b);
   }
 }
 
 void fill_convex(ImageView& img, const std::vector<Pixel>& poly, const Rgba& c) {
   if (poly.size() < 3) return;
+  const Blend b(c);
   double lo = poly[0].y, hi = poly[0].y;
   for (const Pixel& p : poly) {
     lo = std::min(lo, p.y);
@@ -122,7 +141,7 @@ void fill_convex(ImageView& img, const std::vector<Pixel>& poly, const Rgba& c) 
       }
     }
     if (xa <= xb)
-      span(img, y, static_cast<int>(std::ceil(xa)), static_cast<int>(std::floor(xb)), c);
+      span(img, y, static_cast<int>(std::ceil(xa)), static_cast<int>(std::floor(xb)), b);
   }
 }
 

@@ -70,6 +70,26 @@ const std::string& RunRenderer::gl_renderer() const {
   return gl_ ? gl_->egl.renderer() : none;
 }
 
+mjvCamera top_camera(const mjModel* m, const map::Box& bb, int width, int height) {
+  // Top-down over the whole building, x to the right and y up.
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  const double cx = 0.5 * (bb.min_corner().x() + bb.max_corner().x()),
+               cy = 0.5 * (bb.min_corner().y() + bb.max_corner().y());
+  const double ex = bb.max_corner().x() - bb.min_corner().x() + 1.0,
+               ey = bb.max_corner().y() - bb.min_corner().y() + 1.0;
+  const double fovy = m->vis.global.fovy * M_PI / 180.0;
+  const double aspect = double(width) / height;
+  cam.type = mjCAMERA_FREE;
+  cam.lookat[0] = cx;
+  cam.lookat[1] = cy;
+  cam.lookat[2] = 0;
+  cam.elevation = -90;
+  cam.azimuth = 90;
+  cam.distance = std::max(ey, ex / aspect) / (2 * std::tan(fovy / 2)) + 2.5;  // + the wall height
+  return cam;
+}
+
 void RunRenderer::ensure_gl(const mjModel* m) {
   if (gl_) return;
   gl_ = std::make_unique<Gl>(s_.egl);
@@ -83,22 +103,7 @@ void RunRenderer::ensure_gl(const mjModel* m) {
     if (name && std::strncmp(name, "robot_", 6) == 0 && m->body_parentid[b] == 0)
       gl_->robot_body = b;
   }
-  // Top-down over the whole building, x to the right and y up.
-  const map::Box& bb = map_.bounds();
-  const double cx = 0.5 * (bb.min_corner().x() + bb.max_corner().x()),
-               cy = 0.5 * (bb.min_corner().y() + bb.max_corner().y());
-  const double ex = bb.max_corner().x() - bb.min_corner().x() + 1.0,
-               ey = bb.max_corner().y() - bb.min_corner().y() + 1.0;
-  const double fovy = m->vis.global.fovy * M_PI / 180.0;
-  const double aspect = double(s_.width) / s_.height;
-  gl_->top.type = mjCAMERA_FREE;
-  gl_->top.lookat[0] = cx;
-  gl_->top.lookat[1] = cy;
-  gl_->top.lookat[2] = 0;
-  gl_->top.elevation = -90;
-  gl_->top.azimuth = 90;
-  gl_->top.distance =
-      std::max(ey, ex / aspect) / (2 * std::tan(fovy / 2)) + 2.5;  // + the wall height
+  gl_->top = top_camera(m, map_.bounds(), s_.width, s_.height);
   gl_->follow.type = mjCAMERA_TRACKING;
   gl_->follow.trackbodyid = gl_->robot_body;
   gl_->follow.distance = 3.0;

@@ -1,6 +1,6 @@
 #include "snav_render/video_writer.h"
 
-#include <stb_image_write.h>
+#include <png.h>
 
 #include <filesystem>
 #include <stdexcept>
@@ -10,8 +10,22 @@ namespace snav::render {
 void write_png(const std::string& path, const std::vector<unsigned char>& rgb, int w, int h) {
   const std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  if (!stbi_write_png(path.c_str(), w, h, 3, rgb.data(), w * 3))
-    throw std::runtime_error("cannot write " + path);
+  if (rgb.size() != static_cast<std::size_t>(w) * h * 3)
+    throw std::invalid_argument("PNG " + path + ": frame is not " + std::to_string(w) + "x" +
+                                std::to_string(h) + " RGB");
+  // libpng's fast mode (a quick deflate and row filter): a rendered frame in a few
+  // milliseconds, where stb's writer took tens (BENCHMARKS.md, rendering).
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  image.width = static_cast<png_uint_32>(w);
+  image.height = static_cast<png_uint_32>(h);
+  image.format = PNG_FORMAT_RGB;
+  image.flags = PNG_IMAGE_FLAG_FAST;
+  if (!png_image_write_to_file(&image, path.c_str(), 0, rgb.data(), w * 3, nullptr)) {
+    const std::string why = image.message;
+    png_image_free(&image);
+    throw std::runtime_error("cannot write " + path + ": " + why);
+  }
 }
 
 void VideoWriter::PipeCloser::operator()(FILE* f) const {
@@ -26,7 +40,7 @@ VideoWriter::VideoWriter(const std::string& path, int w, int h, double fps)
   const std::string cmd =
       "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::to_string(w) + "x" +
       std::to_string(h) + " -r " + std::to_string(fps) +
-      " -i - -an -c:v libx264 -preset veryfast -pix_fmt yuv420p -movflags +faststart '" + path +
+      " -i - -an -c:v libx264 -preset ultrafast -pix_fmt yuv420p -movflags +faststart '" + path +
       "'";
   pipe_.reset(popen(cmd.c_str(), "w"));
   if (!pipe_)

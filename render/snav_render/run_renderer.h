@@ -34,6 +34,9 @@ struct RenderSettings {
   void validate() const;  // throws std::invalid_argument
 };
 
+/// The top-down camera over the whole of `bounds` for a width x height view.
+mjvCamera top_camera(const mjModel* model, const map::Box& bounds, int width, int height);
+
 /// What to draw besides the world.
 struct RenderOverlays {
   std::vector<map::Point> path;
