@@ -149,6 +149,23 @@ TEST(SnavPlanner, BlockedDoorwayResolvesOnlyChangedSubproblems) {
   EXPECT_TRUE(geometric::path_is_valid(m, second.path, 0.2 - 1e-3));
 }
 
+TEST(SnavPlanner, AReplanAtATenthOfTheEffortKeepsTheQuality) {
+  const map::GlobalMap& m = paper();
+  const auto from = semantic::resolve_endpoint("lab", m),
+             to = semantic::resolve_endpoint("lounge", m);
+  SnavPlanner full(m, reproducible(Mode::Sps)), tenth(m, reproducible(Mode::Sps));
+  full.block_doorway(106);
+  tenth.block_doorway(106);
+  const Plan a = full.plan(from, to), b = tenth.plan(from, to, 0.1);
+  ASSERT_EQ(a.status, PlanStatus::Success);
+  ASSERT_EQ(b.status, PlanStatus::Success);
+  EXPECT_LT(b.samples, a.samples);
+  EXPECT_LT(b.length, a.length * 1.01) << "the final optimisation restores the quality";
+  EXPECT_TRUE(geometric::path_is_valid(m, b.path, 0.2 - 1e-3));
+  EXPECT_THROW(tenth.plan(from, to, 0.0), std::invalid_argument);
+  EXPECT_THROW(tenth.plan(from, to, 1.5), std::invalid_argument);
+}
+
 TEST(SnavPlanner, NoRouteWhenTheGoalIsCutOff) {
   const map::GlobalMap& m = paper();
   SnavPlanner planner(m, reproducible(Mode::Sps));
