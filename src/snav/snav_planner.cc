@@ -88,15 +88,18 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
   const geometric::PlanningRegion& region = irrt ? whole : f_r;
   // Plain IRRT* samples the map's box; with contour validity its tests are exact against the
   // whole free space (every room and open doorway), not the SDF's checks every 2 cm.
-  std::optional<geometric::PlanningRegion> free_space;
+  const geometric::PlanningRegion* valid_region = nullptr;
   if (irrt && validity == geometric::Validity::Region) {
-    std::vector<sgraph::Id> rooms, doors;
-    for (const map::RoomContour& r : map_.rooms()) rooms.push_back(r.id);
-    for (const map::DoorwayPassage& d : map_.doorways()) doors.push_back(d.id);
-    free_space =
-        geometric::PlanningRegion::from_map(map_, rooms, doors, keep, graph_.blocked_doorways());
+    if (!free_space_ || free_space_blocked_ != graph_.blocked_doorways()) {
+      std::vector<sgraph::Id> rooms, doors;
+      for (const map::RoomContour& r : map_.rooms()) rooms.push_back(r.id);
+      for (const map::DoorwayPassage& d : map_.doorways()) doors.push_back(d.id);
+      free_space_ =
+          geometric::PlanningRegion::from_map(map_, rooms, doors, keep, graph_.blocked_doorways());
+      free_space_blocked_ = graph_.blocked_doorways();
+    }
+    valid_region = &*free_space_;
   }
-  const geometric::PlanningRegion* valid_region = free_space ? &*free_space : nullptr;
 
   if (settings_.mode == Mode::Sps) {
     // The opening keeps a centimetre more than the radius from the jambs: valid all along.

@@ -1,6 +1,9 @@
 // S-Nav: semantic search, then the geometric planner in one of the paper's three modes.
 #pragma once
 
+#include <optional>
+#include <set>
+
 #include "map/global_map.h"
 #include "semantic/semantic_graph.h"
 #include "snav/plan.h"
@@ -42,6 +45,10 @@ class SnavPlanner {
   PlannerSettings settings_;
   semantic::SemanticGraph graph_;
   SubproblemSolver solver_;
+  // irrt's contour region of every room and open doorway, kept while the blocked doorways
+  // stay the same (building it costs milliseconds on a large building).
+  std::optional<geometric::PlanningRegion> free_space_;
+  std::set<sgraph::Id> free_space_blocked_;
 };
 
 }  // namespace snav::snav

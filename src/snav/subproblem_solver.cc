@@ -137,6 +137,15 @@ std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subprobl
       if (!out[k].result.solved && effort < 1)
         out[k].result =
             solve_one(out[k].problem, each / effort, seed_of(out[k].problem), blocked, 1.0);
+      // Time-bounded: an unsolved subproblem fails the query, so it gets another share of
+      // what is left, with another seed (RRT*'s goal bias can be stuck on one vertex).
+      if (!out[k].result.solved && settings_.iterations <= 0 && settings_.carry_budget) {
+        const double left =
+            budget - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (left > 1e-3)
+          out[k].result = solve_one(out[k].problem, left / static_cast<double>(n - k),
+                                    seed_of(out[k].problem) + 1, blocked, effort);
+      }
       keep(k);
     }
     return out;
