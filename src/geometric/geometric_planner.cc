@@ -122,8 +122,8 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
   } else {
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(pb.time_budget);
-    // OMPL evaluates the condition several times per iteration: the clock is read on every
-    // fourth evaluation (a few microseconds apart), which was a tenth of the planning time.
+    // The clock (a vDSO call, ~7% of a planning run in perf) is read on every fourth
+    // evaluation of the condition only: iterations are tens of microseconds apart.
     unsigned calls = 0;
     bool over = false;
     status = planner->solve(ob::PlannerTerminationCondition([&] {
