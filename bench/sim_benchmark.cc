@@ -3,6 +3,10 @@
 // Run: build/bench/snav_bench_sim --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <cmath>
+#include <vector>
+
 #include "nav/replanning_navigator.h"
 #include "semantic/endpoint.h"
 #include "sgraph/scene_loader.h"
@@ -57,6 +61,58 @@ void BM_BareMjStepPerSimSecond(benchmark::State& st) {
   st.counters["sim_s"] = 1.0;
 }
 BENCHMARK(BM_BareMjStepPerSimSecond)->Unit(benchmark::kMillisecond);
+
+// Records the controls the rollout applied, after each control step.
+class ControlRecorder : public sim::RunObserver {
+ public:
+  struct Sample {
+    double time;
+    std::vector<double> ctrl;
+  };
+  std::vector<Sample> samples;
+  void on_step(const mjModel* m, mjData* d, const sim::RunFrame&) override {
+    samples.push_back({d->time, std::vector<double>(d->ctrl, d->ctrl + m->nu)});
+  }
+  void on_end(const mjModel*, mjData*, const sim::RunFrame&) override {}
+};
+
+// mj_step alone replaying the rollout's own controls on the rollout's own compiled scene:
+// the same trajectory (to within the replay's timing), contacts and all, without the
+// tracker, the contact scan, the clearance and the logging: the baseline of issue 10's
+// rollout target.
+void BM_BareReplayOfTheRolloutPerSimSecond(benchmark::State& st) {
+  const Setup& s = setup();
+  ControlRecorder rec;
+  sim::drive_path(s.map, s.robot, s.path, sim::RunSettings{}, &rec);
+  const double yaw0 = std::atan2(s.path[1].y() - s.path[0].y(), s.path[1].x() - s.path[0].x());
+  const std::string xml =
+      sim::build_mjcf(s.map, sim::RunSettings{}.scene,
+                      sim::RobotPlacement{&s.robot, s.path[0].x(), s.path[0].y(), yaw0});
+  std::shared_ptr<const mjModel> model(sim::load_model_from_xml(xml).release(),
+                                       sim::ModelDeleter());
+  sim::MujocoWorld world(model);
+  double sim_time = 0;
+  for (auto _ : st) {
+    mjData* d = world.data();
+    mj_resetData(model.get(), d);
+    mj_forward(model.get(), d);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const ControlRecorder::Sample& c : rec.samples) {
+      for (int k = 0; k < model->nu && k < static_cast<int>(c.ctrl.size()); ++k)
+        d->ctrl[k] = c.ctrl[k];
+      while (d->time < c.time - 1e-9) mj_step(model.get(), d);
+    }
+    sim_time = d->time;
+    st.SetIterationTime(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / sim_time);
+    benchmark::DoNotOptimize(d->qpos[0]);
+  }
+  st.counters["sim_s"] = sim_time;
+}
+BENCHMARK(BM_BareReplayOfTheRolloutPerSimSecond)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 // The harness's rollout across the paper map; time per simulated second of the loop alone
 // (the scene's compilation is reported by the whole-run figure).
