@@ -48,7 +48,7 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
   start[1] = pb.start.y();
   // The goal's point nearest the start: the end of the straight line, the optimum's bound.
   const map::Point nearest =
-      pb.goal_opening ? closest_on_segment(pb.start, pb.goal_opening->a, pb.goal_opening->b)
+      pb.goal_opening ? map::closest_on_segment(pb.start, pb.goal_opening->a, pb.goal_opening->b)
                       : pb.goal;
   goal[0] = nearest.x();
   goal[1] = nearest.y();

@@ -9,13 +9,6 @@
 
 namespace snav::geometric {
 
-map::Point closest_on_segment(const map::Point& p, const map::Point& a, const map::Point& b) {
-  const double dx = b.x() - a.x(), dy = b.y() - a.y(), l2 = dx * dx + dy * dy;
-  if (l2 <= 0) return a;
-  const double t = std::clamp(((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / l2, 0.0, 1.0);
-  return map::Point(a.x() + t * dx, a.y() + t * dy);
-}
-
 OpeningGoal::OpeningGoal(const ompl::base::SpaceInformationPtr& si, const map::Point& a,
                          const map::Point& b, std::uint32_t seed)
     : ompl::base::GoalSampleableRegion(si), a_(a), b_(b) {
@@ -24,7 +17,7 @@ OpeningGoal::OpeningGoal(const ompl::base::SpaceInformationPtr& si, const map::P
 }
 
 double OpeningGoal::distanceGoal(const ompl::base::State* st) const {
-  const map::Point p = to_point(st), q = closest_on_segment(p, a_, b_);
+  const map::Point p = to_point(st), q = map::closest_on_segment(p, a_, b_);
   return std::hypot(p.x() - q.x(), p.y() - q.y());
 }
 

@@ -10,9 +10,6 @@
 
 namespace snav::geometric {
 
-/// The closest point of segment a-b to p.
-map::Point closest_on_segment(const map::Point& p, const map::Point& a, const map::Point& b);
-
 /// The segment a-b (a point when a == b), sampled uniformly along its length.
 class OpeningGoal : public ompl::base::GoalSampleableRegion {
  public:

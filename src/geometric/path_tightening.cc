@@ -19,16 +19,6 @@ Point lerp(const Point& a, const Point& b, double t) {
 
 double dist(const Point& a, const Point& b) { return std::hypot(b.x() - a.x(), b.y() - a.y()); }
 
-// The point of segment u-w closest to x: where |u-x| + |x-w| can only fall by moving x
-// towards it (the sum is convex and smallest on the segment).
-Point project(const Point& x, const Point& u, const Point& w) {
-  const double dx = w.x() - u.x(), dy = w.y() - u.y();
-  const double l2 = dx * dx + dy * dy;
-  if (l2 <= 0) return u;
-  const double t = std::clamp(((x.x() - u.x()) * dx + (x.y() - u.y()) * dy) / l2, 0.0, 1.0);
-  return Point(u.x() + t * dx, u.y() + t * dy);
-}
-
 // Adds the midpoint of every segment at least `min_segment` long that ends at a turn (an
 // interior vertex): each level halves the spacing where the path bends.
 std::vector<Point> subdivide_turns(const std::vector<Point>& p, double min_segment) {
@@ -51,7 +41,9 @@ bool relax(std::vector<Point>& p, std::vector<char>& active, const SegmentTest& 
   bool any = false;
   for (std::size_t k = 1; k + 1 < p.size(); ++k) {
     if (!active[k]) continue;
-    const Point target = project(p[k], p[k - 1], p[k + 1]);
+    // Towards the point of the chord closest to the vertex: |u-x| + |x-w| is convex and
+    // smallest on the chord, so the path can only get shorter on the way.
+    const Point target = map::closest_on_segment(p[k], p[k - 1], p[k + 1]);
     double t = 1;
     for (int i = 0; i <= bisections; ++i, t *= 0.5) {
       const Point q = lerp(p[k], target, t);

@@ -81,12 +81,12 @@ RegionInformedSampler::RegionInformedSampler(const ompl::base::ProblemDefinition
   }
   mid_ = map::Point(0.5 * (g1_.x() + g2_.x()), 0.5 * (g1_.y() + g2_.y()));
   half_ = 0.5 * std::hypot(g2_.x() - g1_.x(), g2_.y() - g1_.y());
-  const map::Point q = closest_on_segment(start_, g1_, g2_);
+  const map::Point q = map::closest_on_segment(start_, g1_, g2_);
   c_min_ = std::hypot(q.x() - start_.x(), q.y() - start_.y());
 }
 
 double RegionInformedSampler::heuristic(const map::Point& p) const {
-  const map::Point q = closest_on_segment(p, g1_, g2_);
+  const map::Point q = map::closest_on_segment(p, g1_, g2_);
   return std::hypot(p.x() - start_.x(), p.y() - start_.y()) +
          std::hypot(p.x() - q.x(), p.y() - q.y());
 }

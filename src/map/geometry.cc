@@ -18,6 +18,13 @@ std::vector<Segment> boundary_segments(const MultiPolygon& mp) {
   return out;
 }
 
+Point closest_on_segment(const Point& p, const Point& a, const Point& b) {
+  const double dx = b.x() - a.x(), dy = b.y() - a.y(), l2 = dx * dx + dy * dy;
+  if (l2 <= 0) return a;
+  const double t = std::clamp(((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / l2, 0.0, 1.0);
+  return Point(a.x() + t * dx, a.y() + t * dy);
+}
+
 Polygon square(double cx, double cy, double r) {
   Polygon p;
   bg::append(p.outer(), Point(cx - r, cy - r));

@@ -32,6 +32,9 @@ Polygon clip_to_half_plane(const Polygon& poly, const HalfPlane& h);
 /// Every edge of every ring (outer and holes) of `mp`.
 std::vector<Segment> boundary_segments(const MultiPolygon& mp);
 
+/// The point of segment a-b closest to p (a when the segment is a point).
+Point closest_on_segment(const Point& p, const Point& a, const Point& b);
+
 /// An axis-aligned square polygon of half-size `r` about (cx, cy).
 Polygon square(double cx, double cy, double r);
 
