@@ -9,6 +9,8 @@ add_library(snav_sgraph
   sgraph/yaml_document.cc
   sgraph/scene_loader.cc
   sgraph/graph_dump_importer.cc
+  sgraph/scene_writer.cc
+  sgraph/grid_building.cc
 )
 target_include_directories(snav_sgraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -37,6 +39,8 @@ add_library(snav_semantic
 target_link_libraries(snav_semantic PUBLIC snav_map PRIVATE snav_warnings)
 
 find_package(ompl REQUIRED)
+# CGAL (header-only): the constrained Delaunay triangulation of the optimum's mesh.
+find_package(CGAL REQUIRED)
 add_library(snav_geometric
   geometric/planning_region.cc
   geometric/validity_checkers.cc
@@ -48,9 +52,13 @@ add_library(snav_geometric
   geometric/path_tightening.cc
   geometric/opening_goal.cc
   geometric/visibility_graph.cc
+  geometric/mesh_geometry.cc
+  geometric/navigation_mesh.cc
+  geometric/polyanya.cc
+  geometric/exact_optimum.cc
 )
 target_include_directories(snav_geometric SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_link_libraries(snav_geometric PUBLIC snav_map ${OMPL_LIBRARIES} PRIVATE snav_warnings)
+target_link_libraries(snav_geometric PUBLIC snav_map ${OMPL_LIBRARIES} PRIVATE CGAL::CGAL snav_warnings)
 target_compile_options(snav_geometric PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
 add_library(snav_planner

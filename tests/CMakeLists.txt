@@ -17,7 +17,8 @@ endfunction()
 
 snav_add_test(sgraph_tests
   SOURCES sgraph/scene_loader_test.cc sgraph/graph_dump_importer_test.cc sgraph/yaml_document_test.cc
-  LIBS snav_sgraph LABELS unit)
+          sgraph/grid_building_test.cc
+  LIBS snav_sgraph snav_map LABELS unit)
 snav_add_test(map_tests
   SOURCES map/geometry_test.cc map/room_contour_test.cc map/doorway_passage_test.cc map/signed_distance_field_test.cc
           map/global_map_test.cc map/map_svg_test.cc
@@ -50,9 +51,10 @@ snav_add_script_test(cli.stress_e2e cli/stress_e2e_test.sh "e2e")
 snav_add_test(geometric_tests
   SOURCES geometric/planning_region_test.cc geometric/geometric_planner_test.cc geometric/visibility_graph_test.cc
           geometric/region_samplers_test.cc geometric/path_tightening_test.cc
-  LIBS snav_geometric LABELS unit)
+          geometric/exact_optimum_test.cc geometric/polyanya_test.cc
+  LIBS snav_geometric snav_eval LABELS unit)
 snav_add_test(semantic_tests SOURCES semantic/semantic_graph_test.cc LIBS snav_semantic LABELS unit)
-snav_add_test(snav_tests SOURCES snav/snav_planner_test.cc LIBS snav_planner LABELS unit)
+snav_add_test(snav_tests SOURCES snav/snav_planner_test.cc LIBS snav_planner snav_eval LABELS unit)
 snav_add_test(sim_tests
   SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/rollout_test.cc
   LIBS snav_sim snav_planner LABELS sim)

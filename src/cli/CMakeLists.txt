@@ -20,6 +20,7 @@ add_executable(snav
   slurm_campaign.cc
   stress_command.cc
   demo_command.cc
+  grid_command.cc
 )
 target_include_directories(snav PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(snav PRIVATE snav_eval snav_nav snav_sim nlohmann_json::nlohmann_json CLI11::CLI11 snav_warnings)

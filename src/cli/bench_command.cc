@@ -60,8 +60,12 @@ nlohmann::json row_json(const eval::BenchQuery& q, const eval::BenchRow& r,
   if (r.success()) {
     j["length_m"] = r.length;
     j["raw_length_m"] = r.raw_length;
+    j["path"] = points_json(r.path);
   }
-  if (r.optimum) j["optimum_m"] = *r.optimum;
+  if (r.optimum) {
+    j["optimum_m"] = *r.optimum;
+    j["optimum_path"] = points_json(q.optimum_path);
+  }
   if (r.success() && r.optimum) j["ratio_to_optimum"] = r.ratio();
   return j;
 }

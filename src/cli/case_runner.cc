@@ -48,12 +48,11 @@ const sim::RobotModel& CaseRunner::robot(const std::string& path) {
   return *it->second;
 }
 
-const geometric::VisibilityGraph& CaseRunner::optimum_graph(const std::string& path,
-                                                            double radius) {
+const geometric::ExactOptimum& CaseRunner::exact_optimum(const std::string& path, double radius) {
   const map::GlobalMap& m = scene(path).map;
   std::lock_guard<std::mutex> lock(mu_);
-  auto& g = graphs_[{path, radius}];
-  if (!g) g = std::make_unique<geometric::VisibilityGraph>(m.free_space(), radius);
+  auto& g = optima_[{path, radius}];
+  if (!g) g = std::make_unique<geometric::ExactOptimum>(m.free_space(), radius);
   return *g;
 }
 
@@ -142,7 +141,7 @@ CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* 
   // the ratio is reported for unblocked cases only.
   if (c.block.empty()) {
     if (const std::optional<double> best =
-            optimum_graph(c.scene, ps.robot_radius).shortest(from.point, to.point)) {
+            exact_optimum(c.scene, ps.robot_radius).shortest(from.point, to.point)) {
       j["optimum_m"] = *best;
       if (o.plan.status == snav::PlanStatus::Success && *best > 0)
         j["ratio_to_optimum"] = o.plan.length / *best;
@@ -162,7 +161,7 @@ std::map<std::string, std::string> CaseRunner::render(const eval::SuiteCase& c, 
   if (c.block.empty()) {
     const semantic::Endpoint from = semantic::resolve_endpoint(c.from, m);
     const semantic::Endpoint to = semantic::resolve_endpoint(c.to, m);
-    optimum_graph(c.scene, planning_radius(robot(c.robot)))
+    exact_optimum(c.scene, planning_radius(robot(c.robot)))
         .shortest(from.point, to.point, &best_path);
   }
   write_file_atomic(dir + "/plan.svg", plan_svg(m, o.plan, best_path));

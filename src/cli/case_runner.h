@@ -10,7 +10,7 @@
 #include <string>
 
 #include "eval/suite.h"
-#include "geometric/visibility_graph.h"
+#include "geometric/exact_optimum.h"
 #include "map/global_map.h"
 #include "nav/replanning_navigator.h"
 #include "semantic/endpoint.h"
@@ -59,14 +59,14 @@ class CaseRunner {
   };
   const Scene& scene(const std::string& path);
   const sim::RobotModel& robot(const std::string& path);
-  const geometric::VisibilityGraph& optimum_graph(const std::string& scene, double radius);
+  const geometric::ExactOptimum& exact_optimum(const std::string& scene, double radius);
   sim::RunSettings run_settings(const eval::SuiteCase& c);
 
   nav::NavigatorSettings nav_;
   std::mutex mu_, render_mu_;
   std::map<std::string, std::unique_ptr<Scene>> scenes_;
   std::map<std::string, std::unique_ptr<sim::RobotModel>> robots_;
-  std::map<std::pair<std::string, double>, std::unique_ptr<geometric::VisibilityGraph>> graphs_;
+  std::map<std::pair<std::string, double>, std::unique_ptr<geometric::ExactOptimum>> optima_;
 };
 
 /// The radius a case plans for: the robot's footprint plus the tracking margin.

@@ -10,7 +10,7 @@
 #include "cli/output_file.h"
 #include "cli/plan_report.h"
 #include "cli/scene_options.h"
-#include "geometric/visibility_graph.h"
+#include "geometric/exact_optimum.h"
 #include "map/map_svg.h"
 #include "semantic/endpoint.h"
 #include "sim/rollout.h"
@@ -55,8 +55,8 @@ int run_demo(const DemoArgs& a) {
   const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
   const snav::Plan plan = planner.plan(from, to);
   std::vector<map::Point> best_path;
-  const geometric::VisibilityGraph vg(lm.map.free_space(), settings.robot_radius);
-  const std::optional<double> best = vg.shortest(from.point, to.point, &best_path);
+  const geometric::ExactOptimum exact(lm.map.free_space(), settings.robot_radius);
+  const std::optional<double> best = exact.shortest(from.point, to.point, &best_path);
   std::printf("plan %s -> %s (mode sps, %.3g s, radius %.2f m):\n", a.from.c_str(), a.to.c_str(),
               settings.time_budget, settings.robot_radius);
   std::cout << plan_text(lm.map, plan, best);

@@ -8,6 +8,7 @@
 #include "cli/bench_command.h"
 #include "cli/demo_command.h"
 #include "cli/exit_codes.h"
+#include "cli/grid_command.h"
 #include "cli/map_command.h"
 #include "cli/merge_command.h"
 #include "cli/plan_command.h"
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   add_merge_command(app, run);
   add_stress_command(app, run);
   add_demo_command(app, run);
+  add_grid_command(app, run);
 #ifdef SNAV_WITH_RENDER
   add_gl_info_command(app, run);
 #endif

@@ -10,8 +10,8 @@
 #include "cli/plan_report.h"
 #include "cli/planner_options.h"
 #include "cli/scene_options.h"
+#include "geometric/exact_optimum.h"
 #include "geometric/path_shortener.h"
-#include "geometric/visibility_graph.h"
 #include "semantic/endpoint.h"
 #include "snav/snav_planner.h"
 
@@ -53,12 +53,12 @@ int run_plan(const PlanArgs& a) {
     const std::set<sgraph::Id> blocked(a.block.begin(), a.block.end()),
         avoided(a.avoid.begin(), a.avoid.end());
     const bool semantic_edits = settings.mode != snav::Mode::Irrt;
-    const geometric::VisibilityGraph vg(
+    const geometric::ExactOptimum exact(
         semantic_edits ? lm.map.free_space_excluding(blocked, avoided) : lm.map.free_space(),
         settings.robot_radius);
-    optimum = vg.shortest(from.point, to.point, &optimum_path);
+    optimum = exact.shortest(from.point, to.point, &optimum_path);
   }
-  nlohmann::json j = plan_json(lm.map, plan, optimum);
+  nlohmann::json j = plan_json(lm.map, plan, optimum, optimum_path);
   if (plan.status == snav::PlanStatus::Success)
     j["valid_exact"] = geometric::path_is_valid(lm.map, plan.path, settings.robot_radius - 1e-3);
   if (!a.svg.empty()) {
@@ -89,7 +89,8 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--block-door", a->block, "Doorway ids cut from the semantic graph");
   cmd->add_option("--avoid-room", a->avoid, "Room ids cut from the semantic graph");
   cmd->add_option("--svg", a->svg, "Draw the map, F_R, subproblem goals and the path");
-  cmd->add_flag("--no-optimum", a->no_optimum, "Skip the exact visibility-graph optimum");
+  cmd->add_flag("--no-optimum", a->no_optimum,
+                "Skip the exact optimum (shortest path for the robot's disc)");
   cmd->add_flag("--json", a->json, "Print the plan as one JSON document on stdout");
   cmd->callback([a, &run] { run = [a] { return run_plan(*a); }; });
 }

@@ -12,12 +12,13 @@ std::string room_label(const map::GlobalMap& m, sgraph::Id id) {
   return (r && !r->name.empty() ? r->name + " (" + std::to_string(id) + ")"
                                 : "room " + std::to_string(id));
 }
+}  // namespace
+
 nlohmann::json points_json(const std::vector<map::Point>& pts) {
   nlohmann::json a = nlohmann::json::array();
   for (const map::Point& p : pts) a.push_back({p.x(), p.y()});
   return a;
 }
-}  // namespace
 
 nlohmann::json settings_json(const snav::PlannerSettings& s) {
   return {{"mode", snav::to_string(s.mode)},
@@ -41,7 +42,8 @@ nlohmann::json settings_json(const snav::PlannerSettings& s) {
 }
 
 nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p,
-                         std::optional<double> optimum) {
+                         std::optional<double> optimum,
+                         const std::vector<map::Point>& optimum_path) {
   nlohmann::json subs = nlohmann::json::array();
   for (const snav::SubproblemResult& s : p.subproblems)
     subs.push_back({{"room", s.problem.room},
@@ -54,6 +56,8 @@ nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p,
                     {"samples", s.result.samples},
                     {"validity_checks", s.result.validity_checks},
                     {"seconds", s.result.seconds},
+                    {"planner_runs", s.result.runs},
+                    {"straight", s.result.straight},
                     {"wall_limited", s.result.wall_limited}});
   nlohmann::json j = {{"status", snav::to_string(p.status)},
                       {"start",
@@ -73,6 +77,7 @@ nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p,
                       {"raw_length_m", p.raw_length},
                       {"length_m", p.length},
                       {"samples", p.samples},
+                      {"planned_subproblems", p.planned_subproblems},
                       {"solved_subproblems", p.solved_subproblems},
                       {"reused_subproblems", p.reused_subproblems},
                       {"path", points_json(p.path)},
@@ -85,6 +90,7 @@ nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p,
   (void)m;
   if (optimum) {
     j["optimum_m"] = *optimum;
+    j["optimum_path"] = points_json(optimum_path);
     if (p.status == snav::PlanStatus::Success && *optimum > 0)
       j["ratio_to_optimum"] = p.length / *optimum;
   }

@@ -12,9 +12,13 @@
 namespace snav::cli {
 
 nlohmann::json settings_json(const snav::PlannerSettings& s);
-/// The plan; `optimum` (the exact shortest length) adds the ratio to it.
+/// Points as [[x, y], ...].
+nlohmann::json points_json(const std::vector<map::Point>& points);
+/// The plan; `optimum` (the exact shortest length) adds it, its polyline `optimum_path` and
+/// the plan's ratio to it.
 nlohmann::json plan_json(const map::GlobalMap& map, const snav::Plan& plan,
-                         std::optional<double> optimum);
+                         std::optional<double> optimum,
+                         const std::vector<map::Point>& optimum_path = {});
 std::string plan_text(const map::GlobalMap& map, const snav::Plan& plan,
                       std::optional<double> optimum);
 /// The map with F_R tinted, the subproblem goals, the raw and shortened paths and the optimum.

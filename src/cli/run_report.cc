@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "geometric/visibility_graph.h"
+#include "geometric/exact_optimum.h"
 #include "semantic/semantic_graph.h"
 
 namespace snav::cli {
@@ -121,8 +121,8 @@ void add_perception_json(nlohmann::json& j, const map::GlobalMap& m, const seman
   j["route_existed"] = g.search(from.room, to.room).found();
   // The detour: what was driven against the optimum had the closures been known in advance.
   if (!seen_closed.empty() && run.status == sim::RunStatus::Success) {
-    const geometric::VisibilityGraph vg(m.free_space_excluding(seen_closed, {}), radius);
-    if (const std::optional<double> best = vg.shortest(from.point, to.point)) {
+    const geometric::ExactOptimum exact(m.free_space_excluding(seen_closed, {}), radius);
+    if (const std::optional<double> best = exact.shortest(from.point, to.point)) {
       j["detour"] = {{"driven_m", run.driven_length},
                      {"optimum_with_closures_m", *best},
                      {"ratio", run.driven_length / *best}};

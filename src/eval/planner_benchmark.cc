@@ -3,7 +3,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "geometric/visibility_graph.h"
+#include "geometric/exact_optimum.h"
 #include "semantic/endpoint.h"
 #include "snav/snav_planner.h"
 
@@ -56,7 +56,7 @@ std::vector<BenchQuery> make_queries(const map::GlobalMap& map, const BenchSetti
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("bench: ") + e.what());
   }
-  const geometric::VisibilityGraph vg(map.free_space(), s.planner.robot_radius);
+  const geometric::ExactOptimum exact(map.free_space(), s.planner.robot_radius);
   std::vector<BenchQuery> out;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     BenchQuery q;
@@ -65,7 +65,7 @@ std::vector<BenchQuery> make_queries(const map::GlobalMap& map, const BenchSetti
     q.goal_room = pairs[k].goal_room;
     q.start = pairs[k].start;
     q.goal = pairs[k].goal;
-    q.optimum = vg.shortest(q.start, q.goal);
+    q.optimum = exact.shortest(q.start, q.goal, &q.optimum_path);
     out.push_back(q);
   }
   return out;
@@ -94,6 +94,7 @@ std::vector<BenchRow> run_benchmark(
       row.seconds = p.total_seconds;
       row.optimum = q.optimum;
       row.route_rooms = p.route.rooms.size();
+      if (p.status == snav::PlanStatus::Success) row.path = p.path;
       rows.push_back(row);
       if (on_row) on_row(q, row);
     }

@@ -18,7 +18,8 @@ struct BenchQuery {
   int index = 0;
   map::Point start, goal;
   sgraph::Id start_room = 0, goal_room = 0;
-  std::optional<double> optimum;  // exact shortest length for the robot's radius
+  std::optional<double> optimum;         // exact shortest length for the robot's radius
+  std::vector<map::Point> optimum_path;  // its polyline (empty without an optimum)
 };
 
 struct BenchRow {
@@ -29,6 +30,7 @@ struct BenchRow {
   double raw_length = 0, length = 0, seconds = 0;
   std::optional<double> optimum;
   std::size_t route_rooms = 0;
+  std::vector<map::Point> path;  // the planned path (empty unless Success)
   double ratio() const { return optimum && *optimum > 0 ? length / *optimum : 0.0; }
   bool success() const { return status == snav::PlanStatus::Success; }
 };

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "geometric/opening_goal.h"
@@ -31,78 +32,111 @@ double path_length(const std::vector<map::Point>& path) {
   return L;
 }
 
-GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+}  // namespace
+
+struct GeometricSolver::Impl {
+  GeometricProblem pb;
+  SpaceSetup setup;
+  ob::ProblemDefinitionPtr pdef;
+  ob::PlannerPtr planner;  // null when the straight line solved it or it cannot be solved
+  map::Point nearest;      // the goal's point nearest the start
+  double lower_bound = 0;  // the straight line's length: no path is shorter
+  GeometricResult out;
+
+  void collect() {
+    out.validity_checks = setup.validity_checks();
+    out.samples = setup.counter->samples.load();
+  }
+  // Nothing is left to improve once the solution is the straight line. RRT* and BIT* hand
+  // their solution to the problem definition only when solve() returns, so their best cost
+  // is read from the planner itself.
+  // The best solution's length so far, infinite before the first.
+  double best_cost() const {
+    if (rrt) return rrt->bestCost().value();
+    if (bit) return bit->bestCost().value();
+    if (!pdef->hasExactSolution()) return std::numeric_limits<double>::infinity();
+    return pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->length();
+  }
+  bool at_lower_bound() const {
+    return pb.stop_when_straight && best_cost() <= lower_bound * (1.0 + 1e-9);
+  }
+  const ompl::geometric::RRTstar* rrt = nullptr;
+  const ompl::geometric::BITstar* bit = nullptr;
+};
+
+GeometricSolver::GeometricSolver(const map::GlobalMap& map, const GeometricProblem& pb)
+    : impl_(std::make_unique<Impl>()) {
   if (!pb.region) throw std::invalid_argument("geometric problem without a planning region");
   if (!(pb.radius >= 0)) throw std::invalid_argument("robot radius must be >= 0");
   if (!(pb.time_budget > 0) && pb.iterations <= 0)
     throw std::invalid_argument("time budget must be > 0 s (or give an iteration count)");
   if (!(pb.wall_limit > 0)) throw std::invalid_argument("wall_limit must be > 0 s");
+  const auto t0 = Clock::now();
   init_ompl();
-  GeometricResult out;
-  SpaceSetup setup = make_space(map, *pb.region, pb.validity, pb.radius, pb.motion_resolution,
-                                pb.seed, pb.validity_region);
-  const ob::SpaceInformationPtr& si = setup.si;
+  Impl& m = *impl_;
+  m.pb = pb;
+  m.setup = make_space(map, *pb.region, pb.validity, pb.radius, pb.motion_resolution, pb.seed,
+                       pb.validity_region);
+  const ob::SpaceInformationPtr& si = m.setup.si;
   const ob::StateSpacePtr& space = si->getStateSpace();
   ob::ScopedState<> start(space), goal(space);
   start[0] = pb.start.x();
   start[1] = pb.start.y();
   // The goal's point nearest the start: the end of the straight line, the optimum's bound.
-  const map::Point nearest =
-      pb.goal_opening ? map::closest_on_segment(pb.start, pb.goal_opening->a, pb.goal_opening->b)
-                      : pb.goal;
-  goal[0] = nearest.x();
-  goal[1] = nearest.y();
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->addStartState(start);
+  m.nearest = pb.goal_opening
+                  ? map::closest_on_segment(pb.start, pb.goal_opening->a, pb.goal_opening->b)
+                  : pb.goal;
+  m.lower_bound = std::hypot(m.nearest.x() - pb.start.x(), m.nearest.y() - pb.start.y());
+  goal[0] = m.nearest.x();
+  goal[1] = m.nearest.y();
+  m.pdef = std::make_shared<ob::ProblemDefinition>(si);
+  m.pdef->addStartState(start);
   if (pb.goal_opening) {
-    pdef->setGoal(std::make_shared<OpeningGoal>(si, pb.goal_opening->a, pb.goal_opening->b,
-                                                pb.seed + 104729u));
+    m.pdef->setGoal(std::make_shared<OpeningGoal>(si, pb.goal_opening->a, pb.goal_opening->b,
+                                                  pb.seed + 104729u));
   } else {
-    pdef->setGoalState(goal);
+    m.pdef->setGoalState(goal);
   }
-  pdef->setOptimizationObjective(
-      std::make_shared<RegionPathLengthObjective>(si, *pb.region, setup.counter, pb.seed));
-
-  auto collect_checks = [&] {
-    out.validity_checks = setup.validity_checks();
-    out.samples = setup.counter->samples.load();
-  };
+  m.pdef->setOptimizationObjective(
+      std::make_shared<RegionPathLengthObjective>(si, *pb.region, m.setup.counter, pb.seed));
+  GeometricResult& out = m.out;
   if (!si->isValid(start.get()) || !si->isValid(goal.get())) {
-    collect_checks();
-    return out;  // an endpoint without clearance: unsolvable, not a set-up error
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  // The cheapest exact test first: a valid straight line to the goal's nearest point is the
-  // optimum, found without sampling (and out of reach of RRT*'s goal bias when the tree's
-  // nearest vertex to a doorway cannot see it).
-  if (pb.stop_when_straight && si->checkMotion(start.get(), goal.get())) {
-    out.path = {pb.start, nearest};
+    // An endpoint without clearance: unsolvable, not a set-up error.
+  } else if (pb.stop_when_straight && si->checkMotion(start.get(), goal.get())) {
+    // The cheapest exact test first: a valid straight line to the goal's nearest point is
+    // the optimum, found without sampling (and out of reach of RRT*'s goal bias when the
+    // tree's nearest vertex to a doorway cannot see it).
+    out.path = {pb.start, m.nearest};
     out.length = path_length(out.path);
-    out.solved = out.straight = true;
-    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    collect_checks();
-    return out;
+    out.solved = out.straight = out.converged = true;
+  } else {
+    m.planner = make_planner(pb.planner, si, pb.seed);
+    m.planner->setProblemDefinition(m.pdef);
+    m.planner->setup();
+    m.rrt = dynamic_cast<const ompl::geometric::RRTstar*>(m.planner.get());
+    m.bit = dynamic_cast<const ompl::geometric::BITstar*>(m.planner.get());
   }
+  m.collect();
+  out.seconds = since(t0);
+}
 
-  ob::PlannerPtr planner = make_planner(pb.planner, si, pb.seed);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
+GeometricSolver::~GeometricSolver() = default;
 
-  // Stop early once the solution is the straight line: nothing is left to improve, and
-  // the rest of the budget is better spent elsewhere (the next subproblem).
-  const double lower_bound = std::hypot(nearest.x() - pb.start.x(), nearest.y() - pb.start.y());
-  // RRT* and BIT* hand their solution to the problem definition only when solve() returns,
-  // so their best cost is read from the planner itself.
-  const auto* rrt = dynamic_cast<const ompl::geometric::RRTstar*>(planner.get());
-  const auto* bit = dynamic_cast<const ompl::geometric::BITstar*>(planner.get());
-  const bool stop_early = pb.stop_when_straight;
-  auto converged = [&pdef, rrt, bit, lower_bound, stop_early] {
-    if (!stop_early) return false;
-    const double limit = lower_bound * (1.0 + 1e-9);
-    if (rrt) return rrt->bestCost().value() <= limit;
-    if (bit) return bit->bestCost().value() <= limit;
-    if (!pdef->hasExactSolution()) return false;
-    return pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->length() <= limit;
+const GeometricResult& GeometricSolver::result() const { return impl_->out; }
+
+const GeometricResult& GeometricSolver::run(double seconds, bool until_solved) {
+  Impl& m = *impl_;
+  GeometricResult& out = m.out;
+  if (!m.planner || out.converged) return out;
+  const GeometricProblem& pb = m.pb;
+  const auto t0 = Clock::now();
+  auto stop_early = [&m, until_solved] {
+    return m.at_lower_bound() || (until_solved && std::isfinite(m.best_cost()));
   };
   ob::PlannerStatus status;
   if (pb.iterations > 0) {
@@ -110,37 +144,47 @@ GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
     // evaluates it from its roadmap thread too.
     std::atomic<long> left{pb.iterations};
     std::atomic<bool> over_wall{false};
-    const auto wall_deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(pb.wall_limit);
-    status = planner->solve(ob::PlannerTerminationCondition([&] {
-      if (left-- <= 0 || converged()) return true;
+    const auto wall_deadline = Clock::now() + std::chrono::duration<double>(pb.wall_limit);
+    status = m.planner->solve(ob::PlannerTerminationCondition([&] {
+      if (left-- <= 0 || stop_early()) return true;
       // The clock is read once per 256 iterations: cheap, and still within a millisecond.
-      if ((left & 255) == 0 && std::chrono::steady_clock::now() >= wall_deadline) over_wall = true;
+      if ((left & 255) == 0 && Clock::now() >= wall_deadline) over_wall = true;
       return over_wall.load();
     }));
-    out.wall_limited = over_wall;
+    out.wall_limited = out.wall_limited || over_wall;
   } else {
-    const auto deadline =
-        std::chrono::steady_clock::now() + std::chrono::duration<double>(pb.time_budget);
+    const auto deadline = Clock::now() + std::chrono::duration<double>(std::max(0.0, seconds));
     // The clock (a vDSO call, ~7% of a planning run in perf) is read on every fourth
     // evaluation of the condition only: iterations are tens of microseconds apart.
     unsigned calls = 0;
     bool over = false;
-    status = planner->solve(ob::PlannerTerminationCondition([&] {
-      if (!over && (calls++ & 3u) == 0) over = std::chrono::steady_clock::now() >= deadline;
-      return over || converged();
+    status = m.planner->solve(ob::PlannerTerminationCondition([&] {
+      if (!over && (calls++ & 3u) == 0) over = Clock::now() >= deadline;
+      return over || stop_early();
     }));
   }
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  collect_checks();
+  ++out.runs;
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {
-    const auto* path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    const auto* path = m.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    std::vector<map::Point> pts;
     for (std::size_t k = 0; k < path->getStateCount(); ++k)
-      out.path.push_back(to_point(path->getState(k)));
-    out.length = path_length(out.path);
+      pts.push_back(to_point(path->getState(k)));
+    const double len = path_length(pts);
+    if (!out.solved || len < out.length) {
+      out.path = std::move(pts);
+      out.length = len;
+    }
     out.solved = true;
+    out.converged = m.at_lower_bound();
   }
+  m.collect();
+  out.seconds += since(t0);
   return out;
+}
+
+GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& pb) {
+  GeometricSolver solver(map, pb);
+  return solver.run(pb.time_budget);
 }
 
 }  // namespace snav::geometric

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,14 +51,38 @@ struct GeometricResult {
   double length = 0;
   long samples = 0;  // states created by the samplers
   long validity_checks = 0;
-  double seconds = 0;         // wall time of the solve call
+  double seconds = 0;         // wall time spent on it: set-up and every run
+  int runs = 0;               // planner runs (a later run continues the earlier one's tree)
   bool straight = false;      // the straight line was valid: solved without sampling
+  bool converged = false;     // nothing left to improve: straight, or at the lower bound
   bool wall_limited = false;  // an iteration-bounded solve stopped at wall_limit instead
 };
 
-/// Solves `problem` on `map`; never throws for an unsolved problem (solved = false), only for
-/// bad set-up (std::invalid_argument: unknown planner, missing region, invalid endpoints are
-/// reported as unsolved).
+/// One problem's planner, kept between runs so that a later run improves on an earlier
+/// one (the RRT* family and BIT* grow the same tree on). The straight line is tried when it
+/// is set up: a problem it solves never samples.
+class GeometricSolver {
+ public:
+  /// Sets the problem up; throws std::invalid_argument for a bad set-up (unknown planner,
+  /// missing region). Endpoints without clearance make an unsolvable problem, not an error.
+  GeometricSolver(const map::GlobalMap& map, const GeometricProblem& problem);
+  ~GeometricSolver();
+  GeometricSolver(const GeometricSolver&) = delete;
+  GeometricSolver& operator=(const GeometricSolver&) = delete;
+
+  /// Plans on for `seconds` of wall time, or, when the problem has an iteration bound, for
+  /// that many iterations (and `seconds` is ignored); stops early once converged, and at
+  /// the first solution when `until_solved`. Returns the result so far.
+  const GeometricResult& run(double seconds, bool until_solved = false);
+  const GeometricResult& result() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Sets up and runs once for the problem's budget. Never throws for an unsolved problem
+/// (solved = false), only for bad set-up.
 GeometricResult solve(const map::GlobalMap& map, const GeometricProblem& problem);
 
 /// Length of a polyline.

@@ -4,6 +4,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "geometric/space_setup.h"
@@ -38,6 +39,7 @@ std::vector<map::Point> shorten_path(const map::GlobalMap& map, const std::vecto
   }
   SeededSimplifier simplifier(setup.si, seed);
   for (int k = 0; k < rounds; ++k) {
+    if (deadline && std::chrono::steady_clock::now() >= *deadline) break;
     const bool a = simplifier.reduceVertices(p);
     const bool b = simplifier.shortcutPath(p);
     if (!a && !b) break;

@@ -11,8 +11,8 @@
 namespace snav::geometric {
 
 /// Returns the shortened path; `path` must be valid under (`region`, `validity`). Never
-/// longer than the input. `tighten` null: OMPL's shortcutting only; the tightening stops at
-/// `deadline`. `valid_region` as for make_space.
+/// longer than the input. `tighten` null: OMPL's shortcutting only. Its rounds and the
+/// tightening stop at `deadline`. `valid_region` as for make_space.
 std::vector<map::Point> shorten_path(const map::GlobalMap& map, const std::vector<map::Point>& path,
                                      const PlanningRegion& region, Validity validity, double radius,
                                      double motion_resolution, int rounds, std::uint32_t seed,

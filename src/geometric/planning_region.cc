@@ -40,28 +40,18 @@ PlanningRegion PlanningRegion::from_map(const map::GlobalMap& m,
   }
   // The free space around the region: its rooms, their open unblocked doorways and the
   // rooms beyond them.
-  std::set<sgraph::Id> around_rooms(rooms.begin(), rooms.end());
+  std::set<sgraph::Id> beyond(rooms.begin(), rooms.end()), passages;
+  for (sgraph::Id id : rooms)
+    for (const map::DoorwayPassage* d : m.doorways_of(id))
+      if (d->open && !blocked.count(d->id)) {
+        passages.insert(d->id);
+        beyond.insert(d->room1_id);
+        beyond.insert(d->room2_id);
+      }
   std::vector<const Polygon*> around;
-  for (const map::DoorwayPassage& d : m.doorways()) {
-    if (!d.open || blocked.count(d.id)) continue;
-    const bool touches = around_rooms.count(d.room1_id) || around_rooms.count(d.room2_id);
-    if (!touches) continue;
-    around.push_back(&d.polygon);
-  }
-  std::set<sgraph::Id> beyond = around_rooms;
-  for (const map::DoorwayPassage& d : m.doorways())
-    if (d.open && !blocked.count(d.id) &&
-        (around_rooms.count(d.room1_id) || around_rooms.count(d.room2_id))) {
-      beyond.insert(d.room1_id);
-      beyond.insert(d.room2_id);
-    }
+  for (sgraph::Id id : passages) around.push_back(&m.doorway(id)->polygon);
   for (sgraph::Id id : beyond) around.push_back(&m.room(id)->polygon);
-  map::MultiPolygon uni;
-  for (const Polygon* p : around) {
-    map::MultiPolygon next;
-    bg::union_(uni, *p, next);
-    uni = std::move(next);
-  }
+  const map::MultiPolygon uni = map::union_of(around);
   const std::vector<Segment> walls = map::boundary_segments(uni);
   for (const Segment& s : walls) {
     const double dx = s.second.x() - s.first.x(), dy = s.second.y() - s.first.y();

@@ -5,6 +5,9 @@
 #include <limits>
 #include <queue>
 
+#include "geometric/exact_optimum.h"
+#include "geometric/mesh_geometry.h"
+
 namespace snav::geometric {
 
 namespace bg = boost::geometry;
@@ -14,12 +17,8 @@ using map::Segment;
 
 namespace {
 
-double cross(const Point& o, const Point& a, const Point& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
 // True when segments ab and cd cross at a point interior to both (touching at an end
-// point, or running along each other, is not a crossing).
+// point, or running along each other, is not a crossing: visible() cuts the segment there).
 bool properly_cross(const Point& a, const Point& b, const Point& c, const Point& d) {
   constexpr double eps = 1e-12;
   const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
@@ -29,17 +28,8 @@ bool properly_cross(const Point& a, const Point& b, const Point& c, const Point&
 
 }  // namespace
 
-VisibilityGraph::VisibilityGraph(const map::MultiPolygon& free, double radius, int ppc) {
-  if (radius > 0) {
-    bg::strategy::buffer::distance_symmetric<double> dist(-radius);
-    bg::strategy::buffer::join_round join(ppc);
-    bg::strategy::buffer::end_flat end;
-    bg::strategy::buffer::point_circle circle(ppc);
-    bg::strategy::buffer::side_straight side;
-    bg::buffer(free, shrunk_, dist, side, join, end, circle);
-  } else {
-    shrunk_ = free;
-  }
+VisibilityGraph::VisibilityGraph(const map::MultiPolygon& free, double radius, int ppc)
+    : shrunk_(shrink_free_space(free, radius, ppc)) {
   std::vector<Segment> segs;
   // Reflex vertices of the shrunk space (where it bends around an obstacle corner) are the
   // only ones a shortest path can turn at.
@@ -61,11 +51,12 @@ VisibilityGraph::VisibilityGraph(const map::MultiPolygon& free, double radius, i
       if (in.size() > 3) add_ring(in);
   }
   boundary_ = SegmentTree(segs.begin(), segs.end());
+  for (const Segment& e : segs) max_x_ = std::max({max_x_, e.first.x(), e.second.x()});
   adjacency_.resize(vertices_.size());
   for (std::size_t i = 0; i < vertices_.size(); ++i)
     for (std::size_t j = i + 1; j < vertices_.size(); ++j) {
       const Vertex &u = vertices_[i], &v = vertices_[j];
-      if (leaves_inward(u, v.p) && leaves_inward(v, u.p) && no_crossing(u.p, v.p)) {
+      if (leaves_inward(u, v.p) && leaves_inward(v, u.p) && visible(u.p, v.p)) {
         const double w = bg::distance(u.p, v.p);
         adjacency_[i].emplace_back(static_cast<int>(j), w);
         adjacency_[j].emplace_back(static_cast<int>(i), w);
@@ -73,7 +64,19 @@ VisibilityGraph::VisibilityGraph(const map::MultiPolygon& free, double radius, i
     }
 }
 
-bool VisibilityGraph::has_clearance(const Point& p) const { return bg::covered_by(p, shrunk_); }
+// Even-odd ray cast to +x over the boundary's index; a point on an edge is inside.
+bool VisibilityGraph::has_clearance(const Point& p) const {
+  const map::Box ray(Point(p.x() - kPointTolerance, p.y()), Point(max_x_ + 1, p.y()));
+  bool inside = false;
+  for (auto it = boundary_.qbegin(bgi::intersects(ray)); it != boundary_.qend(); ++it) {
+    const Point &c = it->first, &d = it->second;
+    if (orientation(c, d, p) == 0 && bg::distance(p, *it) <= kPointTolerance) return true;
+    if ((c.y() > p.y()) != (d.y() > p.y()) &&
+        c.x() + (p.y() - c.y()) * (d.x() - c.x()) / (d.y() - c.y()) > p.x())
+      inside = !inside;
+  }
+  return inside;
+}
 
 // At a reflex vertex the outside is the convex cone between the two ring edges: a segment
 // leaves into the free space unless it points strictly into that cone.
@@ -87,17 +90,29 @@ bool VisibilityGraph::leaves_inward(const Vertex& v, const Point& towards) const
   return !inside_cone;
 }
 
-bool VisibilityGraph::no_crossing(const Point& a, const Point& b) const {
-  for (auto it = boundary_.qbegin(bgi::intersects(Segment(a, b))); it != boundary_.qend(); ++it)
-    if (properly_cross(a, b, it->first, it->second)) return false;
-  return true;
-}
-
+// The boundary cuts a-b where the two meet: at crossings (then it is not visible), at
+// vertices it touches, at the ends of edges along it. Between two cuts the segment is
+// inside or outside whole, and the piece's midpoint says which.
 bool VisibilityGraph::visible(const Point& a, const Point& b) const {
-  if (!no_crossing(a, b)) return false;
-  // No crossing: the segment is inside or outside as a whole (bar slipping out through a
-  // vertex); its midpoint settles which.
-  return bg::covered_by(Point(0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y())), shrunk_);
+  const double dx = b.x() - a.x(), dy = b.y() - a.y(), l2 = dx * dx + dy * dy;
+  std::vector<double> cuts = {0.0, 1.0};
+  auto cut_at = [&](const Point& p) {
+    if (l2 > 0 && orientation(a, b, p) == 0) {
+      const double t = ((p.x() - a.x()) * dx + (p.y() - a.y()) * dy) / l2;
+      if (t > 0 && t < 1) cuts.push_back(t);
+    }
+  };
+  for (auto it = boundary_.qbegin(bgi::intersects(Segment(a, b))); it != boundary_.qend(); ++it) {
+    if (properly_cross(a, b, it->first, it->second)) return false;
+    cut_at(it->first);
+    cut_at(it->second);
+  }
+  std::sort(cuts.begin(), cuts.end());
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double t = 0.5 * (cuts[k] + cuts[k + 1]);
+    if (!has_clearance(Point(a.x() + t * dx, a.y() + t * dy))) return false;
+  }
+  return true;
 }
 
 std::optional<double> VisibilityGraph::shortest(const Point& s, const Point& g,
@@ -111,12 +126,10 @@ std::optional<double> VisibilityGraph::shortest(const Point& s, const Point& g,
   const int n = static_cast<int>(vertices_.size()), S = n, G = n + 1;
   std::vector<std::vector<std::pair<int, double>>> extra(2);
   std::vector<double> to_goal(n, -1);
-  // From an interior point, a segment with no crossing that enters the free space at the
-  // vertex end is inside all along.
   for (int i = 0; i < n; ++i) {
     const Vertex& v = vertices_[i];
-    if (leaves_inward(v, s) && no_crossing(s, v.p)) extra[0].emplace_back(i, bg::distance(s, v.p));
-    if (leaves_inward(v, g) && no_crossing(v.p, g)) to_goal[i] = bg::distance(v.p, g);
+    if (leaves_inward(v, s) && visible(s, v.p)) extra[0].emplace_back(i, bg::distance(s, v.p));
+    if (leaves_inward(v, g) && visible(v.p, g)) to_goal[i] = bg::distance(v.p, g);
   }
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> dist(n + 2, inf);

@@ -2,9 +2,60 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace snav::map {
+
+namespace {
+// Interleaves the bits of two 32-bit cell indices: the position along a Z-order curve.
+std::uint64_t z_order(std::uint32_t a, std::uint32_t b) {
+  std::uint64_t z = 0;
+  for (int i = 0; i < 32; ++i)
+    z |= (std::uint64_t((a >> i) & 1u) << (2 * i)) | (std::uint64_t((b >> i) & 1u) << (2 * i + 1));
+  return z;
+}
+}  // namespace
+
+MultiPolygon union_of(const std::vector<const Polygon*>& parts) {
+  if (parts.empty()) return {};
+  Box all;
+  bg::assign_inverse(all);
+  std::vector<Point> centres;
+  for (const Polygon* p : parts) {
+    Box b;
+    bg::envelope(*p, b);
+    bg::expand(all, b);
+    centres.emplace_back(0.5 * (b.min_corner().x() + b.max_corner().x()),
+                         0.5 * (b.min_corner().y() + b.max_corner().y()));
+  }
+  const double span = std::max({all.max_corner().x() - all.min_corner().x(),
+                                all.max_corner().y() - all.min_corner().y(), 1e-9});
+  std::vector<std::pair<std::uint64_t, std::size_t>> order;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const double u = (centres[k].x() - all.min_corner().x()) / span,
+                 v = (centres[k].y() - all.min_corner().y()) / span;
+    order.emplace_back(z_order(static_cast<std::uint32_t>(u * 4294967295.0),
+                               static_cast<std::uint32_t>(v * 4294967295.0)),
+                       k);
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<MultiPolygon> level;
+  for (const auto& [z, k] : order) level.push_back(MultiPolygon{*parts[k]});
+  while (level.size() > 1) {
+    std::vector<MultiPolygon> next;
+    for (std::size_t k = 0; k + 1 < level.size(); k += 2) {
+      MultiPolygon u;
+      bg::union_(level[k], level[k + 1], u);
+      next.push_back(std::move(u));
+    }
+    if (level.size() % 2) next.push_back(std::move(level.back()));
+    level.swap(next);
+  }
+  // A union of one part is that part, in Boost.Geometry's orientation and closure.
+  if (parts.size() == 1) bg::correct(level[0]);
+  return level[0];
+}
 
 std::vector<Segment> boundary_segments(const MultiPolygon& mp) {
   std::vector<Segment> out;
@@ -25,13 +76,12 @@ Point closest_on_segment(const Point& p, const Point& a, const Point& b) {
   return Point(a.x() + t * dx, a.y() + t * dy);
 }
 
-Polygon square(double cx, double cy, double r) {
-  Polygon p;
-  bg::append(p.outer(), Point(cx - r, cy - r));
-  bg::append(p.outer(), Point(cx - r, cy + r));
-  bg::append(p.outer(), Point(cx + r, cy + r));
-  bg::append(p.outer(), Point(cx + r, cy - r));
-  bg::append(p.outer(), Point(cx - r, cy - r));
+Polygon square(double cx, double cy, double r) { return rectangle(cx - r, cy - r, cx + r, cy + r); }
+
+Polygon rectangle(double x0, double y0, double x1, double y1) {
+  Polygon p;  // clockwise
+  for (const Point& q : {Point(x0, y0), Point(x0, y1), Point(x1, y1), Point(x1, y0), Point(x0, y0)})
+    bg::append(p.outer(), q);
   return p;
 }
 

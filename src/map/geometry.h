@@ -29,6 +29,11 @@ struct HalfPlane {
 /// for the half-plane). Returns the empty polygon when nothing is left.
 Polygon clip_to_half_plane(const Polygon& poly, const HalfPlane& h);
 
+/// The union of `parts`, merged pairwise in a balanced tree over their order along a
+/// Z-order curve, so that each merge joins neighbours: O(n log n) where adding one part at a
+/// time to the growing union is O(n^2) (seconds at a thousand rooms).
+MultiPolygon union_of(const std::vector<const Polygon*>& parts);
+
 /// Every edge of every ring (outer and holes) of `mp`.
 std::vector<Segment> boundary_segments(const MultiPolygon& mp);
 
@@ -37,6 +42,8 @@ Point closest_on_segment(const Point& p, const Point& a, const Point& b);
 
 /// An axis-aligned square polygon of half-size `r` about (cx, cy).
 Polygon square(double cx, double cy, double r);
+/// The axis-aligned rectangle [x0, x1] x [y0, y1] as a polygon.
+Polygon rectangle(double x0, double y0, double x1, double y1);
 
 /// Minimum width of a convex polygon: the smallest distance between two parallel lines that
 /// hold it (taken over its edge directions). Used for how deep two rooms overlap.

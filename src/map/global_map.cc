@@ -15,9 +15,17 @@ namespace {
 
 void check_overlaps(const sgraph::Scene& scene, const std::vector<RoomContour>& rooms,
                     double tolerance) {
-  for (std::size_t a = 0; a < rooms.size(); ++a) {
-    for (std::size_t b = a + 1; b < rooms.size(); ++b) {
-      if (!bg::intersects(rooms[a].box, rooms[b].box)) continue;
+  using Entry = std::pair<Box, std::size_t>;
+  std::vector<Entry> boxes;
+  for (std::size_t k = 0; k < rooms.size(); ++k) boxes.emplace_back(rooms[k].box, k);
+  const bgi::rtree<Entry, bgi::quadratic<16>> index(boxes.begin(), boxes.end());
+  for (std::size_t b = 0; b < rooms.size(); ++b) {
+    // Each pair once, the later room named (as the file lists them), in the file's order.
+    std::vector<std::size_t> earlier;
+    for (auto it = index.qbegin(bgi::intersects(rooms[b].box)); it != index.qend(); ++it)
+      if (it->second < b) earlier.push_back(it->second);
+    std::sort(earlier.begin(), earlier.end());
+    for (std::size_t a : earlier) {
       std::vector<Polygon> common;
       bg::intersection(rooms[a].polygon, rooms[b].polygon, common);
       double width = 0;
@@ -41,11 +49,17 @@ GlobalMap GlobalMap::build(const sgraph::Scene& scene, const MapSettings& settin
   for (const sgraph::Room& r : scene.rooms) m.rooms_.push_back(build_room_contour(r));
   check_overlaps(scene, m.rooms_, settings.overlap_tolerance);
 
-  std::unordered_map<sgraph::Id, std::size_t> by_id;
-  for (std::size_t k = 0; k < m.rooms_.size(); ++k) by_id[m.rooms_[k].id] = k;
+  for (std::size_t k = 0; k < m.rooms_.size(); ++k) m.room_by_id_[m.rooms_[k].id] = k;
   for (const sgraph::Doorway& d : scene.doorways)
-    m.doorways_.push_back(build_doorway_passage(d, m.rooms_[by_id.at(d.room1_id)],
-                                                m.rooms_[by_id.at(d.room2_id)], settings.passage));
+    m.doorways_.push_back(build_doorway_passage(d, m.rooms_[m.room_by_id_.at(d.room1_id)],
+                                                m.rooms_[m.room_by_id_.at(d.room2_id)],
+                                                settings.passage));
+  for (std::size_t k = 0; k < m.doorways_.size(); ++k) {
+    const DoorwayPassage& d = m.doorways_[k];
+    m.door_by_id_[d.id] = k;
+    m.doors_of_room_[d.room1_id].push_back(k);
+    m.doors_of_room_[d.room2_id].push_back(k);
+  }
 
   m.free_ = m.free_space_excluding({}, {});
   m.free_area_ = bg::area(m.free_);
@@ -74,30 +88,30 @@ GlobalMap GlobalMap::build(const sgraph::Scene& scene, const MapSettings& settin
 
 MultiPolygon GlobalMap::free_space_excluding(const std::set<sgraph::Id>& doorways,
                                              const std::set<sgraph::Id>& rooms) const {
-  MultiPolygon free;
-  auto add = [&free](const Polygon& p) {
-    MultiPolygon next;
-    bg::union_(free, p, next);
-    free = std::move(next);
-  };
+  std::vector<const Polygon*> parts;
   for (const RoomContour& r : rooms_)
-    if (!rooms.count(r.id)) add(r.polygon);
+    if (!rooms.count(r.id)) parts.push_back(&r.polygon);
   for (const DoorwayPassage& p : doorways_)
     if (p.open && !doorways.count(p.id) && !rooms.count(p.room1_id) && !rooms.count(p.room2_id))
-      add(p.polygon);
-  return free;
+      parts.push_back(&p.polygon);
+  return union_of(parts);
 }
 
 const RoomContour* GlobalMap::room(sgraph::Id id) const {
-  auto it =
-      std::find_if(rooms_.begin(), rooms_.end(), [id](const RoomContour& r) { return r.id == id; });
-  return it == rooms_.end() ? nullptr : &*it;
+  const auto it = room_by_id_.find(id);
+  return it == room_by_id_.end() ? nullptr : &rooms_[it->second];
 }
 
 const DoorwayPassage* GlobalMap::doorway(sgraph::Id id) const {
-  auto it = std::find_if(doorways_.begin(), doorways_.end(),
-                         [id](const DoorwayPassage& d) { return d.id == id; });
-  return it == doorways_.end() ? nullptr : &*it;
+  const auto it = door_by_id_.find(id);
+  return it == door_by_id_.end() ? nullptr : &doorways_[it->second];
+}
+
+std::vector<const DoorwayPassage*> GlobalMap::doorways_of(sgraph::Id room) const {
+  std::vector<const DoorwayPassage*> out;
+  if (const auto it = doors_of_room_.find(room); it != doors_of_room_.end())
+    for (std::size_t k : it->second) out.push_back(&doorways_[k]);
+  return out;
 }
 
 namespace {

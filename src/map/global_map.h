@@ -5,6 +5,7 @@
 #include <boost/geometry/index/rtree.hpp>
 #include <optional>
 #include <set>
+#include <unordered_map>
 #include <vector>
 
 #include "map/doorway_passage.h"
@@ -32,8 +33,11 @@ class GlobalMap {
   const SignedDistanceField& sdf() const { return sdf_; }
   const MapSettings& settings() const { return settings_; }
 
+  /// By id, or nullptr; constant time.
   const RoomContour* room(sgraph::Id id) const;
   const DoorwayPassage* doorway(sgraph::Id id) const;
+  /// The doorways of a room (open or closed), in the scene's order; empty for an unknown id.
+  std::vector<const DoorwayPassage*> doorways_of(sgraph::Id room) const;
 
   /// The room whose contour covers `p` (boundary included; the lowest id where two touch).
   std::optional<sgraph::Id> room_at(const Point& p) const;
@@ -63,6 +67,9 @@ class GlobalMap {
   Box bounds_;
   SignedDistanceField sdf_;
   BoxTree room_index_, door_index_, free_index_;
+  std::unordered_map<sgraph::Id, std::size_t> room_by_id_, door_by_id_;
+  // Indices, not pointers: a copied map must not point into the one it was copied from.
+  std::unordered_map<sgraph::Id, std::vector<std::size_t>> doors_of_room_;
   SegmentTree walls_;
 };
 

@@ -10,9 +10,10 @@ namespace snav::map {
 void distance_transform_1d(std::vector<double>& f, std::vector<double>& z, std::vector<int>& v,
                            std::vector<double>& d) {
   const int n = static_cast<int>(f.size());
-  v.assign(n, 0);
-  z.assign(n + 1, 0.0);
-  d.assign(n, 0.0);
+  // Every entry read below is written first: resize, no fill (this runs per row and column).
+  v.resize(n);
+  z.resize(n + 1);
+  d.resize(n);
   constexpr double kInf = 1e20;
   int k = 0;
   v[0] = 0;
@@ -38,43 +39,60 @@ void distance_transform_1d(std::vector<double>& f, std::vector<double>& z, std::
 
 namespace {
 
-// Squared distance (in cells) from every cell to the nearest cell where `site` is true.
-std::vector<double> squared_edt(const std::vector<char>& site, std::size_t nx, std::size_t ny) {
-  constexpr double kFar = 1e18;
-  std::vector<double> grid(nx * ny);
-  for (std::size_t k = 0; k < grid.size(); ++k) grid[k] = site[k] ? 0.0 : kFar;
-  std::vector<double> f, z, out;
+// Squared distance (in cells) from every cell to the nearest cell whose `site` is `site_value`.
+// Rows first, then columns in strips of kStrip, each strip read and written row by row:
+// reading one column at a time strides through the whole grid for every value.
+// `grid` is reused between calls (its pages are already mapped). Floats hold squared cell
+// distances exactly up to 2^24 (4096 cells); farther values only lose digits no query needs.
+void squared_edt(const std::vector<char>& site, bool site_value, std::size_t nx, std::size_t ny,
+                 std::vector<float>& grid) {
+  constexpr float kFar = 1e18f;
+  constexpr std::size_t kStrip = 16;
+  grid.resize(nx * ny);
+  for (std::size_t k = 0; k < grid.size(); ++k) grid[k] = (site[k] != 0) == site_value ? 0.0 : kFar;
+  std::vector<double> f(nx), z, out;
   std::vector<int> v;
-  f.resize(ny);
-  for (std::size_t i = 0; i < nx; ++i) {  // columns
-    for (std::size_t j = 0; j < ny; ++j) f[j] = grid[j * nx + i];
-    distance_transform_1d(f, z, v, out);
-    for (std::size_t j = 0; j < ny; ++j) grid[j * nx + i] = out[j];
-  }
-  f.resize(nx);
-  for (std::size_t j = 0; j < ny; ++j) {  // rows
-    std::copy(grid.begin() + j * nx, grid.begin() + (j + 1) * nx, f.begin());
+  for (std::size_t j = 0; j < ny; ++j) {                                       // rows
+    std::copy(grid.begin() + j * nx, grid.begin() + (j + 1) * nx, f.begin());  // to double
     distance_transform_1d(f, z, v, out);
     std::copy(out.begin(), out.end(), grid.begin() + j * nx);
   }
-  return grid;
+  std::vector<std::vector<double>> strip(kStrip, std::vector<double>(ny));
+  for (std::size_t i0 = 0; i0 < nx; i0 += kStrip) {  // columns, kStrip at a time
+    const std::size_t w = std::min(kStrip, nx - i0);
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t c = 0; c < w; ++c) strip[c][j] = grid[j * nx + i0 + c];
+    for (std::size_t c = 0; c < w; ++c) {
+      distance_transform_1d(strip[c], z, v, out);
+      strip[c].swap(out);
+    }
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t c = 0; c < w; ++c) grid[j * nx + i0 + c] = strip[c][j];
+  }
 }
 
-// Even-odd scanline fill of every ring of the free space at cell centres.
+// Even-odd scanline fill of every ring of the free space at cell centres. Each edge hands its
+// crossings to the rows it spans, so the work is the edges' length in cells, not rows x edges.
 std::vector<char> rasterise(const MultiPolygon& free, double x0, double y0, double res,
                             std::size_t nx, std::size_t ny) {
-  const std::vector<Segment> edges = boundary_segments(free);
-  std::vector<char> inside(nx * ny, 0);
-  std::vector<double> xs;
-  for (std::size_t j = 0; j < ny; ++j) {
-    const double y = y0 + j * res;
-    xs.clear();
-    for (const Segment& s : edges) {
-      const Point &a = s.first, &b = s.second;
-      // Half-open in y so a vertex on the scanline is counted once.
+  std::vector<std::vector<double>> crossings(ny);
+  for (const Segment& s : boundary_segments(free)) {
+    const Point &a = s.first, &b = s.second;
+    const double lo = std::min(a.y(), b.y()), hi = std::max(a.y(), b.y());
+    // Rows whose y lies in [lo, hi): half-open, so a vertex on a scanline is counted once.
+    // One row more on each side for rounding; the test below is the exact one.
+    const double j_lo = std::max(0.0, std::ceil((lo - y0) / res) - 1);
+    const double j_hi = std::min(static_cast<double>(ny) - 1, std::ceil((hi - y0) / res));
+    for (double jd = j_lo; jd <= j_hi; ++jd) {
+      const std::size_t j = static_cast<std::size_t>(jd);
+      const double y = y0 + static_cast<double>(j) * res;
       if ((a.y() <= y) != (b.y() <= y))
-        xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+        crossings[j].push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
     }
+  }
+  std::vector<char> inside(nx * ny, 0);
+  for (std::size_t j = 0; j < ny; ++j) {
+    std::vector<double>& xs = crossings[j];
     std::sort(xs.begin(), xs.end());
     for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
       const double lo = std::ceil((xs[k] - x0) / res), hi = std::floor((xs[k + 1] - x0) / res);
@@ -115,18 +133,14 @@ SignedDistanceField SignedDistanceField::build(const MultiPolygon& free, const B
   const std::vector<char> inside = rasterise(free, f.x0_, f.y0_, resolution, f.nx_, f.ny_);
   f.data_.resize(inside.size());
   // The wall lies between a cell centre and its nearest opposite-side centre: half a cell
-  // short of the centre-to-centre distance, on average. One transform at a time keeps the
-  // peak memory at one double grid beside the field.
-  {
-    std::vector<char> outside(inside.size());
-    for (std::size_t k = 0; k < inside.size(); ++k) outside[k] = !inside[k];
-    const std::vector<double> to_outside = squared_edt(outside, f.nx_, f.ny_);
-    for (std::size_t k = 0; k < inside.size(); ++k)
-      if (inside[k]) f.data_[k] = static_cast<float>((std::sqrt(to_outside[k]) - 0.5) * resolution);
-  }
-  const std::vector<double> to_inside = squared_edt(inside, f.nx_, f.ny_);
+  // short of the centre-to-centre distance, on average. Both transforms share one grid.
+  std::vector<float> sq;
+  squared_edt(inside, false, f.nx_, f.ny_, sq);  // to the nearest outside cell
   for (std::size_t k = 0; k < inside.size(); ++k)
-    if (!inside[k]) f.data_[k] = static_cast<float>(-(std::sqrt(to_inside[k]) - 0.5) * resolution);
+    if (inside[k]) f.data_[k] = static_cast<float>((std::sqrt(double(sq[k])) - 0.5) * resolution);
+  squared_edt(inside, true, f.nx_, f.ny_, sq);  // to the nearest inside cell
+  for (std::size_t k = 0; k < inside.size(); ++k)
+    if (!inside[k]) f.data_[k] = static_cast<float>(-(std::sqrt(double(sq[k])) - 0.5) * resolution);
   return f;
 }
 

@@ -103,7 +103,7 @@ sim::NavDecision ReplanningNavigator::mend(const sim::LidarScan& scan, const sim
   snav::Plan next = planner_.plan(start, plan_.goal, s_.replan_effort);
   rp.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rp.status = next.status;
-  rp.solved = next.solved_subproblems;
+  rp.solved = next.planned_subproblems;
   rp.reused = next.reused_subproblems;
   rp.length = next.length;
   if (s_.measure_scratch) {

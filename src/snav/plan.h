@@ -48,7 +48,9 @@ struct Plan {
   double raw_length = 0, length = 0;
   long samples = 0;
   double semantic_seconds = 0, geometric_seconds = 0, shorten_seconds = 0, total_seconds = 0;
-  int solved_subproblems = 0, reused_subproblems = 0;
+  // Of the subproblems: planned by this call, taken over from an earlier plan unchanged, and
+  // solved (a path, planned or taken over): solved == subproblems.size() on Success.
+  int planned_subproblems = 0, reused_subproblems = 0, solved_subproblems = 0;
 };
 
 }  // namespace snav::snav

@@ -40,7 +40,8 @@ struct PlannerSettings {
   double robot_radius = 0.2;  // metres, disc robot
   Schedule schedule = Schedule::Sequential;
   /// Sequential schedule: false splits the budget equally up front (the paper's protocol);
-  /// true hands time a subproblem did not need (it converged early) to the ones after it.
+  /// true (time-bounded) gives each its fair share of the time left, and one without a path
+  /// by then up to half of what is left for its first (SubproblemSolver::solve).
   bool carry_budget = true;
   /// End a geometric problem once its path is the straight line (provably optimal); false
   /// spends every budget to the end, as the paper's fixed-time protocol does.

@@ -48,9 +48,9 @@ geometric::GeometricResult SnavPlanner::solve_whole(const map::Point& start, con
                                                     const geometric::PlanningRegion& region,
                                                     geometric::Validity validity,
                                                     const geometric::PlanningRegion* valid_region,
-                                                    double effort) const {
-  geometric::GeometricProblem gp = geometric_problem(settings_, start, goal, region, validity,
-                                                     planning_budget(effort), settings_.seed);
+                                                    double effort, double budget) const {
+  geometric::GeometricProblem gp =
+      geometric_problem(settings_, start, goal, region, validity, budget, settings_.seed);
   gp.iterations = scaled_iterations(settings_.iterations, effort);
   gp.validity_region = valid_region;
   return geometric::solve(map_, gp);
@@ -104,17 +104,21 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
   if (settings_.mode == Mode::Sps) {
     // The opening keeps a centimetre more than the radius from the jambs: valid all along.
     const double opening = settings_.doorway_goals ? settings_.robot_radius + 0.01 : -1;
-    plan.subproblems =
-        solver_.solve(split_route(plan.route, map_, start.point, goal.point, opening),
-                      planning_budget(effort), graph_.blocked_doorways(), effort);
+    // The planners' share of the budget counts from the query's start: building F_R and
+    // the semantic search are part of it.
+    plan.subproblems = solver_.solve(
+        split_route(plan.route, map_, start.point, goal.point, opening),
+        std::max(1e-4, planning_budget(effort) - since(t0)), graph_.blocked_doorways(), effort);
   } else {
     SubproblemResult one;
     one.problem.start = start.point;
     one.problem.goal = goal.point;
     one.problem.doorways = plan.route.doorways;
-    one.result = solve_whole(start.point, goal.point, region, validity, valid_region, effort);
+    one.result = solve_whole(start.point, goal.point, region, validity, valid_region, effort,
+                             std::max(1e-4, planning_budget(effort) - since(t0)));
     if (!one.result.solved && effort < 1)  // as the Subproblem Solver: never lose a path to it
-      one.result = solve_whole(start.point, goal.point, region, validity, valid_region, 1.0);
+      one.result = solve_whole(start.point, goal.point, region, validity, valid_region, 1.0,
+                               std::max(1e-4, planning_budget(1.0) - since(t0)));
     plan.subproblems.push_back(one);
   }
   plan.geometric_seconds = since(t1);
@@ -122,7 +126,8 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
   bool all = true;
   for (const SubproblemResult& s : plan.subproblems) {
     plan.samples += s.reused ? 0 : s.result.samples;
-    (s.reused ? plan.reused_subproblems : plan.solved_subproblems) += 1;
+    (s.reused ? plan.reused_subproblems : plan.planned_subproblems) += 1;
+    plan.solved_subproblems += s.result.solved;
     all = all && s.result.solved;
     for (const map::Point& p : s.result.path)
       if (plan.raw_path.empty() || !boost::geometry::equals(plan.raw_path.back(), p))

@@ -39,7 +39,7 @@ class SnavPlanner {
                                          const geometric::PlanningRegion& region,
                                          geometric::Validity validity,
                                          const geometric::PlanningRegion* valid_region,
-                                         double effort) const;
+                                         double effort, double budget) const;
 
   const map::GlobalMap& map_;
   PlannerSettings settings_;

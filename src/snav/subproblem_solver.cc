@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <thread>
 
 namespace snav::snav {
@@ -72,17 +73,29 @@ SubproblemSolver::Key SubproblemSolver::key_of(const Subproblem& p,
           shut};
 }
 
-geometric::GeometricResult SubproblemSolver::solve_one(const Subproblem& p, double budget,
-                                                       std::uint32_t seed,
-                                                       const std::set<sgraph::Id>& blocked,
-                                                       double effort) const {
-  const geometric::PlanningRegion region = geometric::PlanningRegion::from_map(
-      map_, {p.room}, p.doorways, settings_.robot_radius + 0.1, blocked);
+geometric::PlanningRegion SubproblemSolver::region_of(const Subproblem& p,
+                                                      const std::set<sgraph::Id>& blocked) const {
+  return geometric::PlanningRegion::from_map(map_, {p.room}, p.doorways,
+                                             settings_.robot_radius + 0.1, blocked);
+}
+
+geometric::GeometricProblem SubproblemSolver::problem_of(const Subproblem& p,
+                                                         const geometric::PlanningRegion& region,
+                                                         double budget, std::uint32_t seed,
+                                                         double effort) const {
   geometric::GeometricProblem gp = geometric_problem(settings_, p.start, p.goal, region,
                                                      geometric::Validity::Region, budget, seed);
   gp.goal_opening = p.goal_opening;
   gp.iterations = scaled_iterations(settings_.iterations, effort);
-  return geometric::solve(map_, gp);
+  return gp;
+}
+
+geometric::GeometricResult SubproblemSolver::solve_one(const Subproblem& p, double budget,
+                                                       std::uint32_t seed,
+                                                       const std::set<sgraph::Id>& blocked,
+                                                       double effort) const {
+  const geometric::PlanningRegion region = region_of(p, blocked);
+  return geometric::solve(map_, problem_of(p, region, budget, seed, effort));
 }
 
 std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subproblem>& problems,
@@ -120,32 +133,59 @@ std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subprobl
     if (out[k].result.solved) cache_[key_of(out[k].problem, blocked)] = out[k].result;
   };
   const std::size_t n = problems.size();
-  if (settings_.schedule == Schedule::Sequential) {
-    // The paper's protocol divides the query's budget equally; with carry_budget, what a
-    // converged or reused subproblem leaves over goes to the ones after it.
-    const auto t0 = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto left = [&](double seconds) {
+    return seconds - std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  if (settings_.schedule == Schedule::Sequential && settings_.iterations <= 0 &&
+      settings_.carry_budget) {
+    // Time-bounded, in route order: each subproblem plans for its fair share of the time left
+    // (what the ones before did not need carries over) and, if it has no path by then, on to
+    // its first path, for up to half of what is left (all of it for the last): one hard
+    // subproblem may take many shares and the ones after it still get the other half. The
+    // next starts where this one's path crosses; time left at the end goes to the final
+    // optimisation. (Equal shares fixed up front starved long routes: one hard subproblem
+    // overran its share and the last ones got a tenth of a millisecond each.)
     for (std::size_t k = 0; k < n; ++k) {
       if (reuse(k)) continue;
-      double each = budget / static_cast<double>(n);
-      if (settings_.carry_budget) {
-        const double spent =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        each = std::max(1e-4, (budget - spent) / static_cast<double>(n - k));
+      std::unique_ptr<geometric::PlanningRegion> region;
+      std::unique_ptr<geometric::GeometricSolver> solver;
+      auto start_solver = [&](std::uint32_t seed) {
+        solver.reset();  // it points into the region
+        region = std::make_unique<geometric::PlanningRegion>(region_of(out[k].problem, blocked));
+        solver = std::make_unique<geometric::GeometricSolver>(
+            map_, problem_of(out[k].problem, *region, budget, seed, effort));
+      };
+      auto solved = [&] { return solver->result().solved; };
+      auto first_path = [&](double until) {
+        solver->run(k + 1 < n ? 0.5 * left(until) : left(until), true);
+      };
+      start_solver(seed_of(out[k].problem));
+      if (!solved()) solver->run(left(budget) / static_cast<double>(n - k));
+      if (!solved()) first_path(budget);
+      // A reduced effort must not cost a path: what it could not solve gets the full one.
+      if (!solved() && effort < 1) first_path(budget / effort);
+      // Another seed once: RRT*'s goal bias can be stuck on one vertex.
+      if (!solved() && left(budget / effort) > 1e-3) {
+        start_solver(seed_of(out[k].problem) + 1);
+        first_path(budget / effort);
       }
+      out[k].result = solver->result();
+      keep(k);
+    }
+    return out;
+  }
+  if (settings_.schedule == Schedule::Sequential) {
+    // The paper's protocol: the query's budget (or iteration bound) divided equally.
+    for (std::size_t k = 0; k < n; ++k) {
+      if (reuse(k)) continue;
+      const double each = budget / static_cast<double>(n);
       out[k].result = solve_one(out[k].problem, each, seed_of(out[k].problem), blocked, effort);
       // A reduced effort must not cost a path: what it could not solve gets the full one.
       if (!out[k].result.solved && effort < 1)
         out[k].result =
             solve_one(out[k].problem, each / effort, seed_of(out[k].problem), blocked, 1.0);
-      // Time-bounded: an unsolved subproblem fails the query, so it gets another share of
-      // what is left, with another seed (RRT*'s goal bias can be stuck on one vertex).
-      if (!out[k].result.solved && settings_.iterations <= 0 && settings_.carry_budget) {
-        const double left =
-            budget - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (left > 1e-3)
-          out[k].result = solve_one(out[k].problem, left / static_cast<double>(n - k),
-                                    seed_of(out[k].problem) + 1, blocked, effort);
-      }
       keep(k);
     }
     return out;

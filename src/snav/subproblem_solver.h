@@ -35,11 +35,13 @@ class SubproblemSolver {
   SubproblemSolver(const map::GlobalMap& map, const PlannerSettings& settings);
 
   /// Solves every subproblem not already solved identically before (same room, start, goal
-  /// and blocked doorways of that room); `budget` is the whole query's time. Results are in
-  /// the order of `problems`. `effort` scales the iteration bound (a replan's share of
-  /// the budget; `budget` is already scaled); a subproblem unsolved at a reduced effort is
-  /// solved again at the full one. On the sequential schedule a subproblem starts where the one
-  /// before it ended (on its doorway's opening); results say where.
+  /// and blocked doorways of that room); `budget` is the wall time from now on for all of
+  /// them, set-up included. Results are in the order of `problems`. `effort` scales the
+  /// iteration bound (a replan's share of the budget; `budget` is already scaled); a
+  /// subproblem unsolved at a reduced effort is solved again at the full one. On the
+  /// sequential schedule a subproblem starts where the one before it ended (on its doorway's
+  /// opening); results say where. Time-bounded with carry_budget, each gets its fair share of
+  /// the time left and, when it has no path by then, up to half of what is left for its first.
   std::vector<SubproblemResult> solve(const std::vector<Subproblem>& problems, double budget,
                                       const std::set<sgraph::Id>& blocked, double effort = 1);
 
@@ -49,6 +51,11 @@ class SubproblemSolver {
  private:
   using Key = std::tuple<sgraph::Id, double, double, double, double, bool, std::vector<sgraph::Id>>;
   Key key_of(const Subproblem& p, const std::set<sgraph::Id>& blocked) const;
+  geometric::PlanningRegion region_of(const Subproblem& p,
+                                      const std::set<sgraph::Id>& blocked) const;
+  geometric::GeometricProblem problem_of(const Subproblem& p,
+                                         const geometric::PlanningRegion& region, double budget,
+                                         std::uint32_t seed, double effort) const;
   geometric::GeometricResult solve_one(const Subproblem& p, double budget, std::uint32_t seed,
                                        const std::set<sgraph::Id>& blocked, double effort) const;
 

@@ -11,16 +11,8 @@
 namespace snav::geometric {
 namespace {
 
-map::Polygon rect(double x0, double y0, double x1, double y1) {
-  map::Polygon p;
-  for (map::Point q : {map::Point(x0, y0), map::Point(x0, y1), map::Point(x1, y1),
-                       map::Point(x1, y0), map::Point(x0, y0)})
-    boost::geometry::append(p.outer(), q);
-  return p;
-}
-
 TEST(VisibilityGraph, StraightLineInAnOpenRoom) {
-  map::MultiPolygon free{rect(0, 0, 10, 5)};
+  map::MultiPolygon free{map::rectangle(0, 0, 10, 5)};
   const VisibilityGraph vg(free, 0.5);
   EXPECT_NEAR(*vg.shortest(map::Point(1, 1), map::Point(9, 4)), std::hypot(8.0, 3.0), 1e-9);
   EXPECT_FALSE(vg.shortest(map::Point(0.2, 1), map::Point(9, 4)));  // no clearance at the start
@@ -29,8 +21,8 @@ TEST(VisibilityGraph, StraightLineInAnOpenRoom) {
 TEST(VisibilityGraph, AroundAnLShapedCornerByHand) {
   // An L: [0,4]x[0,1] joined with [3,4]x[0,4]. A point robot (r = 0) from (0.5, 0.5) to
   // (3.5, 3.5) turns at the inner corner (3, 1).
-  map::MultiPolygon a{rect(0, 0, 4, 1)}, l;
-  boost::geometry::union_(a, rect(3, 0, 4, 4), l);
+  map::MultiPolygon a{map::rectangle(0, 0, 4, 1)}, l;
+  boost::geometry::union_(a, map::rectangle(3, 0, 4, 4), l);
   const VisibilityGraph point(l, 0.0);
   const double want = std::hypot(2.5, 0.5) + std::hypot(0.5, 2.5);
   EXPECT_NEAR(*point.shortest(map::Point(0.5, 0.5), map::Point(3.5, 3.5)), want, 1e-9);

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include "eval/planner_benchmark.h"
+#include "geometric/exact_optimum.h"
 #include "geometric/path_shortener.h"
-#include "geometric/visibility_graph.h"
 #include "semantic/endpoint.h"
+#include "sgraph/grid_building.h"
 #include "sgraph/scene_loader.h"
 #include "snav/subproblem_solver.h"
 #include "test_support.h"
@@ -82,7 +84,7 @@ TEST(SnavPlanner, TheFinalOptimisationComesWithinHalfAPercentOfTheOptimum) {
   const map::GlobalMap& m = paper();
   const auto from = semantic::resolve_endpoint("kitchen", m),
              to = semantic::resolve_endpoint("14.5,2", m);
-  const geometric::VisibilityGraph vg(m.free_space(), 0.2);
+  const geometric::ExactOptimum vg(m.free_space(), 0.2);
   const double best = *vg.shortest(from.point, to.point);
   PlannerSettings s = reproducible(Mode::Sps);
   const Plan tight = SnavPlanner(m, s).plan(from, to);
@@ -107,7 +109,7 @@ TEST_P(EveryMode, PathIsValidAndNeverShorterThanTheOptimum) {
   ASSERT_EQ(p.status, PlanStatus::Success);
   EXPECT_TRUE(geometric::path_is_valid(m, p.path, 0.2 - 1e-3));
   EXPECT_LE(p.length, p.raw_length + 1e-9);
-  const geometric::VisibilityGraph vg(m.free_space(), 0.2);
+  const geometric::ExactOptimum vg(m.free_space(), 0.2);
   const double best = *vg.shortest(from.point, to.point);
   // Motion checks every 2 cm may shave a fraction of a millimetre off a corner.
   EXPECT_GE(p.length, best - 2e-3);
@@ -145,7 +147,9 @@ TEST(SnavPlanner, BlockedDoorwayResolvesOnlyChangedSubproblems) {
   ASSERT_EQ(second.status, PlanStatus::Success);
   for (sgraph::Id d : second.route.doorways) EXPECT_NE(d, cut);
   EXPECT_GT(second.reused_subproblems, 0) << "the part of the route after the detour is unchanged";
-  EXPECT_GT(second.solved_subproblems, 0);
+  EXPECT_GT(second.planned_subproblems, 0);
+  EXPECT_EQ(second.solved_subproblems, static_cast<int>(second.subproblems.size()));
+  EXPECT_EQ(second.planned_subproblems + second.reused_subproblems, second.solved_subproblems);
   EXPECT_TRUE(geometric::path_is_valid(m, second.path, 0.2 - 1e-3));
 }
 
@@ -185,6 +189,76 @@ TEST(SnavPlanner, ParallelScheduleSolvesToo) {
                               semantic::resolve_endpoint("lounge", m));
   ASSERT_EQ(p.status, PlanStatus::Success);
   EXPECT_TRUE(geometric::path_is_valid(m, p.path, 0.2 - 1e-3));
+}
+
+map::GlobalMap grid(int rows, int cols, std::uint32_t seed) {
+  sgraph::GridBuildingSpec g;
+  g.rows = rows;
+  g.cols = cols;
+  g.seed = seed;
+  return map::GlobalMap::build(sgraph::make_grid_building(g));
+}
+
+// A long route under a time budget: every subproblem gets a path. Equal shares fixed up
+// front let one hard subproblem overrun its share and left the last ones a tenth of a
+// millisecond each (PlanFailed on 8 x 8 grids). The budget here is twice the benchmark's.
+TEST(SnavPlanner, EverySubproblemOfALongRouteGetsAPath) {
+  const map::GlobalMap m = grid(8, 8, 1);
+  PlannerSettings s;
+  s.time_budget = 0.2;
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    s.seed = seed;
+    SnavPlanner planner(m, s);
+    const Plan p =
+        planner.plan(semantic::resolve_endpoint("r0c0", m), semantic::resolve_endpoint("r7c7", m));
+    ASSERT_EQ(p.status, PlanStatus::Success) << "seed " << seed;
+    EXPECT_GE(p.subproblems.size(), 15u);
+    EXPECT_EQ(p.solved_subproblems, static_cast<int>(p.subproblems.size()));
+    EXPECT_TRUE(geometric::path_is_valid(m, p.path, 0.2 - 1e-3));
+  }
+}
+
+TEST(SnavPlanner, SolvedSubproblemsCountPaths) {
+  const map::GlobalMap m = grid(4, 4, 2);
+  PlannerSettings s = reproducible(Mode::Sps);
+  s.iterations = 1;  // too few for any subproblem the straight line does not solve
+  const Plan p = SnavPlanner(m, s).plan(semantic::resolve_endpoint("r0c0", m),
+                                        semantic::resolve_endpoint("r3c3", m));
+  int with_path = 0;
+  for (const SubproblemResult& r : p.subproblems) with_path += r.result.solved;
+  EXPECT_EQ(p.solved_subproblems, with_path);
+  EXPECT_EQ(p.planned_subproblems, static_cast<int>(p.subproblems.size()));
+  EXPECT_EQ(p.status == PlanStatus::Success, with_path == static_cast<int>(p.subproblems.size()));
+}
+
+// The yardstick's own property: a valid path is never shorter than the optimum. Checked
+// over many queries, maps and modes against the optimum for the radius the path is valid
+// for (the planners' 2 cm motion checks may shave a fraction of a millimetre off a corner).
+TEST(SnavPlanner, NoValidPathIsShorterThanTheOptimum) {
+  const double tol = 1e-3, radius = 0.2 - tol;
+  int checked = 0;
+  static const map::GlobalMap grid5 = grid(5, 5, 7);
+  for (const map::GlobalMap* m : {&paper(), &grid5}) {
+    const geometric::ExactOptimum opt(m->free_space(), radius);
+    const auto pairs = eval::random_pairs(*m, 25, 5, 0.3);
+    for (Mode mode : {Mode::Sps, Mode::SGraphs, Mode::Irrt}) {
+      PlannerSettings s = reproducible(mode);
+      s.iterations = 400;
+      for (const auto& q : pairs) {
+        SnavPlanner planner(*m, s);
+        const Plan p = planner.plan({q.start_room, q.start, ""}, {q.goal_room, q.goal, ""});
+        if (p.status != PlanStatus::Success) continue;
+        for (const std::vector<map::Point>* path : {&p.path, &p.raw_path}) {
+          if (!geometric::path_is_valid(*m, *path, radius)) continue;
+          const auto best = opt.shortest(q.start, q.goal);
+          ASSERT_TRUE(best);
+          EXPECT_GE(geometric::path_length(*path), *best - 1e-9) << to_string(mode);
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 200);
 }
 
 TEST(PlannerSettings, RefusedLoudly) {

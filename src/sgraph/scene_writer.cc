@@ -1,0 +1,70 @@
+#include "sgraph/scene_writer.h"
+
+#include <charconv>
+#include <sstream>
+
+namespace snav::sgraph {
+namespace {
+
+// Shortest text that reads back as the same double.
+std::string num(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+void write_planes(std::ostringstream& o, const char* key, const std::vector<Plane>& planes) {
+  if (planes.empty()) {
+    o << "    " << key << ": []\n";
+    return;
+  }
+  o << "    " << key << ":\n";
+  for (const Plane& p : planes)
+    o << "      - {id: " << p.id << ", nx: " << num(p.nx) << ", ny: " << num(p.ny)
+      << ", nz: " << num(p.nz) << ", d: " << num(p.d) << "}\n";
+}
+
+// Names are written as double-quoted YAML scalars, escaped, so that any name reads back.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string scene_to_yaml(const Scene& s, const std::string& comment) {
+  std::ostringstream o;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) o << "# " << line << "\n";
+  o << "header: {frame_id: " << quoted(s.frame_id) << "}\n"
+    << "default_door_width: " << num(s.default_door_width) << "\n"
+    << "wall_height: " << num(s.wall_height) << "\n"
+    << "rooms:\n";
+  for (const Room& r : s.rooms) {
+    o << "  - id: " << r.id << "\n";
+    if (!r.name.empty()) o << "    name: " << quoted(r.name) << "\n";
+    o << "    neighbour_ids: [";
+    for (std::size_t k = 0; k < r.neighbour_ids.size(); ++k)
+      o << (k ? ", " : "") << r.neighbour_ids[k];
+    o << "]\n"
+      << "    room_length: {x: " << num(r.length.x) << ", y: " << num(r.length.y) << ", z: 0}\n"
+      << "    room_center:\n"
+      << "      position: {x: " << num(r.center.x) << ", y: " << num(r.center.y) << ", z: 0}\n"
+      << "      orientation: {x: 0, y: 0, z: 0, w: 1}\n";
+    write_planes(o, "x_planes", r.x_planes);
+    write_planes(o, "y_planes", r.y_planes);
+  }
+  o << (s.doorways.empty() ? "doorways: []\n" : "doorways:\n");
+  for (const Doorway& d : s.doorways)
+    o << "  - {id: " << d.id << ", room1_id: " << d.room1_id << ", room2_id: " << d.room2_id
+      << ", door_pos_w: {x: " << num(d.pos.x) << ", y: " << num(d.pos.y)
+      << ", z: 0}, width: " << num(d.width)
+      << (d.state == DoorState::Closed ? ", state: closed" : "") << "}\n";
+  return o.str();
+}
+
+}  // namespace snav::sgraph
