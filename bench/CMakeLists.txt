@@ -16,3 +16,7 @@ if(TARGET snav_render)
   target_link_libraries(snav_bench_render PRIVATE snav_render benchmark::benchmark snav_warnings)
   target_compile_definitions(snav_bench_render PRIVATE SNAV_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+add_executable(snav_bench_growth growth_benchmark.cc)
+target_link_libraries(snav_bench_growth PRIVATE snav_eval snav_sim snav_planner snav_warnings)
+target_compile_definitions(snav_bench_growth PRIVATE SNAV_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 namespace snav::sim {
@@ -227,8 +228,34 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
   floor->SetAttribute("friction", "1 0.005 0.0001");
   set_class(floor, 1, 1);
 
+  // Static geoms go into static bodies, one per square tile of the map, walls cut to at most
+  // half a tile, and every pair of static bodies that can meet is excluded from collision.
+  // MuJoCo 2.2.2 pairs the world body with every other body, and any two bodies whose boxes
+  // overlap, then tests each geom of one against each of the other before it filters static
+  // pairs: with every wall in the world body a 60 s rollout took 14 s at 64 rooms and grew
+  // with walls x doors. Now the robot meets the tiles it is in, and a step costs the same on
+  // a thousand rooms as on ten.
+  constexpr double kTile = 16.0;  // metres: of 4, 8, 16 and 1000, the fastest on a 1,024-room grid
+  using Tile = std::pair<long, long>;
+  std::map<Tile, XMLElement*> tiles;
+  auto tile_of = [&](double x, double y) {
+    return Tile{std::lround(std::floor((x - b.min_corner().x()) / kTile)),
+                std::lround(std::floor((y - b.min_corner().y()) / kTile))};
+  };
+  auto tile_name = [](const Tile& t) {
+    return "tile_" + std::to_string(t.first) + "_" + std::to_string(t.second);
+  };
+  auto tile_at = [&](double x, double y) {
+    const Tile key = tile_of(x, y);
+    XMLElement*& body = tiles[key];
+    if (!body) {
+      body = child(world, "body");
+      body->SetAttribute("name", tile_name(key).c_str());
+    }
+    return body;
+  };
   for (const map::RoomContour& r : m.rooms()) {
-    XMLElement* g = child(world, "geom");
+    XMLElement* g = child(tile_at(r.center.x(), r.center.y()), "geom");
     g->SetAttribute(
         "name", ("room_" + std::to_string(r.id) + (r.name.empty() ? "" : "_" + r.name)).c_str());
     g->SetAttribute("type", "box");
@@ -246,14 +273,10 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
 
   // Walls: the boundary of rooms joined by every doorway's passage (closed ones included, so
   // each has an opening for its door body to fill).
-  map::MultiPolygon all;
-  auto add = [&all](const map::Polygon& p) {
-    map::MultiPolygon next;
-    bg::union_(all, p, next);
-    all = std::move(next);
-  };
-  for (const map::RoomContour& r : m.rooms()) add(r.polygon);
-  for (const map::DoorwayPassage& d : m.doorways()) add(d.polygon);
+  std::vector<const map::Polygon*> parts;
+  for (const map::RoomContour& r : m.rooms()) parts.push_back(&r.polygon);
+  for (const map::DoorwayPassage& d : m.doorways()) parts.push_back(&d.polygon);
+  const map::MultiPolygon all = map::union_of(parts);
   int k = 0;
   const double t = s.wall_thickness;
   for (const map::Segment& seg : map::boundary_segments(all)) {
@@ -262,35 +285,74 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
     if (len < 1e-6) continue;
     // Rings run with the free space on their right: the outside is on the left.
     const double ox = -dy / len, oy = dx / len;
-    XMLElement* g = child(world, "geom");
-    g->SetAttribute("name", ("wall_" + std::to_string(k++)).c_str());
-    g->SetAttribute("type", "box");
-    g->SetAttribute("pos",
-                    nums({0.5 * (seg.first.x() + seg.second.x()) + ox * t / 2,
-                          0.5 * (seg.first.y() + seg.second.y()) + oy * t / 2, s.wall_height / 2})
-                        .c_str());
-    g->SetAttribute("quat", yaw_quat(std::atan2(dy, dx)).c_str());
-    g->SetAttribute("size", nums({len / 2 + t / 2, t / 2, s.wall_height / 2}).c_str());
-    g->SetAttribute("material", "wall");
-    set_class(g, 1, 1);
+    const int pieces = static_cast<int>(std::ceil(len / (0.5 * kTile)));
+    for (int i = 0; i < pieces; ++i) {
+      const double u = (i + 0.5) / pieces, piece = len / pieces;
+      const double px = seg.first.x() + u * dx + ox * t / 2,
+                   py = seg.first.y() + u * dy + oy * t / 2;
+      XMLElement* g = child(tile_at(px, py), "geom");
+      g->SetAttribute("name", ("wall_" + std::to_string(k++)).c_str());
+      g->SetAttribute("type", "box");
+      g->SetAttribute("pos", nums({px, py, s.wall_height / 2}).c_str());
+      g->SetAttribute("quat", yaw_quat(std::atan2(dy, dx)).c_str());
+      // Pieces overlap by the thickness, as whole walls do at corners: no seam to slip into.
+      g->SetAttribute("size", nums({piece / 2 + t / 2, t / 2, s.wall_height / 2}).c_str());
+      g->SetAttribute("material", "wall");
+      set_class(g, 1, 1);
+    }
+  }
+
+  XMLElement* contact = child(root, "contact");
+  auto exclude = [&](const std::string& a, const std::string& b2) {
+    XMLElement* e = child(contact, "exclude");
+    e->SetAttribute("body1", a.c_str());
+    e->SetAttribute("body2", b2.c_str());
+  };
+  // A tile's box reaches at most its walls' half length (half a tile) past it: only
+  // neighbouring tiles can overlap.
+  for (const auto& [key, body] : tiles) {
+    exclude("world", tile_name(key));
+    for (long i = -1; i <= 1; ++i)
+      for (long j = -1; j <= 1; ++j) {
+        const Tile other{key.first + i, key.second + j};
+        if (other > key && tiles.count(other)) exclude(tile_name(key), tile_name(other));
+      }
   }
 
   for (const map::DoorwayPassage& d : m.doorways()) {
+    const bool movable = !s.door_bodies || s.door_bodies->count(d.id);
+    if (!movable && d.open) continue;  // an open doorway that stays open: nothing to add
     const double ax = d.jamb1b.x() - d.jamb1a.x(), ay = d.jamb1b.y() - d.jamb1a.y();
     const double mx = 0.5 * (d.mouth1.x() + d.mouth2.x()), my = 0.5 * (d.mouth1.y() + d.mouth2.y());
-    XMLElement* body = child(world, "body");
     const std::string name = "door_" + std::to_string(d.id);
-    body->SetAttribute("name", name.c_str());
-    body->SetAttribute("mocap", "true");
-    body->SetAttribute("pos", nums({mx, my, d.open ? door_open_z(s) : s.wall_height / 2}).c_str());
-    body->SetAttribute("quat", yaw_quat(std::atan2(ay, ax)).c_str());
-    XMLElement* g = child(body, "geom");
+    XMLElement* g = nullptr;
+    if (movable) {
+      XMLElement* body = child(world, "body");
+      body->SetAttribute("name", name.c_str());
+      body->SetAttribute("mocap", "true");
+      body->SetAttribute("pos",
+                         nums({mx, my, d.open ? door_open_z(s) : s.wall_height / 2}).c_str());
+      body->SetAttribute("quat", yaw_quat(std::atan2(ay, ax)).c_str());
+      g = child(body, "geom");
+    } else {
+      g = child(tile_at(mx, my), "geom");
+      g->SetAttribute("pos", nums({mx, my, s.wall_height / 2}).c_str());
+      g->SetAttribute("quat", yaw_quat(std::atan2(ay, ax)).c_str());
+    }
     g->SetAttribute("name", name.c_str());
     g->SetAttribute("type", "box");
     g->SetAttribute("size",
                     nums({d.width / 2, std::max(0.025, d.depth / 2), s.wall_height / 2}).c_str());
     g->SetAttribute("material", "door");
     set_class(g, 2, 2);
+    if (!movable) continue;
+    // A door reaches less than a tile from its centre: the tiles round it are all it can meet.
+    exclude("world", name);
+    const Tile at = tile_of(mx, my);
+    for (long i = -1; i <= 1; ++i)
+      for (long j = -1; j <= 1; ++j)
+        if (tiles.count({at.first + i, at.second + j}))
+          exclude(name, tile_name({at.first + i, at.second + j}));
   }
 
   XMLElement* actuators = child(root, "actuator");

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
 
 #include "map/global_map.h"
@@ -23,6 +24,11 @@ struct SceneSettings {
   double wheel_speed = 20.0;            // rad/s, when the URDF gives no velocity limit
   double wheel_friction = 1.2;          // tangential friction of the wheels on the floor
   double body_friction = 0.02;          // every other robot geom (casters slide)
+  /// The doorways whose door can move during a run (a mocap body `door_<id>` each); nullopt:
+  /// every doorway. The others stay as the scene has them: open, or shut by a static door
+  /// geom `door_<id>`. MuJoCo 2.2.2 spends time on every body at every step: a run makes
+  /// bodies for the doors its events move only.
+  std::optional<std::set<long>> door_bodies;
 
   void validate() const;  // throws std::invalid_argument
 };
@@ -36,8 +42,9 @@ struct RobotPlacement {
 double door_open_z(const SceneSettings& s);
 
 /// The MJCF document. Geom names: `floor`, `room_<id>_<name>` (floor tints, no collision),
-/// `wall_<k>`, `door_<id>` (body and geom), `robot_<link>_col<k>`; joint `robot_root`;
-/// actuators `wheel_left`, `wheel_right`.
+/// `wall_<k>`, `door_<id>` (body and geom; a static geom for a shut door without a body),
+/// `robot_<link>_col<k>`; bodies `tile_<i>_<j>` (the static geoms of a 16 m square);
+/// joint `robot_root`; actuators `wheel_left`, `wheel_right`.
 std::string build_mjcf(const map::GlobalMap& map, const SceneSettings& settings,
                        const std::optional<RobotPlacement>& robot = std::nullopt);
 

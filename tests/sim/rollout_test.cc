@@ -80,10 +80,11 @@ TEST(Rollout, PathThroughAWallEndsAsCollisionNamingTheWall) {
   EXPECT_EQ(r.contact_events.front().robot_geom.rfind("robot_", 0), 0u);
 }
 
-// A straight drive through doorway 100 (kitchen -> lobby), from 1.5 m before its opening to
-// 1.5 m after, with the given door events.
-RunResult drive_through_door_100(const std::vector<DoorEvent>& doors) {
-  const map::DoorwayPassage& d = *paper().doorway(100);
+// A straight drive through a doorway, from 1.5 m before its opening to 1.5 m after, with the
+// given door events.
+RunResult drive_through_door(const map::GlobalMap& m, long door,
+                             const std::vector<DoorEvent>& doors) {
+  const map::DoorwayPassage& d = *m.doorway(door);
   const double ux = d.mouth2.x() - d.mouth1.x(), uy = d.mouth2.y() - d.mouth1.y();
   const double n = std::hypot(ux, uy);
   const std::vector<map::Point> path = {
@@ -92,7 +93,48 @@ RunResult drive_through_door_100(const std::vector<DoorEvent>& doors) {
   RunSettings s;
   s.max_time = 20;
   s.door_events = doors;
-  return drive_path(paper(), diffbot(), path, s);
+  return drive_path(m, diffbot(), path, s);
+}
+
+// Doorway 100 (kitchen -> lobby) of the paper map.
+RunResult drive_through_door_100(const std::vector<DoorEvent>& doors) {
+  return drive_through_door(paper(), 100, doors);
+}
+
+TEST(MjcfBuilder, StaticGeomsLieInTilesAndOnlyDoorsThatMoveAreBodies) {
+  sgraph::Scene scene = sgraph::load_scene(test::source_dir() + "/scenes/snav_paper.yaml").scene;
+  for (sgraph::Doorway& d : scene.doorways)
+    if (d.id == 101) d.state = sgraph::DoorState::Closed;
+  const map::GlobalMap m = map::GlobalMap::build(scene);
+  SceneSettings s;
+  s.door_bodies = std::set<long>{100};
+  ModelPtr model = load_model_from_xml(build_mjcf(m, s));
+  EXPECT_EQ(model->nmocap, 1);
+  EXPECT_GE(mj_name2id(model.get(), mjOBJ_BODY, "door_100"), 0);
+  EXPECT_LT(mj_name2id(model.get(), mjOBJ_BODY, "door_101"), 0);
+  const int shut = mj_name2id(model.get(), mjOBJ_GEOM, "door_101");  // shut for good: static
+  ASSERT_GE(shut, 0);
+  EXPECT_EQ(
+      std::string(mj_id2name(model.get(), mjOBJ_BODY, model->geom_bodyid[shut])).rfind("tile_", 0),
+      0u);
+  EXPECT_LT(mj_name2id(model.get(), mjOBJ_GEOM, "door_102"), 0);  // open for good: nothing
+  int walls = 0;
+  for (int g = 0; g < model->ngeom; ++g) {
+    const char* name = mj_id2name(model.get(), mjOBJ_GEOM, g);
+    if (!name || std::string(name).rfind("wall_", 0) != 0) continue;
+    ++walls;
+    EXPECT_EQ(
+        std::string(mj_id2name(model.get(), mjOBJ_BODY, model->geom_bodyid[g])).rfind("tile_", 0),
+        0u);
+    EXPECT_LE(model->geom_size[3 * g], 4.0 + 0.1) << "cut to half a tile, plus the overlap";
+  }
+  EXPECT_GT(walls, 20);
+  EXPECT_GT(model->nexclude, 0);  // static bodies never meet
+  // The static door stops the robot as the door body does.
+  const RunResult r = drive_through_door(m, 101, {});
+  EXPECT_EQ(r.status, RunStatus::Collision);
+  ASSERT_FALSE(r.contact_events.empty());
+  EXPECT_EQ(r.contact_events.front().other_geom, "door_101");
 }
 
 TEST(Rollout, DoorEvents) {
