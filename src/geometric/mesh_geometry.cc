@@ -7,9 +7,9 @@ namespace snav::geometric {
 
 int orientation(const map::Point& a, const map::Point& b, const map::Point& p) {
   const double c = cross(a, b, p);
-  // |c| / |b - a| is the distance of p from the line.
-  const double len = distance(a, b);
-  if (std::abs(c) <= kPointTolerance * len || len == 0) return 0;
+  // |c| / |b - a| is the distance of p from the line; squared, no root on this hot path.
+  const double dx = b.x() - a.x(), dy = b.y() - a.y(), l2 = dx * dx + dy * dy;
+  if (l2 == 0 || c * c <= kPointTolerance * kPointTolerance * l2) return 0;
   return c > 0 ? 1 : -1;
 }
 
@@ -19,7 +19,10 @@ bool same_point(const map::Point& a, const map::Point& b) {
 }
 
 double distance(const map::Point& a, const map::Point& b) {
-  return std::hypot(a.x() - b.x(), a.y() - b.y());
+  // Not std::hypot: its care for overflow costs several times a square root, and building
+  // coordinates are far from overflowing.
+  const double dx = a.x() - b.x(), dy = a.y() - b.y();
+  return std::sqrt(dx * dx + dy * dy);
 }
 
 map::Point line_meets_segment(const map::Point& r, const map::Point& p, const map::Point& a,
@@ -52,7 +55,7 @@ double distance_through(const map::Point& root, const map::Point& l, const map::
   const double denom = ex * dy - ey * dx;
   const double via_l = distance(root, l) + distance(l, goal),
                via_r = distance(root, r) + distance(r, goal);
-  if (std::abs(denom) <= 1e-15 * std::hypot(ex, ey) * std::hypot(dx, dy))
+  if (denom * denom <= 1e-30 * (ex * ex + ey * ey) * (dx * dx + dy * dy))
     return std::min(via_l, via_r);  // root, goal and the interval on one line
   // l + t (r - l) on the line root -> g.
   const double t = ((root.x() - l.x()) * dy - (root.y() - l.y()) * dx) / denom;

@@ -49,12 +49,13 @@ class Search {
       for (std::size_t k = 0; k < n; ++k) {
         const int a = cell.v[k], b = cell.v[(k + 1) % n];
         if (orientation(vertex(a), vertex(b), start_) == 0) continue;
-        push({vertex(b), vertex(a), b, a, cell.across[k], -1, -1, 0.0, 0.0});
+        Node first{vertex(b), vertex(a), b, a, cell.across[k], -1, -1, 0.0, 0.0};
+        if (admit(first)) enqueue(first);
       }
     }
     long expanded = 0;
     while (!open_.empty()) {
-      const int id = open_.top().second;
+      int id = open_.top().second;
       open_.pop();
       const Node n = pool_[id];
       if (n.root >= 0 && n.g > root_g_[n.root] + kPointTolerance) continue;  // a better way in
@@ -64,7 +65,14 @@ class Search {
         out.expanded = expanded;
         return out;
       }
-      expand(id);
+      // Intermediate pruning (Polyanya's): a node with one successor is expanded on at once,
+      // without the open list, until it has none or several or looks into a goal cell.
+      for (expand(id); next_.size() == 1 && !is_goal(next_[0].cell); expand(id)) {
+        pool_.push_back(next_[0]);
+        id = static_cast<int>(pool_.size()) - 1;
+        ++expanded;
+      }
+      for (const Node& m : next_) enqueue(m);
     }
     return std::nullopt;
   }
@@ -76,23 +84,29 @@ class Search {
     return std::binary_search(goal_cells_.begin(), goal_cells_.end(), c);
   }
 
-  // Into the open list unless it looks at a wall, into a dead end without the goal, or its
-  // root was reached shorter before (Polyanya's root-level pruning).
-  void push(Node n) {
-    if (n.cell < 0) return;
-    if (mesh_.open_sides(n.cell) <= 1 && !is_goal(n.cell)) return;
+  // Whether a new node is worth searching: not when it looks at a wall, into a dead end
+  // without the goal, or from a root reached shorter before (Polyanya's root-level
+  // pruning). Sets its f.
+  bool admit(Node& n) {
+    if (n.cell < 0) return false;
+    if (mesh_.open_sides(n.cell) <= 1 && !is_goal(n.cell)) return false;
     if (n.root >= 0) {
-      if (n.g > root_g_[n.root] + kPointTolerance) return;
+      if (n.g > root_g_[n.root] + kPointTolerance) return false;
       root_g_[n.root] = std::min(root_g_[n.root], n.g);
     }
     n.f = n.g + distance_through(root_point(n.root), n.left, n.right, goal_);
+    return true;
+  }
+  void enqueue(const Node& n) {
     pool_.push_back(n);
     open_.emplace(n.f, static_cast<int>(pool_.size()) - 1);
   }
 
-  // The cell's vertices from the entry edge's right end round to its left end:
-  // w[0] = right_v, ..., w[m] = left_v; far edge k runs w[k] -> w[k + 1] (k < m).
+  // The admitted successors of node `id` into next_. The cell's vertices from the entry
+  // edge's right end round to its left end: w[0] = right_v, ..., w[m] = left_v; far edge k
+  // runs w[k] -> w[k + 1] (k < m).
   void expand(int id) {
+    next_.clear();
     const Node n = pool_[id];
     const NavigationMesh::Cell& cell = mesh_.cells()[n.cell];
     const int size = static_cast<int>(cell.v.size()), m = size - 1;
@@ -150,7 +164,7 @@ class Search {
         next.root = s.turn > 0 ? n.left_v : n.right_v;
         next.g = n.g + distance(r, s.turn > 0 ? L : R);
       }
-      push(next);
+      if (admit(next)) next_.push_back(next);
     }
   }
 
@@ -182,6 +196,7 @@ class Search {
   Point start_, goal_;
   std::vector<int> goal_cells_;
   std::vector<Successor> successors_;
+  std::vector<Node> next_;
   std::vector<double> root_g_;
   std::vector<Node> pool_;
   using Entry = std::pair<double, int>;

@@ -27,7 +27,19 @@ python3 -c "
 import json; j=json.load(open('$tmp/out'))
 assert j['status']=='Success' and j['valid_exact'] and j['ratio_to_optimum']>=0.999, j['status']
 assert j['route']['rooms'][0]==1 and j['route']['rooms'][-1]==8
-assert j['settings']['seed']==1 and 'snav_version' in j['provenance']" || { echo "FAIL plan-json content"; fails=$((fails+1)); }
+assert j['settings']['seed']==1 and 'snav_version' in j['provenance']
+o=j['optimum_path']; L=lambda p: sum(((p[k][0]-p[k-1][0])**2+(p[k][1]-p[k-1][1])**2)**0.5 for k in range(1,len(p)))
+assert o[0]==j['start']['point'] and o[-1]==j['goal']['point'] and abs(L(o)-j['optimum_m'])<1e-6, o
+assert abs(L(j['path'])-j['length_m'])<1e-6 and L(j['path'])>=j['optimum_m']-2e-3
+n=len(j['subproblems']); assert j['solved_subproblems']==n and j['planned_subproblems']+j['reused_subproblems']==n" \
+  || { echo "FAIL plan-json content"; fails=$((fails+1)); }
+check grid 0 "$snav" grid --rows 6 --cols 5 --seed 3 -o "$tmp/grid.yaml"
+grep -q "30 rooms" "$tmp/err" || { echo "FAIL grid summary: $(cat "$tmp/err")"; fails=$((fails+1)); }
+check grid-plan 0 "$snav" plan "$tmp/grid.yaml" --from r0c0 --to r5c4 --iterations 800 --json
+python3 -c "
+import json; j=json.load(open('$tmp/out'))
+assert j['status']=='Success' and j['valid_exact'] and len(j['optimum_path'])>=3 and j['ratio_to_optimum']>=0.999" \
+  || { echo "FAIL grid-plan content"; fails=$((fails+1)); }
 for m in irrt sgraphs sps; do check plan-$m 0 "$snav" plan "$paper" --from lab --to office --mode $m --iterations 1500; done
 check plan-no-route 1 "$snav" plan "$paper" --from kitchen --to lounge --block-door 109 --json
 grep -q '"status": "NoRoute"' "$tmp/out" || { echo "FAIL no-route status"; fails=$((fails+1)); }
@@ -42,6 +54,12 @@ for f in runs.jsonl ompl_benchmark.log results.svg summary.json; do
   [[ -s "$tmp/bench/$f" ]] || { echo "FAIL bench wrote no $f"; fails=$((fails+1)); }
 done
 [[ $(wc -l <"$tmp/bench/runs.jsonl") -eq 9 ]] || { echo "FAIL bench rows"; fails=$((fails+1)); }
+python3 -c "
+import json
+for r in map(json.loads, open('$tmp/bench/runs.jsonl')):
+  assert r['optimum_path'][0]==r['start'] and r['optimum_path'][-1]==r['goal'], r
+  assert r['status']!='Success' or (r['path'][0]==r['start'] and r['path'][-1]==r['goal'])" \
+  || { echo "FAIL bench rows carry no optimum_path or path"; fails=$((fails+1)); }
 grep -q "^3 planners$" "$tmp/bench/ompl_benchmark.log" || { echo "FAIL ompl log"; fails=$((fails+1)); }
 check scene 0 "$snav" scene "$paper" --robot "$root/models/diffbot.urdf" -o "$tmp/scene.xml"
 grep -q 'name="door_100"' "$tmp/scene.xml" && grep -q 'name="room_1_kitchen"' "$tmp/scene.xml" \
