@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every figure of issue 10's targets (BENCHMARKS.md, "Performance targets"), one command
-# after another on a quiet machine, each target's baseline in the same run:
+# Every figure of the performance targets (BENCHMARKS.md, "Performance targets" and "Growth
+# with the building"), one command after another on a quiet machine, each target's baseline
+# in the same run:
 #   bench/performance_targets.sh OUT [STRESS_RUNS]
 # OUT/<name>.txt holds each command's output; OUT/<name>/ its files.
 set -euo pipefail
@@ -23,6 +24,10 @@ for t in 0.1 0.01; do
   step "large_$t" "$snav" bench "$root/scenes/large_building.yaml" --queries 1000 --time "$t" \
     --out "$out/large_$t"
 done
+# A 256-room grid building (16 x 16, seed 1): quality where walls line up and routes are long.
+"$snav" grid --rows 16 --cols 16 --seed 1 -o "$out/grid16.yaml" 2>/dev/null
+step grid16_0.1 "$snav" bench "$out/grid16.yaml" --queries 1000 --time 0.1 --out "$out/grid16_0.1"
+step growth "$root/bench/growth.sh" "$out/growth"
 # The paper's fixed-time protocol (samples per query when every budget is spent).
 step paper_protocol "$snav" bench "$root/scenes/snav_paper.yaml" --queries 300 --time 0.1 \
   --full-budget --equal-split --out "$out/paper_protocol"

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "geometric/space_setup.h"
+#include "geometric/exact_optimum.h"
 #include "geometric/visibility_graph.h"
 #include "semantic/semantic_graph.h"
 #include "sgraph/scene_loader.h"
@@ -100,6 +101,25 @@ void BM_SemanticSearchLarge(benchmark::State& st) {
   st.SetLabel(semantic::to_string(s.edge_cost));
 }
 BENCHMARK(BM_SemanticSearchLarge)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// The exact optimum: its mesh (shrink, triangulate, merge) and one query across the map,
+// against the visibility graph that checks it in the tests (built over every vertex pair).
+void BM_OptimumMeshPaper(benchmark::State& st) {
+  const map::GlobalMap& m = load("scenes/snav_paper.yaml");
+  for (auto _ : st) {
+    geometric::ExactOptimum opt(m.free_space(), 0.2);
+    benchmark::DoNotOptimize(opt.mesh().cells().size());
+  }
+}
+BENCHMARK(BM_OptimumMeshPaper)->Unit(benchmark::kMillisecond);
+
+void BM_OptimumQueryPaper(benchmark::State& st) {
+  const map::GlobalMap& m = load("scenes/snav_paper.yaml");
+  const geometric::ExactOptimum opt(m.free_space(), 0.2);
+  const map::Point a = m.room(1)->center, b = m.room(8)->center;  // kitchen to lounge
+  for (auto _ : st) benchmark::DoNotOptimize(opt.shortest(a, b));
+}
+BENCHMARK(BM_OptimumQueryPaper)->Unit(benchmark::kMicrosecond);
 
 void BM_OptimumVisibilityGraphPaper(benchmark::State& st) {
   const map::GlobalMap& m = load("scenes/snav_paper.yaml");
