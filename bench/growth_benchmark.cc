@@ -1,6 +1,6 @@
 // How each stage grows with the building: grid buildings of rows x columns rooms (seed 1,
 // random door offsets, 30% extra doorways), timed stage by stage in one process.
-//   build/bench/snav_bench_growth OUT [SIDE ...]     (default sides 4 8 16 32)
+//   build/bench/snav_bench_growth OUT [--points-per-circle=N] [SIDE ...]   (sides 4 8 16 32)
 // Writes OUT/growth.csv, OUT/growth.md (the BENCHMARKS table) and OUT/growth.svg (log-log),
 // and OUT/grid_<side>.yaml, the scenes, for timing whole commands (bench/growth.sh).
 #include <algorithm>
@@ -124,7 +124,7 @@ std::string svg_plot(const std::vector<Row>& rows) {
   return o.str();
 }
 
-Row measure(int side, const std::filesystem::path& out, const sim::RobotModel& robot) {
+Row measure(int side, const std::filesystem::path& out, const sim::RobotModel& robot, int ppc) {
   constexpr int kReps = 5, kQueries = 20;
   Row row;
   sgraph::GridBuildingSpec g;
@@ -148,8 +148,8 @@ Row measure(int side, const std::filesystem::path& out, const sim::RobotModel& r
   row.semantic = median(sem);
 
   row.optimum_build =
-      repeat(kReps, [&] { geometric::ExactOptimum(m.free_space(), ps.robot_radius); });
-  const geometric::ExactOptimum opt(m.free_space(), ps.robot_radius);
+      repeat(kReps, [&] { geometric::ExactOptimum(m.free_space(), ps.robot_radius, ppc); });
+  const geometric::ExactOptimum opt(m.free_space(), ps.robot_radius, ppc);
   row.cells = opt.mesh().cells().size();
   std::vector<double> oq, ratios, plan_s;
   for (const auto& q : pairs) {
@@ -205,14 +205,21 @@ int main(int argc, char** argv) {
   const std::filesystem::path out = argv[1];
   std::filesystem::create_directories(out);
   std::vector<int> sides;
-  for (int k = 2; k < argc; ++k) sides.push_back(std::stoi(argv[k]));
+  int ppc = 32;  // the optimum's default
+  for (int k = 2; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a.rfind("--points-per-circle=", 0) == 0)
+      ppc = std::stoi(a.substr(20));
+    else
+      sides.push_back(std::stoi(a));
+  }
   if (sides.empty()) sides = {4, 8, 16, 32};
   const sim::RobotModel robot =
       sim::import_urdf(std::string(SNAV_BENCH_SOURCE_DIR) + "/models/diffbot.urdf");
   std::vector<Row> rows;
   for (int side : sides) {
     std::cerr << "grid " << side << " x " << side << "...\n";
-    rows.push_back(measure(side, out, robot));
+    rows.push_back(measure(side, out, robot, ppc));
   }
   std::ofstream csv(out / "growth.csv");
   csv << "rooms,doorways,mesh_cells,load_s,map_s,semantic_s,planning_s,optimum_mesh_s,"

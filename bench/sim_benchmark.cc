@@ -41,11 +41,13 @@ const Setup& setup() {
   return s;
 }
 
-// mj_step alone on the rollout's own scene (building, doors and robot), wheels turning.
+// mj_step alone on the rollout's own scene (the building and the robot; no door moves in it),
+// wheels turning.
 void BM_BareMjStepPerSimSecond(benchmark::State& st) {
   const Setup& s = setup();
   const std::string xml =
-      sim::build_mjcf(s.map, {}, sim::RobotPlacement{&s.robot, s.path[0].x(), s.path[0].y(), 0});
+      sim::build_mjcf(s.map, sim::run_scene(sim::RunSettings{}),
+                      sim::RobotPlacement{&s.robot, s.path[0].x(), s.path[0].y(), 0});
   std::shared_ptr<const mjModel> model(sim::load_model_from_xml(xml).release(),
                                        sim::ModelDeleter());
   sim::MujocoWorld world(model);
@@ -78,15 +80,15 @@ class ControlRecorder : public sim::RunObserver {
 
 // mj_step alone replaying the rollout's own controls on the rollout's own compiled scene:
 // the same trajectory (to within the replay's timing), contacts and all, without the
-// tracker, the contact scan, the clearance and the logging: the baseline of issue 10's
-// rollout target.
+// tracker, the contact scan, the clearance and the logging: the baseline of the rollout's
+// performance target.
 void BM_BareReplayOfTheRolloutPerSimSecond(benchmark::State& st) {
   const Setup& s = setup();
   ControlRecorder rec;
   sim::drive_path(s.map, s.robot, s.path, sim::RunSettings{}, &rec);
   const double yaw0 = std::atan2(s.path[1].y() - s.path[0].y(), s.path[1].x() - s.path[0].x());
   const std::string xml =
-      sim::build_mjcf(s.map, sim::RunSettings{}.scene,
+      sim::build_mjcf(s.map, sim::run_scene(sim::RunSettings{}),
                       sim::RobotPlacement{&s.robot, s.path[0].x(), s.path[0].y(), yaw0});
   std::shared_ptr<const mjModel> model(sim::load_model_from_xml(xml).release(),
                                        sim::ModelDeleter());

@@ -74,6 +74,15 @@ bool is_obstacle(const char* name) {
 
 }  // namespace
 
+SceneSettings run_scene(const RunSettings& s) {
+  SceneSettings scene = s.scene;
+  if (!scene.door_bodies) {
+    scene.door_bodies.emplace();
+    for (const DoorEvent& e : s.door_events) scene.door_bodies->insert(e.door);
+  }
+  return scene;
+}
+
 RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
                      const std::vector<map::Point>& path, const RunSettings& s,
                      RunObserver* observer, Navigator* navigator) {

@@ -76,6 +76,10 @@ struct RunResult {
   double real_time_factor() const { return wall_seconds > 0 ? sim_time / wall_seconds : 0; }
 };
 
+/// The scene settings a run builds its MJCF with: `settings.scene`, with door bodies for the
+/// doors its events move only (when the scene names none itself).
+SceneSettings run_scene(const RunSettings& settings);
+
 /// Builds the scene with the robot at the path's start, heading along its first segment,
 /// and drives it along `path`. `observer`, when given, sees every control step (it must not
 /// change the world: a run with and without one gives the same result). `navigator`, when

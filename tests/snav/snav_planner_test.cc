@@ -199,20 +199,35 @@ map::GlobalMap grid(int rows, int cols, std::uint32_t seed) {
   return map::GlobalMap::build(sgraph::make_grid_building(g));
 }
 
+// The sanitizer build runs several times slower: budgets that a test holds the planner to
+// grow with it.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kSlowdown = 5;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr double kSlowdown = 5;
+#else
+constexpr double kSlowdown = 1;
+#endif
+#else
+constexpr double kSlowdown = 1;
+#endif
+
 // A long route under a time budget: every subproblem gets a path. Equal shares fixed up
 // front let one hard subproblem overrun its share and left the last ones a tenth of a
-// millisecond each (PlanFailed on 8 x 8 grids). The budget here is twice the benchmark's.
+// millisecond each: corner to corner on a 32 x 32 grid (63 subproblems) ended PlanFailed at
+// 0.1 s, one subproblem unsolved after 131 samples.
 TEST(SnavPlanner, EverySubproblemOfALongRouteGetsAPath) {
-  const map::GlobalMap m = grid(8, 8, 1);
+  static const map::GlobalMap m = grid(32, 32, 1);
   PlannerSettings s;
-  s.time_budget = 0.2;
+  s.time_budget = 0.1 * kSlowdown;
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     s.seed = seed;
     SnavPlanner planner(m, s);
-    const Plan p =
-        planner.plan(semantic::resolve_endpoint("r0c0", m), semantic::resolve_endpoint("r7c7", m));
+    const Plan p = planner.plan(semantic::resolve_endpoint("r0c0", m),
+                                semantic::resolve_endpoint("r31c31", m));
     ASSERT_EQ(p.status, PlanStatus::Success) << "seed " << seed;
-    EXPECT_GE(p.subproblems.size(), 15u);
+    EXPECT_GE(p.subproblems.size(), 50u);
     EXPECT_EQ(p.solved_subproblems, static_cast<int>(p.subproblems.size()));
     EXPECT_TRUE(geometric::path_is_valid(m, p.path, 0.2 - 1e-3));
   }
