@@ -155,11 +155,12 @@ const GeometricResult& GeometricSolver::run(double seconds, bool until_solved) {
   } else {
     const auto deadline = Clock::now() + std::chrono::duration<double>(std::max(0.0, seconds));
     // The clock (a vDSO call, ~7% of a planning run in perf) is read on every fourth
-    // evaluation of the condition only: iterations are tens of microseconds apart.
-    unsigned calls = 0;
-    bool over = false;
+    // evaluation of the condition only: iterations are tens of microseconds apart. Atomic:
+    // PRM* evaluates the condition from its roadmap thread too.
+    std::atomic<unsigned> calls{0};
+    std::atomic<bool> over{false};
     status = m.planner->solve(ob::PlannerTerminationCondition([&] {
-      if (!over && (calls++ & 3u) == 0) over = Clock::now() >= deadline;
+      if (!over && (calls++ & 3u) == 0 && Clock::now() >= deadline) over = true;
       return over || stop_early();
     }));
   }

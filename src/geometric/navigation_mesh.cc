@@ -127,9 +127,10 @@ NavigationMesh::NavigationMesh(const map::MultiPolygon& free, bool merge) {
         vertices_.emplace_back(vh->point().x(), vh->point().y());
       }
       he.origin[3 * k + i] = vh->info();
-      // CGAL's neighbour(i) lies across the edge opposite corner i, our half-edge i + 1.
+      // CGAL's neighbour(i) lies across the edge opposite corner i, our half-edge i + 1. A
+      // ring edge stays a wall even with the inside on both sides (a slit in bad input).
       const Cdt::Face_handle n = f->neighbor(i);
-      if (n->info() >= 0)
+      if (n->info() >= 0 && !cdt.is_constrained(Cdt::Edge(f, i)))
         he.twin[3 * k + (i + 1) % 3] = 3 * n->info() + (cdt.mirror_index(f, i) + 1) % 3;
     }
   }

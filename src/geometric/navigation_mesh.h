@@ -20,9 +20,9 @@ class NavigationMesh {
     std::vector<int> across;  // cell across edge v[k] -> v[k + 1], or -1 at a wall
   };
 
-  /// Meshes `free` (valid polygons: outer rings clockwise, holes counter-clockwise, as
-  /// Boost.Geometry writes them). `merge` false keeps the triangles. Crossing or touching
-  /// rings are handled by CGAL.
+  /// Meshes `free`: the inside is what lies within an odd number of its rings, whatever their
+  /// orientation (Boost.Geometry's valid polygons are that). `merge` false keeps the
+  /// triangles. Crossing or touching rings are handled by CGAL.
   explicit NavigationMesh(const map::MultiPolygon& free, bool merge = true);
 
   const std::vector<map::Point>& vertices() const { return vertices_; }

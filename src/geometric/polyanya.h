@@ -1,8 +1,8 @@
 // Polyanya (Cui, Harabor and Grastien, IJCAI 2017): the exact Euclidean shortest path
 // between two points of a navigation mesh, online and without preprocessing. A search node
 // is an interval of a mesh edge with a root, the last corner the path turned at, that sees
-// all of it; A* expands nodes across triangles, keeping the root where the interval is seen
-// (observable successors) and turning at an interval's end corner where it is not.
+// all of it; A* expands nodes across the mesh's convex cells, keeping the root where the interval
+// is seen (observable successors) and turning at an interval's end corner where it is not.
 #pragma once
 
 #include <optional>

@@ -22,7 +22,9 @@ class VisibilityGraph {
                                  std::vector<map::Point>* path = nullptr) const;
 
   /// Whether the straight segment a-b stays in the shrunk free space, boundary included: it
-  /// may run along an edge or touch a vertex, not pass between two pieces of the space.
+  /// may run along an edge or touch a vertex, not cross a wall between two pieces of the
+  /// space. (Through a single point where two pieces touch it counts as visible, where the
+  /// mesh search does not pass: maps built from rooms do not pinch so.)
   bool visible(const map::Point& a, const map::Point& b) const;
   /// Whether `p` lies in the shrunk free space (has clearance >= radius), boundary included.
   bool has_clearance(const map::Point& p) const;

@@ -17,7 +17,10 @@ std::uint64_t z_order(std::uint32_t a, std::uint32_t b) {
 }
 }  // namespace
 
-MultiPolygon union_of(const std::vector<const Polygon*>& parts) {
+MultiPolygon union_of(const std::vector<const Polygon*>& all_parts) {
+  std::vector<const Polygon*> parts;  // an empty part adds nothing and has no centre
+  for (const Polygon* p : all_parts)
+    if (!bg::is_empty(*p)) parts.push_back(p);
   if (parts.empty()) return {};
   Box all;
   bg::assign_inverse(all);
@@ -33,8 +36,8 @@ MultiPolygon union_of(const std::vector<const Polygon*>& parts) {
                                 all.max_corner().y() - all.min_corner().y(), 1e-9});
   std::vector<std::pair<std::uint64_t, std::size_t>> order;
   for (std::size_t k = 0; k < parts.size(); ++k) {
-    const double u = (centres[k].x() - all.min_corner().x()) / span,
-                 v = (centres[k].y() - all.min_corner().y()) / span;
+    const double u = std::clamp((centres[k].x() - all.min_corner().x()) / span, 0.0, 1.0),
+                 v = std::clamp((centres[k].y() - all.min_corner().y()) / span, 0.0, 1.0);
     order.emplace_back(z_order(static_cast<std::uint32_t>(u * 4294967295.0),
                                static_cast<std::uint32_t>(v * 4294967295.0)),
                        k);

@@ -1,6 +1,7 @@
 #include "sgraph/scene_writer.h"
 
 #include <charconv>
+#include <cstdio>
 #include <sstream>
 
 namespace snav::sgraph {
@@ -24,12 +25,21 @@ void write_planes(std::ostringstream& o, const char* key, const std::vector<Plan
       << ", nz: " << num(p.nz) << ", d: " << num(p.d) << "}\n";
 }
 
-// Names are written as double-quoted YAML scalars, escaped, so that any name reads back.
+// Names are written as double-quoted YAML scalars, escaped (quotes, backslashes and control
+// characters), so that any name reads back.
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\x%02x", static_cast<unsigned char>(c));
+      out += esc;
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }

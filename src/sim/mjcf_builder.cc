@@ -228,44 +228,61 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
   floor->SetAttribute("friction", "1 0.005 0.0001");
   set_class(floor, 1, 1);
 
-  // Static geoms go into static bodies, one per square tile of the map, walls cut to at most
-  // half a tile, and every pair of static bodies that can meet is excluded from collision.
-  // MuJoCo 2.2.2 pairs the world body with every other body, and any two bodies whose boxes
-  // overlap, then tests each geom of one against each of the other before it filters static
-  // pairs: with every wall in the world body a 60 s rollout took 14 s at 64 rooms and grew
-  // with walls x doors. Now the robot meets the tiles it is in, and a step costs the same on
-  // a thousand rooms as on ten.
+  // Static geoms go into static bodies, one per square tile of the map (walls cut to at most
+  // half a tile), and every pair of static bodies whose boxes could ever overlap is excluded
+  // from collision. MuJoCo 2.2.2 pairs the world body with every other body, and any two
+  // bodies whose boxes overlap, then tests each geom of one against each of the other before
+  // it filters static pairs: with every wall in the world body a 60 s rollout took 14 s at 64
+  // rooms and grew with walls x doors. Now the robot meets the tiles it is in.
   constexpr double kTile = 16.0;  // metres: of 4, 8, 16 and 1000, the fastest on a 1,024-room grid
   using Tile = std::pair<long, long>;
-  std::map<Tile, XMLElement*> tiles;
-  auto tile_of = [&](double x, double y) {
-    return Tile{std::lround(std::floor((x - b.min_corner().x()) / kTile)),
-                std::lround(std::floor((y - b.min_corner().y()) / kTile))};
-  };
-  auto tile_name = [](const Tile& t) {
-    return "tile_" + std::to_string(t.first) + "_" + std::to_string(t.second);
-  };
-  auto tile_at = [&](double x, double y) {
-    const Tile key = tile_of(x, y);
-    XMLElement*& body = tiles[key];
-    if (!body) {
-      body = child(world, "body");
-      body->SetAttribute("name", tile_name(key).c_str());
+  // A static body and the sphere that holds every geom's bounding sphere in it.
+  struct Static {
+    std::string name;
+    XMLElement* body = nullptr;
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    void add(double x, double y, double z, double rbound) {
+      const double c[3] = {x, y, z};
+      for (int i = 0; i < 3; ++i) {
+        lo[i] = std::min(lo[i], c[i] - rbound);
+        hi[i] = std::max(hi[i], c[i] + rbound);
+      }
     }
-    return body;
+    double centre(int i) const { return 0.5 * (lo[i] + hi[i]); }
+    double radius() const {
+      return 0.5 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                             (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    }
   };
+  std::map<Tile, Static> tiles;
+  // The tile body for a geom centred at (x, y, z) with bounding radius `rbound`.
+  auto static_geom = [&](double x, double y, double z, double rbound) {
+    const Tile key{std::lround(std::floor((x - b.min_corner().x()) / kTile)),
+                   std::lround(std::floor((y - b.min_corner().y()) / kTile))};
+    Static& t = tiles[key];
+    if (!t.body) {
+      t.name = "tile_" + std::to_string(key.first) + "_" + std::to_string(key.second);
+      t.body = child(world, "body");
+      t.body->SetAttribute("name", t.name.c_str());
+    }
+    t.add(x, y, z, rbound);
+    return child(t.body, "geom");
+  };
+  auto box_radius = [](double hx, double hy, double hz) {
+    return std::sqrt(hx * hx + hy * hy + hz * hz);
+  };
+
   for (const map::RoomContour& r : m.rooms()) {
-    XMLElement* g = child(tile_at(r.center.x(), r.center.y()), "geom");
+    // The room's box, tinted: a visual aid (the contour itself lies in the walls).
+    const double hx = 0.5 * (r.box.max_corner().x() - r.box.min_corner().x()),
+                 hy = 0.5 * (r.box.max_corner().y() - r.box.min_corner().y());
+    XMLElement* g = static_geom(r.center.x(), r.center.y(), 0.003, box_radius(hx, hy, 0.0005));
     g->SetAttribute(
         "name", ("room_" + std::to_string(r.id) + (r.name.empty() ? "" : "_" + r.name)).c_str());
     g->SetAttribute("type", "box");
-    g->SetAttribute(
-        "pos",
-        nums({r.center.x(), r.center.y(), 0.003}).c_str());  // clear of the floor: no z-fighting
-    // The room's box, tinted: a visual aid (the contour itself lies in the walls).
-    g->SetAttribute("size", nums({0.5 * (r.box.max_corner().x() - r.box.min_corner().x()),
-                                  0.5 * (r.box.max_corner().y() - r.box.min_corner().y()), 0.0005})
-                                .c_str());
+    // Clear of the floor: no z-fighting.
+    g->SetAttribute("pos", nums({r.center.x(), r.center.y(), 0.003}).c_str());
+    g->SetAttribute("size", nums({hx, hy, 0.0005}).c_str());
     g->SetAttribute("material", "room");
     g->SetAttribute("group", 1);
     set_class(g, 0, 0);
@@ -290,69 +307,78 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
       const double u = (i + 0.5) / pieces, piece = len / pieces;
       const double px = seg.first.x() + u * dx + ox * t / 2,
                    py = seg.first.y() + u * dy + oy * t / 2;
-      XMLElement* g = child(tile_at(px, py), "geom");
+      // Pieces overlap by the thickness, as whole walls do at corners: no seam to slip into.
+      const double hx = piece / 2 + t / 2, hy = t / 2, hz = s.wall_height / 2;
+      XMLElement* g = static_geom(px, py, hz, box_radius(hx, hy, hz));
       g->SetAttribute("name", ("wall_" + std::to_string(k++)).c_str());
       g->SetAttribute("type", "box");
-      g->SetAttribute("pos", nums({px, py, s.wall_height / 2}).c_str());
+      g->SetAttribute("pos", nums({px, py, hz}).c_str());
       g->SetAttribute("quat", yaw_quat(std::atan2(dy, dx)).c_str());
-      // Pieces overlap by the thickness, as whole walls do at corners: no seam to slip into.
-      g->SetAttribute("size", nums({piece / 2 + t / 2, t / 2, s.wall_height / 2}).c_str());
+      g->SetAttribute("size", nums({hx, hy, hz}).c_str());
       g->SetAttribute("material", "wall");
       set_class(g, 1, 1);
     }
   }
 
+  // Doors: a mocap body for each door that can move; a static geom for a doorway shut for good.
+  std::vector<Static> doors;
+  for (const map::DoorwayPassage& d : m.doorways()) {
+    const bool movable = !s.door_bodies || s.door_bodies->count(d.id);
+    if (!movable && d.open) continue;  // an open doorway that stays open: nothing to add
+    const double ax = d.jamb1b.x() - d.jamb1a.x(), ay = d.jamb1b.y() - d.jamb1a.y();
+    const double mx = 0.5 * (d.mouth1.x() + d.mouth2.x()), my = 0.5 * (d.mouth1.y() + d.mouth2.y());
+    const double hx = d.width / 2, hy = std::max(0.025, d.depth / 2), hz = s.wall_height / 2;
+    const std::string name = "door_" + std::to_string(d.id);
+    XMLElement* g = nullptr;
+    if (movable) {
+      Static door;
+      door.name = name;
+      door.body = child(world, "body");
+      door.body->SetAttribute("name", name.c_str());
+      door.body->SetAttribute("mocap", "true");
+      door.body->SetAttribute("pos", nums({mx, my, d.open ? door_open_z(s) : hz}).c_str());
+      door.body->SetAttribute("quat", yaw_quat(std::atan2(ay, ax)).c_str());
+      // Where it can be: from below the floor to the opening.
+      door.add(mx, my, door_open_z(s), box_radius(hx, hy, hz));
+      door.add(mx, my, hz, box_radius(hx, hy, hz));
+      g = child(door.body, "geom");
+      doors.push_back(std::move(door));
+    } else {
+      g = static_geom(mx, my, hz, box_radius(hx, hy, hz));
+      g->SetAttribute("pos", nums({mx, my, hz}).c_str());
+      g->SetAttribute("quat", yaw_quat(std::atan2(ay, ax)).c_str());
+    }
+    g->SetAttribute("name", name.c_str());
+    g->SetAttribute("type", "box");
+    g->SetAttribute("size", nums({hx, hy, hz}).c_str());
+    g->SetAttribute("material", "door");
+    set_class(g, 2, 2);
+  }
+
+  // Excluded: the world body with every static body, and two static bodies whenever their
+  // boxes could overlap in the frame MuJoCo's broadphase picks (any rotation): a box of a
+  // body held in a sphere of radius R stays within R of its centre on every axis, so two
+  // spheres farther apart than sqrt(3) (R1 + R2) never overlap on all three.
   XMLElement* contact = child(root, "contact");
   auto exclude = [&](const std::string& a, const std::string& b2) {
     XMLElement* e = child(contact, "exclude");
     e->SetAttribute("body1", a.c_str());
     e->SetAttribute("body2", b2.c_str());
   };
-  // A tile's box reaches at most its walls' half length (half a tile) past it: only
-  // neighbouring tiles can overlap.
-  for (const auto& [key, body] : tiles) {
-    exclude("world", tile_name(key));
-    for (long i = -1; i <= 1; ++i)
-      for (long j = -1; j <= 1; ++j) {
-        const Tile other{key.first + i, key.second + j};
-        if (other > key && tiles.count(other)) exclude(tile_name(key), tile_name(other));
-      }
-  }
-
-  for (const map::DoorwayPassage& d : m.doorways()) {
-    const bool movable = !s.door_bodies || s.door_bodies->count(d.id);
-    if (!movable && d.open) continue;  // an open doorway that stays open: nothing to add
-    const double ax = d.jamb1b.x() - d.jamb1a.x(), ay = d.jamb1b.y() - d.jamb1a.y();
-    const double mx = 0.5 * (d.mouth1.x() + d.mouth2.x()), my = 0.5 * (d.mouth1.y() + d.mouth2.y());
-    const std::string name = "door_" + std::to_string(d.id);
-    XMLElement* g = nullptr;
-    if (movable) {
-      XMLElement* body = child(world, "body");
-      body->SetAttribute("name", name.c_str());
-      body->SetAttribute("mocap", "true");
-      body->SetAttribute("pos",
-                         nums({mx, my, d.open ? door_open_z(s) : s.wall_height / 2}).c_str());
-      body->SetAttribute("quat", yaw_quat(std::atan2(ay, ax)).c_str());
-      g = child(body, "geom");
-    } else {
-      g = child(tile_at(mx, my), "geom");
-      g->SetAttribute("pos", nums({mx, my, s.wall_height / 2}).c_str());
-      g->SetAttribute("quat", yaw_quat(std::atan2(ay, ax)).c_str());
-    }
-    g->SetAttribute("name", name.c_str());
-    g->SetAttribute("type", "box");
-    g->SetAttribute("size",
-                    nums({d.width / 2, std::max(0.025, d.depth / 2), s.wall_height / 2}).c_str());
-    g->SetAttribute("material", "door");
-    set_class(g, 2, 2);
-    if (!movable) continue;
-    // A door reaches less than a tile from its centre: the tiles round it are all it can meet.
-    exclude("world", name);
-    const Tile at = tile_of(mx, my);
-    for (long i = -1; i <= 1; ++i)
-      for (long j = -1; j <= 1; ++j)
-        if (tiles.count({at.first + i, at.second + j}))
-          exclude(name, tile_name({at.first + i, at.second + j}));
+  auto may_meet = [](const Static& p, const Static& q) {
+    double d2 = 0;
+    for (int i = 0; i < 3; ++i) d2 += (p.centre(i) - q.centre(i)) * (p.centre(i) - q.centre(i));
+    const double reach = std::sqrt(3.0) * (p.radius() + q.radius());
+    return d2 <= reach * reach;
+  };
+  std::vector<const Static*> statics;
+  for (const auto& [key, tile] : tiles) statics.push_back(&tile);
+  for (const Static& door : doors) statics.push_back(&door);
+  for (std::size_t i = 0; i < statics.size(); ++i) {
+    exclude("world", statics[i]->name);
+    for (std::size_t j = i + 1; j < statics.size(); ++j)
+      if (i < tiles.size() && may_meet(*statics[i], *statics[j]))  // door pairs: one geom each
+        exclude(statics[i]->name, statics[j]->name);
   }
 
   XMLElement* actuators = child(root, "actuator");

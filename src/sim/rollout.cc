@@ -92,13 +92,8 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   out.planned_length = geometric::path_length(path);
   out.footprint_radius = robot.footprint_radius;
   const double yaw0 = std::atan2(path[1].y() - path[0].y(), path[1].x() - path[0].x());
-  SceneSettings scene = s.scene;
-  if (!scene.door_bodies) {  // bodies for the doors this run moves only
-    scene.door_bodies.emplace();
-    for (const DoorEvent& e : s.door_events) scene.door_bodies->insert(e.door);
-  }
   const std::string xml =
-      build_mjcf(map, scene, RobotPlacement{&robot, path[0].x(), path[0].y(), yaw0});
+      build_mjcf(map, run_scene(s), RobotPlacement{&robot, path[0].x(), path[0].y(), yaw0});
   std::shared_ptr<const mjModel> model(load_model_from_xml(xml).release(), ModelDeleter());
   for (const std::string& w : take_mujoco_warnings()) {
     out.status = RunStatus::SimUnstable;

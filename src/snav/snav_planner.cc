@@ -108,7 +108,8 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
     // the semantic search are part of it.
     plan.subproblems = solver_.solve(
         split_route(plan.route, map_, start.point, goal.point, opening),
-        std::max(1e-4, planning_budget(effort) - since(t0)), graph_.blocked_doorways(), effort);
+        std::max(1e-4, planning_budget(effort) - since(t0)), graph_.blocked_doorways(), effort,
+        std::max(1e-4, effort * settings_.time_budget - since(t0)));
   } else {
     SubproblemResult one;
     one.problem.start = start.point;

@@ -101,8 +101,9 @@ geometric::GeometricResult SubproblemSolver::solve_one(const Subproblem& p, doub
 std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subproblem>& problems,
                                                       double budget,
                                                       const std::set<sgraph::Id>& blocked,
-                                                      double effort) {
+                                                      double effort, double path_budget) {
   std::vector<SubproblemResult> out(problems.size());
+  if (path_budget <= 0) path_budget = budget;
   // Seeds follow the subproblem, not its position in the route, so a re-solved plan is
   // reproducible whatever was reused.
   auto seed_of = [&](const Subproblem& p) {
@@ -142,11 +143,11 @@ std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subprobl
       settings_.carry_budget) {
     // Time-bounded, in route order: each subproblem plans for its fair share of the time left
     // (what the ones before did not need carries over) and, if it has no path by then, on to
-    // its first path, for up to half of what is left (all of it for the last): one hard
-    // subproblem may take many shares and the ones after it still get the other half. The
-    // next starts where this one's path crosses; time left at the end goes to the final
-    // optimisation. (Equal shares fixed up front starved long routes: one hard subproblem
-    // overran its share and the last ones got a tenth of a millisecond each.)
+    // its first path, for up to half of what is left of `path_budget` (all of it for the
+    // last): one hard subproblem may take many shares and the ones after it still get the
+    // other half. The next starts where this one's path crosses; time left at the end goes to
+    // the final optimisation. (Equal shares fixed up front starved long routes: one hard
+    // subproblem overran its share and the last ones got a tenth of a millisecond each.)
     for (std::size_t k = 0; k < n; ++k) {
       if (reuse(k)) continue;
       std::unique_ptr<geometric::PlanningRegion> region;
@@ -163,13 +164,13 @@ std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subprobl
       };
       start_solver(seed_of(out[k].problem));
       if (!solved()) solver->run(left(budget) / static_cast<double>(n - k));
-      if (!solved()) first_path(budget);
+      if (!solved()) first_path(path_budget);
       // A reduced effort must not cost a path: what it could not solve gets the full one.
-      if (!solved() && effort < 1) first_path(budget / effort);
+      if (!solved() && effort < 1) first_path(path_budget / effort);
       // Another seed once: RRT*'s goal bias can be stuck on one vertex.
-      if (!solved() && left(budget / effort) > 1e-3) {
+      if (!solved() && left(path_budget / effort) > 1e-3) {
         start_solver(seed_of(out[k].problem) + 1);
-        first_path(budget / effort);
+        first_path(path_budget / effort);
       }
       out[k].result = solver->result();
       keep(k);

@@ -41,9 +41,13 @@ class SubproblemSolver {
   /// subproblem unsolved at a reduced effort is solved again at the full one. On the
   /// sequential schedule a subproblem starts where the one before it ended (on its doorway's
   /// opening); results say where. Time-bounded with carry_budget, each gets its fair share of
-  /// the time left and, when it has no path by then, up to half of what is left for its first.
+  /// the time left and, when it has no path by then, up to half of what is left for its first,
+  /// counted against `path_budget` (from now on; 0: `budget`): a subproblem without a path may
+  /// take the time the final optimisation would have had, since without it there is nothing
+  /// to optimise.
   std::vector<SubproblemResult> solve(const std::vector<Subproblem>& problems, double budget,
-                                      const std::set<sgraph::Id>& blocked, double effort = 1);
+                                      const std::set<sgraph::Id>& blocked, double effort = 1,
+                                      double path_budget = 0);
 
   /// Forgets every kept result.
   void clear() { cache_.clear(); }

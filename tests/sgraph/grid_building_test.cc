@@ -89,6 +89,7 @@ TEST(GridBuilding, RefusesWhatCannotBeBuilt) {
 TEST(SceneWriter, WhatItWritesLoadsAsTheSameScene) {
   Scene s = make_grid_building(spec(3, 4, 5));
   s.rooms[1].name = "a \"quoted\" name";
+  s.rooms[2].name = "tab\tand\nnewline \\ backslash";
   s.doorways[2].state = DoorState::Closed;
   const Scene back = parse_scene(scene_to_yaml(s, "two lines\nof comment"), "w.yaml").scene;
   ASSERT_EQ(back.rooms.size(), s.rooms.size());
