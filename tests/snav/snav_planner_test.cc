@@ -199,18 +199,18 @@ map::GlobalMap grid(int rows, int cols, std::uint32_t seed) {
   return map::GlobalMap::build(sgraph::make_grid_building(g));
 }
 
-// The sanitizer build runs several times slower: budgets that a test holds the planner to
-// grow with it.
+// The sanitizer build runs many times slower, and setting up a subproblem (Boost.Geometry,
+// instrumented) more so: a wall-clock budget means nothing there.
 #if defined(__SANITIZE_ADDRESS__)
-constexpr double kSlowdown = 5;
+constexpr bool kSanitized = true;
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-constexpr double kSlowdown = 5;
+constexpr bool kSanitized = true;
 #else
-constexpr double kSlowdown = 1;
+constexpr bool kSanitized = false;
 #endif
 #else
-constexpr double kSlowdown = 1;
+constexpr bool kSanitized = false;
 #endif
 
 // A long route under a time budget: every subproblem gets a path. Equal shares fixed up
@@ -218,9 +218,10 @@ constexpr double kSlowdown = 1;
 // millisecond each: corner to corner on a 32 x 32 grid (63 subproblems) ended PlanFailed at
 // 0.1 s, one subproblem unsolved after 131 samples.
 TEST(SnavPlanner, EverySubproblemOfALongRouteGetsAPath) {
+  if (kSanitized) GTEST_SKIP() << "a wall-clock budget; the Release build's run holds it";
   static const map::GlobalMap m = grid(32, 32, 1);
   PlannerSettings s;
-  s.time_budget = 0.1 * kSlowdown;
+  s.time_budget = 0.1;
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     s.seed = seed;
     SnavPlanner planner(m, s);
