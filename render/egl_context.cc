@@ -110,7 +110,7 @@ EglContext::EglContext(const EglOptions& options) : h_(std::make_unique<Handles>
       why += "surfaceless: eglInitialize failed; ";
     }
   }
-  if (h_->display == EGL_NO_DISPLAY) throw std::runtime_error("no usable EGL platform: " + why);
+  if (h_->display == EGL_NO_DISPLAY) throw EglUnavailable("no usable EGL platform: " + why);
 
   const EGLint config_attribs[] = {EGL_RED_SIZE,
                                    8,

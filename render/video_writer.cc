@@ -2,10 +2,21 @@
 
 #include <png.h>
 
+#include <cctype>
 #include <filesystem>
 #include <stdexcept>
 
 namespace snav::render {
+
+namespace {
+// What ffmpeg printed, on one line: its last words end with a newline.
+std::string trimmed(std::string s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+  for (char& ch : s)
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  return s;
+}
+}  // namespace
 
 void write_png(const std::string& path, const std::vector<unsigned char>& rgb, int w, int h) {
   const std::filesystem::path p(path);
@@ -28,45 +39,49 @@ void write_png(const std::string& path, const std::vector<unsigned char>& rgb, i
   }
 }
 
-void VideoWriter::PipeCloser::operator()(FILE* f) const {
-  if (f) pclose(f);
-}
-
 VideoWriter::VideoWriter(const std::string& path, int w, int h, double fps)
     : path_(path), width_(w), height_(h) {
+  if (w <= 0 || h <= 0 || w % 2 != 0 || h % 2 != 0)
+    throw std::invalid_argument("video " + path + ": " + std::to_string(w) + "x" +
+                                std::to_string(h) + " is not a positive even size (yuv420p)");
   const std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  // Even sizes for yuv420p; the path is quoted for the shell.
-  const std::string cmd =
-      "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " + std::to_string(w) + "x" +
-      std::to_string(h) + " -r " + std::to_string(fps) +
-      " -i - -an -c:v libx264 -preset ultrafast -pix_fmt yuv420p -movflags +faststart '" + path +
-      "'";
-  pipe_.reset(popen(cmd.c_str(), "w"));
-  if (!pipe_)
-    throw std::runtime_error("cannot start ffmpeg for " + path + " (is ffmpeg installed?)");
+  // argv, no shell: the path reaches ffmpeg as one argument whatever it holds. "file:"
+  // keeps a name such as "a:b.mp4" or "-x.mp4" from being read as a protocol or an option.
+  ffmpeg_ = std::make_unique<os::ChildProcess>(std::vector<std::string>{
+      "ffmpeg", "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24",
+      "-s", std::to_string(w) + "x" + std::to_string(h), "-r", std::to_string(fps), "-i",
+      "pipe:0", "-an", "-c:v", "libx264", "-preset", "ultrafast", "-pix_fmt", "yuv420p",
+      "-movflags", "+faststart", "file:" + std::filesystem::absolute(p).string()});
 }
 
 VideoWriter::~VideoWriter() = default;
 
 void VideoWriter::add_frame(const std::vector<unsigned char>& rgb) {
-  if (!pipe_) throw std::runtime_error("video " + path_ + " is closed");
+  if (!ffmpeg_) throw std::runtime_error("video " + path_ + " is closed");
   // A frame of another size would shear every frame after it in the raw stream.
   if (rgb.size() != static_cast<std::size_t>(width_) * height_ * 3)
     throw std::invalid_argument("video " + path_ + ": a frame of " + std::to_string(rgb.size()) +
                                 " bytes, want " + std::to_string(width_) + "x" +
                                 std::to_string(height_) + " RGB");
-  if (std::fwrite(rgb.data(), 1, rgb.size(), pipe_.get()) != rgb.size())
-    throw std::runtime_error("ffmpeg stopped taking frames for " + path_);
+  if (!ffmpeg_->write(rgb.data(), rgb.size())) {
+    const int rc = ffmpeg_->finish();
+    const std::string said = trimmed(ffmpeg_->output());
+    ffmpeg_.reset();
+    throw std::runtime_error("ffmpeg stopped taking frames for " + path_ + " (status " +
+                             std::to_string(rc) + (said.empty() ? "" : ": " + said) + ")");
+  }
   ++frames_;
 }
 
 void VideoWriter::close() {
-  if (!pipe_) return;
-  const int rc = pclose(pipe_.release());
+  if (!ffmpeg_) return;
+  const int rc = ffmpeg_->finish();
+  const std::string said = trimmed(ffmpeg_->output());
+  ffmpeg_.reset();
   if (rc != 0)
     throw std::runtime_error("ffmpeg failed writing " + path_ + " (status " + std::to_string(rc) +
-                             ")");
+                             (said.empty() ? "" : ": " + said) + ")");
 }
 
 }  // namespace snav::render

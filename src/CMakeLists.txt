@@ -2,6 +2,11 @@
 
 configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.h @ONLY)
 
+# Operating-system facilities: reading input files safely, starting programs without a shell.
+add_library(snav_os os/input_file.cc os/child_process.cc)
+target_include_directories(snav_os PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(snav_os PRIVATE snav_warnings)
+
 add_library(snav_sgraph
   sgraph/scene.cc
   sgraph/scene_error.cc
@@ -14,7 +19,7 @@ add_library(snav_sgraph
 )
 target_include_directories(snav_sgraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(snav_sgraph PUBLIC yaml-cpp PRIVATE snav_warnings)
+target_link_libraries(snav_sgraph PUBLIC yaml-cpp snav_os PRIVATE snav_warnings)
 
 add_library(snav_map
   map/geometry.cc
@@ -83,6 +88,7 @@ add_library(snav_eval
   eval/box_plot.cc
   eval/baseline.cc
   eval/result_store.cc
+  eval/case_fingerprint.cc
   eval/junit_report.cc
   eval/html_report.cc
   eval/progress.cc

@@ -15,6 +15,7 @@ function(snav_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+snav_add_test(os_tests SOURCES os/input_file_test.cc os/child_process_test.cc LIBS snav_os LABELS unit)
 snav_add_test(sgraph_tests
   SOURCES sgraph/scene_loader_test.cc sgraph/graph_dump_importer_test.cc sgraph/yaml_document_test.cc
           sgraph/grid_building_test.cc
@@ -47,6 +48,7 @@ snav_add_script_test(cli.determinism cli/determinism_test.sh "e2e;determinism")
 snav_add_script_test(slurm.regress slurm/slurm_regress_test.sh "slurm")
 set_tests_properties(slurm.regress PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900)
 snav_add_script_test(cli.stress_e2e cli/stress_e2e_test.sh "e2e")
+snav_add_script_test(cli.hostile_input cli/hostile_input_test.sh "e2e")
 
 snav_add_test(geometric_tests
   SOURCES geometric/planning_region_test.cc geometric/geometric_planner_test.cc geometric/visibility_graph_test.cc

@@ -1,6 +1,7 @@
 #include "test_support.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -28,6 +29,11 @@ struct TempRoot {
   }
 };
 }  // namespace
+
+bool egl_required() {
+  const char* v = std::getenv("SNAV_REQUIRE_EGL");
+  return v && std::string(v) == "1";
+}
 
 std::filesystem::path temp_dir() {
   static TempRoot root;

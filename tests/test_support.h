@@ -14,6 +14,8 @@ std::string shared_dir();
 
 /// A fresh empty folder under the system temp dir, removed at exit of the test binary.
 std::filesystem::path temp_dir();
+/// SNAV_REQUIRE_EGL=1: this machine promises headless rendering, so its absence fails a test.
+bool egl_required();
 /// The whole file at `path` (empty when it cannot be read).
 std::string read_file(const std::string& path);
 /// Writes `text` to `name` in temp_dir() and returns the path.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace snav::render {
@@ -18,10 +19,18 @@ struct EglOptions {
   int device = 0;
 };
 
+/// No EGL platform initialises here (no driver, no device): rendering is not possible on
+/// this machine. Any other EGL failure is a plain std::runtime_error: a fault, not an absence.
+class EglUnavailable : public std::runtime_error {
+ public:
+  explicit EglUnavailable(const std::string& what) : std::runtime_error(what) {}
+};
+
 class EglContext {
  public:
-  /// Creates and makes current an OpenGL (desktop) context. Throws std::runtime_error with
-  /// what was tried when no EGL platform is usable.
+  /// Creates and makes current an OpenGL (desktop) context. Throws EglUnavailable with
+  /// what was tried when no EGL platform is usable, std::runtime_error when one is but a
+  /// context cannot be made on it.
   explicit EglContext(const EglOptions& options = {});
   ~EglContext();
   EglContext(const EglContext&) = delete;

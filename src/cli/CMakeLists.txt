@@ -16,7 +16,6 @@ add_executable(snav
   campaign_runner.cc
   regress_command.cc
   merge_command.cc
-  subprocess.cc
   slurm_campaign.cc
   stress_command.cc
   demo_command.cc

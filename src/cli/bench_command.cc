@@ -75,13 +75,14 @@ int run_bench(BenchArgs& a) {
   a.bench.modes = parse_modes(a.modes);
   a.bench.validate();
   LoadedMap lm = load_map(a.scene);
-  std::filesystem::create_directories(a.out);
+  make_folder(a.out);
   std::cerr << "bench: making " << a.bench.queries << " queries (with their exact optima)...\n";
   const std::vector<eval::BenchQuery> queries = eval::make_queries(lm.map, a.bench);
 
   const std::string rows_path = a.out + "/runs.jsonl";
   std::ofstream rows_file(rows_path, std::ios::trunc);
-  if (!rows_file) throw std::runtime_error("cannot write " + rows_path);
+  if (!rows_file)
+    throw OutputError(rows_path + ": cannot be written (fix: give --out a folder you can write)");
   const std::size_t total = queries.size() * a.bench.modes.size();
   std::size_t done = 0, failed = 0;
   const bool tty = isatty(STDERR_FILENO);
@@ -89,6 +90,7 @@ int run_bench(BenchArgs& a) {
   auto on_row = [&](const eval::BenchQuery& q, const eval::BenchRow& r) {
     rows_file << row_json(q, r, a.bench).dump() << "\n";
     rows_file.flush();  // a killed benchmark keeps every finished run
+    if (!rows_file) throw OutputError(rows_path + ": write failed (fix: free disk space)");
     ++done;
     failed += !r.success();
     if (tty || done % std::max<std::size_t>(1, total / 20) == 0 || done == total) {

@@ -49,7 +49,7 @@ int finish_campaign(const eval::Suite& suite, const std::vector<const eval::Suit
   const std::time_t now = std::time(nullptr);
   std::strftime(utc, sizeof utc, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   info.provenance["utc"] = utc;
-  std::filesystem::create_directories(o.out + "/report");
+  make_folder(o.out + "/report");
   write_file_atomic(o.out + "/report/index.html", eval::html_report(ordered, info));
 
   if (o.update_baseline && !o.baseline.empty()) {

@@ -7,11 +7,13 @@
 #include <exception>
 #include <filesystem>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "cli/campaign_report.h"
 #include "cli/map_summary.h"
 #include "cli/output_file.h"
+#include "eval/case_fingerprint.h"
 #include "eval/progress.h"
 #include "eval/result_store.h"
 
@@ -26,6 +28,16 @@ std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const 
   std::vector<const eval::SuiteCase*> out;
   for (std::size_t k = 0; k < suite.cases.size(); ++k)
     if (static_cast<int>(k % shards) == shard) out.push_back(&suite.cases[k]);
+  return out;
+}
+
+nlohmann::json regress_settings() { return {{"command", "regress"}}; }
+
+std::map<std::string, std::string> fingerprint_cases(const std::vector<const eval::SuiteCase*>& cases,
+                                                     const nlohmann::json& settings) {
+  eval::CaseFingerprinter fingerprint({{"settings", settings}, {"versions", versions_json()}});
+  std::map<std::string, std::string> out;
+  for (const eval::SuiteCase* c : cases) out[c->id] = fingerprint(*c);
   return out;
 }
 
@@ -46,20 +58,56 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
                                                    CaseRunner& runner, const CampaignRun& a,
                                                    const Judge& judge) {
   if (a.jobs < 0) throw std::invalid_argument("--jobs must be >= 0 (0 = all cores)");
-  std::filesystem::create_directories(a.out);
   const std::string results_path = a.out + "/results.jsonl";
+  const auto fingerprint = [&a](const std::string& id) {
+    const auto it = a.fingerprints.find(id);
+    return it == a.fingerprints.end() ? std::string() : it->second;
+  };
   // With --resume the cases already in DIR are not run again; a line cut off by a kill is
-  // dropped (and its case run again). Without it DIR's results start empty.
+  // dropped (and its case run again). Without it DIR's results start empty. DIR is read and
+  // judged before anything in it changes.
   std::map<std::string, nlohmann::json> done;
   if (a.resume) {
     std::size_t cut = 0;
-    done = eval::read_results(results_path, &cut);
+    std::map<std::string, nlohmann::json> found = eval::read_results(results_path, &cut);
     if (cut) std::fprintf(stderr, "resume: dropped %zu cut-off line(s)\n", cut);
-    std::map<std::string, nlohmann::json> keep;  // only the cases of this campaign
-    for (const eval::SuiteCase* c : mine)
-      if (auto it = done.find(c->id); it != done.end()) keep.insert(*it);
-    done.swap(keep);
+    std::map<std::string, const eval::SuiteCase*> ids;
+    for (const eval::SuiteCase* c : mine) ids[c->id] = c;
+    std::vector<std::string> stale;
+    for (auto& [id, j] : found) {
+      if (!ids.count(id))
+        throw std::invalid_argument(
+            results_path + ": holds a result of case '" + id +
+            "', which this campaign does not have: another suite, shard or run count wrote "
+            "this folder (fix: give a new --out, or drop --resume to start it again)");
+      if (j.value("fingerprint", "") != fingerprint(id)) {
+        stale.push_back(id);
+        continue;
+      }
+      // The same run; its verdict is this campaign's (a baseline may have moved since).
+      j.erase("baseline");
+      const eval::CaseVerdict v = judge(*ids.at(id), j);
+      j["pass"] = v.pass;
+      j["failure"] = v.message;
+      done.emplace(id, std::move(j));
+    }
+    if (!found.empty() && done.empty())
+      throw std::invalid_argument(
+          results_path + ": none of its " + std::to_string(found.size()) +
+          " result(s) was made from this campaign's inputs (scene, robot, settings, seed or "
+          "build differ): another suite wrote this folder (fix: give a new --out, or drop "
+          "--resume to start it again)");
+    if (!stale.empty()) {
+      std::string list;
+      for (std::size_t k = 0; k < stale.size() && k < 10; ++k) list += (k ? ", " : "") + stale[k];
+      if (stale.size() > 10) list += ", ...";
+      std::fprintf(stderr,
+                   "resume: %zu result(s) were made from other inputs (scene, robot, settings, "
+                   "seed or build): running them again: %s\n",
+                   stale.size(), list.c_str());
+    }
   }
+  make_folder(a.out);
   {
     std::string lines;
     for (const auto& [id, j] : done) lines += j.dump() + "\n";
@@ -98,6 +146,7 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
       }
       const eval::CaseVerdict v = judge(c, j);
       j["case"] = c.id;
+      j["fingerprint"] = fingerprint(c.id);
       j["pass"] = v.pass;
       j["failure"] = v.message;
       j["provenance"] = provenance;

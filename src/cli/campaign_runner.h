@@ -21,7 +21,18 @@ struct CampaignRun {
   int jobs = 0;     // 0 = all cores
   bool resume = false;
   RenderPolicy render = RenderPolicy::Failures;
+  /// Case id -> the digest of its inputs (eval::CaseFingerprinter), stored with its result:
+  /// --resume keeps only results whose digest matches.
+  std::map<std::string, std::string> fingerprints;
 };
+
+/// The campaign settings of `snav regress` (and of `snav merge`, which checks its shards).
+nlohmann::json regress_settings();
+
+/// The digests of `cases` for a campaign whose own settings are `settings`. Throws
+/// os::InputFileError when a scene or robot file cannot be read.
+std::map<std::string, std::string> fingerprint_cases(const std::vector<const eval::SuiteCase*>& cases,
+                                                     const nlohmann::json& settings);
 
 /// Judges one result (adds what it likes to it, e.g. the baseline comparison).
 using Judge = std::function<eval::CaseVerdict(const eval::SuiteCase&, nlohmann::json&)>;
@@ -30,7 +41,11 @@ using Judge = std::function<eval::CaseVerdict(const eval::SuiteCase&, nlohmann::
 std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const std::string& shard);
 
 /// Runs the `cases` not yet in DIR (all of them without `resume`) and returns every result
-/// of `cases` that DIR now holds, by case id. Throws when DIR's results cannot be written.
+/// of `cases` that DIR now holds, by case id. With `resume`, a result made from other inputs
+/// (its fingerprint differs) is run again, saying which, and a kept one is judged again (the
+/// baseline may have moved; the verdict is never the old run's); DIR is refused (std::invalid_argument,
+/// before it changes) when it holds results of cases not in `cases`, or none of its results
+/// match: another suite wrote it. Throws when DIR's results cannot be written.
 std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval::SuiteCase*>& cases,
                                                    CaseRunner& runner, const CampaignRun& run,
                                                    const Judge& judge);

@@ -105,6 +105,8 @@ CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* 
   ps.planner = c.planner;
   ps.iterations = c.iterations;
   if (c.time_budget > 0) ps.time_budget = c.time_budget;
+  // `time:` with `iterations:` bounds the query's wall time as well.
+  if (c.iterations > 0 && c.time_budget > 0) ps.wall_limit = c.time_budget;
   ps.seed = c.seed;
   ps.robot_radius = planning_radius(bot);
   ps.validate();
@@ -155,7 +157,7 @@ CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* 
 std::map<std::string, std::string> CaseRunner::render(const eval::SuiteCase& c, const Outcome& o,
                                                       const std::string& dir) {
   const map::GlobalMap& m = scene(c.scene).map;
-  std::filesystem::create_directories(dir);
+  make_folder(dir);
   std::map<std::string, std::string> out;
   std::vector<map::Point> best_path;
   if (c.block.empty()) {

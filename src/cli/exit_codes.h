@@ -6,4 +6,5 @@ inline constexpr int kExitDone = 0;  // the job ran and found nothing wrong
 inline constexpr int kExitFailure =
     1;  // the job ran and found a failure (a regression, a failed run)
 inline constexpr int kExitBadInput = 2;  // bad input or usage; nothing was changed
+inline constexpr int kExitInternal = 3;  // an error of the program itself or its libraries
 }  // namespace snav::cli

@@ -1,6 +1,8 @@
 // snav: the command-line entry point. The one place that turns exceptions into exit codes.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <csignal>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 
@@ -11,6 +13,7 @@
 #include "cli/grid_command.h"
 #include "cli/map_command.h"
 #include "cli/merge_command.h"
+#include "cli/output_file.h"
 #include "cli/plan_command.h"
 #include "cli/regress_command.h"
 #include "cli/run_command.h"
@@ -20,10 +23,12 @@
 #include "cli/gl_info_command.h"
 #endif
 #include "sgraph/scene_error.h"
-#include "sim/mujoco_world.h"
 
 int main(int argc, char** argv) {
   using namespace snav::cli;
+  // A reader that goes away (ffmpeg dying, `| head`) makes writes fail with EPIPE, which
+  // the writer reports, instead of killing a campaign between two results.
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"snav: S-Nav semantic-geometric planning in a physics-in-the-loop harness"};
   app.set_version_flag("--version", std::string("snav ") + snav::kVersion);
   app.require_subcommand(1);
@@ -63,17 +68,26 @@ int main(int argc, char** argv) {
   }
   try {
     return run ? run() : kExitBadInput;
-  } catch (const snav::sim::SimError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitFailure;
   } catch (const snav::sgraph::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const std::exception& e) {
+  } catch (const OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return kExitFailure;
+    return kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // An output path that cannot be made (a file where a folder should be, no permission).
+    std::cerr << "error: " << e.path1().string() << ": " << e.code().message()
+              << " (fix: give a path in a folder you can write)\n";
+    return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory (fix: a smaller input, or more memory)\n";
+    return kExitInternal;
+  } catch (const std::exception& e) {
+    // Not the input's fault as far as the program can tell: its own or a library's error.
+    std::cerr << "internal error: " << e.what() << "\n";
+    return kExitInternal;
   }
 }

@@ -6,20 +6,30 @@
 #include <boost/version.hpp>
 #include <cstdio>
 
+#include <mujoco/mujoco.h>
+#include <ompl/config.h>
+
 #include "build_info.h"
 
 namespace snav::cli {
 
-nlohmann::json provenance_json() {
-  char host[256] = {0};
-  gethostname(host, sizeof host - 1);
+nlohmann::json versions_json() {
   return {{"snav_version", kVersion},
           {"build_type", kBuildType},
           {"compiler", kCompiler},
+          {"mujoco", mj_versionString()},
+          {"ompl", OMPL_VERSION},
           {"boost", std::to_string(BOOST_VERSION / 100000) + "." +
                         std::to_string(BOOST_VERSION / 100 % 1000) + "." +
-                        std::to_string(BOOST_VERSION % 100)},
-          {"host", host}};
+                        std::to_string(BOOST_VERSION % 100)}};
+}
+
+nlohmann::json provenance_json() {
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  nlohmann::json j = versions_json();
+  j["host"] = host;
+  return j;
 }
 
 namespace {

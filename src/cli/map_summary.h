@@ -14,6 +14,8 @@ namespace snav::cli {
 nlohmann::json map_summary_json(const sgraph::Scene& scene, const map::GlobalMap& map);
 /// The same, as a few readable lines.
 std::string map_summary_text(const sgraph::Scene& scene, const map::GlobalMap& map);
+/// The versions of the software a result depends on: snav, its build, MuJoCo, OMPL, Boost.
+nlohmann::json versions_json();
 /// Versions and host, for every result document.
 nlohmann::json provenance_json();
 

@@ -6,6 +6,8 @@
 #include <memory>
 
 #include "cli/campaign_report.h"
+#include "cli/campaign_runner.h"
+#include "cli/output_file.h"
 #include "cli/exit_codes.h"
 #include "eval/result_store.h"
 #include "eval/suite.h"
@@ -20,8 +22,12 @@ int merge_shards(const MergeArgs& a) {
   std::map<std::string, const eval::SuiteCase*> by_id;
   for (const eval::SuiteCase& c : suite.cases) by_id[c.id] = &c;
   const std::filesystem::path out = std::filesystem::absolute(a.out).lexically_normal();
+  std::vector<const eval::SuiteCase*> all;
+  for (const eval::SuiteCase& c : suite.cases) all.push_back(&c);
+  const std::map<std::string, std::string> fingerprints = fingerprint_cases(all, regress_settings());
 
-  // Read everything first: a shard of another suite is refused before DIR changes.
+  // Read everything first: a shard of another suite, or of other inputs, is refused before
+  // DIR changes.
   std::map<std::string, nlohmann::json> results;
   std::map<std::string, std::string> source;
   for (const std::string& dir : a.shards) {
@@ -33,6 +39,12 @@ int merge_shards(const MergeArgs& a) {
       if (!by_id.count(id))
         throw sgraph::SceneError({file, 0}, "case '" + id + "'", "is not in suite " + a.suite,
                                  "merge the shards of one suite");
+      if (j.value("fingerprint", "") != fingerprints.at(id))
+        throw sgraph::SceneError(
+            {file, 0}, "case '" + id + "'",
+            "was run from other inputs than this suite's (its scene, robot, settings, seed or "
+            "build differ)",
+            "merge with the suite the shards ran, or run that shard again");
       if (auto it = source.find(id); it != source.end())
         // The same case from two folders: the shards overlap, or a task ran twice.
         throw sgraph::SceneError({file, 0}, "case '" + id + "'",
@@ -43,19 +55,17 @@ int merge_shards(const MergeArgs& a) {
     }
     if (cut) std::cerr << "merge: " << file << ": skipped " << cut << " cut-off line(s)\n";
   }
-  std::filesystem::create_directories(out / "report");
+  make_folder((out / "report").string());
   // Media follow their results into the merged report.
   for (const auto& [id, dir] : source) {
     const std::filesystem::path from = std::filesystem::path(dir) / "report" / media_folder(id);
     const std::filesystem::path to = out / "report" / media_folder(id);
     if (!std::filesystem::exists(from) || std::filesystem::equivalent(dir, out)) continue;
-    std::filesystem::create_directories(to);
+    make_folder(to.string());
     std::filesystem::copy(from, to,
                           std::filesystem::copy_options::recursive |
                               std::filesystem::copy_options::overwrite_existing);
   }
-  std::vector<const eval::SuiteCase*> all;
-  for (const eval::SuiteCase& c : suite.cases) all.push_back(&c);
   const int rc =
       finish_campaign(suite, all, results, {out.string(), a.baseline, a.update_baseline, {}});
   if (results.size() < all.size())

@@ -1,24 +1,59 @@
 #include "cli/output_file.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
 
 namespace snav::cli {
 
-void write_file_atomic(const std::string& path, const std::string& contents) {
-  const std::filesystem::path target(path);
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path());
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + path + ": the folder is not writable");
-    out << contents;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + path + ": write failed (disk full?)");
+namespace fs = std::filesystem;
+
+void make_folder(const std::string& dir) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_directory(st))
+      throw OutputError(dir + ": is a file, not a folder (fix: give a folder for the output)");
+    return;
   }
-  std::filesystem::rename(tmp, target);
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw OutputError(dir + ": cannot create the folder: " + ec.message() +
+                      " (fix: give a folder you can write)");
+}
+
+void write_file_atomic(const std::string& path, const std::string& contents) {
+  const fs::path target(path);
+  std::error_code ec;
+  const fs::file_status st = fs::status(target, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw OutputError(path + ": is " +
+                      (fs::is_directory(st) ? std::string("a folder") : "a device or FIFO") +
+                      ", not a file (fix: give a file name for the output)");
+  if (target.has_parent_path()) make_folder(target.parent_path().string());
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f)
+    throw OutputError(path + ": cannot be written: " + std::strerror(errno) +
+                      " (fix: give a path in a folder you can write)");
+  const bool wrote = std::fwrite(contents.data(), 1, contents.size(), f) == contents.size();
+  const int write_errno = errno;
+  // fclose flushes: a full disk shows here, not before.
+  const bool closed = std::fclose(f) == 0;
+  if (!wrote || !closed) {
+    const int e = wrote ? errno : write_errno;
+    std::remove(tmp.c_str());
+    throw OutputError(path + ": write failed: " + std::strerror(e) +
+                      " (fix: free disk space, or write elsewhere)");
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw OutputError(path + ": cannot be written: " + ec.message() +
+                      " (fix: give a path in a folder you can write)");
+  }
 }
 
 }  // namespace snav::cli

@@ -1,12 +1,26 @@
-// Writes an output file atomically (temporary file, then rename): a reader never sees half
-// a file, and a failed run leaves the previous one in place.
+// Writes output files atomically (temporary file, then rename): a reader never sees half a
+// file, and a failed run leaves the previous one in place. Outputs go to regular files and
+// folders only: a path that is a device, a FIFO or a folder is refused, never replaced.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 namespace snav::cli {
 
-/// Throws std::runtime_error naming the path when it cannot be written.
+/// An output path that cannot be written; the message names it and the fix. The CLI
+/// reports it as bad usage (exit 2).
+class OutputError : public std::runtime_error {
+ public:
+  explicit OutputError(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// Creates `dir` and its parents; throws OutputError when a part of it is a file or cannot
+/// be created.
+void make_folder(const std::string& dir);
+
+/// Throws OutputError naming the path when it cannot be written (its folder cannot be made,
+/// it is not a regular file, the disk is full); a failed write leaves no temporary file.
 void write_file_atomic(const std::string& path, const std::string& contents);
 
 }  // namespace snav::cli

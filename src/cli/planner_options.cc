@@ -1,5 +1,6 @@
 #include "cli/planner_options.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace snav::cli {
@@ -9,6 +10,13 @@ snav::PlannerSettings PlannerOptions::resolve() const {
   s.mode = snav::parse_mode(mode);
   s.schedule = snav::parse_schedule(schedule);
   s.irrt_validity = snav::parse_irrt_validity(irrt_validity);
+  // A time given is a wall-clock bound whatever else is set.
+  if (s.iterations > 0 && time_option && time_option->count() > 0) {
+    if (!(std::isfinite(s.time_budget) && s.time_budget > 0 && s.time_budget <= 3600))
+      throw std::invalid_argument("planner setting time_budget = " + std::to_string(s.time_budget) +
+                                  " s: must be in (0, 3600]");
+    s.wall_limit = s.time_budget;
+  }
   if (edge_cost == "euclidean") {
     s.semantic.edge_cost = semantic::EdgeCost::Euclidean;
   } else if (edge_cost == "squared") {
@@ -28,8 +36,10 @@ void add_planner_options(CLI::App& cmd, PlannerOptions& o, bool with_mode) {
   cmd.add_option("--planner", o.settings.planner,
                  "OMPL planner: informedrrtstar, rrtstar, rrtconnect, bitstar, prmstar")
       ->capture_default_str();
-  cmd.add_option("--time", o.settings.time_budget, "Planning budget per query, seconds")
-      ->capture_default_str();
+  o.time_option = cmd.add_option("--time", o.settings.time_budget,
+                                 "Planning budget per query, seconds (with --iterations: the "
+                                 "query's wall-clock bound as well)")
+                      ->capture_default_str();
   cmd.add_option("--iterations", o.settings.iterations,
                  "Stop each geometric problem after N iterations instead of a time (reproducible)")
       ->capture_default_str();

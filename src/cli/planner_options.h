@@ -12,6 +12,7 @@ struct PlannerOptions {
   std::string mode = "sps", schedule = "sequential", edge_cost = "transit",
               irrt_validity = "contours";
   snav::PlannerSettings settings;
+  const CLI::Option* time_option = nullptr;  // --time, to know whether it was given
 
   /// The settings with the textual options parsed; throws std::invalid_argument.
   snav::PlannerSettings resolve() const;

@@ -77,8 +77,9 @@ int run_regress(const RegressArgs& a) {
     // While rewriting the baseline its old values are shown, not enforced.
     return eval::check_case(c, j, a.update_baseline ? nullptr : entry);
   };
-  const std::map<std::string, nlohmann::json> done =
-      run_campaign(mine, runner, {a.out, a.jobs, a.resume, render}, judge);
+  CampaignRun campaign{a.out, a.jobs, a.resume, render, {}};
+  campaign.fingerprints = fingerprint_cases(mine, regress_settings());
+  const std::map<std::string, nlohmann::json> done = run_campaign(mine, runner, campaign, judge);
   return finish_campaign(suite, mine, done, {a.out, a.baseline, a.update_baseline, {}});
 }
 

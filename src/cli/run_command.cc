@@ -54,11 +54,40 @@ sim::DoorEvent parse_door_event(const std::string& spec) {
   return e;
 }
 
+/// "WxH" in whole pixels, nothing else: sscanf's %d would wrap 4294967936 to 640 and
+/// ignore a tail such as "x3".
+[[maybe_unused]] void parse_frame_size(const std::string& text, int& width, int& height) {
+  const auto x = text.find('x');
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() <= 5 &&
+           s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  if (x == std::string::npos || !digits(text.substr(0, x)) || !digits(text.substr(x + 1)))
+    throw std::invalid_argument("--size '" + text + "': give WxH in pixels, e.g. 640x480");
+  width = std::stoi(text.substr(0, x));
+  height = std::stoi(text.substr(x + 1));
+}
+
 int run_run(const RunArgs& a) {
   snav::PlannerSettings settings = a.planner.resolve();
   sim::RunSettings rs = a.run;
   for (const std::string& d : a.doors) rs.door_events.push_back(parse_door_event(d));
   rs.validate();
+#ifdef SNAV_WITH_RENDER
+  // The render settings are checked before anything runs.
+  const bool rendering = !a.render_dir.empty() || !a.video.empty();
+  render::RenderSettings r;
+  if (rendering) {
+    r.frames_dir = a.render_dir.empty() ? "" : a.render_dir + "/frames";
+    r.summary = a.render_dir.empty() ? "" : a.render_dir + "/summary.png";
+    r.video = a.video.empty() && !a.render_dir.empty() ? a.render_dir + "/run.mp4" : a.video;
+    r.camera = render::parse_camera(a.camera);
+    parse_frame_size(a.size, r.width, r.height);
+    r.fps = a.fps;
+    r.png_every = a.png_every;
+    r.validate();
+  }
+#endif
   LoadedMap lm = load_map(a.scene);
   rs.scene.wall_height = lm.loaded.scene.wall_height;
   const sim::RobotModel robot = sim::import_urdf(a.robot);
@@ -86,18 +115,7 @@ int run_run(const RunArgs& a) {
   } else {
 #ifdef SNAV_WITH_RENDER
     std::unique_ptr<render::RunRenderer> renderer;
-    if (!a.render_dir.empty() || !a.video.empty()) {
-      render::RenderSettings r;
-      r.frames_dir = a.render_dir.empty() ? "" : a.render_dir + "/frames";
-      r.summary = a.render_dir.empty() ? "" : a.render_dir + "/summary.png";
-      r.video = a.video.empty() && !a.render_dir.empty() ? a.render_dir + "/run.mp4" : a.video;
-      r.camera = render::parse_camera(a.camera);
-      if (std::sscanf(a.size.c_str(), "%dx%d", &r.width, &r.height) != 2)
-        throw std::invalid_argument("--size '" + a.size + "': give WxH, e.g. 640x480");
-      r.fps = a.fps;
-      r.png_every = a.png_every;
-      renderer = std::make_unique<render::RunRenderer>(lm.map, plan_overlays(plan), r);
-    }
+    if (rendering) renderer = std::make_unique<render::RunRenderer>(lm.map, plan_overlays(plan), r);
     result = sim::drive_path(lm.map, robot, plan.path, rs, renderer.get(), navigator.get());
     if (renderer)
       std::cerr << "render: " << renderer->frames() << " frames"

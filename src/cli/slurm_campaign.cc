@@ -10,7 +10,7 @@
 
 #include "cli/merge_command.h"
 #include "cli/output_file.h"
-#include "cli/subprocess.h"
+#include "os/child_process.h"
 #include "eval/result_store.h"
 
 namespace snav::cli {
@@ -63,7 +63,7 @@ void write_campaign(const json& c) {
 
 /// The job id sbatch --parsable printed ("id" or "id;cluster").
 std::string submit(const std::vector<std::string>& argv) {
-  const ProcessResult r = run_process(argv);
+  const os::ProcessResult r = os::run_process(argv);
   std::string id = r.output.substr(0, r.output.find_first_of(";\n"));
   if (r.status != 0 || id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
     std::string cmd;
@@ -135,7 +135,7 @@ std::vector<ShardState> shard_states(const json& c) {
 
 int submit_slurm_campaign(const CampaignSpec& spec, const SlurmOptions& o) {
   o.validate();
-  if (run_process({"sbatch", "--version"}).status != 0)
+  if (os::run_process({"sbatch", "--version"}).status != 0)
     throw std::invalid_argument(
         "--slurm: sbatch is not on PATH (fix: run on a Slurm login "
         "node, or drop --slurm to run here)");
@@ -219,7 +219,7 @@ int finish_slurm_campaign(const std::string& dir) {
     std::vector<std::string> argv = {c["snav"].get<std::string>()};
     for (const json& a : c["merge_args"]) argv.push_back(a.get<std::string>());
     argv.insert(argv.end(), {"--out", out, "--merge-shards", out + "/shards"});
-    const ProcessResult r = run_process(argv);
+    const os::ProcessResult r = os::run_process(argv);
     std::cout << r.output;
     rc = r.status;
   } else {
@@ -258,7 +258,7 @@ int print_slurm_status(const std::string& dir, std::ostream& out) {
     ids += (ids.empty() ? "" : ",") + a["array_job"].get<std::string>() + "," +
            a["finish_job"].get<std::string>();
   }
-  const ProcessResult q = run_process({"squeue", "-h", "-o", "%i %T %R", "-j", ids});
+  const os::ProcessResult q = os::run_process({"squeue", "-h", "-o", "%i %T %R", "-j", ids});
   if (q.status == 0 && !q.output.empty()) {
     out << "  in Slurm's queue:\n";
     std::istringstream lines(q.output);

@@ -110,9 +110,11 @@ std::string stats_text(const nlohmann::json& s, double scale = 1, const char* un
 }
 
 /// The results of the shard folders DIR/<i> (a Slurm stress campaign's), by case id; a case
-/// in two folders means the shards overlap, which is refused.
-std::map<std::string, nlohmann::json> read_shards(const eval::Suite& suite,
-                                                  const std::string& dir) {
+/// in two folders means the shards overlap, which is refused, as is one made from other
+/// inputs (its fingerprint differs).
+std::map<std::string, nlohmann::json> read_shards(
+    const eval::Suite& suite, const std::string& dir,
+    const std::map<std::string, std::string>& fingerprints) {
   std::set<std::string> ids;
   for (const eval::SuiteCase& c : suite.cases) ids.insert(c.id);
   std::map<std::string, nlohmann::json> done;
@@ -122,6 +124,12 @@ std::map<std::string, nlohmann::json> read_shards(const eval::Suite& suite,
       if (!ids.count(id))
         throw std::invalid_argument(file + ": run '" + id + "' is not one of this campaign's " +
                                     "(fix: merge the shards of one stress campaign)");
+      if (const auto f = fingerprints.find(id);
+          f == fingerprints.end() || j.value("fingerprint", "") != f->second)
+        throw std::invalid_argument(file + ": run '" + id +
+                                    "' was made from other inputs than this campaign's (its "
+                                    "arguments, scene, robot or build differ) (fix: merge with "
+                                    "the arguments the shards ran with, or run the shard again)");
       if (!done.emplace(id, std::move(j)).second)
         throw std::invalid_argument(file + ": run '" + id + "' is in two shard folders");
     }
@@ -180,7 +188,9 @@ int run_stress(const StressArgs& a) {
     throw std::invalid_argument("--reopen-after needs --rate (closures at known times)");
   if (!(a.near_min > 0 && a.near_min <= a.near_max))
     throw std::invalid_argument("--near MIN MAX: give 0 < MIN <= MAX metres");
-  snav::parse_mode(a.mode);
+  // Replanning mends the route's subproblems: irrt has neither a route nor subproblems.
+  if (snav::parse_mode(a.mode) == snav::Mode::Irrt)
+    throw std::invalid_argument("--mode irrt: cannot replan when a door closes (fix: use sps or sgraphs)");
   const map::GlobalMap m = map::GlobalMap::build(sgraph::load_scene(a.scene).scene);
   const eval::Suite suite = stress_suite(a, m);
   const std::vector<const eval::SuiteCase*> mine = shard_cases(suite, a.shard);
@@ -194,10 +204,15 @@ int run_stress(const StressArgs& a) {
   const Judge judge = [](const eval::SuiteCase&, nlohmann::json& j) {
     return eval::stress_verdict(j);
   };
+  CampaignRun campaign{a.out, a.jobs, a.resume, RenderPolicy::None, {}};
+  // The navigator's settings are the campaign's own; the rest is in each case.
+  campaign.fingerprints = fingerprint_cases(
+      mine, {{"command", "stress"}, {"replan_effort", nav.replan_effort},
+             {"measure_scratch", nav.measure_scratch}});
   std::map<std::string, nlohmann::json> done =
       a.merge_dir.empty()
-          ? run_campaign(mine, runner, {a.out, a.jobs, a.resume, RenderPolicy::None}, judge)
-          : read_shards(suite, a.merge_dir);
+          ? run_campaign(mine, runner, campaign, judge)
+          : read_shards(suite, a.merge_dir, campaign.fingerprints);
 
   // The worst runs as videos: failures first, then the longest detours.
   std::vector<const eval::SuiteCase*> ranked;

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "eval/suite_check.h"
+#include "os/input_file.h"
 #include "sgraph/scene_error.h"
 
 namespace snav::eval {
@@ -29,10 +31,16 @@ bool parse_number(const std::string& s, double& out) {
 }  // namespace
 
 Baseline read_baseline(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
     throw sgraph::SceneError({path, 0}, "baseline", "cannot be read",
                              "check the path, or write one with --update-baseline");
+  std::istringstream in;
+  try {
+    in.str(os::read_input_file(path, "baseline"));
+  } catch (const os::InputFileError& e) {
+    throw sgraph::SceneError({path, 0}, "baseline", e.reason());
+  }
   Baseline b;
   std::string line;
   int n = 0;

@@ -9,8 +9,14 @@
 
 namespace snav::eval {
 
-/// The whole lines of `path` by their "case" (a missing file reads as empty); `skipped`,
-/// when given, counts the lines that were not whole JSON objects with a case.
+/// Why `j` is not a result line (empty when it is): the fields every reader relies on must
+/// be there and of their types.
+std::string result_shape_problem(const nlohmann::json& j);
+
+/// The result lines of `path` by their "case" (a missing file reads as empty). A last line
+/// without its newline that is not a result was cut off by a kill: it is dropped and counted
+/// in `skipped`. Any other line that is not a result, or nests deeper than any result does,
+/// is refused: sgraph::SceneError naming the file, the line and the fix.
 std::map<std::string, nlohmann::json> read_results(const std::string& path,
                                                    std::size_t* skipped = nullptr);
 

@@ -45,6 +45,35 @@ std::string resolve(const std::string& base, const std::string& p) {
   return (std::filesystem::path(base) / p).lexically_normal().string();
 }
 
+// Every key a suite may hold, so that a misspelt one (`bonds:`, `expct:`) is refused instead
+// of silently leaving a check out.
+const std::vector<std::string> kSuiteKeys = {"name", "defaults", "cases"};
+const std::vector<std::string> kCaseKeys = {
+    "id",      "scene",        "robot",  "from",   "to",         "mode",   "modes",
+    "planner", "iterations",   "time",   "seed",   "max_time",   "expect", "block",
+    "doors",   "random_doors", "replan", "bounds", "tolerances", "random"};
+const std::vector<std::string> kDoorEventKeys = {"id", "close_at", "open_at", "close_within",
+                                                 "open_within"};
+const std::vector<std::string> kRandomKeys = {"count", "seed", "clearance"};
+const std::vector<std::string> kRandomDoorsKeys = {"count", "rate", "seed", "reopen_after"};
+const std::vector<std::string> kBoundKeys = {"min", "max"};
+const std::vector<std::string> kToleranceKeys = {"abs", "rel"};
+
+/// Case ids name files and folders (the report's media/<id>/) and reach shells in CI
+/// scripts: only characters that are safe in all of them.
+std::string id_problem(const std::string& id) {
+  if (id.size() > 100) return "is " + std::to_string(id.size()) + " characters long, more than 100";
+  if (id.front() == '.' || id.front() == '-')
+    return std::string("starts with `") + id.front() + "`";
+  for (const char c : id) {
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r') return "holds white space";
+    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '.' || c == '_' || c == '-';
+    if (!safe) return std::string("holds `") + c + "`, unsafe in a file name";
+  }
+  return {};
+}
+
 const std::set<std::string>& statuses() {
   static const std::set<std::string> s = {"Success",    "Collision", "Timeout",    "Stuck",
                                           "PlanFailed", "NoRoute",   "SimUnstable"};
@@ -87,19 +116,22 @@ class CaseReader {
       throw SceneError(
           doc_.where(c), tag, "unknown expected status '" + k.expect_status + "'",
           "use Success, Collision, Timeout, Stuck, PlanFailed, NoRoute or SimUnstable");
-    for (const YAML::Node& d : sgraph::read_sequence(doc_, c, "block", tag, false)) {
+    for (const YAML::Node& d :
+         sgraph::read_sequence(doc_, holder(c, "block"), "block", tag, false)) {
       try {
         k.block.push_back(d.as<long>());
       } catch (const YAML::Exception&) {
         throw SceneError(doc_.where(d), tag, "`block` holds a non-integer", "list doorway ids");
       }
     }
-    for (const YAML::Node& d : sgraph::read_sequence(doc_, c, "doors", tag, false)) {
+    for (const YAML::Node& d :
+         sgraph::read_sequence(doc_, holder(c, "doors"), "doors", tag, false)) {
       if (!d.IsMap())
         throw SceneError(doc_.where(d), tag, "a door event must be a map",
                          "write `- {id: 104, close_at: 2.0, open_at: 8.0}`");
       const long id = sgraph::read_id(doc_, d, "id", tag + " door event");
       const std::string what = tag + " door " + std::to_string(id);
+      sgraph::check_keys(doc_, d, what, kDoorEventKeys);
       bool any = false;
       for (const bool closing : {true, false}) {
         const std::string verb = closing ? "close" : "open";
@@ -127,17 +159,23 @@ class CaseReader {
     if (replan != "true" && replan != "false")
       throw SceneError(doc_.where(c), tag, "`replan` must be true or false", "");
     k.replan = replan == "true";
-    k.bounds = bounds(c, tag);
+    k.bounds = bounds(defaults_, "defaults");
+    for (const auto& [metric, bound] : bounds(c, tag)) k.bounds[metric] = bound;
     k.tolerances = default_tolerances();
     read_tolerances(defaults_, "defaults", k.tolerances);
     read_tolerances(c, tag, k.tolerances);
     return k;
   }
 
+  // Every text field is checked like a name: paths, rooms and modes are echoed in messages.
   std::string field(const YAML::Node& c, const char* key, const std::string& fallback,
                     const std::string& tag) const {
-    const std::string d = sgraph::read_string_or(doc_, defaults_, key, "defaults", fallback);
-    return sgraph::read_string_or(doc_, c, key, tag, d);
+    const std::string d = sgraph::read_name_or(doc_, defaults_, key, "defaults", fallback);
+    return sgraph::read_name_or(doc_, c, key, tag, d);
+  }
+  /// The map `key` is read from: the case when it gives one, else `defaults`.
+  const YAML::Node& holder(const YAML::Node& c, const char* key) const {
+    return c[key] ? c : defaults_;
   }
   long long integer(const YAML::Node& c, const char* key, long long fallback, long long min,
                     long long max, const std::string& tag) const {
@@ -163,6 +201,7 @@ class CaseReader {
       if (!kv.second.IsMap())
         throw SceneError(doc_.where(kv.second), tag, "bound '" + metric + "' must be a map",
                          "write `" + metric + ": {min: ..., max: ...}`");
+      sgraph::check_keys(doc_, kv.second, tag + " bound " + metric, kBoundKeys);
       Bound bound;
       if (kv.second["min"])
         bound.min = sgraph::read_number(doc_, kv.second, "min", tag + " bound " + metric);
@@ -197,6 +236,7 @@ class CaseReader {
         throw SceneError(
             doc_.where(kv.second), tag, "tolerance '" + metric + "' must be a map or `ignore`",
             "write `" + metric + ": {abs: ..., rel: ...}` or `" + metric + ": ignore`");
+      sgraph::check_keys(doc_, kv.second, what, kToleranceKeys);
       Tolerance tol;
       tol.abs = sgraph::read_number_or(doc_, kv.second, "abs", what, 0);
       tol.rel = sgraph::read_number_or(doc_, kv.second, "rel", what, 0);
@@ -218,6 +258,7 @@ std::vector<SuiteCase> expand_random(const sgraph::YamlDocument& doc, const YAML
   if (!r.IsMap())
     throw SceneError(doc.where(r), tag, "`random` must be a map",
                      "write `random: {count: 10, seed: 7, clearance: 0.4}`");
+  sgraph::check_keys(doc, r, tag + " random", kRandomKeys);
   if (!r["count"])
     throw SceneError(doc.where(r), tag, "`random` has no `count`", "give the number of pairs");
   const long long count = sgraph::read_integer_or(doc, r, "count", tag + " random", 0, 1, 100000);
@@ -257,6 +298,7 @@ void add_random_doors(const sgraph::YamlDocument& doc, const YAML::Node& r, Suit
   if (!r.IsMap() || !r["count"] || !r["rate"])
     throw SceneError(doc.where(r), tag, "`random_doors` needs `count` and `rate`",
                      "write `random_doors: {count: 2, rate: 0.05, seed: 3}`");
+  sgraph::check_keys(doc, r, tag + " random_doors", kRandomDoorsKeys);
   const long long count =
       sgraph::read_integer_or(doc, r, "count", tag + " random_doors", 0, 1, 1000);
   const long long seed =
@@ -285,12 +327,17 @@ void add_random_doors(const sgraph::YamlDocument& doc, const YAML::Node& r, Suit
 Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& path) {
   Suite s;
   s.file = path;
-  s.name = sgraph::read_string_or(doc, doc.root, "name", "suite",
-                                  std::filesystem::path(path).stem().string());
+  sgraph::check_keys(doc, doc.root, "suite", kSuiteKeys);
+  s.name = sgraph::read_name_or(doc, doc.root, "name", "suite",
+                                std::filesystem::path(path).stem().string());
   const YAML::Node defaults =
       doc.root["defaults"] ? doc.root["defaults"] : YAML::Node(YAML::NodeType::Map);
   if (!defaults.IsMap())
     throw SceneError(doc.where(defaults), "defaults", "must be a map", "write `defaults: {...}`");
+  if (defaults["id"])
+    throw SceneError(doc.where(defaults["id"]), "defaults", "`id` cannot be a default",
+                     "give every case its own id");
+  sgraph::check_keys(doc, defaults, "defaults", kCaseKeys);
   const CaseReader reader(doc, defaults, std::filesystem::path(path).parent_path().string());
   std::set<std::string> ids;
   int index = 0;
@@ -298,13 +345,16 @@ Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& p
     ++index;
     if (!c.IsMap())
       throw SceneError(doc.where(c), "", "a case must be a map", "write `- id: ..., scene: ...`");
-    const std::string id = sgraph::read_string_or(doc, c, "id", "case", "");
-    const std::string tag = "case " + (id.empty() ? "#" + std::to_string(index) : "'" + id + "'");
+    const std::string number = "case #" + std::to_string(index);
+    const std::string id = sgraph::read_name_or(doc, c, "id", number, "");
     if (id.empty())
-      throw SceneError(doc.where(c), tag, "has no `id`", "give every case a unique id");
-    if (id.find_first_of(" \t\n") != std::string::npos)
-      throw SceneError(doc.where(c), tag, "the id holds white space",
-                       "use letters, digits, '-', '_' and '.'");
+      throw SceneError(doc.where(c), number, "has no `id`", "give every case a unique id");
+    if (const std::string why = id_problem(id); !why.empty())
+      throw SceneError(doc.where(c["id"]), number, "the id '" + id + "' " + why,
+                       "case ids name files and folders: use letters, digits, '.', '_' and '-', "
+                       "not '.' or '-' first, at most 100 characters");
+    const std::string tag = "case '" + id + "'";
+    sgraph::check_keys(doc, c, tag, kCaseKeys);
     SuiteCase k;
     try {
       k = reader.read(c, tag);
@@ -313,18 +363,23 @@ Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& p
       throw SceneError(doc.where(c), tag, "unexpected structure: " + e.msg,
                        "compare the case with the suite format in the README");
     }
-    if (const YAML::Node rd = c["random_doors"]) add_random_doors(doc, rd, k, tag);
+    // `random`, `random_doors` and `modes` may sit in `defaults`; a case's own `from`/`to`
+    // or `mode` keeps it from taking the defaults' `random` or `modes`.
+    const bool fixed_ends = c["from"] || c["to"];
+    if (const YAML::Node rd = c["random_doors"] ? c["random_doors"] : defaults["random_doors"])
+      add_random_doors(doc, rd, k, tag);
     std::vector<SuiteCase> expanded;
-    if (const YAML::Node r = c["random"]) {
+    if (const YAML::Node r = (c["random"] || fixed_ends) ? c["random"] : defaults["random"]) {
       expanded = expand_random(doc, r, k, tag);
     } else {
       if (k.from.empty() || k.to.empty())
         throw SceneError(doc.where(c), tag, "needs `from` and `to`, or `random`", "give both");
       expanded = {k};
     }
-    if (const YAML::Node modes = c["modes"]) {
+    const YAML::Node& modes_from = (c["modes"] || c["mode"]) ? c : defaults;
+    if (const YAML::Node modes = modes_from["modes"]) {
       std::vector<SuiteCase> per_mode;
-      for (const YAML::Node& m : sgraph::read_sequence(doc, c, "modes", tag, false)) {
+      for (const YAML::Node& m : sgraph::read_sequence(doc, modes_from, "modes", tag, false)) {
         if (!m.IsScalar())
           throw SceneError(doc.where(m), tag, "`modes` holds a non-name",
                            "list irrt, sgraphs, sps");

@@ -144,7 +144,13 @@ const GeometricResult& GeometricSolver::run(double seconds, bool until_solved) {
     // evaluates it from its roadmap thread too.
     std::atomic<long> left{pb.iterations};
     std::atomic<bool> over_wall{false};
-    const auto wall_deadline = Clock::now() + std::chrono::duration<double>(pb.wall_limit);
+    auto wall_deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                            std::chrono::duration<double>(pb.wall_limit));
+    if (pb.deadline && *pb.deadline < wall_deadline) wall_deadline = *pb.deadline;
+    if (Clock::now() >= wall_deadline) {
+      out.wall_limited = true;  // the query's time is spent: not one iteration more
+      return out;
+    }
     status = m.planner->solve(ob::PlannerTerminationCondition([&] {
       if (left-- <= 0 || stop_early()) return true;
       // The clock is read once per 256 iterations: cheap, and still within a millisecond.

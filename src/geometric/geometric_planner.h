@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "geometric/path_tightening.h"
 #include "geometric/planning_region.h"
 #include "map/global_map.h"
 
@@ -43,6 +44,9 @@ struct GeometricProblem {
   /// Wall-clock safety net, s: an iteration-bounded solve stops here too (then it is no
   /// longer reproducible and says so in `wall_limited`). Never reached in normal use.
   double wall_limit = 60;
+  /// An iteration-bounded solve stops here too (a query's wall-clock bound); it says so in
+  /// `wall_limited`.
+  Deadline deadline;
 };
 
 struct GeometricResult {
@@ -55,7 +59,7 @@ struct GeometricResult {
   int runs = 0;               // planner runs (a later run continues the earlier one's tree)
   bool straight = false;      // the straight line was valid: solved without sampling
   bool converged = false;     // nothing left to improve: straight, or at the lower bound
-  bool wall_limited = false;  // an iteration-bounded solve stopped at wall_limit instead
+  bool wall_limited = false;  // an iteration-bounded solve stopped at a wall-clock bound instead
 };
 
 /// One problem's planner, kept between runs so that a later run improves on an earlier

@@ -1,15 +1,25 @@
 #include "map/map_settings.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
 namespace snav::map {
 namespace {
+// std::to_string shows 1e-300 as 0.000000: the value given is shown when six decimals lose it.
+std::string shown(double v) {
+  const std::string fixed = std::to_string(v);
+  if (std::strtod(fixed.c_str(), nullptr) == v) return fixed;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 void require(bool ok, const std::string& name, double v, const std::string& range) {
   if (!ok)
-    throw std::invalid_argument("map setting " + name + " = " + std::to_string(v) + ": must be " +
-                                range);
+    throw std::invalid_argument("map setting " + name + " = " + shown(v) + ": must be " + range);
 }
 }  // namespace
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sgraph/text.h"
+
 namespace snav::map {
 namespace {
 
@@ -34,9 +36,22 @@ std::string base64(const std::vector<unsigned char>& in) {
 }  // namespace
 
 std::string xml_escape(const std::string& s) {
+  // U+FFFD stands for what XML 1.0 cannot hold (C0 controls, U+FFFE, U+FFFF, bytes that
+  // are not UTF-8) and for DEL and C1 controls (allowed, but terminal escapes), so that a
+  // hostile name never makes the file unparseable. Tabs and line breaks are written as
+  // references: an attribute value keeps them.
+  static const char* kReplacement = "\xef\xbf\xbd";
   std::string o;
-  for (char c : s) {
-    switch (c) {
+  o.reserve(s.size());
+  for (std::size_t i = 0; i < s.size();) {
+    char32_t cp = 0;
+    const std::size_t n = sgraph::decode_utf8(s, i, cp);
+    if (n == 0) {
+      o += kReplacement;
+      ++i;
+      continue;
+    }
+    switch (cp) {
       case '<':
         o += "&lt;";
         break;
@@ -49,9 +64,25 @@ std::string xml_escape(const std::string& s) {
       case '"':
         o += "&quot;";
         break;
+      case '\'':
+        o += "&apos;";
+        break;
+      case '\t':
+        o += "&#9;";
+        break;
+      case '\n':
+        o += "&#10;";
+        break;
+      case '\r':
+        o += "&#13;";
+        break;
       default:
-        o += c;
+        if (sgraph::is_control(cp) || cp == 0xfffe || cp == 0xffff)
+          o += kReplacement;
+        else
+          o.append(s, i, n);
     }
+    i += n;
   }
   return o;
 }

@@ -52,7 +52,10 @@ GraphNode read_node(const YamlDocument& doc, const YAML::Node& n) {
     if (name == "Geometric_info") {
       g.info = read_floats(doc, a["fl_value"], tag);
     } else if (name == "name" || name == "label") {
-      g.name = read_string_or(doc, a, "str_value", tag, "");
+      // A room's name is drawn, reported and matched by queries; other nodes' are unused.
+      g.name = g.type == "Finite Room"
+                   ? read_name_or(doc, a, "str_value", "room " + std::to_string(g.id), "")
+                   : read_string_or(doc, a, "str_value", tag, "");
     } else if (name == "width") {
       const std::vector<double> w = read_floats(doc, a["fl_value"], tag);
       if (!w.empty()) g.width = w.front();

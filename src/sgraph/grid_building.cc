@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -47,7 +48,12 @@ void GridBuildingSpec::validate() const {
     fail("rows and columns must be in [1, 200], with two rooms or more (rows " +
          std::to_string(rows) + ", columns " + std::to_string(cols) + ")");
   if (!(wall > 0 && wall <= 2)) fail("wall thickness must be in (0, 2] m");
-  if (!(door_width > 0)) fail("door width must be > 0 m");
+  // The range a loaded scene's doorways must meet, so that every grid written loads again.
+  if (!(door_width >= kMinDoorWidth && door_width <= kMaxDoorWidth)) {
+    char range[64];
+    std::snprintf(range, sizeof range, "[%g, %g] m", kMinDoorWidth, kMaxDoorWidth);
+    fail(std::string("door width must be in ") + range);
+  }
   const double need = door_width + 2 * kJamb;
   if (!(room_width >= need && room_depth >= need && room_width <= 1000 && room_depth <= 1000))
     fail("rooms must be at least the door width plus " + std::to_string(2 * kJamb) +

@@ -60,6 +60,12 @@ struct Doorway {
   SourceLocation where;
 };
 
+/// Plausible ranges of the scene's settings, metres: outside them a value is a unit or typing
+/// mistake, refused at load with its line. Walls: the open interval the simulator accepts.
+inline constexpr double kMinWallHeight = 0.1, kMaxWallHeight = 100.0;
+/// Doorway widths (and the default width), a closed interval.
+inline constexpr double kMinDoorWidth = 0.05, kMaxDoorWidth = 50.0;
+
 /// A whole scene as loaded. Field checks are done by the loaders; geometric checks
 /// (closure, overlap, doorway placement) when the map is built.
 struct Scene {

@@ -1,6 +1,7 @@
 #include "sgraph/scene_checks.h"
 
 #include <cmath>
+#include <cstdio>
 #include <unordered_map>
 
 #include "sgraph/scene_error.h"
@@ -10,6 +11,12 @@ namespace {
 
 std::string room_tag(const Room& r) { return "room " + std::to_string(r.id); }
 std::string door_tag(const Doorway& d) { return "doorway " + std::to_string(d.id); }
+
+std::string shortest(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 void check_plane(const Room& room, const Plane& p) {
   const double n = std::sqrt(p.nx * p.nx + p.ny * p.ny + p.nz * p.nz);
@@ -51,14 +58,21 @@ void check_scene_fields(const Scene& scene) {
   if (scene.rooms.empty())
     throw SceneError({scene.source, 0}, "", "the scene has no rooms",
                      "list at least one room under `rooms:`");
-  if (!(scene.default_door_width > 0))
-    throw SceneError({scene.source, 0}, "", "default_door_width must be positive",
+  // The loaders refuse these with their line; scenes built in code meet the same ranges.
+  if (!(scene.default_door_width >= kMinDoorWidth && scene.default_door_width <= kMaxDoorWidth))
+    throw SceneError({scene.source, 0}, "",
+                     "default_door_width " + shortest(scene.default_door_width) +
+                         " m is out of range [" + shortest(kMinDoorWidth) + ", " +
+                         shortest(kMaxDoorWidth) + "] m",
                      "give a width in metres");
-  if (!(scene.wall_height > 0))
-    throw SceneError({scene.source, 0}, "", "wall_height must be positive",
+  if (!(scene.wall_height > kMinWallHeight && scene.wall_height < kMaxWallHeight))
+    throw SceneError({scene.source, 0}, "",
+                     "wall_height " + shortest(scene.wall_height) + " m is out of range (" +
+                         shortest(kMinWallHeight) + ", " + shortest(kMaxWallHeight) + ") m",
                      "give a height in metres");
 
   std::unordered_map<Id, const Room*> rooms;
+  std::unordered_map<std::string, const Room*> names;
   for (const Room& r : scene.rooms) {
     auto [it, fresh] = rooms.emplace(r.id, &r);
     if (!fresh)
@@ -66,6 +80,16 @@ void check_scene_fields(const Scene& scene) {
           r.where, room_tag(r),
           "duplicate room id (also at line " + std::to_string(it->second->where.line) + ")",
           "give every room its own id");
+    // A query names a room by its name: two rooms of one name would leave it to chance.
+    if (!r.name.empty()) {
+      auto [named, unique] = names.emplace(r.name, &r);
+      if (!unique)
+        throw SceneError(r.where, room_tag(r),
+                         "duplicate room name '" + r.name + "' (also room " +
+                             std::to_string(named->second->id) + " at line " +
+                             std::to_string(named->second->where.line) + ")",
+                         "give every room its own name");
+    }
     check_room(r);
   }
   std::unordered_map<Id, const Doorway*> doors;
@@ -79,6 +103,11 @@ void check_scene_fields(const Scene& scene) {
     if (!(d.width > 0))
       throw SceneError(d.where, door_tag(d),
                        "width must be positive, got " + std::to_string(d.width),
+                       "give the clear width of the opening in metres");
+    if (!(d.width >= kMinDoorWidth && d.width <= kMaxDoorWidth))
+      throw SceneError(d.where, door_tag(d),
+                       "width " + shortest(d.width) + " m is out of range [" +
+                           shortest(kMinDoorWidth) + ", " + shortest(kMaxDoorWidth) + "] m",
                        "give the clear width of the opening in metres");
     for (Id rid : {d.room1_id, d.room2_id})
       if (!rooms.count(rid))

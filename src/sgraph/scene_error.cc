@@ -1,5 +1,7 @@
 #include "sgraph/scene_error.h"
 
+#include "sgraph/text.h"
+
 namespace snav::sgraph {
 namespace {
 std::string compose(const SourceLocation& where, const std::string& element,
@@ -10,7 +12,8 @@ std::string compose(const SourceLocation& where, const std::string& element,
   if (!element.empty()) msg += element + ": ";
   msg += reason;
   if (!fix.empty()) msg += " (fix: " + fix + ")";
-  return msg;
+  // Values quoted from the input reach the terminal: no escape sequence gets through.
+  return printable(msg);
 }
 }  // namespace
 

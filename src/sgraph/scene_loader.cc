@@ -1,5 +1,7 @@
 #include "sgraph/scene_loader.h"
 
+#include <cstdio>
+
 #include "sgraph/graph_dump_importer.h"
 #include "sgraph/scene_checks.h"
 #include "sgraph/scene_error.h"
@@ -8,6 +10,43 @@
 namespace snav::sgraph {
 namespace {
 
+// The keys of our own format are checked strictly. Rooms and planes are S-Graphs messages,
+// whose fields change between its versions: there only a misspelling of a key we read is
+// refused, and the other fields (those below, and any other) are ignored.
+const std::vector<std::string> kTopKeys = {"header", "default_door_width", "wall_height", "rooms",
+                                           "doorways"};
+const std::vector<std::string> kRoomKeys = {
+    "id", "name", "neighbour_ids", "room_length", "room_center", "x_planes", "y_planes"};
+const std::vector<std::string> kRoomForeign = {"header", "cluster_center", "cluster_array",
+                                               "planes"};
+const std::vector<std::string> kPlaneKeys = {"id", "nx", "ny", "nz", "d"};
+const std::vector<std::string> kPlaneForeign = {"header", "plane_orientation", "plane_points",
+                                                "data_source", "keyframe_id"};
+const std::vector<std::string> kPoseKeys = {"position", "orientation"};
+const std::vector<std::string> kHeaderKeys = {"frame_id", "stamp"};
+const std::vector<std::string> kDoorwayKeys = {"id",         "room1_id", "room2_id",
+                                               "door_pos_w", "width",    "state"};
+
+std::string shortest(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+/// A scene-wide length setting, refused with its line outside [lo, hi] (or (lo, hi)).
+double read_setting(const YamlDocument& doc, const YAML::Node& root, const std::string& key,
+                    double fallback, double lo, double hi, bool open, const std::string& what) {
+  const double v = read_number_or(doc, root, key, "scene", fallback);
+  const bool ok = open ? v > lo && v < hi : v >= lo && v <= hi;
+  if (!ok)
+    throw SceneError(doc.where(root[key]), "scene",
+                     "`" + key + "` = " + root[key].Scalar() + " m is out of range " +
+                         (open ? "(" : "[") + shortest(lo) + ", " + shortest(hi) +
+                         (open ? ")" : "]") + " m",
+                     "give " + what + " in metres");
+  return v;
+}
+
 std::vector<Plane> read_planes(const YamlDocument& doc, const YAML::Node& room_node,
                                const std::string& key, const std::string& element) {
   std::vector<Plane> planes;
@@ -15,6 +54,7 @@ std::vector<Plane> read_planes(const YamlDocument& doc, const YAML::Node& room_n
     Plane p;
     p.id = read_id(doc, pn, "id", element + " " + key);
     const std::string tag = element + " plane " + std::to_string(p.id);
+    check_keys(doc, pn, tag, kPlaneKeys, UnknownKeys::RefuseTypos, kPlaneForeign);
     p.nx = read_number(doc, pn, "nx", tag);
     p.ny = read_number(doc, pn, "ny", tag);
     p.nz = read_number_or(doc, pn, "nz", tag, 0.0);
@@ -30,7 +70,8 @@ Room read_room(const YamlDocument& doc, const YAML::Node& rn) {
   r.id = read_id(doc, rn, "id", "room");
   const std::string tag = "room " + std::to_string(r.id);
   r.where = doc.where(rn);
-  r.name = read_string_or(doc, rn, "name", tag, "");
+  check_keys(doc, rn, tag, kRoomKeys, UnknownKeys::RefuseTypos, kRoomForeign);
+  r.name = read_name_or(doc, rn, "name", tag, "");
   for (const YAML::Node& n : read_sequence(doc, rn, "neighbour_ids", tag, false)) {
     try {
       r.neighbour_ids.push_back(n.as<Id>());
@@ -43,6 +84,7 @@ Room read_room(const YamlDocument& doc, const YAML::Node& rn) {
   if (!center || !center.IsMap())
     throw SceneError(doc.where(rn), tag, "missing field `room_center` (a Pose)",
                      "add `room_center: {position: {x: .., y: .., z: 0}}`");
+  check_keys(doc, center, tag + " room_center", kPoseKeys, UnknownKeys::RefuseTypos);
   r.center = read_xy(doc, center, "position", tag + " room_center");
   r.x_planes = read_planes(doc, rn, "x_planes", tag);
   r.y_planes = read_planes(doc, rn, "y_planes", tag);
@@ -54,6 +96,7 @@ Doorway read_doorway(const YamlDocument& doc, const YAML::Node& dn, double defau
   d.id = read_id(doc, dn, "id", "doorway");
   const std::string tag = "doorway " + std::to_string(d.id);
   d.where = doc.where(dn);
+  check_keys(doc, dn, tag, kDoorwayKeys);
   d.room1_id = read_id(doc, dn, "room1_id", tag);
   d.room2_id = read_id(doc, dn, "room2_id", tag);
   d.pos = read_xy(doc, dn, "door_pos_w", tag);
@@ -82,10 +125,15 @@ LoadedScene from_rooms_document(const YamlDocument& doc) {
   Scene& s = out.scene;
   s.source = doc.file;
   const YAML::Node& root = doc.root;
-  if (root["header"] && root["header"].IsMap())
-    s.frame_id = read_string_or(doc, root["header"], "frame_id", "header", "map");
-  s.default_door_width = read_number_or(doc, root, "default_door_width", "scene", 0.9);
-  s.wall_height = read_number_or(doc, root, "wall_height", "scene", 2.5);
+  check_keys(doc, root, "scene", kTopKeys);
+  if (root["header"] && root["header"].IsMap()) {
+    check_keys(doc, root["header"], "header", kHeaderKeys, UnknownKeys::RefuseTypos);
+    s.frame_id = read_name_or(doc, root["header"], "frame_id", "header", "map");
+  }
+  s.default_door_width = read_setting(doc, root, "default_door_width", 0.9, kMinDoorWidth,
+                                      kMaxDoorWidth, false, "the usual clear width of a doorway");
+  s.wall_height = read_setting(doc, root, "wall_height", 2.5, kMinWallHeight, kMaxWallHeight, true,
+                               "the height of the walls");
   for (const YAML::Node& rn : read_sequence(doc, root, "rooms", "scene", true))
     s.rooms.push_back(read_room(doc, rn));
   s.doorways = read_doorways(doc, read_sequence(doc, root, "doorways", "scene", false),

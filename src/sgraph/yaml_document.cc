@@ -1,10 +1,15 @@
 #include "sgraph/yaml_document.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <unordered_map>
 
+#include "os/input_file.h"
 #include "sgraph/scene_error.h"
+#include "sgraph/text.h"
 
 namespace snav::sgraph {
 
@@ -60,6 +65,40 @@ YAML::Node parse_chunk(const Chunk& chunk, const std::string& file) {
   }
 }
 
+// yaml-cpp keeps every pair of a map and answers a lookup with the first, so a key written
+// twice would silently lose its second value: every map of the document is checked.
+void refuse_duplicate_keys(const YamlDocument& doc) {
+  std::vector<YAML::Node> todo{doc.root};
+  // Containers by their place in the text: an alias is walked once (no exponential blow-up
+  // from aliases of aliases) and a cycle (`&a [*a]`) ends.
+  std::set<std::pair<int, int>> seen;
+  while (!todo.empty()) {
+    const YAML::Node n = todo.back();
+    todo.pop_back();
+    if (!n.IsMap() && !n.IsSequence()) continue;
+    const YAML::Mark mark = n.Mark();
+    if (mark.pos >= 0 && !seen.insert({mark.pos, static_cast<int>(n.Type())}).second) continue;
+    if (n.IsSequence()) {
+      for (const YAML::Node& item : n) todo.push_back(item);
+      continue;
+    }
+    std::unordered_map<std::string, int> lines;
+    for (const auto& kv : n) {
+      if (kv.first.IsScalar()) {
+        const auto [it, fresh] = lines.emplace(kv.first.Scalar(), doc.line_of(kv.first));
+        if (!fresh)
+          throw SceneError(doc.where(kv.first), "",
+                           "duplicate key `" + kv.first.Scalar() + "` (also at line " +
+                               std::to_string(it->second) + "): only the first would be read",
+                           "keep one of them");
+      } else {
+        todo.push_back(kv.first);
+      }
+      todo.push_back(kv.second);
+    }
+  }
+}
+
 }  // namespace
 
 YamlDocument parse_last_document(const std::string& text, const std::string& file) {
@@ -84,16 +123,18 @@ YamlDocument parse_last_document(const std::string& text, const std::string& fil
   if (!doc.root.IsMap())
     throw SceneError({file, chosen->first_line + 1}, "", "the document is not a YAML/JSON map",
                      "the top level must hold `rooms:` (RoomsData) or `nodes:` (Graph)");
+  refuse_duplicate_keys(doc);
   return doc;
 }
 
 YamlDocument read_last_document(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw SceneError({file, 0}, "", "cannot open the file", "check the path");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError({file, 0}, "", "cannot read the file", "check the file");
-  return parse_last_document(text.str(), file);
+  std::string text;
+  try {
+    text = os::read_input_file(file, "YAML or JSON document");
+  } catch (const os::InputFileError& e) {
+    throw SceneError({file, 0}, "", e.reason());
+  }
+  return parse_last_document(text, file);
 }
 
 namespace {
@@ -206,6 +247,73 @@ YAML::Node read_sequence(const YamlDocument& doc, const YAML::Node& parent, cons
   }
   if (!v.IsSequence()) fail(doc, v, element, "`" + key + "` must be a list", "write it as a list");
   return v;
+}
+
+std::string read_name_or(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
+                         const std::string& element, const std::string& fallback) {
+  const std::string name = read_string_or(doc, parent, key, element, fallback);
+  if (const std::string why = name_problem(name); !why.empty())
+    fail(doc, parent[key], element, "`" + key + "` " + why,
+         "names are shown in terminals, drawings and reports: use printable UTF-8 text");
+  return name;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  const std::size_t n = a.size(), m = b.size();
+  // Three rows of the table: the swap looks two rows back.
+  std::vector<std::size_t> back(m + 1), prev(m + 1), cur(m + 1);
+  for (std::size_t j = 0; j <= m; ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        cur[j] = std::min(cur[j], back[j - 2] + 1);
+    }
+    std::swap(back, prev);
+    std::swap(prev, cur);
+  }
+  return prev[m];
+}
+
+namespace {
+// A key this close to a known one is taken for a misspelling of it: short foreign keys need
+// an exact near miss, since two letters are one edit from many others.
+bool looks_like_typo(const std::string& key, std::size_t distance) {
+  if (key.size() < 4) return false;
+  return distance <= (key.size() <= 5 ? 1u : 2u);
+}
+}  // namespace
+
+void check_keys(const YamlDocument& doc, const YAML::Node& node, const std::string& element,
+                const std::vector<std::string>& known, UnknownKeys mode,
+                const std::vector<std::string>& foreign) {
+  if (!node.IsMap()) return;
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) {
+      if (mode == UnknownKeys::Refuse)
+        fail(doc, kv.first, element, "a key must be a plain name", "write `name: value`");
+      continue;
+    }
+    const std::string& key = kv.first.Scalar();
+    if (std::find(known.begin(), known.end(), key) != known.end() ||
+        std::find(foreign.begin(), foreign.end(), key) != foreign.end())
+      continue;
+    std::string nearest;
+    std::size_t best = std::string::npos;
+    for (const std::string& k : known) {
+      const std::size_t d = edit_distance(key, k);
+      if (d < best) best = d, nearest = k;
+    }
+    const bool typo = !nearest.empty() && looks_like_typo(key, best);
+    if (mode == UnknownKeys::RefuseTypos && !typo) continue;
+    const bool close = !nearest.empty() && best <= std::max<std::size_t>(2, key.size() / 3);
+    std::string all;
+    for (const std::string& k : known) all += (all.empty() ? "" : ", ") + k;
+    fail(doc, kv.first, element, "unknown key `" + key + "`",
+         close ? "did you mean `" + nearest + "`?" : "the keys here are " + all);
+  }
 }
 
 }  // namespace snav::sgraph

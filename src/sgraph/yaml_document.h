@@ -28,7 +28,8 @@ struct YamlDocument {
 /// was cut off and is skipped (with a warning). Throws SceneError on unreadable or
 /// unparseable text.
 YamlDocument read_last_document(const std::string& file);
-/// Same, from text already in memory (`file` names it in messages).
+/// Same, from text already in memory (`file` names it in messages). Both refuse a map that
+/// holds a key twice, anywhere in the document (yaml-cpp silently keeps the first).
 YamlDocument parse_last_document(const std::string& text, const std::string& file);
 
 /// Largest magnitude accepted for any coordinate or length, metres: beyond it a value is a
@@ -56,5 +57,26 @@ Vec2 read_xy(const YamlDocument& doc, const YAML::Node& parent, const std::strin
 /// A sequence field; an absent key gives an empty sequence node.
 YAML::Node read_sequence(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
                          const std::string& element, bool required);
+/// A string field that names something (a room, a suite, a case): as read_string_or, and
+/// refused when it holds a control character or is not valid UTF-8.
+std::string read_name_or(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
+                         const std::string& element, const std::string& fallback);
+
+/// Optimal-string-alignment distance: an insertion, a deletion, a substitution or a swap of
+/// two neighbouring characters each count one.
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+/// What check_keys does with a key it does not know.
+enum class UnknownKeys {
+  Refuse,       // any: a format of our own, where an unknown key is a mistake
+  RefuseTypos,  // only one a typo away from a known key: a ROS message, whose other fields
+                // (other message versions) are ignored
+};
+
+/// Throws SceneError at the first key of the map `node` that `known` lacks, naming the key
+/// and the nearest known one ("did you mean `bounds`?"). Keys in `foreign` are let through.
+void check_keys(const YamlDocument& doc, const YAML::Node& node, const std::string& element,
+                const std::vector<std::string>& known, UnknownKeys mode = UnknownKeys::Refuse,
+                const std::vector<std::string>& foreign = {});
 
 }  // namespace snav::sgraph

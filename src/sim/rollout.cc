@@ -87,7 +87,10 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
                      const std::vector<map::Point>& path, const RunSettings& s,
                      RunObserver* observer, Navigator* navigator) {
   s.validate();
-  if (path.size() < 2) throw std::invalid_argument("drive_path: the path needs two points or more");
+  if (path.empty()) throw std::invalid_argument("drive_path: the path is empty");
+  // A start at its goal plans a path of one point: the robot is there already, and the
+  // tracker's goal test ends the run at once (Success, 0 m driven).
+  if (path.size() == 1) return drive_path(map, robot, {path[0], path[0]}, s, observer, navigator);
   RunResult out;
   out.planned_length = geometric::path_length(path);
   out.footprint_radius = robot.footprint_radius;

@@ -84,6 +84,7 @@ SceneSettings run_scene(const RunSettings& settings);
 /// and drives it along `path`. `observer`, when given, sees every control step (it must not
 /// change the world: a run with and without one gives the same result). `navigator`, when
 /// given, gets a lidar scan at the lidar's rate and may replace the path or stop the robot.
+/// A path of one point (a start at its goal) ends Success at once.
 RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
                      const std::vector<map::Point>& path, const RunSettings& settings,
                      RunObserver* observer = nullptr, Navigator* navigator = nullptr);

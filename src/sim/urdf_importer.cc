@@ -1,14 +1,21 @@
 #include "sim/urdf_importer.h"
 
+#include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
+
+#include "os/input_file.h"
 
 namespace snav::sim {
 namespace {
@@ -18,6 +25,147 @@ namespace {
   throw std::invalid_argument(file + ": " + (element.empty() ? "" : element + ": ") + why +
                               (fix.empty() ? "" : " (fix: " + fix + ")"));
 }
+
+// What a ground robot in this simulator can be. MuJoCo 2.2.2 reads the scene with tinyxml2,
+// which refuses elements nested deeper than 100: each link below the root is one more
+// level (a chain of 97 links was the most that loaded), so the link tree may be kMaxDepth deep.
+constexpr std::size_t kMaxLinks = 256;  // MuJoCo's time per step grows with the bodies
+constexpr int kMaxDepth = 64;           // links from the root to a leaf, both included
+constexpr double kMinLength = 1e-4;     // m: collision sizes, radii and lengths
+constexpr double kMaxLength = 10.0;     // m: the same
+constexpr double kMaxReach = 10.0;      // m: how far any link frame, inertial or collision centre
+                                        // may lie from the root (MuJoCo's inertia goes singular
+                                        // for parts kilometres away)
+constexpr double kMaxMass = 1e4;        // kg per link: above, MuJoCo's factorisation fails
+                                        // beside the wheels' grams, or the robot never moves
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+// The joint tree as the XML states it, checked before urdfdom builds it: urdfdom links every
+// joint's child under its parent whatever the shape, so a joint whose child is its own
+// ancestor, or a link with two parent joints, gives a graph that a walk from the root never
+// leaves. The XML is read with tinyxml2 too, which also bounds the nesting depth (urdfdom's
+// TinyXML recurses without a limit and overflows the stack on deep input).
+void check_joint_tree(const std::string& xml, const std::string& file) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS)
+    refuse(file, "",
+           "not a valid URDF: XML error on line " + std::to_string(doc.ErrorLineNum()) + ": " +
+               doc.ErrorName(),
+           "check the XML");
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return;  // urdfdom says so
+  const char* robot_name = robot->Attribute("name");
+  std::size_t links = 0;
+  for (auto* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) ++links;
+  if (links > kMaxLinks)
+    refuse(file, std::string("robot ") + (robot_name ? robot_name : ""),
+           "has " + std::to_string(links) + " links; at most " + std::to_string(kMaxLinks) +
+               " are supported",
+           "merge the links fixed to one another into one link");
+  // child link -> (joint, parent link)
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;
+  for (auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const char* name = j->Attribute("name");
+    const auto* pe = j->FirstChildElement("parent");
+    const auto* ce = j->FirstChildElement("child");
+    const char* parent = pe ? pe->Attribute("link") : nullptr;
+    const char* child = ce ? ce->Attribute("link") : nullptr;
+    if (!name || !parent || !child) continue;  // urdfdom refuses these
+    if (std::string(parent) == child)
+      refuse(file, std::string("joint ") + name,
+             std::string("link ") + child + " is its own parent",
+             "give the joint a parent link other than its child");
+    const auto [it, fresh] = parent_of.emplace(child, std::pair{std::string(name), parent});
+    if (!fresh)
+      refuse(file, std::string("link ") + child,
+             "is the child of two joints, " + it->second.first + " and " + name +
+                 " (a URDF is a tree: one parent joint per link)",
+             "remove one of the two joints or give it another child link");
+  }
+  // Walk up from each link; meeting the walk's own path again is a cycle.
+  std::map<std::string, int> state;  // 1: on the current path, 2: leads to a root
+  for (const auto& start : parent_of) {
+    std::vector<std::string> path;
+    std::string at = start.first;
+    for (;;) {
+      const int st = state[at];
+      if (st == 2) break;
+      if (st == 1) {
+        // The cycle, parent to child: path holds it child to parent from `at` on.
+        std::string links_of_cycle = at, joints;
+        for (auto p = path.rbegin(); p != path.rend(); ++p) {
+          links_of_cycle += " -> " + *p;
+          joints += (joints.empty() ? "" : ", ") + parent_of.at(*p).first;
+          if (*p == at) break;
+        }
+        refuse(file, "joint " + parent_of.at(at).first,
+               "the joints " + joints + " form a cycle of links " + links_of_cycle +
+                   " (a URDF is a tree)",
+               "remove one joint of the cycle");
+      }
+      state[at] = 1;
+      path.push_back(at);
+      const auto up = parent_of.find(at);
+      if (up == parent_of.end()) break;
+      at = up->second.second;
+    }
+    for (const std::string& p : path) state[p] = 2;
+  }
+}
+
+// Collects what urdfdom logs as an error while it parses on this thread. urdfdom logs a
+// value it cannot read (`inf`, `nan`, a box size of two numbers) and goes on without the
+// element, so a chassis can lose its collision box and import with a smaller footprint:
+// any error it logs refuses the file. Everything else goes to the handler in use before.
+class UrdfdomErrors : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* filename,
+           int line) override {
+    if (std::this_thread::get_id() == parser_ &&
+        level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      if (errors_.size() < 4) errors_.push_back(text);
+      return;
+    }
+    if (previous_ && level >= forward_from_) previous_->log(text, level, filename, line);
+  }
+
+  /// urdfdom's model of `xml` and the errors it logged; one parse at a time in the process
+  /// (console_bridge has one handler for all threads).
+  static urdf::ModelInterfaceSharedPtr parse(const std::string& xml,
+                                             std::vector<std::string>& errors) {
+    static std::mutex mutex;
+    static UrdfdomErrors handler;  // never destroyed: console_bridge keeps a pointer to it
+    std::lock_guard<std::mutex> lock(mutex);
+    handler.errors_.clear();
+    handler.parser_ = std::this_thread::get_id();
+    handler.previous_ = console_bridge::getOutputHandler();
+    handler.forward_from_ = console_bridge::getLogLevel();
+    // Errors must reach the handler even where logging was turned off.
+    if (handler.forward_from_ > console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
+    console_bridge::useOutputHandler(&handler);
+    struct Restore {
+      ~Restore() {
+        console_bridge::restorePreviousOutputHandler();
+        console_bridge::setLogLevel(handler.forward_from_);
+      }
+    } restore;
+    urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+    errors = handler.errors_;
+    return model;
+  }
+
+ private:
+  std::thread::id parser_;
+  std::vector<std::string> errors_;
+  console_bridge::OutputHandler* previous_ = nullptr;
+  console_bridge::LogLevel forward_from_ = console_bridge::CONSOLE_BRIDGE_LOG_WARN;
+};
 
 Pose3 to_pose(const urdf::Pose& p) {
   Pose3 out;
@@ -81,17 +229,31 @@ std::string inertia_problem(double mass, const std::array<double, 6>& in) {
 }  // namespace
 
 RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
+  check_joint_tree(xml, file);
   urdf::ModelInterfaceSharedPtr model;
+  std::vector<std::string> errors;
   try {
-    model = urdf::parseURDF(xml);
+    model = UrdfdomErrors::parse(xml, errors);
   } catch (const std::exception& e) {
     refuse(file, "", std::string("not a valid URDF: ") + e.what(), "check the XML");
+  }
+  if (!errors.empty()) {
+    std::string all;
+    for (const std::string& e : errors) all += (all.empty() ? "" : "; ") + e;
+    refuse(file, "", "not a valid URDF: urdfdom: " + all,
+           "correct what urdfdom names: every number a finite decimal, a box size three "
+           "numbers, every attribute URDF requires present");
   }
   if (!model)
     refuse(file, "", "not a valid URDF (urdfdom could not parse it)",
            "check the XML and every link/joint");
   if (!model->getRoot())
     refuse(file, "", "the URDF has no root link", "give the robot one root link");
+  if (model->links_.size() > kMaxLinks)  // as check_joint_tree, should the two XML readers differ
+    refuse(file, "robot " + model->getName(),
+           "has " + std::to_string(model->links_.size()) + " links; at most " +
+               std::to_string(kMaxLinks) + " are supported",
+           "merge the links fixed to one another into one link");
 
   RobotModel robot;
   robot.name = model->getName();
@@ -102,8 +264,9 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
   struct Item {
     urdf::LinkConstSharedPtr link;
     int parent;
+    int depth;  // the root is 1
   };
-  std::vector<Item> stack{{model->getRoot(), -1}};
+  std::vector<Item> stack{{model->getRoot(), -1, 1}};
   bool any_mesh = false;
   int skipped_meshes = 0;  // collision meshes: not loaded, so they cannot be wheels
   while (!stack.empty()) {
@@ -112,18 +275,43 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
     RobotBody body;
     body.link = it.link->name;
     body.parent = it.parent;
+    // A link met twice is not in a tree: refused, never walked again (check_joint_tree
+    // refuses such files first; this keeps the walk finite whatever urdfdom built).
+    if (world.count(body.link))
+      refuse(file, "link " + body.link, "is reached twice from the root (a URDF is a tree)",
+             "give the link one parent joint");
+    if (it.depth > kMaxDepth)
+      refuse(file, "link " + body.link,
+             "lies " + std::to_string(it.depth) +
+                 " links deep in the tree (the root is 1); at "
+                 "most " +
+                 std::to_string(kMaxDepth) + " are supported (MuJoCo nests the bodies)",
+             "attach it nearer the root, or merge the links fixed to one another");
     Pose3 here;
     if (const auto& j = it.link->parent_joint) {
       body.origin = to_pose(j->parent_to_joint_origin_transform);
-      here = compose(world.at(j->parent_link_name), body.origin);
+      const auto parent = world.find(j->parent_link_name);
+      if (parent == world.end() || it.parent < 0 ||
+          robot.bodies[it.parent].link != j->parent_link_name)
+        refuse(file, "link " + body.link,
+               "its parent joint " + j->name + " does not join it to the link above it",
+               "give the link one parent joint");
+      here = compose(parent->second, body.origin);
       switch (j->type) {
         case urdf::Joint::FIXED:
           break;
         case urdf::Joint::CONTINUOUS:
-        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::REVOLUTE: {
           body.joint = j->name;
-          body.axis = {j->axis.x, j->axis.y, j->axis.z};
+          // urdfdom keeps the axis as written; MuJoCo needs a direction.
+          const double n =
+              std::sqrt(j->axis.x * j->axis.x + j->axis.y * j->axis.y + j->axis.z * j->axis.z);
+          if (!std::isfinite(n) || n < 1e-9)
+            refuse(file, "joint " + j->name, "the axis has no direction (length 0 or not finite)",
+                   "give <axis xyz=...> a unit vector, e.g. 0 1 0");
+          body.axis = {j->axis.x / n, j->axis.y / n, j->axis.z / n};
           break;
+        }
         default:
           refuse(file, "joint " + j->name,
                  "joint type not supported for a ground robot (only fixed, continuous, revolute)",
@@ -131,6 +319,16 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
       }
     }
     world[body.link] = here;
+    // Every part near the root: what lies kilometres away makes MuJoCo's inertia singular.
+    auto near_root = [&](const Pose3& p, const std::string& what) {
+      const double d = std::sqrt(p.pos[0] * p.pos[0] + p.pos[1] * p.pos[1] + p.pos[2] * p.pos[2]);
+      if (!(d <= kMaxReach))
+        refuse(file, "link " + body.link,
+               what + " lies " + num(d) + " m from the root link; at most " + num(kMaxReach) +
+                   " m is plausible for a ground robot",
+               "check the origin xyz (metres) of the link's joint and elements");
+    };
+    near_root(here, "its frame");
     if (const auto& in = it.link->inertial) {
       body.mass = in->mass;
       body.inertial_origin = to_pose(in->origin);
@@ -138,6 +336,11 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
       if (!(in->mass >= 0) || !std::isfinite(in->mass))
         refuse(file, "link " + body.link, "inertial mass is negative or not a number",
                "give a mass >= 0 kg");
+      if (in->mass > kMaxMass)
+        refuse(file, "link " + body.link,
+               "inertial mass " + num(in->mass) + " kg is implausible for a ground robot's link",
+               "give a mass in [0, " + num(kMaxMass) + "] kg");
+      near_root(compose(here, body.inertial_origin), "its centre of mass");
       if (const std::string why = inertia_problem(body.mass, body.inertia); !why.empty())
         refuse(file, "link " + body.link, "inertia " + why,
                "give the link's inertia tensor about its centre of mass (kg m^2)");
@@ -173,9 +376,18 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
           ++skipped_meshes;
           continue;
       }
-      for (double v : g.size)
-        if (!std::isfinite(v) || v < 0)
-          refuse(file, "link " + body.link, "collision size is not a finite length", "");
+      // MuJoCo refuses a size of 0; below 0.1 mm or above 10 m it is a unit slip.
+      const int dims = g.shape == GeomShape::Box ? 3 : g.shape == GeomShape::Cylinder ? 2 : 1;
+      static const char* const kDims[3][3] = {{"box size x", "box size y", "box size z"},
+                                              {"cylinder radius", "cylinder length", ""},
+                                              {"sphere radius", "", ""}};
+      for (int d = 0; d < dims; ++d)
+        if (!(g.size[d] >= kMinLength && g.size[d] <= kMaxLength))
+          refuse(file, "link " + body.link,
+                 std::string("collision ") + kDims[static_cast<int>(g.shape)][d] + " = " +
+                     num(g.size[d]) + " m is not a plausible length",
+                 "give a length in [" + num(kMinLength) + ", " + num(kMaxLength) + "] m");
+      near_root(compose(here, g.origin), "collision " + g.name + "'s centre");
       body.geoms.push_back(g);
     }
     for (const auto& v : it.link->visual_array)
@@ -183,8 +395,13 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
     const int index = static_cast<int>(robot.bodies.size());
     robot.bodies.push_back(body);
     for (auto c = it.link->child_links.rbegin(); c != it.link->child_links.rend(); ++c)
-      stack.push_back({*c, index});
+      stack.push_back({*c, index, it.depth + 1});
   }
+  if (robot.bodies.size() != model->links_.size())
+    refuse(file, "robot " + robot.name,
+           std::to_string(model->links_.size() - robot.bodies.size()) +
+               " link(s) are not joined to the root link " + robot.bodies.front().link,
+           "join every link to the tree with one parent joint");
   if (any_mesh)
     robot.warnings.push_back(
         file +
@@ -237,6 +454,23 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
            "put one wheel each side of the base");
   const Wheel& left = a.y > 0 ? a : b;
   const Wheel& right = a.y > 0 ? b : a;
+  // An absent limit is 0 and takes the scene's default; a given one must be usable, not
+  // silently replaced.
+  for (const Wheel* w : {&left, &right}) {
+    const auto limits = model->getJoint(w->joint)->limits;
+    if (!limits) continue;
+    if (!(limits->effort > 0 && std::isfinite(limits->effort)))
+      refuse(file, "joint " + w->joint,
+             "a driven wheel's effort limit is " + num(limits->effort) + " N m; it must be > 0",
+             "give <limit effort=...> the motor's torque in N m, or leave the limit out for "
+             "the scene's wheel torque");
+    if (!(limits->velocity > 0 && std::isfinite(limits->velocity)))
+      refuse(
+          file, "joint " + w->joint,
+          "a driven wheel's velocity limit is " + num(limits->velocity) + " rad/s; it must be > 0",
+          "give <limit velocity=...> the wheel's top speed in rad/s, or leave the limit out "
+          "for the scene's wheel speed");
+  }
   if (std::abs(left.radius - right.radius) > 1e-3)
     refuse(file, "joint " + right.joint, "the wheels' radii differ", "use wheels of one radius");
   robot.drive = {left.joint,
@@ -274,11 +508,16 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
 }
 
 RobotModel import_urdf(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open the URDF (fix: check the path)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return import_urdf_text(ss.str(), path);
+  std::string text;
+  try {
+    text = os::read_input_file(path, "URDF");
+  } catch (const os::InputFileError& e) {
+    // "cannot open the URDF": the phrase the bad-input table and users know.
+    if (e.reason().rfind("cannot open", 0) == 0)
+      throw std::invalid_argument(path + ": cannot open the URDF (" + e.reason() + ")");
+    throw;
+  }
+  return import_urdf_text(text, path);
 }
 
 }  // namespace snav::sim

@@ -55,6 +55,8 @@ void PlannerSettings::validate() const {
          std::to_string(kMaxIterations) + "]");
   if (iterations == 0 && !(std::isfinite(time_budget) && time_budget > 0 && time_budget <= 3600))
     fail("time_budget = " + std::to_string(time_budget) + " s: must be in (0, 3600]");
+  if (!(std::isfinite(wall_limit) && wall_limit >= 0 && wall_limit <= 3600))
+    fail("wall_limit = " + std::to_string(wall_limit) + " s: must be in [0, 3600]");
   if (!(std::isfinite(robot_radius) && robot_radius >= 0 && robot_radius <= 2))
     fail("robot_radius = " + std::to_string(robot_radius) + " m: must be in [0, 2]");
   if (threads < 0 || threads > 256)

@@ -36,6 +36,9 @@ struct PlannerSettings {
   std::string planner = "informedrrtstar";  // any name of geometric::planner_names()
   double time_budget = 0.1;                 // seconds for the whole query
   long iterations = 0;  // > 0: per-problem iteration bound instead (reproducible)
+  /// With `iterations`: > 0 bounds the whole query's wall time too, s (`--time` given with
+  /// `--iterations`); a query cut short by it is no longer reproducible and says so.
+  double wall_limit = 0;
   std::uint32_t seed = 1;
   double robot_radius = 0.2;  // metres, disc robot
   Schedule schedule = Schedule::Sequential;

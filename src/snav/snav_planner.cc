@@ -53,6 +53,7 @@ geometric::GeometricResult SnavPlanner::solve_whole(const map::Point& start, con
       geometric_problem(settings_, start, goal, region, validity, budget, settings_.seed);
   gp.iterations = scaled_iterations(settings_.iterations, effort);
   gp.validity_region = valid_region;
+  gp.deadline = query_deadline_;
   return geometric::solve(map_, gp);
 }
 
@@ -62,6 +63,13 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
     throw std::invalid_argument("planning effort " + std::to_string(effort) +
                                 ": must be in (0, 1]");
   const auto t0 = Clock::now();
+  // Time-bounded, the budget is the deadline; iteration-bounded, `wall_limit` is (if set).
+  const double wall = settings_.iterations <= 0 ? effort * settings_.time_budget
+                                                : settings_.wall_limit;
+  query_deadline_.reset();
+  if (wall > 0)
+    query_deadline_ = t0 + std::chrono::duration_cast<Clock::duration>(
+                               std::chrono::duration<double>(wall));
   Plan plan;
   plan.start = start;
   plan.goal = goal;
@@ -109,7 +117,8 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
     plan.subproblems = solver_.solve(
         split_route(plan.route, map_, start.point, goal.point, opening),
         std::max(1e-4, planning_budget(effort) - since(t0)), graph_.blocked_doorways(), effort,
-        std::max(1e-4, effort * settings_.time_budget - since(t0)));
+        std::max(1e-4, effort * settings_.time_budget - since(t0)),
+        settings_.iterations > 0 ? query_deadline_ : std::nullopt);
   } else {
     SubproblemResult one;
     one.problem.start = start.point;
@@ -143,10 +152,7 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
   plan.raw_length = geometric::path_length(plan.raw_path);
   const auto t2 = Clock::now();
   // A time-bounded query ends at its budget, the final optimisation included.
-  geometric::Deadline deadline;
-  if (settings_.iterations <= 0)
-    deadline = t0 + std::chrono::duration_cast<Clock::duration>(
-                        std::chrono::duration<double>(effort * settings_.time_budget));
+  const geometric::Deadline deadline = query_deadline_;
   plan.path = settings_.shorten
                   ? geometric::shorten_path(
                         map_, plan.raw_path, region, validity, settings_.robot_radius,

@@ -49,6 +49,7 @@ class SnavPlanner {
   // stay the same (building it costs milliseconds on a large building).
   std::optional<geometric::PlanningRegion> free_space_;
   std::set<sgraph::Id> free_space_blocked_;
+  geometric::Deadline query_deadline_;  // of the plan() running
 };
 
 }  // namespace snav::snav

@@ -87,6 +87,7 @@ geometric::GeometricProblem SubproblemSolver::problem_of(const Subproblem& p,
                                                      geometric::Validity::Region, budget, seed);
   gp.goal_opening = p.goal_opening;
   gp.iterations = scaled_iterations(settings_.iterations, effort);
+  gp.deadline = deadline_;
   return gp;
 }
 
@@ -101,7 +102,9 @@ geometric::GeometricResult SubproblemSolver::solve_one(const Subproblem& p, doub
 std::vector<SubproblemResult> SubproblemSolver::solve(const std::vector<Subproblem>& problems,
                                                       double budget,
                                                       const std::set<sgraph::Id>& blocked,
-                                                      double effort, double path_budget) {
+                                                      double effort, double path_budget,
+                                                      const geometric::Deadline& deadline) {
+  deadline_ = deadline;
   std::vector<SubproblemResult> out(problems.size());
   if (path_budget <= 0) path_budget = budget;
   // Seeds follow the subproblem, not its position in the route, so a re-solved plan is

@@ -44,10 +44,11 @@ class SubproblemSolver {
   /// the time left and, when it has no path by then, up to half of what is left for its first,
   /// counted against `path_budget` (from now on; 0: `budget`): a subproblem without a path may
   /// take the time the final optimisation would have had, since without it there is nothing
-  /// to optimise.
+  /// to optimise. Iteration-bounded, `deadline` (when set) bounds them all in wall time.
   std::vector<SubproblemResult> solve(const std::vector<Subproblem>& problems, double budget,
                                       const std::set<sgraph::Id>& blocked, double effort = 1,
-                                      double path_budget = 0);
+                                      double path_budget = 0,
+                                      const geometric::Deadline& deadline = std::nullopt);
 
   /// Forgets every kept result.
   void clear() { cache_.clear(); }
@@ -66,6 +67,7 @@ class SubproblemSolver {
   const map::GlobalMap& map_;
   PlannerSettings settings_;
   std::map<Key, geometric::GeometricResult> cache_;
+  geometric::Deadline deadline_;  // of the solve() running
 };
 
 }  // namespace snav::snav

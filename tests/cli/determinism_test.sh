@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Determinism (issue 8): the smoke suite run twice with --jobs 1, and once with --jobs 2,
+# Determinism: the smoke suite run twice with --jobs 1, and once with --jobs 2,
 # writes identical result files. The one part of a result that depends on the machine's
 # speed is its `wall` object (planning and simulation seconds), and JUnit's time attributes;
 # both are removed before the byte-for-byte comparison, nothing else is.
@@ -24,8 +24,8 @@ for f in results junit baseline; do
   cmp -s "$tmp/a.$f" "$tmp/b.$f" || { fail "two --jobs 1 runs wrote different $f"; diff "$tmp/a.$f" "$tmp/b.$f" | head -5; }
   cmp -s "$tmp/a.$f" "$tmp/c.$f" || { fail "--jobs 1 and --jobs 2 wrote different $f"; diff "$tmp/a.$f" "$tmp/c.$f" | head -5; }
 done
-# The rewritten baseline is the committed one: this build reproduces the recorded figures.
+# The rewritten baseline is the committed one: this build (GCC Release or clang with the
+# sanitizers) reproduces the recorded figures exactly.
 cmp -s "$tmp/a.baseline" "$root/scenes/suites/smoke.baseline" ||
-  echo "note: this build's baseline differs from the committed one (another compiler or flags):" \
-    "$(diff "$root/scenes/suites/smoke.baseline" "$tmp/a.baseline" | grep -c '^>') line(s)"
+  { fail "this build's baseline differs from the committed one"; diff "$root/scenes/suites/smoke.baseline" "$tmp/a.baseline" | head -10; }
 exit $((fails > 0))

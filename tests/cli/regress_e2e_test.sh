@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end checks of `snav regress` and `snav merge` (issue 6): a passing suite against its
+# End-to-end checks of `snav regress` and `snav merge`: a passing suite against its
 # committed baseline, a made-up regression (a bound, a baseline value) failing with the right
 # JUnit message and media in the report, kill and --resume, shards merged, bad input, and the
 # HTML report rendered by headless Chromium.

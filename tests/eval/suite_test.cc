@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "eval/junit_report.h"
 #include "eval/suite_check.h"
 #include "sgraph/scene_error.h"
 #include "test_support.h"
@@ -208,6 +209,172 @@ TEST(SuiteCheck, BaselineToleranceDecides) {
   EXPECT_FALSE(v.pass);
   EXPECT_EQ(v.message, "metric planned_length_m = 10.21, baseline 10 (tolerance abs 0 + rel 0.02)");
   EXPECT_TRUE(check_case(c, r).pass);  // without a baseline only status and bounds count
+}
+
+// The refusal of a suite, or "accepted".
+std::string refusal(const std::string& text) {
+  try {
+    load_suite(test::write_temp("checked_suite.yaml", text));
+  } catch (const sgraph::SceneError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+bool holds(const std::string& msg, const std::string& fragment) {
+  return msg.find(fragment) != std::string::npos;
+}
+
+TEST(SuiteRefuses, MisspeltKeysWithLineAndTheNearestKey) {
+  const std::string m1 =
+      refusal(suite_with("  - {id: a, from: lab, to: office, bonds: {contacts: {max: 0}}}\n"));
+  EXPECT_TRUE(holds(
+      m1, "checked_suite.yaml:3: case 'a': unknown key `bonds` (fix: did you mean `bounds`?)"))
+      << m1;
+  const std::string m2 =
+      refusal(suite_with("  - id: a\n    from: lab\n    to: office\n    expct: NoRoute\n"));
+  EXPECT_TRUE(holds(
+      m2, "checked_suite.yaml:6: case 'a': unknown key `expct` (fix: did you mean `expect`?)"))
+      << m2;
+  const std::string m3 = refusal(suite_with("  - {id: a, from: lab, to: office, mdoe: irrt}\n"));
+  EXPECT_TRUE(holds(m3, "unknown key `mdoe` (fix: did you mean `mode`?)")) << m3;
+  // At the top level and in defaults.
+  const std::string m4 = refusal("nmae: s\n" + suite_with("  - {id: a, from: lab, to: office}\n"));
+  EXPECT_TRUE(
+      holds(m4, "checked_suite.yaml:1: suite: unknown key `nmae` (fix: did you mean `name`?)"))
+      << m4;
+  const std::string m5 =
+      refusal("defualts: {}\ncases:\n  - {id: a, scene: s.yaml, from: a, to: b}\n");
+  EXPECT_TRUE(holds(m5, "unknown key `defualts` (fix: did you mean `defaults`?)")) << m5;
+  const std::string m6 =
+      refusal("defaults: {itertions: 10}\ncases:\n  - {id: a, scene: s.yaml, from: a, to: b}\n");
+  EXPECT_TRUE(holds(m6, "checked_suite.yaml:1: defaults: unknown key `itertions`")) << m6;
+  // Inside bounds, tolerances, door events, random and random_doors.
+  EXPECT_TRUE(holds(
+      refusal(
+          suite_with("  - {id: a, from: lab, to: office, bounds: {contacts: {min: 0, mxa: 1}}}\n")),
+      "case 'a' bound contacts: unknown key `mxa` (fix: did you mean `max`?)"));
+  EXPECT_TRUE(holds(refusal(suite_with(
+                        "  - {id: a, from: lab, to: office, tolerances: {contacts: {abss: 1}}}\n")),
+                    "unknown key `abss` (fix: did you mean `abs`?)"));
+  EXPECT_TRUE(holds(
+      refusal(suite_with(
+          "  - {id: a, from: lab, to: office, doors: [{id: 104, close_at: 1, open_att: 5}]}\n")),
+      "case 'a' door 104: unknown key `open_att` (fix: did you mean `open_at`?)"));
+  EXPECT_TRUE(holds(refusal(suite_with("  - {id: a, random: {count: 2, clearence: 0.3}}\n")),
+                    "unknown key `clearence` (fix: did you mean `clearance`?)"));
+  EXPECT_TRUE(holds(
+      refusal(suite_with(
+          "  - {id: a, from: lab, to: office, random_doors: {count: 1, rate: 0.1, reopen: 3}}\n")),
+      "unknown key `reopen`"));
+  // A key far from every other lists the keys.
+  EXPECT_TRUE(holds(refusal(suite_with("  - {id: a, from: lab, to: office, colour: red}\n")),
+                    "unknown key `colour` (fix: the keys here are id, scene, robot"));
+}
+
+TEST(SuiteRefuses, CaseIdsThatAreNotSafeFileNames) {
+  const std::string fix = "case ids name files and folders: use letters, digits, '.', '_' and '-'";
+  const std::string m =
+      refusal(suite_with("  - {id: \"x';touch${IFS}PWNED;'\", from: lab, to: office}\n"));
+  EXPECT_TRUE(holds(m,
+                    "checked_suite.yaml:3: case #1: the id 'x';touch${IFS}PWNED;'' holds `'`, "
+                    "unsafe in a file name"))
+      << m;
+  EXPECT_TRUE(holds(m, fix)) << m;
+  for (const std::string bad :
+       {"a/b", "..", ".hidden", "-rf", "a$b", "caf\xc3\xa9", "a\\\\b", "a b"})
+    EXPECT_TRUE(
+        holds(refusal(suite_with("  - {id: \"" + bad + "\", from: lab, to: office}\n")), fix))
+        << bad;
+  EXPECT_TRUE(
+      holds(refusal(suite_with("  - {id: " + std::string(101, 'a') + ", from: lab, to: office}\n")),
+            "is 101 characters long, more than 100"));
+  const Suite s = load_suite(test::write_temp(
+      "safe_ids.yaml",
+      suite_with("  - {id: " + std::string(100, 'a') +
+                 ", from: lab, to: office}\n"
+                 "  - {id: A.b_c-9, from: lab, to: office, modes: [irrt, sps]}\n")));
+  ASSERT_EQ(s.cases.size(), 3u);
+  EXPECT_EQ(s.cases[1].id, "A.b_c-9/irrt");  // expansions keep their '/'
+}
+
+TEST(SuiteRefuses, ControlCharactersAndBadUtf8InNamesAndIds) {
+  const std::string m1 =
+      refusal("name: \"nightly\\e[2J\"\n" + suite_with("  - {id: a, from: lab, to: office}\n"));
+  EXPECT_TRUE(holds(
+      m1, "checked_suite.yaml:1: suite: `name` holds a control character (U+001B at offset 7)"))
+      << m1;
+  EXPECT_EQ(m1.find('\x1b'), std::string::npos);
+  const std::string m2 = refusal(suite_with("  - {id: \"a\\x07\", from: lab, to: office}\n"));
+  EXPECT_TRUE(holds(m2, "checked_suite.yaml:3: case #1: `id` holds a control character (U+0007"))
+      << m2;
+  const std::string m3 =
+      refusal("name: caf\xe9\n" + suite_with("  - {id: a, from: lab, to: office}\n"));
+  EXPECT_TRUE(holds(m3, "checked_suite.yaml:1: suite: `name` is not valid UTF-8 (byte 0xe9")) << m3;
+  // Other text fields are echoed in messages: the same check.
+  const std::string m4 = refusal(suite_with("  - {id: a, from: \"lab\\e[31m\", to: office}\n"));
+  EXPECT_TRUE(holds(m4, "case 'a': `from` holds a control character")) << m4;
+  // A printable UTF-8 suite name is fine.
+  EXPECT_EQ(load_suite(test::write_temp("utf8.yaml",
+                                        "name: caf\xc3\xa9\n" +
+                                            suite_with("  - {id: a, from: lab, to: office}\n")))
+                .name,
+            "caf\xc3\xa9");
+}
+
+TEST(SuiteRefuses, DuplicateKeysWithTheirLines) {
+  const std::string m = refusal(
+      suite_with("  - id: a\n    from: lab\n    to: office\n    mode: sps\n    mode: irrt\n"));
+  EXPECT_TRUE(holds(m, "checked_suite.yaml:7: duplicate key `mode` (also at line 6)")) << m;
+  EXPECT_TRUE(holds(
+      refusal(
+          suite_with("  - {id: a, from: lab, to: office, bounds: {contacts: {max: 0, max: 5}}}\n")),
+      "duplicate key `max`"));
+}
+
+TEST(Suite, EveryCaseFieldMaySitInDefaults) {
+  const std::string scene = test::source_dir() + "/scenes/snav_paper.yaml";
+  const Suite s = load_suite(test::write_temp(
+      "defaults_suite.yaml",
+      "defaults:\n  scene: " + scene +
+          "\n  robot: r.urdf\n  bounds: {contacts: {max: 0}, min_clearance_m: {min: 0.1}}\n"
+          "  block: [109]\n  doors: [{id: 106, close_at: 3}]\n  modes: [irrt, sps]\n"
+          "cases:\n  - {id: a, from: lab, to: office}\n"
+          "  - {id: b, from: lab, to: office, mode: sgraphs, block: [], bounds: {contacts: {max: "
+          "2}}}\n"));
+  ASSERT_EQ(s.cases.size(), 3u);
+  EXPECT_EQ(s.cases[0].id, "a/irrt");
+  EXPECT_EQ(s.cases[0].block, std::vector<long>{109});
+  ASSERT_EQ(s.cases[0].doors.size(), 1u);
+  EXPECT_EQ(s.cases[0].doors[0].door, 106);
+  EXPECT_EQ(*s.cases[0].bounds.at("contacts").max, 0.0);
+  const SuiteCase& b = s.cases[2];
+  EXPECT_EQ(b.id, "b");  // its own `mode` over the defaults' `modes`
+  EXPECT_EQ(b.mode, "sgraphs");
+  EXPECT_TRUE(b.block.empty());
+  EXPECT_EQ(*b.bounds.at("contacts").max, 2.0);         // its own bound replaces the default one
+  EXPECT_EQ(*b.bounds.at("min_clearance_m").min, 0.1);  // and the others stay
+  EXPECT_TRUE(
+      holds(refusal("defaults: {id: x}\ncases:\n  - {id: a, scene: s.yaml, from: a, to: b}\n"),
+            "checked_suite.yaml:1: defaults: `id` cannot be a default"));
+}
+
+TEST(JunitReport, NamesAndMessagesAreEscapedToValidXml) {
+  const nlohmann::json r = {{"case", "a'b\"c"},
+                            {"pass", false},
+                            {"failure", std::string("metric <x> & \x1b[31m\x00", 19)},
+                            {"message", "tab\there \xff"}};
+  const std::string x = junit_xml("suite<'&'>", {r}, {"lost\x07"});
+  EXPECT_NE(x.find("<testsuite name=\"suite&lt;&apos;&amp;&apos;&gt;\""), std::string::npos) << x;
+  EXPECT_NE(x.find("name=\"a&apos;b&quot;c\""), std::string::npos) << x;
+  EXPECT_NE(x.find("failure message=\"metric &lt;x&gt; &amp; \xef\xbf\xbd[31m\xef\xbf\xbd\""),
+            std::string::npos)
+      << x;
+  EXPECT_NE(x.find(">tab&#9;here \xef\xbf\xbd</failure>"), std::string::npos) << x;
+  EXPECT_NE(x.find("name=\"lost\xef\xbf\xbd\""), std::string::npos) << x;
+  for (const char c : x) {
+    const auto u = static_cast<unsigned char>(c);
+    EXPECT_TRUE(u >= 0x20 || c == '\n') << "a raw control character in the XML: " << int(u);
+  }
 }
 
 }  // namespace

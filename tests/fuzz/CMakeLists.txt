@@ -12,6 +12,7 @@ snav_add_fuzzer(scene_loader_fuzzer scene_loader_fuzzer.cc snav_map)
 snav_add_fuzzer(graph_dump_fuzzer graph_dump_fuzzer.cc snav_sgraph)
 snav_add_fuzzer(urdf_importer_fuzzer urdf_importer_fuzzer.cc snav_sim)
 snav_add_fuzzer(suite_parser_fuzzer suite_parser_fuzzer.cc snav_eval)
+snav_add_fuzzer(results_reader_fuzzer results_reader_fuzzer.cc snav_eval)
 
 # CI's short run: a few seconds per target from the seed corpus, plus the committed
 # reproducers; a fixed seed and input count, so CI passes or fails the same way every time

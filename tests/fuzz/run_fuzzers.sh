@@ -37,24 +37,27 @@ seeds() {  # seeds TARGET: the seed files of a target, one per line
       ls "$root"/models/*.urdf "$root"/tests/cli/bad_input/*.urdf
       [[ -d "$shared" ]] && ls "$shared"/*.urdf ;;
     suite_parser_fuzzer) ls "$root"/scenes/suites/*.yaml "$root"/tests/cli/bad_input/suite_*.yaml ;;
+    results_reader_fuzzer) ls "$root"/tests/cli/bad_input/*_results/results.jsonl "$here"/results/*.jsonl ;;
   esac
 }
 dict_of() {
   case "$1" in
     urdf_importer_fuzzer) echo "$here/urdf.dict" ;;
     suite_parser_fuzzer) echo "$here/suite.dict" ;;
+    results_reader_fuzzer) echo "$here/results.dict" ;;
     *) echo "$here/scene.dict" ;;
   esac
 }
 
 export LSAN_OPTIONS="suppressions=$here/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 status=0
-for t in scene_loader_fuzzer graph_dump_fuzzer urdf_importer_fuzzer suite_parser_fuzzer; do
+for t in scene_loader_fuzzer graph_dump_fuzzer urdf_importer_fuzzer suite_parser_fuzzer \
+         results_reader_fuzzer; do
   [[ -n "$only" && "$only" != "$t" ]] && continue
   bin="$build/tests/fuzz/$t"
   [[ -x "$bin" ]] || { echo "run_fuzzers: $bin is not built (configure with -DSNAV_FUZZ=ON, clang)" >&2; exit 2; }
   work="$corpus/$t"; art="$corpus/artifacts/$t"; mkdir -p "$work" "$art"
-  seeds "$t" | while read -r f; do cp "$f" "$work/seed_$(basename "$f")"; done
+  seeds "$t" | while read -r f; do cp "$f" "$work/seed_$(basename "$(dirname "$f")")_$(basename "$f")"; done
   # The reproducers of crashes found and fixed: each must now run clean.
   reg="$here/regressions/$t"
   if [[ -d "$reg" ]] && compgen -G "$reg/*" >/dev/null; then

@@ -18,11 +18,14 @@
 namespace snav::render {
 namespace {
 
+// False only where no EGL platform exists (EglUnavailable) and the set-up does not promise
+// one; any other failure of the render path propagates and fails the test.
 bool egl_available() {
   try {
     EglContext probe;
     return true;
-  } catch (const std::exception&) {
+  } catch (const EglUnavailable& e) {
+    if (test::egl_required()) throw;
     return false;
   }
 }

@@ -80,5 +80,30 @@ TEST(GraphDumpImporter, RefusesDuplicateNodeIds) {
   EXPECT_THROW(parse_scene(g, "graph.yaml"), SceneError);
 }
 
+TEST(GraphDumpImporter, RefusesControlCharactersInRoomNamesAndDuplicateNames) {
+  std::string g = graph(edge(50, 1) + edge(2, 50));
+  std::string bad = g;
+  bad.replace(bad.find("str_value: kitchen"), 18, "str_value: \"kit\\e[0mchen\"");
+  try {
+    parse_scene(bad, "graph.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("room 1: `str_value` holds a control character"),
+              std::string::npos)
+        << e.what();
+  }
+  std::string twice = g;
+  const std::string room2 = "- id: 2\n  type: Finite Room\n  attributes:\n";
+  twice.insert(twice.find(room2) + room2.size(),
+               "  - name: name\n    str_value: kitchen\n    fl_value: []\n");
+  try {
+    parse_scene(twice, "graph.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("duplicate room name 'kitchen'"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace snav::sgraph

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "map/global_map.h"
+#include "sgraph/scene_error.h"
 #include "sgraph/scene_loader.h"
 #include "sgraph/scene_writer.h"
 
@@ -84,12 +85,15 @@ TEST(GridBuilding, RefusesWhatCannotBeBuilt) {
   g = spec(3, 3, 1);
   g.wall = 0;
   EXPECT_THROW(g.validate(), std::invalid_argument);
+  g = spec(3, 3, 1);
+  g.door_width = 1e-300;  // a scene the loader would refuse
+  EXPECT_THROW(g.validate(), std::invalid_argument);
 }
 
 TEST(SceneWriter, WhatItWritesLoadsAsTheSameScene) {
   Scene s = make_grid_building(spec(3, 4, 5));
   s.rooms[1].name = "a \"quoted\" name";
-  s.rooms[2].name = "tab\tand\nnewline \\ backslash";
+  s.rooms[2].name = "back \\ slash, caf\xc3\xa9 & <b>";
   s.doorways[2].state = DoorState::Closed;
   const Scene back = parse_scene(scene_to_yaml(s, "two lines\nof comment"), "w.yaml").scene;
   ASSERT_EQ(back.rooms.size(), s.rooms.size());
@@ -111,6 +115,14 @@ TEST(SceneWriter, WhatItWritesLoadsAsTheSameScene) {
     EXPECT_EQ(s.doorways[k].width, back.doorways[k].width);
     EXPECT_EQ(s.doorways[k].state, back.doorways[k].state);
   }
+}
+
+TEST(SceneWriter, ANameWithAControlCharacterIsWrittenButRefusedOnLoad) {
+  Scene s = make_grid_building(spec(2, 2, 5));
+  s.rooms[1].name = "tab\there";
+  const std::string text = scene_to_yaml(s, "");
+  EXPECT_NE(text.find("\"tab\\x09here\""), std::string::npos);  // valid YAML all the same
+  EXPECT_THROW(parse_scene(text, "w.yaml"), SceneError);
 }
 
 }  // namespace

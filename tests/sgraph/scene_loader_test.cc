@@ -193,5 +193,119 @@ TEST(SceneLoaderRefuses, UnknownDoorState) {
       {"doorway 5", "ajar"});
 }
 
+// Misspelt keys of what the loader reads are refused, with the nearest key; the other fields
+// of S-Graphs' messages (another version's) still load.
+TEST(SceneLoaderRefuses, MisspeltKeysWithTheNearestKnownOne) {
+  const std::string two = test::two_room_scene();
+  expect_refused("wall_heigth: 3\n" + two,
+                 {"bad.yaml:1:", "unknown key `wall_heigth`", "did you mean `wall_height`?"});
+  std::string door = two;
+  door.replace(door.find("width: 0.9"), 10, "widht: 1.2");
+  expect_refused(door, {"doorway 100", "unknown key `widht`", "did you mean `width`?"});
+  std::string name = two;
+  name.replace(name.find("name: lobby"), 4, "nmae");
+  expect_refused(name, {"bad.yaml:13:", "room 2", "unknown key `nmae`", "`name`"});
+  std::string centre = two;
+  centre.replace(centre.find("    x_planes:"), 0, "    neighbor_ids: [2]\n");
+  expect_refused(centre, {"room 1", "unknown key `neighbor_ids`", "`neighbour_ids`"});
+  expect_refused("doorways: []\n" + two.substr(0, two.find("doorways:")) + "doorway: []\n",
+                 {"unknown key `doorway`", "did you mean `doorways`?"});
+  // Our own doorway list is checked strictly, far from any key or not.
+  std::string extra = two;
+  extra.replace(extra.find("width: 0.9"), 0, "colour: red, ");
+  expect_refused(extra, {"doorway 100", "unknown key `colour`", "the keys here are id"});
+}
+
+TEST(SceneLoader, ForeignFieldsOfRoomsAndPlanesStillLoad) {
+  std::string two = test::two_room_scene();
+  two.replace(two.find("    x_planes:"), 0,
+              "    covariance: [0, 0]\n    keyframe_ids: [3]\n    header: {frame_id: map}\n");
+  two.replace(two.find("d: -4}"), 6, "d: -4, keyframe_id: 7, plane_points: []}");
+  const LoadedScene s = parse_scene("header: {frame_id: map, stamp: {sec: 1}}\n" + two, "t.yaml");
+  EXPECT_EQ(s.scene.rooms.size(), 2u);
+}
+
+TEST(SceneLoaderRefuses, ControlCharactersAndBadUtf8InRoomNames) {
+  const auto named = [](const std::string& name) {
+    return scene_yaml({rect_room_yaml(1, 0, 4, 0, 3, name), rect_room_yaml(2, 4.2, 8, 0, 3)}, {});
+  };
+  expect_refused(named("\"red\\e[31m\""),
+                 {"bad.yaml:3:", "room 1", "`name` holds a control character (U+001B"});
+  expect_refused(named("\"tab\\there\""), {"bad.yaml:3:", "control character (U+0009"});
+  expect_refused(named("\"del\\x7f\""), {"control character (U+007F"});
+  expect_refused(named("caf\xe9"), {"bad.yaml:3:", "not valid UTF-8 (byte 0xe9 at offset 3)"});
+  expect_refused(named("\xed\xa0\x80surrogate"), {"not valid UTF-8"});
+  // Printable UTF-8, quotes and markup are names like any other (escaped where drawn).
+  const LoadedScene s = parse_scene(named("\"caf\xc3\xa9 <b> & 'x'\""), "t.yaml");
+  EXPECT_EQ(s.scene.rooms[0].name, "caf\xc3\xa9 <b> & 'x'");
+}
+
+TEST(SceneLoaderRefuses, MessagesNeverCarryTerminalEscapes) {
+  const auto rooms =
+      std::vector<std::string>{rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)};
+  try {
+    parse_scene(scene_yaml(rooms, {"  - {id: 5, room1_id: 1, room2_id: 2, door_pos_w: {x: 4.1, "
+                                   "y: 1}, state: \"\\e[2J\\e[31m\"}\n"}),
+                "bad.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\x1b'), std::string::npos) << msg;
+    EXPECT_NE(msg.find("unknown state '\\x1b[2J\\x1b[31m'"), std::string::npos) << msg;
+  }
+}
+
+TEST(SceneLoaderRefuses, DuplicateKeysWithTheirLines) {
+  std::string room = rect_room_yaml(1, 0, 4, 0, 3, "kitchen");
+  room.replace(room.find("    room_length"), 0, "    name: pantry\n");
+  expect_refused(scene_yaml({room, rect_room_yaml(2, 4.2, 8, 0, 3)}, {}),
+                 {"bad.yaml:4:", "duplicate key `name` (also at line 3)"});
+  expect_refused("rooms: []\nrooms: []\n", {"bad.yaml:2:", "duplicate key `rooms`"});
+  std::string flow = test::two_room_scene();
+  flow.replace(flow.find("width: 0.9"), 10, "width: 0.9, width: 2");
+  expect_refused(flow, {"duplicate key `width`"});
+}
+
+TEST(SceneLoaderRefuses, DuplicateRoomNamesWithBothLines) {
+  expect_refused(
+      scene_yaml(
+          {rect_room_yaml(1, 0, 4, 0, 3, "kitchen"), rect_room_yaml(2, 4.2, 8, 0, 3, "kitchen")},
+          {}),
+      {"bad.yaml:12:", "room 2", "duplicate room name 'kitchen' (also room 1 at line 2)"});
+  // Unnamed rooms are many.
+  EXPECT_NO_THROW(parse_scene(
+      scene_yaml({rect_room_yaml(1, 0, 4, 0, 3), rect_room_yaml(2, 4.2, 8, 0, 3)}, {}), "t.yaml"));
+}
+
+TEST(SceneLoaderRefuses, SettingsOutOfRangeWithTheirLine) {
+  const std::string two = test::two_room_scene();
+  expect_refused("wall_height: 1e-300\n" + two,
+                 {"bad.yaml:1:", "`wall_height` = 1e-300 m is out of range (0.1, 100) m"});
+  expect_refused("# a comment\nwall_height: 100\n" + two, {"bad.yaml:2:", "wall_height"});
+  expect_refused("default_door_width: 1e-300\n" + two,
+                 {"bad.yaml:1:", "`default_door_width` = 1e-300 m is out of range [0.05, 50] m"});
+  std::string door = two;
+  door.replace(door.find("width: 0.9"), 10, "width: 1e-300");
+  expect_refused(door, {"doorway 100", "width 1e-300 m is out of range [0.05, 50] m"});
+  EXPECT_DOUBLE_EQ(parse_scene("wall_height: 3\n" + two, "t.yaml").scene.wall_height, 3.0);
+}
+
+TEST(SceneLoaderRefuses, DoorwayFileKeysToo) {
+  const std::string rooms =
+      test::write_temp("rooms_only2.yaml", "rooms:\n" + rect_room_yaml(1, 0, 4, 0, 3) +
+                                               rect_room_yaml(2, 4.2, 8, 0, 3));
+  const std::string doors = test::write_temp("doors2.yaml",
+                                             "doorways:\n  - {id: 5, room1_id: 1, room2_id: 2, "
+                                             "door_pos_w: {x: 4.1, y: 2}, stat: closed}\n");
+  try {
+    load_scene(rooms, doors);
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("doors2.yaml:2: doorway 5: unknown key `stat`"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace snav::sgraph

@@ -1,0 +1,39 @@
+// What a case's result was computed from, as one short digest: every setting of the case,
+// the bytes of its scene and robot files, the campaign's own settings and the software's
+// versions. A result whose digest differs from the case's was made from other inputs, so
+// --resume runs it again and merge refuses it, instead of reporting a stale verdict.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "eval/suite.h"
+
+namespace snav::eval {
+
+/// Every field of `c` a run or its verdict depends on (not its id, line or file paths).
+nlohmann::json case_inputs_json(const SuiteCase& c);
+
+/// 64-bit FNV-1a of `bytes`, as 16 hex digits. Detects changed inputs; not a defence
+/// against a forger.
+std::string digest(const std::string& bytes);
+
+class CaseFingerprinter {
+ public:
+  /// `context` holds what every case of the campaign shares: its settings and the versions
+  /// of the software (not the host: a result made elsewhere is as good).
+  explicit CaseFingerprinter(nlohmann::json context) : context_(std::move(context)) {}
+
+  /// The digest of the case's inputs and `extra` (what only this case adds to the
+  /// context); reads each scene and robot file once. Throws os::InputFileError when one
+  /// cannot be read.
+  std::string operator()(const SuiteCase& c, const nlohmann::json& extra = nullptr);
+
+ private:
+  std::string file_digest(const std::string& path);
+  nlohmann::json context_;
+  std::map<std::string, std::string> files_;
+};
+
+}  // namespace snav::eval

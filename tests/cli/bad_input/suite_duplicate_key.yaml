@@ -1,0 +1,12 @@
+# Bad input fixture: a case with `mode` twice: YAML would keep the first (README, "Bad input").
+name: bad
+defaults:
+  scene: two_rooms.yaml
+  robot: ../../../models/diffbot.urdf
+  iterations: 500
+cases:
+  - id: w
+    from: west
+    to: east
+    mode: sps
+    mode: irrt

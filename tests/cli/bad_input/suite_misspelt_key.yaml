@@ -1,0 +1,11 @@
+# Bad input fixture: `bonds` for `bounds`, a bound silently dropped (README, "Bad input").
+name: bad
+defaults:
+  scene: two_rooms.yaml
+  robot: ../../../models/diffbot.urdf
+  iterations: 500
+cases:
+  - id: w
+    from: west
+    to: east
+    bonds: {contacts: {max: 0}}

@@ -1,0 +1,8 @@
+# Bad input fixture: a case id that is a shell injection; ids name files (README, "Bad input").
+name: bad
+defaults:
+  scene: two_rooms.yaml
+  robot: ../../../models/diffbot.urdf
+  iterations: 500
+cases:
+  - {id: "x';touch${IFS}PWNED;'", from: west, to: east}

@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# Hostile and mistaken use beyond the bad-input table: names that a shell would run, an
+# encoder that is missing or dies, results files that are corrupt or from another suite,
+# a time budget beside an iteration bound, outputs that are devices or folders. Each check
+# reproduces a way the tool once failed.
+source "$(dirname "${BASH_SOURCE[0]}")/e2e_lib.sh" "$1" "$2"
+suite="$root/scenes/suites/smoke.yaml"
+scene="$root/tests/cli/bad_input/two_rooms.yaml"
+cd "$tmp"
+# A copy of the smoke suite with absolute paths, to edit.
+sed "s#\.\./snav_paper.yaml#$root/scenes/snav_paper.yaml#; s#\.\./\.\./models/diffbot.urdf#$root/models/diffbot.urdf#" \
+  "$suite" >"$tmp/smoke.yaml"
+have_gl=0; "$snav" gl-info >/dev/null 2>&1 && have_gl=1
+
+# No data reaches a shell: a path with an apostrophe and a command in it is just a name.
+if ((have_gl)); then
+  check quoted-video-path 0 "$snav" run "$scene" --from west --to east --max-time 20 \
+    --render "it's" --video "a'b;touch PWNED.mp4"
+  [[ -s "$tmp/a'b;touch PWNED.mp4" ]] || fail "the video with an apostrophe in its name was not written"
+  [[ ! -e "$tmp/PWNED.mp4" && ! -e "$tmp/PWNED" ]] || fail "a file name was run as a command"
+fi
+
+# ffmpeg missing, or dying mid-video: every case keeps its verdict, the media error is
+# recorded, and the campaign finishes (results, junit.xml, report), never killed by SIGPIPE.
+mkdir -p "$tmp/bin"
+printf '#!/bin/sh\nhead -c 1000 >/dev/null\necho "encoder died" >&2\nexit 1\n' >"$tmp/bin/ffmpeg"
+chmod +x "$tmp/bin/ffmpeg"
+if ((have_gl)); then
+  for how in missing dying; do
+    path="$tmp/nothing"; [[ $how == dying ]] && path="$tmp/bin:$PATH"
+    PATH="$path" "$snav" regress "$suite" --out "$tmp/media_$how" --render all --jobs 2 \
+      >"$tmp/out" 2>"$tmp/err"; rc=$?
+    [[ $rc -eq 0 ]] || { fail "ffmpeg $how: exit $rc, want 0"; tail -3 "$tmp/err"; }
+    [[ $(wc -l <"$tmp/media_$how/results.jsonl") -eq 4 && -s "$tmp/media_$how/junit.xml" && \
+       -s "$tmp/media_$how/report/index.html" ]] || fail "ffmpeg $how: the campaign did not finish"
+    want="cannot be started"; [[ $how == dying ]] && want="encoder died"
+    python3 - "$tmp/media_$how/results.jsonl" "$want" <<'PY' || fail "ffmpeg $how: a drivable case lacks its media error"
+import json, sys
+for line in open(sys.argv[1]):
+    j = json.loads(line)
+    if j["status"] != "NoRoute":  # a case without a drivable plan has no video to make
+        assert sys.argv[2] in j.get("media_error", ""), (j["case"], j.get("media_error"))
+PY
+    echo "ok   ffmpeg $how: the campaign finished with its verdicts"
+  done
+fi
+
+# A results file: 200,000 brackets on one line, or a line of the wrong shape, is refused
+# with the file and line, by --resume and by merge, and the folder is left as it was.
+check base 0 "$snav" regress "$suite" --out "$tmp/base" --render none --jobs 2
+mkdir -p "$tmp/deep"; head -n 1 "$tmp/base/results.jsonl" >"$tmp/deep/results.jsonl"
+python3 -c "print('[' * 200000 + ']' * 200000)" >>"$tmp/deep/results.jsonl"
+cp "$tmp/deep/results.jsonl" "$tmp/deep.before"
+check deep-resume 2 "$snav" regress "$suite" --out "$tmp/deep" --resume --render none
+grep -q "deep/results.jsonl:2: result: nests deeper than 32 levels" "$tmp/err" || { fail "deep line named"; cat "$tmp/err"; }
+cmp -s "$tmp/deep/results.jsonl" "$tmp/deep.before" || fail "a refused resume changed the results"
+check deep-merge 2 "$snav" merge "$suite" "$tmp/deep" --out "$tmp/deep_merged"
+grep -q "results.jsonl:2: result: nests deeper" "$tmp/err" || fail "merge names the deep line"
+mkdir -p "$tmp/shape"
+sed '1s/"pass":true/"pass":"yes"/; 1s/"pass":false/"pass":"yes"/' "$tmp/base/results.jsonl" >"$tmp/shape/results.jsonl"
+check shape-resume 2 "$snav" regress "$suite" --out "$tmp/shape" --resume --render none
+grep -q "shape/results.jsonl:1: result: \`pass\` is not true or false" "$tmp/err" || { fail "wrong shape named"; cat "$tmp/err"; }
+
+# Resuming or merging results of other inputs: another suite's folder is refused; a case
+# whose inputs changed (here its seed) is run again, and the message says which.
+cp -r "$tmp/base" "$tmp/other"
+printf 'name: other\ncases:\n  - {id: only, scene: %s, robot: %s, from: west, to: east, max_time: 20}\n' \
+  "$scene" "$root/models/diffbot.urdf" >"$tmp/other.yaml"
+check other-suite-resume 2 "$snav" regress "$tmp/other.yaml" --out "$tmp/other" --resume --render none
+grep -q "holds a result of case 'door-closes-ahead', which this campaign does not have" "$tmp/err" \
+  || { fail "another suite's folder named"; cat "$tmp/err"; }
+cmp -s "$tmp/other/results.jsonl" "$tmp/base/results.jsonl" || fail "a refused resume changed the results"
+sed '0,/^  - id: kitchen-to-lounge/s//  - id: kitchen-to-lounge\n    seed: 7/' "$tmp/smoke.yaml" >"$tmp/reseeded.yaml"
+cp -r "$tmp/base" "$tmp/reseed"
+check changed-seed-resume 0 "$snav" regress "$tmp/reseeded.yaml" --out "$tmp/reseed" --resume --render none
+grep -q "1 result(s) were made from other inputs .*: running them again: kitchen-to-lounge" "$tmp/err" \
+  || { fail "resume says which case it reruns"; cat "$tmp/err"; }
+grep -q "resume: 3 case(s) done, 1 to run" "$tmp/err" || fail "resume kept the other three"
+sed 's/max_time: 90/max_time: 91/' "$tmp/smoke.yaml" >"$tmp/all_changed.yaml"
+cp -r "$tmp/base" "$tmp/allc"
+check all-changed-resume 2 "$snav" regress "$tmp/all_changed.yaml" --out "$tmp/allc" --resume --render none
+grep -q "none of its 4 result(s) was made from this campaign's inputs" "$tmp/err" || { fail "all stale named"; cat "$tmp/err"; }
+check stale-merge 2 "$snav" merge "$tmp/reseeded.yaml" "$tmp/base" --out "$tmp/stale_merged"
+grep -q "case 'kitchen-to-lounge': was run from other inputs than this suite's" "$tmp/err" \
+  || { fail "merge refuses a stale result"; cat "$tmp/err"; }
+[[ ! -e "$tmp/stale_merged" ]] || fail "a refused merge wrote its folder"
+
+# --time with --iterations bounds the query's wall time: 10 million iterations a
+# subproblem, 0.5 s in all.
+start=$(date +%s.%N)
+"$snav" plan "$root/scenes/snav_paper.yaml" --from kitchen --to lounge --iterations 10000000 \
+  --time 0.5 --full-budget --json >"$tmp/plan.json" 2>"$tmp/err"
+took=$(python3 -c "import sys; print(float(sys.argv[2]) - float(sys.argv[1]))" "$start" "$(date +%s.%N)")
+python3 - "$tmp/plan.json" "$took" <<'PY' || fail "--time with --iterations is not a wall-clock bound"
+import json, sys
+j = json.load(open(sys.argv[1])); took = float(sys.argv[2])
+planning = j["seconds"]["total"] if isinstance(j.get("seconds"), dict) else j.get("total_seconds", 0)
+assert took < 30, f"plan took {took:.1f} s"
+assert any(s.get("wall_limited") for s in j["subproblems"]), "no subproblem says it was cut short"
+print(f"ok   --iterations 1e7 --time 0.5 ended in {took:.1f} s (process), wall-limited")
+PY
+
+# Outputs that are devices or folders are refused, never replaced, and leave no .tmp.
+check svg-to-folder 2 "$snav" map "$scene" --svg "$tmp/base"
+grep -q "is a folder, not a file" "$tmp/err" || { fail "--svg at a folder named"; cat "$tmp/err"; }
+[[ ! -e "$tmp/base.tmp" ]] || fail "--svg at a folder left a .tmp"
+check svg-to-device 2 "$snav" map "$scene" --svg /dev/full
+grep -q "/dev/full: is a device or FIFO, not a file" "$tmp/err" || { fail "--svg at a device named"; cat "$tmp/err"; }
+[[ -c /dev/full ]] || fail "/dev/full was replaced"
+grep -q "^wrote" "$tmp/err" && fail "a refused write said it wrote"
+: >"$tmp/a_file"
+check out-is-a-file 2 "$snav" regress "$suite" --out "$tmp/a_file" --render none
+grep -q "a_file: is a file, not a folder" "$tmp/err" || { fail "--out at a file named"; cat "$tmp/err"; }
+exit $((fails > 0))

@@ -1,0 +1,2 @@
+# A sequence that holds itself: the duplicate-key walk must end.
+rooms: &r [*r]
