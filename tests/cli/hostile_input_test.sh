@@ -104,9 +104,12 @@ PY
 check svg-to-folder 2 "$snav" map "$scene" --svg "$tmp/base"
 grep -q "is a folder, not a file" "$tmp/err" || { fail "--svg at a folder named"; cat "$tmp/err"; }
 [[ ! -e "$tmp/base.tmp" ]] || fail "--svg at a folder left a .tmp"
-check svg-to-device 2 "$snav" map "$scene" --svg /dev/full
-grep -q "/dev/full: is a device or FIFO, not a file" "$tmp/err" || { fail "--svg at a device named"; cat "$tmp/err"; }
-[[ -c /dev/full ]] || fail "/dev/full was replaced"
+# Never /dev/full itself: a broken build run as root would rename its file over the device
+# (one did). A FIFO of our own is the same kind of target, and harmless to lose.
+mkfifo "$tmp/a_fifo"
+check svg-to-fifo 2 "$snav" map "$scene" --svg "$tmp/a_fifo"
+grep -q "a_fifo: is a device or FIFO, not a file" "$tmp/err" || { fail "--svg at a FIFO named"; cat "$tmp/err"; }
+[[ -p "$tmp/a_fifo" ]] || fail "the FIFO was replaced by a file"
 grep -q "^wrote" "$tmp/err" && fail "a refused write said it wrote"
 : >"$tmp/a_file"
 check out-is-a-file 2 "$snav" regress "$suite" --out "$tmp/a_file" --render none
