@@ -31,10 +31,28 @@ std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const 
   return out;
 }
 
+Judge regress_judge(const eval::Baseline& baseline, bool updating) {
+  return [&baseline, updating](const eval::SuiteCase& c, nlohmann::json& j) {
+    const auto base = baseline.find(c.id);
+    const std::map<std::string, std::string>* entry =
+        base == baseline.end() ? nullptr : &base->second;
+    j.erase("baseline");
+    if (entry) {
+      nlohmann::json deltas = nlohmann::json::array();
+      for (const eval::MetricDelta& d : eval::compare_to_baseline(c, j, *entry))
+        deltas.push_back(
+            {{"metric", d.metric}, {"value", d.value}, {"baseline", d.baseline}, {"ok", d.ok}});
+      j["baseline"] = deltas;
+    }
+    // While rewriting the baseline its old values are shown, not enforced.
+    return eval::check_case(c, j, updating ? nullptr : entry);
+  };
+}
+
 nlohmann::json regress_settings() { return {{"command", "regress"}}; }
 
-std::map<std::string, std::string> fingerprint_cases(const std::vector<const eval::SuiteCase*>& cases,
-                                                     const nlohmann::json& settings) {
+std::map<std::string, std::string> fingerprint_cases(
+    const std::vector<const eval::SuiteCase*>& cases, const nlohmann::json& settings) {
   eval::CaseFingerprinter fingerprint({{"settings", settings}, {"versions", versions_json()}});
   std::map<std::string, std::string> out;
   for (const eval::SuiteCase* c : cases) out[c->id] = fingerprint(*c);
@@ -85,7 +103,6 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
         continue;
       }
       // The same run; its verdict is this campaign's (a baseline may have moved since).
-      j.erase("baseline");
       const eval::CaseVerdict v = judge(*ids.at(id), j);
       j["pass"] = v.pass;
       j["failure"] = v.message;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/case_runner.h"
+#include "eval/baseline.h"
 #include "eval/suite.h"
 #include "eval/suite_check.h"
 
@@ -31,11 +32,16 @@ nlohmann::json regress_settings();
 
 /// The digests of `cases` for a campaign whose own settings are `settings`. Throws
 /// os::InputFileError when a scene or robot file cannot be read.
-std::map<std::string, std::string> fingerprint_cases(const std::vector<const eval::SuiteCase*>& cases,
-                                                     const nlohmann::json& settings);
+std::map<std::string, std::string> fingerprint_cases(
+    const std::vector<const eval::SuiteCase*>& cases, const nlohmann::json& settings);
 
 /// Judges one result (adds what it likes to it, e.g. the baseline comparison).
 using Judge = std::function<eval::CaseVerdict(const eval::SuiteCase&, nlohmann::json&)>;
+
+/// How `snav regress` (and `snav merge`) judge a result: the case's expected status and
+/// bounds, and `baseline`'s values within the tolerances (shown, not enforced, while
+/// `updating` rewrites it). The baseline must outlive the judge.
+Judge regress_judge(const eval::Baseline& baseline, bool updating);
 
 /// The cases of slice `shard` ("I/N", "" = all): those whose index mod N is I.
 std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const std::string& shard);
@@ -43,9 +49,9 @@ std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const 
 /// Runs the `cases` not yet in DIR (all of them without `resume`) and returns every result
 /// of `cases` that DIR now holds, by case id. With `resume`, a result made from other inputs
 /// (its fingerprint differs) is run again, saying which, and a kept one is judged again (the
-/// baseline may have moved; the verdict is never the old run's); DIR is refused (std::invalid_argument,
-/// before it changes) when it holds results of cases not in `cases`, or none of its results
-/// match: another suite wrote it. Throws when DIR's results cannot be written.
+/// baseline may have moved; the verdict is never the old run's); DIR is refused
+/// (std::invalid_argument, before it changes) when it holds results of cases not in `cases`, or
+/// none of its results match: another suite wrote it. Throws when DIR's results cannot be written.
 std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval::SuiteCase*>& cases,
                                                    CaseRunner& runner, const CampaignRun& run,
                                                    const Judge& judge);

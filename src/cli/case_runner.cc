@@ -84,8 +84,28 @@ void CaseRunner::prepare(const eval::Suite& suite,
                                  "`doors` names doorway " + std::to_string(d.door) + ", which " +
                                      c->scene + " does not have",
                                  "list the scene's doorway ids");
-    snav::parse_mode(c->mode);
+    // Every setting the run will use, checked now: a bad one must refuse the campaign
+    // before DIR is touched, not end each case in `Error`.
+    try {
+      planner_settings(*c).validate();
+      run_settings(*c).validate();
+    } catch (const std::invalid_argument& e) {
+      throw sgraph::SceneError(at, tag, e.what(), "give the case a setting in range");
+    }
   }
+}
+
+snav::PlannerSettings CaseRunner::planner_settings(const eval::SuiteCase& c) {
+  snav::PlannerSettings ps;
+  ps.mode = snav::parse_mode(c.mode);
+  ps.planner = c.planner;
+  ps.iterations = c.iterations;
+  if (c.time_budget > 0) ps.time_budget = c.time_budget;
+  // `time:` with `iterations:` bounds the query's wall time as well.
+  if (c.iterations > 0 && c.time_budget > 0) ps.wall_limit = c.time_budget;
+  ps.seed = c.seed;
+  ps.robot_radius = planning_radius(robot(c.robot));
+  return ps;
 }
 
 sim::RunSettings CaseRunner::run_settings(const eval::SuiteCase& c) {
@@ -100,15 +120,7 @@ sim::RunSettings CaseRunner::run_settings(const eval::SuiteCase& c) {
 CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* observer) {
   const map::GlobalMap& m = scene(c.scene).map;
   const sim::RobotModel& bot = robot(c.robot);
-  snav::PlannerSettings ps;
-  ps.mode = snav::parse_mode(c.mode);
-  ps.planner = c.planner;
-  ps.iterations = c.iterations;
-  if (c.time_budget > 0) ps.time_budget = c.time_budget;
-  // `time:` with `iterations:` bounds the query's wall time as well.
-  if (c.iterations > 0 && c.time_budget > 0) ps.wall_limit = c.time_budget;
-  ps.seed = c.seed;
-  ps.robot_radius = planning_radius(bot);
+  snav::PlannerSettings ps = planner_settings(c);
   ps.validate();
   snav::SnavPlanner planner(m, ps);
   for (long d : c.block) planner.block_doorway(d);

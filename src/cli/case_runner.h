@@ -17,6 +17,7 @@
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
 #include "snav/plan.h"
+#include "snav/planner_settings.h"
 
 namespace snav::cli {
 
@@ -61,6 +62,7 @@ class CaseRunner {
   const sim::RobotModel& robot(const std::string& path);
   const geometric::ExactOptimum& exact_optimum(const std::string& scene, double radius);
   sim::RunSettings run_settings(const eval::SuiteCase& c);
+  snav::PlannerSettings planner_settings(const eval::SuiteCase& c);
 
   nav::NavigatorSettings nav_;
   std::mutex mu_, render_mu_;

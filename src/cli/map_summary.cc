@@ -1,13 +1,12 @@
 #include "cli/map_summary.h"
 
+#include <mujoco/mujoco.h>
+#include <ompl/config.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <boost/version.hpp>
 #include <cstdio>
-
-#include <mujoco/mujoco.h>
-#include <ompl/config.h>
 
 #include "build_info.h"
 

@@ -7,8 +7,8 @@
 
 #include "cli/campaign_report.h"
 #include "cli/campaign_runner.h"
-#include "cli/output_file.h"
 #include "cli/exit_codes.h"
+#include "cli/output_file.h"
 #include "eval/result_store.h"
 #include "eval/suite.h"
 #include "sgraph/scene_error.h"
@@ -24,7 +24,12 @@ int merge_shards(const MergeArgs& a) {
   const std::filesystem::path out = std::filesystem::absolute(a.out).lexically_normal();
   std::vector<const eval::SuiteCase*> all;
   for (const eval::SuiteCase& c : suite.cases) all.push_back(&c);
-  const std::map<std::string, std::string> fingerprints = fingerprint_cases(all, regress_settings());
+  const std::map<std::string, std::string> fingerprints =
+      fingerprint_cases(all, regress_settings());
+  eval::Baseline baseline;
+  if (!a.baseline.empty() && !(a.update_baseline && !std::filesystem::exists(a.baseline)))
+    baseline = eval::read_baseline(a.baseline);
+  const Judge judge = regress_judge(baseline, a.update_baseline);
 
   // Read everything first: a shard of another suite, or of other inputs, is refused before
   // DIR changes.
@@ -51,6 +56,18 @@ int merge_shards(const MergeArgs& a) {
                                  "is also in " + it->second + "/results.jsonl: the shards overlap",
                                  "merge the --shard I/N folders of one campaign, each once");
       source[id] = dir;
+      // Judged again here, by the suite's bounds and merge's --baseline: a shard's pass is
+      // never taken on trust (a hand-edited or stale one would be). Without a --baseline the
+      // shard's baseline comparison stands, as a failure only.
+      if (!a.baseline.empty()) {
+        const eval::CaseVerdict v = judge(*by_id.at(id), j);
+        j["pass"] = v.pass;
+        j["failure"] = v.message;
+      } else if (const eval::CaseVerdict v = eval::check_case(*by_id.at(id), j, nullptr);
+                 !v.pass) {
+        j["pass"] = false;
+        j["failure"] = v.message;
+      }
       results[id] = std::move(j);
     }
     if (cut) std::cerr << "merge: " << file << ": skipped " << cut << " cut-off line(s)\n";

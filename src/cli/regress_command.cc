@@ -63,20 +63,7 @@ int run_regress(const RegressArgs& a) {
     return submit_slurm_campaign(spec, a.slurm_options);
   }
 
-  const Judge judge = [&](const eval::SuiteCase& c, nlohmann::json& j) {
-    const auto base = baseline.find(c.id);
-    const std::map<std::string, std::string>* entry =
-        base == baseline.end() ? nullptr : &base->second;
-    if (entry) {
-      nlohmann::json deltas = nlohmann::json::array();
-      for (const eval::MetricDelta& d : eval::compare_to_baseline(c, j, *entry))
-        deltas.push_back(
-            {{"metric", d.metric}, {"value", d.value}, {"baseline", d.baseline}, {"ok", d.ok}});
-      j["baseline"] = deltas;
-    }
-    // While rewriting the baseline its old values are shown, not enforced.
-    return eval::check_case(c, j, a.update_baseline ? nullptr : entry);
-  };
+  const Judge judge = regress_judge(baseline, a.update_baseline);
   CampaignRun campaign{a.out, a.jobs, a.resume, render, {}};
   campaign.fingerprints = fingerprint_cases(mine, regress_settings());
   const std::map<std::string, nlohmann::json> done = run_campaign(mine, runner, campaign, judge);

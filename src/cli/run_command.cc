@@ -1,7 +1,9 @@
 #include "cli/run_command.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -13,6 +15,7 @@
 #include "cli/run_report.h"
 #include "cli/scene_options.h"
 #include "nav/replanning_navigator.h"
+#include "os/child_process.h"
 #include "semantic/endpoint.h"
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
@@ -56,11 +59,34 @@ sim::DoorEvent parse_door_event(const std::string& spec) {
 
 /// "WxH" in whole pixels, nothing else: sscanf's %d would wrap 4294967936 to 640 and
 /// ignore a tail such as "x3".
+/// The render folder and video path, checked before the run: a folder that is a file, a
+/// video that is a folder or a device, or not an .mp4, and a missing ffmpeg are refused now,
+/// not after the run has been driven.
+[[maybe_unused]] void check_media_paths(const std::string& dir, const std::string& video) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!dir.empty() && fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw std::invalid_argument("--render " + dir +
+                                ": is a file, not a folder (fix: give a folder)");
+  if (video.empty()) return;
+  const fs::file_status st = fs::status(video, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw std::invalid_argument("--video " + video +
+                                ": is a folder or a device, not a file (fix: give a file name)");
+  std::string ext = fs::path(video).extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext != ".mp4")
+    throw std::invalid_argument("--video " + video + ": must end in .mp4 (H.264 in MP4)");
+  if (os::run_process({"ffmpeg", "-version"}).status != 0)
+    throw std::invalid_argument(
+        "--video/--render: ffmpeg cannot be started (fix: install "
+        "ffmpeg, or drop --video and --render)");
+}
+
 [[maybe_unused]] void parse_frame_size(const std::string& text, int& width, int& height) {
   const auto x = text.find('x');
   const auto digits = [](const std::string& s) {
-    return !s.empty() && s.size() <= 5 &&
-           s.find_first_not_of("0123456789") == std::string::npos;
+    return !s.empty() && s.size() <= 5 && s.find_first_not_of("0123456789") == std::string::npos;
   };
   if (x == std::string::npos || !digits(text.substr(0, x)) || !digits(text.substr(x + 1)))
     throw std::invalid_argument("--size '" + text + "': give WxH in pixels, e.g. 640x480");
@@ -86,6 +112,7 @@ int run_run(const RunArgs& a) {
     r.fps = a.fps;
     r.png_every = a.png_every;
     r.validate();
+    check_media_paths(a.render_dir, r.video);
   }
 #endif
   LoadedMap lm = load_map(a.scene);

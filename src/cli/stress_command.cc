@@ -190,7 +190,8 @@ int run_stress(const StressArgs& a) {
     throw std::invalid_argument("--near MIN MAX: give 0 < MIN <= MAX metres");
   // Replanning mends the route's subproblems: irrt has neither a route nor subproblems.
   if (snav::parse_mode(a.mode) == snav::Mode::Irrt)
-    throw std::invalid_argument("--mode irrt: cannot replan when a door closes (fix: use sps or sgraphs)");
+    throw std::invalid_argument(
+        "--mode irrt: cannot replan when a door closes (fix: use sps or sgraphs)");
   const map::GlobalMap m = map::GlobalMap::build(sgraph::load_scene(a.scene).scene);
   const eval::Suite suite = stress_suite(a, m);
   const std::vector<const eval::SuiteCase*> mine = shard_cases(suite, a.shard);
@@ -206,13 +207,12 @@ int run_stress(const StressArgs& a) {
   };
   CampaignRun campaign{a.out, a.jobs, a.resume, RenderPolicy::None, {}};
   // The navigator's settings are the campaign's own; the rest is in each case.
-  campaign.fingerprints = fingerprint_cases(
-      mine, {{"command", "stress"}, {"replan_effort", nav.replan_effort},
-             {"measure_scratch", nav.measure_scratch}});
+  campaign.fingerprints = fingerprint_cases(mine, {{"command", "stress"},
+                                                   {"replan_effort", nav.replan_effort},
+                                                   {"measure_scratch", nav.measure_scratch}});
   std::map<std::string, nlohmann::json> done =
-      a.merge_dir.empty()
-          ? run_campaign(mine, runner, campaign, judge)
-          : read_shards(suite, a.merge_dir, campaign.fingerprints);
+      a.merge_dir.empty() ? run_campaign(mine, runner, campaign, judge)
+                          : read_shards(suite, a.merge_dir, campaign.fingerprints);
 
   // The worst runs as videos: failures first, then the longest detours.
   std::vector<const eval::SuiteCase*> ranked;

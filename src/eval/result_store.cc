@@ -75,6 +75,9 @@ std::string result_shape_problem(const nlohmann::json& j) {
       {"fingerprint", V::string},    {"media", V::object},         {"media_error", V::string},
       {"wall", V::object},           {"baseline", V::array},       {"provenance", V::object},
       {"contacts", V::number_float}, {"route_existed", V::boolean}};
+  if (const auto c = j.find("contacts");
+      c != j.end() && !(c->is_number_integer() && c->get<long long>() >= 0))
+    return "`contacts` is not a count";
   for (const auto& [key, type] : kFields) {
     const auto it = j.find(key);
     if (it == j.end()) {
@@ -160,6 +163,7 @@ std::map<std::string, nlohmann::json> read_results(const std::string& path, std:
   if (!in) throw sgraph::SceneError({path, 0}, "results", "cannot be read", "check permissions");
   std::string line;
   int n = 0;
+  std::map<std::string, int> first_line;
   while (std::getline(in, line)) {
     ++n;
     if (line.empty()) continue;
@@ -188,6 +192,12 @@ std::map<std::string, nlohmann::json> read_results(const std::string& path, std:
       continue;
     }
     const std::string id = j["case"].get<std::string>();
+    if (const auto it = first_line.find(id); it != first_line.end()) {
+      refuse("case '" + id + "' is also at line " + std::to_string(it->second) +
+             ": one result a case");
+      continue;
+    }
+    first_line[id] = n;
     out[id] = std::move(j);
   }
   return out;

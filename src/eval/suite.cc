@@ -392,6 +392,14 @@ Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& p
       if (per_mode.empty()) throw SceneError(doc.where(modes), tag, "`modes` is empty", "");
       expanded = per_mode;
     }
+    // Expanding is cheap a case but not without end: two million random cases once took
+    // 43 s and 3 GB before the first ran.
+    constexpr std::size_t kMaxSuiteCases = 100000;
+    if (s.cases.size() + expanded.size() > kMaxSuiteCases)
+      throw SceneError(
+          doc.where(c), tag,
+          "the suite expands to more than " + std::to_string(kMaxSuiteCases) + " cases",
+          "split it into several suites, or use `snav stress` for many runs");
     for (const SuiteCase& e : expanded) {
       static const std::set<std::string> modes = {"irrt", "sgraphs", "sps"};
       if (!modes.count(e.mode))

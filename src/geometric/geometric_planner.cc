@@ -97,8 +97,11 @@ GeometricSolver::GeometricSolver(const map::GlobalMap& map, const GeometricProbl
   m.pdef = std::make_shared<ob::ProblemDefinition>(si);
   m.pdef->addStartState(start);
   if (pb.goal_opening) {
+    // BIT* takes every goal sample into its graph at set-up: a few dozen points of the
+    // opening, where RRT* may draw as many as it likes.
+    const unsigned goal_samples = pb.planner == "bitstar" ? 32u : 1u << 20;
     m.pdef->setGoal(std::make_shared<OpeningGoal>(si, pb.goal_opening->a, pb.goal_opening->b,
-                                                  pb.seed + 104729u));
+                                                  pb.seed + 104729u, goal_samples));
   } else {
     m.pdef->setGoalState(goal);
   }

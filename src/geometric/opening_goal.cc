@@ -10,8 +10,8 @@
 namespace snav::geometric {
 
 OpeningGoal::OpeningGoal(const ompl::base::SpaceInformationPtr& si, const map::Point& a,
-                         const map::Point& b, std::uint32_t seed)
-    : ompl::base::GoalSampleableRegion(si), a_(a), b_(b) {
+                         const map::Point& b, std::uint32_t seed, unsigned max_samples)
+    : ompl::base::GoalSampleableRegion(si), a_(a), b_(b), max_samples_(max_samples) {
   rng_.setLocalSeed(seed);
   setThreshold(1e-9);  // goal states lie exactly on the segment
 }

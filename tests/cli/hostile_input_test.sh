@@ -100,6 +100,25 @@ assert any(s.get("wall_limited") for s in j["subproblems"]), "no subproblem says
 print(f"ok   --iterations 1e7 --time 0.5 ended in {took:.1f} s (process), wall-limited")
 PY
 
+# merge judges every result again: a shard's verdict edited to pass is not carried over.
+mkdir -p "$tmp/tampered"
+python3 - "$tmp/base/results.jsonl" "$tmp/tampered/results.jsonl" <<'PY'
+import json, sys
+with open(sys.argv[2], "w") as out:
+    for line in open(sys.argv[1]):
+        j = json.loads(line)
+        if j["case"] == "kitchen-to-lounge":
+            j["contacts"], j["pass"], j["failure"] = 5, True, ""
+        out.write(json.dumps(j) + "\n")
+PY
+check tampered-merge 1 "$snav" merge "$suite" "$tmp/tampered" --out "$tmp/tampered_merged"
+grep -q 'metric contacts = 5 above max 0' "$tmp/tampered_merged/junit.xml" || fail "merge kept a tampered verdict"
+
+# BIT* with doorway-opening goals once never left its set-up, whatever --time said.
+start=$(date +%s)
+check bitstar-ends 0 "$snav" plan "$root/scenes/snav_paper.yaml" --from kitchen --to lounge --planner bitstar --time 0.5
+(( $(date +%s) - start < 30 )) || fail "bitstar ignored --time"
+
 # Outputs that are devices or folders are refused, never replaced, and leave no .tmp.
 check svg-to-folder 2 "$snav" map "$scene" --svg "$tmp/base"
 grep -q "is a folder, not a file" "$tmp/err" || { fail "--svg at a folder named"; cat "$tmp/err"; }

@@ -92,6 +92,17 @@ TEST(ResultStore, RefusesALineOfTheWrongShape) {
             std::string::npos);
 }
 
+TEST(ResultStore, RefusesTwoResultsOfOneCaseAndACountThatIsNot) {
+  const std::string a = record("a", 1).dump() + "\n";
+  EXPECT_NE(refusal(write_lines("dup.jsonl", a + record("b", 2).dump() + "\n" + a))
+                .find("dup.jsonl:3: result: case 'a' is also at line 1"),
+            std::string::npos);
+  nlohmann::json odd = record("c", 3);
+  odd["contacts"] = -1;
+  EXPECT_NE(refusal(write_lines("neg.jsonl", odd.dump() + "\n")).find("`contacts` is not a count"),
+            std::string::npos);
+}
+
 TEST(ResultStore, ACutOffDeepLastLineIsDroppedNotRefused) {
   const std::string path =
       write_lines("cut_deep.jsonl", record("a", 1).dump() + "\n" + std::string(100000, '['));

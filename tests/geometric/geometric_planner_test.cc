@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "geometric/path_shortener.h"
+#include "geometric/planner_registry.h"
 #include "sgraph/scene_loader.h"
 #include "test_support.h"
 
@@ -123,6 +124,25 @@ TEST(GeometricPlanner, AGoalOpeningIsReachedAnywhereAlongIt) {
   const GeometricResult centre = solve(m, p);
   ASSERT_TRUE(centre.solved);
   EXPECT_LT(r.length, centre.length + 0.05);
+}
+
+TEST(GeometricPlanner, EveryNamedPlannerReachesAGoalOpening) {
+  // BIT* takes every goal sample into its graph as it sets up: with the opening's million
+  // samples its set-up never ended, whatever the budget.
+  const map::GlobalMap m = two_rooms();
+  const PlanningRegion f_r = PlanningRegion::from_map(m, {1}, {100}, 0.5);
+  for (const std::string& name : planner_names()) {
+    GeometricProblem p = problem(f_r, Validity::Region);
+    p.start = map::Point(1.0, 0.3);
+    p.goal = map::Point(4.1, 1.5);
+    p.goal_opening = kOpening;
+    p.planner = name;
+    p.iterations = 0;
+    p.time_budget = 0.2;
+    const GeometricResult r = solve(m, p);
+    EXPECT_TRUE(r.solved) << name;
+    EXPECT_LT(r.seconds, 5.0) << name << ": set-up and planning far beyond the budget";
+  }
 }
 
 }  // namespace
