@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -67,7 +68,15 @@ int main(int argc, char** argv) {
     return rc == 0 ? kExitDone : kExitBadInput;
   }
   try {
-    return run ? run() : kExitBadInput;
+    const int rc = run ? run() : kExitBadInput;
+    // A result printed into a full disk or a closed pipe is lost: say so, do not exit 0.
+    std::cout.flush();
+    if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+      std::cerr << "error: the standard output could not be written (fix: send it to a "
+                   "file or pipe that takes it)\n";
+      return kExitBadInput;
+    }
+    return rc;
   } catch (const snav::sgraph::SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;

@@ -17,7 +17,9 @@ nlohmann::json versions_json() {
           {"build_type", kBuildType},
           {"compiler", kCompiler},
           {"mujoco", mj_versionString()},
-          {"ompl", OMPL_VERSION},
+          // Debian's OMPL 1.5.2 defines OMPL_VERSION as "": the numeric parts are right.
+          {"ompl", std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) +
+                       "." + std::to_string(OMPL_PATCH_VERSION)},
           {"boost", std::to_string(BOOST_VERSION / 100000) + "." +
                         std::to_string(BOOST_VERSION / 100 % 1000) + "." +
                         std::to_string(BOOST_VERSION % 100)}};

@@ -53,7 +53,9 @@ std::string ompl_benchmark_log(const std::vector<BenchRow>& rows, const BenchSet
                                const std::string& experiment, const std::string& host,
                                double total) {
   std::ostringstream out;
-  out << "OMPL version " << OMPL_VERSION << "\n";
+  // Debian's OMPL 1.5.2 defines OMPL_VERSION as "": the numeric parts are right.
+  out << "OMPL version " << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "."
+      << OMPL_PATCH_VERSION << "\n";
   out << "Experiment " << experiment << "\n";
   out << "Running on " << host << "\n";
   out << "Starting at 1970-01-01T00:00:00\n";  // no wall date: logs of one seed are byte-identical

@@ -133,4 +133,8 @@ grep -q "^wrote" "$tmp/err" && fail "a refused write said it wrote"
 : >"$tmp/a_file"
 check out-is-a-file 2 "$snav" regress "$suite" --out "$tmp/a_file" --render none
 grep -q "a_file: is a file, not a folder" "$tmp/err" || { fail "--out at a file named"; cat "$tmp/err"; }
+# A result printed into a full disk is lost: the exit status says so.
+"$snav" map "$scene" --json >/dev/full 2>"$tmp/err"; rc=$?
+[[ $rc -eq 2 ]] && grep -q "the standard output could not be written" "$tmp/err" \
+  || fail "stdout to a full disk: exit $rc"
 exit $((fails > 0))
