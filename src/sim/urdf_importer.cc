@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "os/input_file.h"
+#include "sgraph/text.h"
 
 namespace snav::sim {
 namespace {
@@ -60,6 +61,21 @@ void check_joint_tree(const std::string& xml, const std::string& file) {
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
   if (!robot) return;  // urdfdom says so
   const char* robot_name = robot->Attribute("name");
+  // Names become MJCF names and reach messages: a control character would make the scene
+  // XML ill-formed and could drive the terminal that shows an error.
+  const auto check_name = [&file](const char* kind, const tinyxml2::XMLElement* e) {
+    const char* name = e->Attribute("name");
+    if (!name) return;
+    if (const std::string why = sgraph::name_problem(name); !why.empty())
+      refuse(file, std::string(kind) + " " + sgraph::printable(name),
+             "the name " + why + " (line " + std::to_string(e->GetLineNum()) + ")",
+             "use printable UTF-8 in names");
+  };
+  check_name("robot", robot);
+  for (auto* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link"))
+    check_name("link", l);
+  for (auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+    check_name("joint", j);
   std::size_t links = 0;
   for (auto* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) ++links;
   if (links > kMaxLinks)

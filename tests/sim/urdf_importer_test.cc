@@ -136,6 +136,16 @@ TEST(UrdfImporter, RefusesAJointWhoseChildIsItsParent) {
                  "joint a_loop: link base_scan is its own parent");
 }
 
+TEST(UrdfImporter, RefusesNamesWithControlCharacters) {
+  // A link named with ESC reached the terminal raw, and one with U+0001 made the MJCF
+  // ill-formed XML.
+  EXPECT_REFUSED(diffbot_plus("<link name=\"evil\x1b[31m\"/>"),
+                 "link evil\\x1b[31m: the name holds a control character (U+001B at offset 4)");
+  EXPECT_REFUSED(diffbot_plus("<joint name=\"j&#1;\" type=\"fixed\"><parent link=\"base_link\"/>"
+                              "<child link=\"extra\"/></joint><link name=\"extra\"/>"),
+                 "holds a control character (U+0001");
+}
+
 TEST(UrdfImporter, RefusesALinkWithTwoParentJoints) {
   EXPECT_REFUSED(diffbot_plus(R"(<joint name="second_parent" type="fixed">
     <parent link="base_scan"/><child link="caster_link"/></joint>)"),
