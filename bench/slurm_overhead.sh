@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 9's figures: a suite run locally with --jobs 2 against the same suite as 4 Slurm
+# The Slurm scale-out figures of BENCHMARKS.md: a suite run locally with --jobs 2 against the same suite as 4 Slurm
 # shards on a one-node test cluster of this machine (submit to merged results), alternating,
 # and each array task's scheduling latency (its start minus the array's submission).
 #   bench/slurm_overhead.sh BUILD_DIR [REPEATS] [SUITE...]   (root; Slurm and munge installed)

@@ -1,4 +1,4 @@
-// Encodes frames off the simulation thread (issue 10): PNG compression and the pipe to ffmpeg
+// Encodes frames off the simulation thread: PNG compression and the pipe to ffmpeg
 // run on a worker, behind a bounded queue. A full queue makes the simulation wait (frames
 // are never dropped); a worker's failure is rethrown on the next call.
 #pragma once

@@ -1,4 +1,4 @@
-// Overlays drawn on the CPU into a rendered frame (issue 10): a software rasteriser (Mesa's
+// Overlays drawn on the CPU into a rendered frame: a software rasteriser (Mesa's
 // llvmpipe) spent as long on a few hundred overlay geoms as on the whole scene, while these
 // few lines, discs and tinted quads cost well under a millisecond here. Free functions over
 // an image view; the projection follows the camera MuJoCo rendered the frame with.

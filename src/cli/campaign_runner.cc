@@ -49,6 +49,18 @@ Judge regress_judge(const eval::Baseline& baseline, bool updating) {
   };
 }
 
+void record_verdict(const Judge& judge, const eval::SuiteCase& c, nlohmann::json& result) {
+  const eval::CaseVerdict v = judge(c, result);
+  result["pass"] = v.pass;
+  result["failure"] = v.message;
+}
+
+bool made_from(const nlohmann::json& result, const std::map<std::string, std::string>& fingerprints,
+               const std::string& id) {
+  const auto f = fingerprints.find(id);
+  return f != fingerprints.end() && result.value("fingerprint", "") == f->second;
+}
+
 nlohmann::json regress_settings() { return {{"command", "regress"}}; }
 
 std::map<std::string, std::string> fingerprint_cases(
@@ -98,14 +110,12 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
             results_path + ": holds a result of case '" + id +
             "', which this campaign does not have: another suite, shard or run count wrote "
             "this folder (fix: give a new --out, or drop --resume to start it again)");
-      if (j.value("fingerprint", "") != fingerprint(id)) {
+      if (!made_from(j, a.fingerprints, id)) {
         stale.push_back(id);
         continue;
       }
       // The same run; its verdict is this campaign's (a baseline may have moved since).
-      const eval::CaseVerdict v = judge(*ids.at(id), j);
-      j["pass"] = v.pass;
-      j["failure"] = v.message;
+      record_verdict(judge, *ids.at(id), j);
       done.emplace(id, std::move(j));
     }
     if (!found.empty() && done.empty())
@@ -161,13 +171,12 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
       } catch (const std::exception& e) {
         j = {{"status", "Error"}, {"message", e.what()}, {"mode", c.mode}, {"seed", c.seed}};
       }
-      const eval::CaseVerdict v = judge(c, j);
+      record_verdict(judge, c, j);
+      const bool pass = j["pass"].get<bool>();
       j["case"] = c.id;
       j["fingerprint"] = fingerprint(c.id);
-      j["pass"] = v.pass;
-      j["failure"] = v.message;
       j["provenance"] = provenance;
-      if (ran && (a.render == RenderPolicy::All || (a.render == RenderPolicy::Failures && !v.pass)))
+      if (ran && (a.render == RenderPolicy::All || (a.render == RenderPolicy::Failures && !pass)))
         attach_media(runner, c, o, a.out, j);
       std::lock_guard<std::mutex> lock(mu);
       try {
@@ -177,7 +186,7 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
         return;
       }
       done[c.id] = j;
-      progress.finished(c.id, v.pass, v.message);
+      progress.finished(c.id, pass, j["failure"].get<std::string>());
     }
   };
   const int jobs =

@@ -43,6 +43,14 @@ using Judge = std::function<eval::CaseVerdict(const eval::SuiteCase&, nlohmann::
 /// `updating` rewrites it). The baseline must outlive the judge.
 Judge regress_judge(const eval::Baseline& baseline, bool updating);
 
+/// Judges `result` of `c` and records the verdict in it (`pass`, `failure`).
+void record_verdict(const Judge& judge, const eval::SuiteCase& c, nlohmann::json& result);
+
+/// Whether `result` of case `id` was made from the inputs `fingerprints` holds for it (a case
+/// without a fingerprint there matches nothing).
+bool made_from(const nlohmann::json& result, const std::map<std::string, std::string>& fingerprints,
+               const std::string& id);
+
 /// The cases of slice `shard` ("I/N", "" = all): those whose index mod N is I.
 std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const std::string& shard);
 

@@ -44,7 +44,7 @@ int merge_shards(const MergeArgs& a) {
       if (!by_id.count(id))
         throw sgraph::SceneError({file, 0}, "case '" + id + "'", "is not in suite " + a.suite,
                                  "merge the shards of one suite");
-      if (j.value("fingerprint", "") != fingerprints.at(id))
+      if (!made_from(j, fingerprints, id))
         throw sgraph::SceneError(
             {file, 0}, "case '" + id + "'",
             "was run from other inputs than this suite's (its scene, robot, settings, seed or "
@@ -60,11 +60,8 @@ int merge_shards(const MergeArgs& a) {
       // never taken on trust (a hand-edited or stale one would be). Without a --baseline the
       // shard's baseline comparison stands, as a failure only.
       if (!a.baseline.empty()) {
-        const eval::CaseVerdict v = judge(*by_id.at(id), j);
-        j["pass"] = v.pass;
-        j["failure"] = v.message;
-      } else if (const eval::CaseVerdict v = eval::check_case(*by_id.at(id), j, nullptr);
-                 !v.pass) {
+        record_verdict(judge, *by_id.at(id), j);
+      } else if (const eval::CaseVerdict v = eval::check_case(*by_id.at(id), j, nullptr); !v.pass) {
         j["pass"] = false;
         j["failure"] = v.message;
       }

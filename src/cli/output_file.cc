@@ -9,15 +9,27 @@ namespace snav::cli {
 
 namespace fs = std::filesystem;
 
-void make_folder(const std::string& dir) {
-  if (dir.empty()) return;
+void check_output_file(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw OutputError(path + ": is " +
+                      (fs::is_directory(st) ? std::string("a folder") : "a device or FIFO") +
+                      ", not a file (fix: give a file name for the output)");
+}
+
+void check_output_folder(const std::string& dir) {
   std::error_code ec;
   const fs::file_status st = fs::status(dir, ec);
-  if (fs::exists(st)) {
-    if (!fs::is_directory(st))
-      throw OutputError(dir + ": is a file, not a folder (fix: give a folder for the output)");
-    return;
-  }
+  if (fs::exists(st) && !fs::is_directory(st))
+    throw OutputError(dir + ": is a file, not a folder (fix: give a folder for the output)");
+}
+
+void make_folder(const std::string& dir) {
+  if (dir.empty()) return;
+  check_output_folder(dir);
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) return;
   fs::create_directories(dir, ec);
   if (ec)
     throw OutputError(dir + ": cannot create the folder: " + ec.message() +
@@ -26,12 +38,8 @@ void make_folder(const std::string& dir) {
 
 void write_file_atomic(const std::string& path, const std::string& contents) {
   const fs::path target(path);
+  check_output_file(path);
   std::error_code ec;
-  const fs::file_status st = fs::status(target, ec);
-  if (fs::exists(st) && !fs::is_regular_file(st))
-    throw OutputError(path + ": is " +
-                      (fs::is_directory(st) ? std::string("a folder") : "a device or FIFO") +
-                      ", not a file (fix: give a file name for the output)");
   if (target.has_parent_path()) make_folder(target.parent_path().string());
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");

@@ -15,6 +15,12 @@ class OutputError : public std::runtime_error {
   explicit OutputError(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// Throws OutputError when `path` exists and is not a regular file (a folder, a device, a
+/// FIFO): an output there would replace it or fail.
+void check_output_file(const std::string& path);
+/// Throws OutputError when `dir` exists and is not a folder.
+void check_output_folder(const std::string& dir);
+
 /// Creates `dir` and its parents; throws OutputError when a part of it is a file or cannot
 /// be created.
 void make_folder(const std::string& dir);

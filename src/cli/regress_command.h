@@ -1,6 +1,5 @@
-// `snav regress SUITE --out DIR [--jobs N] [--resume] [--shard I/N]`: runs a regression
-// suite (issue 6, first slice: results, JUnit, resume and shards; no HTML report or
-// baselines yet).
+// `snav regress SUITE --out DIR [--jobs N] [--baseline FILE] [--resume] [--shard I/N]
+// [--slurm]`: runs a regression suite into DIR (results, JUnit, the HTML report, baselines).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -10,6 +10,7 @@
 #include "build_info.h"
 #include "cli/exit_codes.h"
 #include "cli/map_summary.h"
+#include "cli/output_file.h"
 #include "cli/plan_report.h"
 #include "cli/planner_options.h"
 #include "cli/run_report.h"
@@ -63,17 +64,10 @@ sim::DoorEvent parse_door_event(const std::string& spec) {
 /// video that is a folder or a device, or not an .mp4, and a missing ffmpeg are refused now,
 /// not after the run has been driven.
 [[maybe_unused]] void check_media_paths(const std::string& dir, const std::string& video) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!dir.empty() && fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw std::invalid_argument("--render " + dir +
-                                ": is a file, not a folder (fix: give a folder)");
+  if (!dir.empty()) check_output_folder(dir);
   if (video.empty()) return;
-  const fs::file_status st = fs::status(video, ec);
-  if (fs::exists(st) && !fs::is_regular_file(st))
-    throw std::invalid_argument("--video " + video +
-                                ": is a folder or a device, not a file (fix: give a file name)");
-  std::string ext = fs::path(video).extension().string();
+  check_output_file(video);
+  std::string ext = std::filesystem::path(video).extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext != ".mp4")
     throw std::invalid_argument("--video " + video + ": must end in .mp4 (H.264 in MP4)");

@@ -124,8 +124,7 @@ std::map<std::string, nlohmann::json> read_shards(
       if (!ids.count(id))
         throw std::invalid_argument(file + ": run '" + id + "' is not one of this campaign's " +
                                     "(fix: merge the shards of one stress campaign)");
-      if (const auto f = fingerprints.find(id);
-          f == fingerprints.end() || j.value("fingerprint", "") != f->second)
+      if (!made_from(j, fingerprints, id))
         throw std::invalid_argument(file + ": run '" + id +
                                     "' was made from other inputs than this campaign's (its "
                                     "arguments, scene, robot or build differ) (fix: merge with "

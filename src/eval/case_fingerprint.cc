@@ -53,12 +53,11 @@ std::string CaseFingerprinter::file_digest(const std::string& path) {
   return it->second;
 }
 
-std::string CaseFingerprinter::operator()(const SuiteCase& c, const nlohmann::json& extra) {
+std::string CaseFingerprinter::operator()(const SuiteCase& c) {
   const nlohmann::json all = {{"case", case_inputs_json(c)},
                               {"scene", file_digest(c.scene)},
                               {"robot", file_digest(c.robot)},
-                              {"context", context_},
-                              {"extra", extra}};
+                              {"context", context_}};
   return digest(all.dump());
 }
 

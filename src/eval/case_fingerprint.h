@@ -25,10 +25,9 @@ class CaseFingerprinter {
   /// of the software (not the host: a result made elsewhere is as good).
   explicit CaseFingerprinter(nlohmann::json context) : context_(std::move(context)) {}
 
-  /// The digest of the case's inputs and `extra` (what only this case adds to the
-  /// context); reads each scene and robot file once. Throws os::InputFileError when one
-  /// cannot be read.
-  std::string operator()(const SuiteCase& c, const nlohmann::json& extra = nullptr);
+  /// The digest of the case's inputs; reads each scene and robot file once. Throws
+  /// os::InputFileError when one cannot be read.
+  std::string operator()(const SuiteCase& c);
 
  private:
   std::string file_digest(const std::string& path);

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <stdexcept>
 
 #include "sgraph/scene_error.h"
@@ -63,31 +64,43 @@ bool has_type(const nlohmann::json& v, nlohmann::json::value_t t) {
   return v.type() == t;
 }
 
+// The first of `fields` that `obj` holds with another type (number_float: any number), named
+// `where` + key; empty when none. A field that is absent is not a problem.
+std::string typed(const nlohmann::json& obj, const std::string& where,
+                  std::initializer_list<std::pair<const char*, nlohmann::json::value_t>> fields) {
+  for (const auto& [key, type] : fields)
+    if (const auto f = obj.find(key); f != obj.end() && !has_type(*f, type))
+      return "`" + where + key + "` is not " + type_name(type);
+  return {};
+}
+
 }  // namespace
 
 std::string result_shape_problem(const nlohmann::json& j) {
   using V = nlohmann::json::value_t;
   if (!j.is_object()) return "is not a JSON object";
   // The fields the campaign's readers (verdicts, reports, resume, merge) rely on.
-  static const std::pair<const char*, V> kFields[] = {
-      {"case", V::string},           {"pass", V::boolean},         {"failure", V::string},
-      {"status", V::string},         {"message", V::string},       {"mode", V::string},
-      {"fingerprint", V::string},    {"media", V::object},         {"media_error", V::string},
-      {"wall", V::object},           {"baseline", V::array},       {"provenance", V::object},
-      {"contacts", V::number_float}, {"route_existed", V::boolean}};
+  for (const char* key : {"case", "pass", "status"})
+    if (!j.contains(key)) return std::string("has no `") + key + "`";
+  if (std::string why = typed(j, "",
+                              {{"case", V::string},
+                               {"pass", V::boolean},
+                               {"failure", V::string},
+                               {"status", V::string},
+                               {"message", V::string},
+                               {"mode", V::string},
+                               {"fingerprint", V::string},
+                               {"media", V::object},
+                               {"media_error", V::string},
+                               {"wall", V::object},
+                               {"baseline", V::array},
+                               {"provenance", V::object},
+                               {"route_existed", V::boolean}});
+      !why.empty())
+    return why;
   if (const auto c = j.find("contacts");
       c != j.end() && !(c->is_number_integer() && c->get<long long>() >= 0))
     return "`contacts` is not a count";
-  for (const auto& [key, type] : kFields) {
-    const auto it = j.find(key);
-    if (it == j.end()) {
-      if (std::strcmp(key, "case") == 0 || std::strcmp(key, "pass") == 0 ||
-          std::strcmp(key, "status") == 0)
-        return std::string("has no `") + key + "`";
-      continue;
-    }
-    if (!has_type(*it, type)) return std::string("`") + key + "` is not " + type_name(type);
-  }
   if (const auto it = j.find("media"); it != j.end())
     for (const auto& [k, v] : it->items())
       if (!v.is_string()) return "`media." + k + "` is not a string";
@@ -100,13 +113,6 @@ std::string result_shape_problem(const nlohmann::json& j) {
       if (!ok) return "`wall." + k + "` is not a number or a list of numbers";
     }
   // The nested parts the stress verdicts and summary read: each is optional, but typed.
-  const auto typed = [](const nlohmann::json& obj, const std::string& where,
-                        std::initializer_list<std::pair<const char*, V>> fields) -> std::string {
-    for (const auto& [key, type] : fields)
-      if (const auto f = obj.find(key); f != obj.end() && !has_type(*f, type))
-        return "`" + where + key + "` is not " + type_name(type);
-    return {};
-  };
   if (const auto p = j.find("perception"); p != j.end()) {
     if (!p->is_object()) return "`perception` is not an object";
     if (std::string why = typed(*p, "perception.",

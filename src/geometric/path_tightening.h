@@ -1,4 +1,4 @@
-// The final optimisation of a joined path (issue 10): a deterministic "taut string" over
+// The final optimisation of a joined path: a deterministic "taut string" over
 // the planner's own segment test. Greedy string pulling removes every vertex it can; then
 // points are added on the segments at each remaining turn and every vertex is moved towards
 // the chord of its neighbours as far as the test allows, coarse to fine, so the path wraps

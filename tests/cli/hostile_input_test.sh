@@ -52,14 +52,14 @@ mkdir -p "$tmp/deep"; head -n 1 "$tmp/base/results.jsonl" >"$tmp/deep/results.js
 python3 -c "print('[' * 200000 + ']' * 200000)" >>"$tmp/deep/results.jsonl"
 cp "$tmp/deep/results.jsonl" "$tmp/deep.before"
 check deep-resume 2 "$snav" regress "$suite" --out "$tmp/deep" --resume --render none
-grep -q "deep/results.jsonl:2: result: nests deeper than 32 levels" "$tmp/err" || { fail "deep line named"; cat "$tmp/err"; }
+said "deep/results.jsonl:2: result: nests deeper than 32 levels" "deep line named"
 cmp -s "$tmp/deep/results.jsonl" "$tmp/deep.before" || fail "a refused resume changed the results"
 check deep-merge 2 "$snav" merge "$suite" "$tmp/deep" --out "$tmp/deep_merged"
-grep -q "results.jsonl:2: result: nests deeper" "$tmp/err" || fail "merge names the deep line"
+said "results.jsonl:2: result: nests deeper" "merge names the deep line"
 mkdir -p "$tmp/shape"
 sed '1s/"pass":true/"pass":"yes"/; 1s/"pass":false/"pass":"yes"/' "$tmp/base/results.jsonl" >"$tmp/shape/results.jsonl"
 check shape-resume 2 "$snav" regress "$suite" --out "$tmp/shape" --resume --render none
-grep -q "shape/results.jsonl:1: result: \`pass\` is not true or false" "$tmp/err" || { fail "wrong shape named"; cat "$tmp/err"; }
+said "shape/results.jsonl:1: result: \`pass\` is not true or false" "wrong shape named"
 
 # Resuming or merging results of other inputs: another suite's folder is refused; a case
 # whose inputs changed (here its seed) is run again, and the message says which.
@@ -67,22 +67,22 @@ cp -r "$tmp/base" "$tmp/other"
 printf 'name: other\ncases:\n  - {id: only, scene: %s, robot: %s, from: west, to: east, max_time: 20}\n' \
   "$scene" "$root/models/diffbot.urdf" >"$tmp/other.yaml"
 check other-suite-resume 2 "$snav" regress "$tmp/other.yaml" --out "$tmp/other" --resume --render none
-grep -q "holds a result of case 'door-closes-ahead', which this campaign does not have" "$tmp/err" \
-  || { fail "another suite's folder named"; cat "$tmp/err"; }
+said "holds a result of case 'door-closes-ahead', which this campaign does not have" \
+  "another suite's folder named"
 cmp -s "$tmp/other/results.jsonl" "$tmp/base/results.jsonl" || fail "a refused resume changed the results"
 sed '0,/^  - id: kitchen-to-lounge/s//  - id: kitchen-to-lounge\n    seed: 7/' "$tmp/smoke.yaml" >"$tmp/reseeded.yaml"
 cp -r "$tmp/base" "$tmp/reseed"
 check changed-seed-resume 0 "$snav" regress "$tmp/reseeded.yaml" --out "$tmp/reseed" --resume --render none
-grep -q "1 result(s) were made from other inputs .*: running them again: kitchen-to-lounge" "$tmp/err" \
-  || { fail "resume says which case it reruns"; cat "$tmp/err"; }
-grep -q "resume: 3 case(s) done, 1 to run" "$tmp/err" || fail "resume kept the other three"
+said "1 result(s) were made from other inputs .*: running them again: kitchen-to-lounge" \
+  "resume says which case it reruns"
+said "resume: 3 case(s) done, 1 to run" "resume kept the other three"
 sed 's/max_time: 90/max_time: 91/' "$tmp/smoke.yaml" >"$tmp/all_changed.yaml"
 cp -r "$tmp/base" "$tmp/allc"
 check all-changed-resume 2 "$snav" regress "$tmp/all_changed.yaml" --out "$tmp/allc" --resume --render none
-grep -q "none of its 4 result(s) was made from this campaign's inputs" "$tmp/err" || { fail "all stale named"; cat "$tmp/err"; }
+said "none of its 4 result(s) was made from this campaign's inputs" "all stale named"
 check stale-merge 2 "$snav" merge "$tmp/reseeded.yaml" "$tmp/base" --out "$tmp/stale_merged"
-grep -q "case 'kitchen-to-lounge': was run from other inputs than this suite's" "$tmp/err" \
-  || { fail "merge refuses a stale result"; cat "$tmp/err"; }
+said "case 'kitchen-to-lounge': was run from other inputs than this suite's" \
+  "merge refuses a stale result"
 [[ ! -e "$tmp/stale_merged" ]] || fail "a refused merge wrote its folder"
 
 # --time with --iterations bounds the query's wall time: 10 million iterations a
@@ -121,18 +121,18 @@ check bitstar-ends 0 "$snav" plan "$root/scenes/snav_paper.yaml" --from kitchen 
 
 # Outputs that are devices or folders are refused, never replaced, and leave no .tmp.
 check svg-to-folder 2 "$snav" map "$scene" --svg "$tmp/base"
-grep -q "is a folder, not a file" "$tmp/err" || { fail "--svg at a folder named"; cat "$tmp/err"; }
+said "is a folder, not a file" "--svg at a folder named"
 [[ ! -e "$tmp/base.tmp" ]] || fail "--svg at a folder left a .tmp"
 # Never /dev/full itself: a broken build run as root would rename its file over the device
 # (one did). A FIFO of our own is the same kind of target, and harmless to lose.
 mkfifo "$tmp/a_fifo"
 check svg-to-fifo 2 "$snav" map "$scene" --svg "$tmp/a_fifo"
-grep -q "a_fifo: is a device or FIFO, not a file" "$tmp/err" || { fail "--svg at a FIFO named"; cat "$tmp/err"; }
+said "a_fifo: is a device or FIFO, not a file" "--svg at a FIFO named"
 [[ -p "$tmp/a_fifo" ]] || fail "the FIFO was replaced by a file"
 grep -q "^wrote" "$tmp/err" && fail "a refused write said it wrote"
 : >"$tmp/a_file"
 check out-is-a-file 2 "$snav" regress "$suite" --out "$tmp/a_file" --render none
-grep -q "a_file: is a file, not a folder" "$tmp/err" || { fail "--out at a file named"; cat "$tmp/err"; }
+said "a_file: is a file, not a folder" "--out at a file named"
 # A result printed into a full disk is lost: the exit status says so.
 "$snav" map "$scene" --json >/dev/full 2>"$tmp/err"; rc=$?
 [[ $rc -eq 2 ]] && grep -q "the standard output could not be written" "$tmp/err" \

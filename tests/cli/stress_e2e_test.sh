@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end checks of `snav stress` (issue 7): a small campaign passes, is reproducible from
+# End-to-end checks of `snav stress`: a small campaign passes, is reproducible from
 # its seed, resumes, and refuses bad arguments.
 source "$(dirname "${BASH_SOURCE[0]}")/e2e_lib.sh" "$1" "$2"
 paper="$root/scenes/snav_paper.yaml"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 9 on a real one-node Slurm cluster (label slurm): the smoke suite through
+# Slurm campaigns on a real one-node cluster (label slurm): the smoke suite through
 # `snav regress --slurm` as 4 shards equals a local run; then one array task is cancelled
 # mid-run (scancel of its index, after its first case) and the finish job's resubmission
 # completes the campaign with no case lost or run twice; a stress campaign likewise. Skips (exit 77) without root or
