@@ -113,6 +113,9 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
       e->SetAttribute("material", g.wheel ? "wheel" : "robot");
       e->SetAttribute("friction",
                       nums({g.wheel ? s.wheel_friction : s.body_friction, 0.005, 0.0001}).c_str());
+      // MuJoCo mixes two geoms' friction by the element-wise maximum unless their priority
+      // differs: without this a caster of 0.02 dragged on the floor at the floor's 1.0.
+      e->SetAttribute("priority", 1);
       e->SetAttribute("mass", "0");  // inertia comes from the URDF's inertials
       e->SetAttribute("group", 2);   // the lidar's rays see group 0 only: never the robot
       set_class(e, 1, 3);
@@ -120,12 +123,16 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
   }
   const double torque = r.drive.max_torque > 0 ? r.drive.max_torque : s.wheel_torque;
   const double speed = r.drive.max_wheel_speed > 0 ? r.drive.max_wheel_speed : s.wheel_speed;
-  for (const auto& [name, joint] : {std::pair{"wheel_left", r.drive.left_joint},
-                                    std::pair{"wheel_right", r.drive.right_joint}}) {
+  std::vector<std::pair<std::string, std::string>> wheels;  // actuator, joint
+  for (std::size_t k = 0; k < r.drive.left_joints.size(); ++k)
+    wheels.emplace_back(wheel_actuator("left", k), r.drive.left_joints[k]);
+  for (std::size_t k = 0; k < r.drive.right_joints.size(); ++k)
+    wheels.emplace_back(wheel_actuator("right", k), r.drive.right_joints[k]);
+  for (const auto& [name, joint] : wheels) {
     XMLElement* a = child(actuators, "velocity");
-    a->SetAttribute("name", name);
+    a->SetAttribute("name", name.c_str());
     a->SetAttribute("joint", joint.c_str());
-    a->SetAttribute("kv", nums({s.wheel_kv}).c_str());
+    a->SetAttribute("kv", nums({s.wheel_kv > 0 ? s.wheel_kv : wheel_gain(torque, speed)}).c_str());
     a->SetAttribute("ctrllimited", "true");
     a->SetAttribute("ctrlrange", nums({-speed, speed}).c_str());
     a->SetAttribute("forcelimited", "true");
@@ -134,6 +141,12 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
 }
 
 }  // namespace
+
+double wheel_gain(double torque, double speed) { return torque / (0.05 * speed); }
+
+std::string wheel_actuator(const std::string& side, std::size_t k) {
+  return "wheel_" + side + (k == 0 ? std::string() : "_" + std::to_string(k + 1));
+}
 
 void SceneSettings::validate() const {
   auto need = [](bool ok, const char* what) {
@@ -145,7 +158,7 @@ void SceneSettings::validate() const {
        "wall_thickness must be in (0.001, 5) m");
   need(std::isfinite(timestep) && timestep >= 1e-5 && timestep <= 0.05,
        "timestep must be in [1e-5, 0.05] s");
-  need(std::isfinite(wheel_kv) && wheel_kv > 0, "wheel_kv must be > 0");
+  need(std::isfinite(wheel_kv) && wheel_kv >= 0, "wheel_kv must be >= 0 (0: from the robot)");
   need(integrator == "implicit" || integrator == "Euler" || integrator == "RK4",
        "integrator must be implicit, Euler or RK4");
   need(std::isfinite(wheel_torque) && wheel_torque > 0, "wheel_torque must be > 0");

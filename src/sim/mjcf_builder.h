@@ -19,7 +19,8 @@ struct SceneSettings {
   double wall_thickness = 0.1;  // metres, outside the free space (half a typical 0.2 m wall)
   double timestep = 0.002;      // seconds
   std::string integrator = "implicit";  // implicit, Euler or RK4 (MuJoCo's names)
-  double wheel_kv = 2.0;                // velocity actuator gain, N m s / rad
+  /// Velocity actuator gain, N m s / rad; 0 derives it from the robot (wheel_gain).
+  double wheel_kv = 0;
   double wheel_torque = 1.5;            // N m, when the URDF gives no effort limit
   double wheel_speed = 20.0;            // rad/s, when the URDF gives no velocity limit
   double wheel_friction = 1.2;          // tangential friction of the wheels on the floor
@@ -41,10 +42,20 @@ struct RobotPlacement {
 /// Where an open door's body waits: below the floor, where nothing collides with it.
 double door_open_z(const SceneSettings& s);
 
+/// The name of the velocity actuator of the k-th driven wheel (front to back) of a side
+/// ("left", "right"): `wheel_left`, `wheel_left_2`, ...
+std::string wheel_actuator(const std::string& side, std::size_t k);
+
+/// The wheels' velocity gain for a motor of `torque` N m and `speed` rad/s: full torque at
+/// 5% of the top speed's error, so every robot follows its commands as closely as its motor
+/// allows (one gain for all made a 6 N m rover answer a 0.1 rad/s error with 0.2 N m).
+double wheel_gain(double torque, double speed);
+
 /// The MJCF document. Geom names: `floor`, `room_<id>_<name>` (floor tints, no collision),
 /// `wall_<k>`, `door_<id>` (body and geom; a static geom for a shut door without a body),
 /// `robot_<link>_col<k>`; bodies `tile_<i>_<j>` (the static geoms of a 16 m square);
-/// joint `robot_root`; actuators `wheel_left`, `wheel_right`.
+/// joint `robot_root`; actuators `wheel_left`, `wheel_right` (a skid steer's further wheels:
+/// `wheel_left_2`, ..., front to back; see wheel_actuator).
 std::string build_mjcf(const map::GlobalMap& map, const SceneSettings& settings,
                        const std::optional<RobotPlacement>& robot = std::nullopt);
 

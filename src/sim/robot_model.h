@@ -35,13 +35,22 @@ struct RobotBody {
   std::vector<RobotGeom> geoms;
 };
 
+/// Two sides of driven wheels turning at one speed each: a differential drive (one wheel a
+/// side) or a skid steer (two or more a side, `wheels_per_side` in ROS's
+/// diff_drive_controller), commanded the same way.
 struct DiffDrive {
-  std::string left_joint, right_joint;
-  double wheel_radius = 0;        // from the wheel's collision cylinder
-  double separation = 0;          // distance between the wheels' contact points
+  std::vector<std::string> left_joints, right_joints;  // front to back
+  double wheel_radius = 0;        // from the wheels' collision cylinders
+  double separation = 0;          // between the two sides' mean contact lines
+  /// The separation the wheel speeds are computed with: `separation` for one wheel a side;
+  /// a skid steer's wheels slide sideways as it turns, so its sides must differ more for a
+  /// turn rate, as if they were further apart (ICR kinematics, Mandow et al. 2007): the
+  /// common estimate separation (1 + (wheelbase / separation)^2).
+  double turning_separation = 0;
+  double wheelbase = 0;           // front to rear wheel of a side (0 for one wheel a side)
   double max_wheel_speed = 0;     // rad/s, from the URDF's limit (0 = none given)
   double max_torque = 0;          // N m, from the URDF's effort limit (0 = none given)
-  double axle_x = 0, axle_z = 0;  // axle centre in the root frame
+  double axle_x = 0, axle_z = 0;  // axle centre in the root frame (skid steer: the wheels' mean)
 };
 
 struct RobotModel {

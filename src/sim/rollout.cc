@@ -57,7 +57,8 @@ void RunSettings::validate() const {
 namespace {
 
 struct RobotIds {
-  int root_body = -1, qpos = -1, left = -1, right = -1;
+  int root_body = -1, qpos = -1;
+  std::vector<int> left, right;  // the wheels' actuators, a side at one speed
 };
 
 Pose2 axle_pose(const mjData* d, const RobotIds& ids, const RobotModel& r) {
@@ -109,9 +110,15 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   RobotIds ids;
   ids.root_body = world.id(mjOBJ_BODY, "robot_" + robot.bodies.front().link);
   ids.qpos = m->jnt_qposadr[world.id(mjOBJ_JOINT, "robot_root")];
-  ids.left = world.id(mjOBJ_ACTUATOR, "wheel_left");
-  ids.right = world.id(mjOBJ_ACTUATOR, "wheel_right");
-  if (ids.root_body < 0 || ids.left < 0 || ids.right < 0) throw SimError("the scene has no robot");
+  for (std::size_t k = 0; k < robot.drive.left_joints.size(); ++k)
+    ids.left.push_back(world.id(mjOBJ_ACTUATOR, wheel_actuator("left", k)));
+  for (std::size_t k = 0; k < robot.drive.right_joints.size(); ++k)
+    ids.right.push_back(world.id(mjOBJ_ACTUATOR, wheel_actuator("right", k)));
+  const auto missing = [](const std::vector<int>& v) {
+    return v.empty() || std::find(v.begin(), v.end(), -1) != v.end();
+  };
+  if (ids.root_body < 0 || missing(ids.left) || missing(ids.right))
+    throw SimError("the scene has no robot");
 
   std::vector<DoorEvent> doors = s.door_events;
   std::stable_sort(doors.begin(), doors.end(),
@@ -211,9 +218,9 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
       break;
     }
     const auto [wl, wr] =
-        wheel_speeds(cmd.v, cmd.w, robot.drive.separation, robot.drive.wheel_radius);
-    d->ctrl[ids.left] = wl;
-    d->ctrl[ids.right] = wr;
+        wheel_speeds(cmd.v, cmd.w, robot.drive.turning_separation, robot.drive.wheel_radius);
+    for (int a : ids.left) d->ctrl[a] = wl;
+    for (int a : ids.right) d->ctrl[a] = wr;
     try {
       for (int k = 0; k < substeps; ++k) {
         world.step();

@@ -5,6 +5,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -453,26 +454,34 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
       break;
     }
   }
-  if (wheels.size() != 2)
+  std::vector<const Wheel*> lefts, rights;
+  for (const Wheel& w : wheels) (w.y > 0 ? lefts : rights).push_back(&w);
+  if (wheels.size() < 2)
     refuse(file, "robot " + robot.name,
            "not a differential drive: found " + std::to_string(wheels.size()) +
                " driven wheel(s) (continuous joints across the robot with a collision cylinder), "
-               "need 2" +
+               "need one or more each side" +
                (skipped_meshes ? "; " + std::to_string(skipped_meshes) +
                                      " collision mesh(es) were skipped (meshes are not loaded)"
                                : std::string()),
            "give two continuous wheel joints, axis across the robot, each child link with a "
            "collision cylinder");
-  const Wheel& a = wheels[0];
-  const Wheel& b = wheels[1];
-  if ((a.y > 0) == (b.y > 0))
-    refuse(file, "robot " + robot.name, "both driven wheels are on the same side",
-           "put one wheel each side of the base");
-  const Wheel& left = a.y > 0 ? a : b;
-  const Wheel& right = a.y > 0 ? b : a;
+  if (lefts.empty() || rights.empty())
+    refuse(file, "robot " + robot.name, "every driven wheel is on the same side",
+           "put wheels on each side of the base");
+  if (lefts.size() != rights.size())
+    refuse(file, "robot " + robot.name,
+           std::to_string(lefts.size()) + " driven wheel(s) on the left, " +
+               std::to_string(rights.size()) + " on the right",
+           "give each side as many driven wheels");
+  // Front to back, so that joint lists read the same way for every robot.
+  const auto front_first = [](const Wheel* p, const Wheel* q) { return p->x > q->x; };
+  std::sort(lefts.begin(), lefts.end(), front_first);
+  std::sort(rights.begin(), rights.end(), front_first);
   // An absent limit is 0 and takes the scene's default; a given one must be usable, not
   // silently replaced.
-  for (const Wheel* w : {&left, &right}) {
+  for (const Wheel& wheel : wheels) {
+    const Wheel* w = &wheel;
     const auto limits = model->getJoint(w->joint)->limits;
     if (!limits) continue;
     if (!(limits->effort > 0 && std::isfinite(limits->effort)))
@@ -487,16 +496,26 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
           "give <limit velocity=...> the wheel's top speed in rad/s, or leave the limit out "
           "for the scene's wheel speed");
   }
-  if (std::abs(left.radius - right.radius) > 1e-3)
-    refuse(file, "joint " + right.joint, "the wheels' radii differ", "use wheels of one radius");
-  robot.drive = {left.joint,
-                 right.joint,
-                 left.radius,
-                 left.y - right.y,
-                 std::min(left.speed, right.speed),
-                 std::min(left.effort, right.effort),
-                 0.5 * (left.x + right.x),
-                 0.5 * (left.z + right.z)};
+  for (const Wheel& w : wheels)
+    if (std::abs(w.radius - wheels.front().radius) > 1e-3)
+      refuse(file, "joint " + w.joint, "the wheels' radii differ", "use wheels of one radius");
+  DiffDrive& drive = robot.drive;
+  drive.wheel_radius = wheels.front().radius;
+  drive.max_wheel_speed = wheels.front().speed;
+  drive.max_torque = wheels.front().effort;
+  double left_y = 0, right_y = 0;
+  for (const Wheel* w : lefts) drive.left_joints.push_back(w->joint), left_y += w->y;
+  for (const Wheel* w : rights) drive.right_joints.push_back(w->joint), right_y += w->y;
+  drive.separation = left_y / lefts.size() - right_y / rights.size();
+  drive.wheelbase = lefts.front()->x - lefts.back()->x;
+  drive.turning_separation =
+      drive.separation * (1 + std::pow(drive.wheelbase / drive.separation, 2));
+  for (const Wheel& w : wheels) {
+    drive.max_wheel_speed = std::min(drive.max_wheel_speed, w.speed);
+    drive.max_torque = std::min(drive.max_torque, w.effort);
+    drive.axle_x += w.x / wheels.size();
+    drive.axle_z += w.z / wheels.size();
+  }
 
   // Footprint about the axle centre: the farthest horizontal reach of any geom's bounding sphere.
   for (const RobotBody& body : robot.bodies) {

@@ -54,8 +54,8 @@ TEST(UrdfImporter, Diffbot) {
   const RobotModel r = import_urdf(test::source_dir() + "/models/diffbot.urdf");
   EXPECT_EQ(r.name, "diffbot");
   EXPECT_EQ(r.bodies.front().link, "base_link");
-  EXPECT_EQ(r.drive.left_joint, "wheel_left_joint");
-  EXPECT_EQ(r.drive.right_joint, "wheel_right_joint");
+  EXPECT_EQ(r.drive.left_joints.at(0), "wheel_left_joint");
+  EXPECT_EQ(r.drive.right_joints.at(0), "wheel_right_joint");
   EXPECT_NEAR(r.drive.wheel_radius, 0.05, 1e-12);
   EXPECT_NEAR(r.drive.separation, 0.26, 1e-9);
   EXPECT_NEAR(r.drive.max_torque, 1.5, 1e-12);
@@ -72,7 +72,7 @@ TEST(UrdfImporter, TurtleBot3FixtureFallsBackToCollisionGeometry) {
   const std::string shared = test::shared_dir();
   if (shared.empty()) GTEST_SKIP() << "../shared is absent";
   const RobotModel r = import_urdf(shared + "/fixtures/turtlebot3_burger.urdf");
-  EXPECT_EQ(r.drive.left_joint, "wheel_left_joint");
+  EXPECT_EQ(r.drive.left_joints.at(0), "wheel_left_joint");
   EXPECT_NEAR(r.drive.wheel_radius, 0.033, 1e-9);
   EXPECT_NEAR(r.drive.separation, 0.160, 1e-9);
   ASSERT_FALSE(r.warnings.empty());
