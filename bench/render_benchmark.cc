@@ -93,7 +93,7 @@ void BM_HarnessRenderer(benchmark::State& st) {
   std::vector<sim::ContactEvent> none;
   double t = 0;
   for (auto _ : st) {
-    sim::RunFrame f{t, {3, 3, 0}, 0.4, "running", &trail, &none};
+    sim::RunFrame f{t, {3, 3, 0}, 0.4, 0.4, 0.0, "running", &trail, &none};
     t += 1.0 / 120;
     r.on_step(s.model.get(), s.world->data(), f);
   }
@@ -132,11 +132,11 @@ void BM_HarnessToPngAndMp4(benchmark::State& st) {
   {
     render::RunRenderer r(s.map, ov, rs);
     for (auto _ : st) {
-      sim::RunFrame f{t, {3, 3, 0}, 0.4, "running", &trail, &none};
+      sim::RunFrame f{t, {3, 3, 0}, 0.4, 0.4, 0.0, "running", &trail, &none};
       t += 1.0 / 120;
       r.on_step(s.model.get(), s.world->data(), f);
     }
-    sim::RunFrame f{t, {3, 3, 0}, 0.4, "done", &trail, &none};
+    sim::RunFrame f{t, {3, 3, 0}, 0.4, 0.4, 0.0, "done", &trail, &none};
     r.on_end(s.model.get(), s.world->data(), f);  // drains the encoder, closes the MP4
   }
   const double ms = 1e3 *

@@ -173,7 +173,9 @@ void RunRenderer::render(const mjModel* m, mjData* d, const sim::RunFrame& f) {
     const mjrRect vp = {0, 0, W, H};
     mjr_render(vp, &gl_->scn, &gl_->con);
     char text[160];
-    std::snprintf(text, sizeof text, "t %.1f s   %s   v %.2f m/s", f.time, f.status, f.speed);
+    // The command next to the motion: a robot that cannot follow shows it at a glance.
+    std::snprintf(text, sizeof text, "t %.1f s   %s   v cmd %.2f / meas %.2f m/s   slip %.0f%%",
+                  f.time, f.status, f.speed, f.measured_speed, 100 * f.slip);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, vp, text, nullptr, &gl_->con);
     mjr_readPixels(view_.data(), nullptr, vp, &gl_->con);
     // OpenGL rows run bottom-up; images top-down. Views sit side by side.

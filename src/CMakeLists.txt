@@ -103,6 +103,11 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(snav_sim
   sim/urdf_importer.cc
   sim/mjcf_builder.cc
+  sim/drive_limits.cc
+  sim/motion_monitor.cc
+  sim/turn_rate_loop.cc
+  sim/robot_profile.cc
+  sim/tracking_bound.cc
   sim/mujoco_world.cc
   sim/regulation_functions.cc
   sim/path_tracker.cc

@@ -49,6 +49,7 @@ snav_add_script_test(slurm.regress slurm/slurm_regress_test.sh "slurm")
 set_tests_properties(slurm.regress PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900)
 snav_add_script_test(cli.stress_e2e cli/stress_e2e_test.sh "e2e")
 snav_add_script_test(cli.hostile_input cli/hostile_input_test.sh "e2e")
+snav_add_script_test(sim.robot_suite cli/robot_suite_test.sh "e2e;sim;slow")
 
 snav_add_test(geometric_tests
   SOURCES geometric/planning_region_test.cc geometric/geometric_planner_test.cc geometric/visibility_graph_test.cc
@@ -59,6 +60,8 @@ snav_add_test(semantic_tests SOURCES semantic/semantic_graph_test.cc LIBS snav_s
 snav_add_test(snav_tests SOURCES snav/snav_planner_test.cc LIBS snav_planner snav_eval LABELS unit)
 snav_add_test(sim_tests
   SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/rollout_test.cc
+          sim/drive_limits_test.cc sim/motion_monitor_test.cc sim/turn_rate_loop_test.cc
+          sim/robot_profile_test.cc sim/real_robots_test.cc
   LIBS snav_sim snav_planner LABELS sim)
 snav_add_test(nav_tests
   SOURCES nav/door_detector_test.cc nav/replanning_navigator_test.cc

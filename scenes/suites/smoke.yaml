@@ -4,7 +4,7 @@ defaults:
   scene: ../snav_paper.yaml
   robot: ../../models/diffbot.urdf
   iterations: 1000
-  max_time: 90
+  max_time: 150  # the door case detours: 34 m at a speed that slows near walls and in bends
 cases:
   - id: kitchen-to-lounge
     from: kitchen

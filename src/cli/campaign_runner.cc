@@ -16,6 +16,7 @@
 #include "eval/case_fingerprint.h"
 #include "eval/progress.h"
 #include "eval/result_store.h"
+#include "sim/robot_profile.h"
 
 namespace snav::cli {
 
@@ -65,7 +66,9 @@ nlohmann::json regress_settings() { return {{"command", "regress"}}; }
 
 std::map<std::string, std::string> fingerprint_cases(
     const std::vector<const eval::SuiteCase*>& cases, const nlohmann::json& settings) {
-  eval::CaseFingerprinter fingerprint({{"settings", settings}, {"versions", versions_json()}});
+  eval::CaseFingerprinter fingerprint(
+      {{"settings", settings}, {"versions", versions_json()}},
+      [](const std::string& urdf) { return std::vector<std::string>{sim::profile_path(urdf)}; });
   std::map<std::string, std::string> out;
   for (const eval::SuiteCase* c : cases) out[c->id] = fingerprint(*c);
   return out;

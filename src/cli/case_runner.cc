@@ -10,6 +10,7 @@
 #include "semantic/semantic_graph.h"
 #include "sgraph/scene_error.h"
 #include "sgraph/scene_loader.h"
+#include "sim/drive_limits.h"
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
 #ifdef SNAV_WITH_RENDER
@@ -24,8 +25,6 @@ RenderPolicy parse_render_policy(const std::string& s) {
   if (s == "all") return RenderPolicy::All;
   throw std::invalid_argument("--render '" + s + "': use failures, all or none");
 }
-
-double planning_radius(const sim::RobotModel& robot) { return robot.footprint_radius + 0.08; }
 
 const CaseRunner::Scene& CaseRunner::scene(const std::string& path) {
   std::lock_guard<std::mutex> lock(mu_);
@@ -44,8 +43,21 @@ const sim::RobotModel& CaseRunner::robot(const std::string& path) {
   std::lock_guard<std::mutex> lock(mu_);
   auto it = robots_.find(path);
   if (it == robots_.end())
-    it = robots_.emplace(path, std::make_unique<sim::RobotModel>(sim::import_urdf(path))).first;
-  return *it->second;
+    it = robots_.emplace(path, std::make_unique<Robot>(Robot{sim::import_urdf(path), {}})).first;
+  return it->second->model;
+}
+
+const sim::TrackingBound& CaseRunner::tracking(const std::string& path) {
+  const sim::RobotModel& model = robot(path);
+  // Measured under the lock: once per robot, and a second thread wanting it would wait anyway.
+  std::lock_guard<std::mutex> lock(mu_);
+  Robot& r = *robots_.at(path);
+  if (!r.bound) r.bound = sim::measure_tracking_bound(model, sim::RunSettings{});
+  return *r.bound;
+}
+
+double CaseRunner::planning_radius(const std::string& path) {
+  return sim::planning_radius(robot(path), tracking(path).margin);
 }
 
 const geometric::ExactOptimum& CaseRunner::exact_optimum(const std::string& path, double radius) {
@@ -88,7 +100,10 @@ void CaseRunner::prepare(const eval::Suite& suite,
     // before DIR is touched, not end each case in `Error`.
     try {
       planner_settings(*c).validate();
-      run_settings(*c).validate();
+      const sim::RunSettings rs = run_settings(*c);
+      rs.validate();
+      const sim::RobotModel& bot = robot(c->robot);
+      sim::fit_tracker(bot, sim::drive_limits(bot, rs.scene), rs.tracker);
     } catch (const std::invalid_argument& e) {
       throw sgraph::SceneError(at, tag, e.what(), "give the case a setting in range");
     }
@@ -104,7 +119,7 @@ snav::PlannerSettings CaseRunner::planner_settings(const eval::SuiteCase& c) {
   // `time:` with `iterations:` bounds the query's wall time as well.
   if (c.iterations > 0 && c.time_budget > 0) ps.wall_limit = c.time_budget;
   ps.seed = c.seed;
-  ps.robot_radius = planning_radius(robot(c.robot));
+  ps.robot_radius = planning_radius(c.robot);
   return ps;
 }
 
@@ -142,6 +157,7 @@ CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* 
   }
   nlohmann::json& j = o.json;
   j = run_json(o.plan, o.run, bot);
+  j["tracking"] = tracking_json(tracking(c.robot));
   add_perception_json(j, m, from, to, ps.robot_radius, c.block, c.replan, detections, replans,
                       o.run);
   j["mode"] = c.mode;
@@ -175,7 +191,7 @@ std::map<std::string, std::string> CaseRunner::render(const eval::SuiteCase& c, 
   if (c.block.empty()) {
     const semantic::Endpoint from = semantic::resolve_endpoint(c.from, m);
     const semantic::Endpoint to = semantic::resolve_endpoint(c.to, m);
-    exact_optimum(c.scene, planning_radius(robot(c.robot)))
+    exact_optimum(c.scene, planning_radius(c.robot))
         .shortest(from.point, to.point, &best_path);
   }
   write_file_atomic(dir + "/plan.svg", plan_svg(m, o.plan, best_path));

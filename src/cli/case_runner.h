@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -16,6 +17,7 @@
 #include "semantic/endpoint.h"
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
+#include "sim/tracking_bound.h"
 #include "snav/plan.h"
 #include "snav/planner_settings.h"
 
@@ -60,6 +62,10 @@ class CaseRunner {
   };
   const Scene& scene(const std::string& path);
   const sim::RobotModel& robot(const std::string& path);
+  /// The robot's tracking bound (measured once per robot file), and the radius its plans
+  /// keep: the footprint plus the margin that follows from the bound.
+  const sim::TrackingBound& tracking(const std::string& path);
+  double planning_radius(const std::string& path);
   const geometric::ExactOptimum& exact_optimum(const std::string& scene, double radius);
   sim::RunSettings run_settings(const eval::SuiteCase& c);
   snav::PlannerSettings planner_settings(const eval::SuiteCase& c);
@@ -67,11 +73,12 @@ class CaseRunner {
   nav::NavigatorSettings nav_;
   std::mutex mu_, render_mu_;
   std::map<std::string, std::unique_ptr<Scene>> scenes_;
-  std::map<std::string, std::unique_ptr<sim::RobotModel>> robots_;
+  struct Robot {
+    sim::RobotModel model;
+    std::optional<sim::TrackingBound> bound;
+  };
+  std::map<std::string, std::unique_ptr<Robot>> robots_;
   std::map<std::pair<std::string, double>, std::unique_ptr<geometric::ExactOptimum>> optima_;
 };
-
-/// The radius a case plans for: the robot's footprint plus the tracking margin.
-double planning_radius(const sim::RobotModel& robot);
 
 }  // namespace snav::cli

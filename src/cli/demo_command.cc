@@ -17,6 +17,7 @@
 #ifdef SNAV_WITH_RENDER
 #include "cli/plan_overlays.h"
 #endif
+#include "sim/tracking_bound.h"
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
 
@@ -49,7 +50,10 @@ int run_demo(const DemoArgs& a) {
   snav::PlannerSettings settings;
   settings.time_budget = a.time;
   settings.iterations = a.iterations;
-  settings.robot_radius = robot.footprint_radius + 0.08;
+  sim::RunSettings rs;
+  rs.scene.wall_height = lm.loaded.scene.wall_height;
+  settings.robot_radius =
+      sim::planning_radius(robot, sim::measure_tracking_bound(robot, rs).margin);
   snav::SnavPlanner planner(lm.map, settings);
   const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
   const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
@@ -67,8 +71,6 @@ int run_demo(const DemoArgs& a) {
   if (plan.status != snav::PlanStatus::Success) return kExitFailure;
 
   // Drive it in MuJoCo.
-  sim::RunSettings rs;
-  rs.scene.wall_height = lm.loaded.scene.wall_height;
 #ifdef SNAV_WITH_RENDER
   render::RenderSettings video;
   video.video = a.out + "/run.mp4";

@@ -58,6 +58,7 @@ nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p,
                     {"seconds", s.result.seconds},
                     {"planner_runs", s.result.runs},
                     {"straight", s.result.straight},
+                    {"approached", s.result.approached},
                     {"wall_limited", s.result.wall_limited}});
   nlohmann::json j = {{"status", snav::to_string(p.status)},
                       {"start",

@@ -18,6 +18,8 @@
 #include "nav/replanning_navigator.h"
 #include "os/child_process.h"
 #include "semantic/endpoint.h"
+#include "sim/drive_limits.h"
+#include "sim/tracking_bound.h"
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
 #ifdef SNAV_WITH_RENDER
@@ -34,7 +36,7 @@ struct RunArgs {
   std::string from, to, robot = std::string(kSourceDir) + "/models/diffbot.urdf";
   std::vector<sgraph::Id> block;
   std::vector<std::string> doors;
-  double margin = 0.08;
+  double margin = sim::kDefaultMargin;
   bool json = false, no_replan = false;
   std::string render_dir, video, camera = "top", size = "640x480";
   double fps = 10;
@@ -113,8 +115,13 @@ int run_run(const RunArgs& a) {
   rs.scene.wall_height = lm.loaded.scene.wall_height;
   const sim::RobotModel robot = sim::import_urdf(a.robot);
   for (const std::string& w : robot.warnings) std::cerr << "warning: " << w << "\n";
-  // Plan for the robot's footprint plus a margin for tracking error.
-  settings.robot_radius = std::max(settings.robot_radius, robot.footprint_radius + a.margin);
+  // A tracking speed the robot cannot reach is refused before anything runs.
+  sim::fit_tracker(robot, sim::drive_limits(robot, rs.scene), rs.tracker);
+  // Plan for the robot's footprint plus a margin for tracking error: --margin, or more when
+  // the robot's measured tracking bound asks for it (and --radius when that is larger still).
+  const sim::TrackingBound bound = sim::measure_tracking_bound(robot, rs);
+  settings.robot_radius =
+      std::max(settings.robot_radius, sim::planning_radius(robot, std::max(a.margin, bound.margin)));
   settings.validate();
   const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
   const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
@@ -152,6 +159,7 @@ int run_run(const RunArgs& a) {
 #endif
   }
   nlohmann::json j = run_json(plan, result, robot);
+  j["tracking"] = tracking_json(bound);
   add_perception_json(j, lm.map, from, to, settings.robot_radius, a.block, navigator != nullptr,
                       navigator ? navigator->detections() : std::vector<nav::Detection>{},
                       navigator ? navigator->replans() : std::vector<nav::Replan>{}, result);
@@ -216,8 +224,9 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_option("--margin", a->margin, "Clearance planned beyond the robot's footprint, m")
       ->capture_default_str();
-  cmd->add_option("--max-speed", a->run.tracker.max_speed, "Tracking speed limit, m/s")
-      ->capture_default_str();
+  cmd->add_option("--max-speed", a->run.tracker.max_speed,
+                  "Tracking speed limit, m/s (default: the robot's top speed, from its URDF or "
+                  "its profile file, at most 0.5)");
   cmd->add_flag("--json", a->json, "Print the result as one JSON document on stdout");
   cmd->add_option("--render", a->render_dir,
                   "Render the run: DIR/frames/*.png, DIR/summary.png, DIR/run.mp4");

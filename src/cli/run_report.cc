@@ -19,6 +19,12 @@ std::optional<sim::RunStatus> undrivable(const snav::Plan& plan) {
   return sim::RunStatus::PlanFailed;
 }
 
+nlohmann::json tracking_json(const sim::TrackingBound& b) {
+  return {{"course_status", sim::to_string(b.status)},
+          {"course_cross_track_max_m", b.xte_max},
+          {"margin_m", b.margin}};
+}
+
 nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& r,
                         const sim::RobotModel& robot) {
   nlohmann::json contacts = nlohmann::json::array();
@@ -37,14 +43,25 @@ nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& r,
           {"min_clearance_m", r.min_clearance},
           {"footprint_radius_m", r.footprint_radius},
           {"max_sink_m", r.max_sink},
+          {"motion",
+           {{"straight_time_s", r.motion.straight_time},
+            {"commanded_speed_mps", r.motion.commanded_speed},
+            {"measured_speed_mps", r.motion.measured_speed},
+            {"speed_ratio", r.motion.straight_time > 0 ? nlohmann::json(r.motion.speed_ratio())
+                                                        : nlohmann::json()},
+            {"wheel_travel_m", r.motion.wheel_travel},
+            {"wheel_slip", r.motion.wheel_slip()}}},
           {"contacts", r.contacts},
+          {"recoveries", r.recoveries},
           {"contact_events", contacts},
           {"steps", r.steps},
           {"robot",
            {{"name", robot.name},
             {"source", robot.source},
             {"wheel_radius_m", robot.drive.wheel_radius},
-            {"wheel_separation_m", robot.drive.separation}}},
+            {"wheel_separation_m", robot.drive.separation},
+            {"driven_wheels", robot.drive.left_joints.size() + robot.drive.right_joints.size()},
+            {"profile", robot.profile.source}}},
           {"plan",
            {{"status", snav::to_string(plan.status)},
             {"route_rooms", plan.route.rooms},

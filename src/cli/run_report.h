@@ -7,6 +7,7 @@
 #include "nav/replanning_navigator.h"
 #include "semantic/endpoint.h"
 #include "sim/rollout.h"
+#include "sim/tracking_bound.h"
 #include "snav/plan.h"
 
 namespace snav::cli {
@@ -17,6 +18,9 @@ std::optional<sim::RunStatus> undrivable(const snav::Plan& plan);
 
 /// `deterministic` holds status, metrics, contacts and the plan's figures (byte-identical
 /// for one seed on one machine with --iterations); `wall` holds real times.
+/// The robot's measured tracking bound and the margin its plans kept.
+nlohmann::json tracking_json(const sim::TrackingBound& bound);
+
 nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& run,
                         const sim::RobotModel& robot);
 

@@ -2,6 +2,8 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
 #include "os/input_file.h"
 
@@ -54,10 +56,15 @@ std::string CaseFingerprinter::file_digest(const std::string& path) {
 }
 
 std::string CaseFingerprinter::operator()(const SuiteCase& c) {
-  const nlohmann::json all = {{"case", case_inputs_json(c)},
-                              {"scene", file_digest(c.scene)},
-                              {"robot", file_digest(c.robot)},
-                              {"context", context_}};
+  nlohmann::json all = {{"case", case_inputs_json(c)},
+                        {"scene", file_digest(c.scene)},
+                        {"robot", file_digest(c.robot)},
+                        {"context", context_}};
+  if (companions_ && !c.robot.empty())
+    for (const std::string& f : companions_(c.robot)) {
+      std::error_code ec;
+      if (std::filesystem::exists(f, ec)) all["robot_files"][f] = file_digest(f);
+    }
   return digest(all.dump());
 }
 

@@ -4,9 +4,11 @@
 // --resume runs it again and merge refuses it, instead of reporting a stale verdict.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "eval/suite.h"
 
@@ -23,7 +25,12 @@ class CaseFingerprinter {
  public:
   /// `context` holds what every case of the campaign shares: its settings and the versions
   /// of the software (not the host: a result made elsewhere is as good).
-  explicit CaseFingerprinter(nlohmann::json context) : context_(std::move(context)) {}
+  /// `companions(robot)` names the files beside a robot's URDF that its runs read too (its
+  /// profile): those that exist are digested with it.
+  explicit CaseFingerprinter(
+      nlohmann::json context,
+      std::function<std::vector<std::string>(const std::string&)> companions = {})
+      : context_(std::move(context)), companions_(std::move(companions)) {}
 
   /// The digest of the case's inputs; reads each scene and robot file once. Throws
   /// os::InputFileError when one cannot be read.
@@ -32,6 +39,7 @@ class CaseFingerprinter {
  private:
   std::string file_digest(const std::string& path);
   nlohmann::json context_;
+  std::function<std::vector<std::string>(const std::string&)> companions_;
   std::map<std::string, std::string> files_;
 };
 

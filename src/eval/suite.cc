@@ -75,7 +75,8 @@ std::string id_problem(const std::string& id) {
 }
 
 const std::set<std::string>& statuses() {
-  static const std::set<std::string> s = {"Success",    "Collision", "Timeout",    "Stuck",
+  static const std::set<std::string> s = {"Success",    "Collision", "Timeout",
+                                          "Stuck",      "Slipping",  "Stalled",
                                           "PlanFailed", "NoRoute",   "SimUnstable"};
   return s;
 }
@@ -115,7 +116,8 @@ class CaseReader {
     if (!statuses().count(k.expect_status))
       throw SceneError(
           doc_.where(c), tag, "unknown expected status '" + k.expect_status + "'",
-          "use Success, Collision, Timeout, Stuck, PlanFailed, NoRoute or SimUnstable");
+          "use Success, Collision, Timeout, Stuck, Slipping, Stalled, PlanFailed, NoRoute or "
+          "SimUnstable");
     for (const YAML::Node& d :
          sgraph::read_sequence(doc_, holder(c, "block"), "block", tag, false)) {
       try {

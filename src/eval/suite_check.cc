@@ -33,6 +33,8 @@ CaseVerdict check_case(const SuiteCase& c, const nlohmann::json& r,
   }
   for (const auto& [metric, bound] : c.bounds) {
     const nlohmann::json* node = metric_at(r, metric);
+    // null: written, but not measured in this run (a speed ratio with no straight stretch).
+    if (node && node->is_null()) continue;
     if (!node || !node->is_number())
       return fail("metric " + metric + " is missing from the result");
     const double x = node->get<double>();

@@ -65,6 +65,34 @@ struct GeometricSolver::Impl {
   bool at_lower_bound() const {
     return pb.stop_when_straight && best_cost() <= lower_bound * (1.0 + 1e-9);
   }
+  /// A path into the goal opening along its normal, for when sampling finds none: a robot
+  /// nearly as wide as a doorway leaves a slot of a few centimetres to cross it in, which a
+  /// sampler rarely lines up with (a 0.67 m base in a 0.9 m doorway: PlanFailed for 1 query
+  /// in 12 at 1500 iterations). From the start straight to a point in front of the opening,
+  /// then straight in: empty when either leg is blocked (the shortener straightens it).
+  std::vector<map::Point> approach_path() const {
+    if (!pb.goal_opening) return {};
+    const map::Point &a = pb.goal_opening->a, &b = pb.goal_opening->b;
+    const double dx = b.x() - a.x(), dy = b.y() - a.y(), len = std::hypot(dx, dy);
+    if (len < 1e-12) return {};
+    const map::Point c(0.5 * (a.x() + b.x()), 0.5 * (a.y() + b.y()));
+    double nx = -dy / len, ny = dx / len;
+    if (nx * (pb.start.x() - c.x()) + ny * (pb.start.y() - c.y()) < 0) nx = -nx, ny = -ny;
+    const ob::SpaceInformationPtr& si = setup.si;
+    ob::ScopedState<> from(si->getStateSpace()), via(si->getStateSpace()), to(si->getStateSpace());
+    from[0] = pb.start.x();
+    from[1] = pb.start.y();
+    to[0] = c.x();
+    to[1] = c.y();
+    for (double d : {pb.radius + 0.1, pb.radius + 0.3, 2 * pb.radius + 0.3}) {
+      via[0] = c.x() + nx * d;
+      via[1] = c.y() + ny * d;
+      if (si->isValid(via.get()) && si->checkMotion(from.get(), via.get()) &&
+          si->checkMotion(via.get(), to.get()))
+        return {pb.start, map::Point(via[0], via[1]), c};
+    }
+    return {};
+  }
   const ompl::geometric::RRTstar* rrt = nullptr;
   const ompl::geometric::BITstar* bit = nullptr;
 };
@@ -186,6 +214,12 @@ const GeometricResult& GeometricSolver::run(double seconds, bool until_solved) {
     }
     out.solved = true;
     out.converged = m.at_lower_bound();
+  } else if (!out.solved) {
+    if (std::vector<map::Point> pts = m.approach_path(); !pts.empty()) {
+      out.length = path_length(pts);
+      out.path = std::move(pts);
+      out.solved = out.approached = true;
+    }
   }
   m.collect();
   out.seconds += since(t0);

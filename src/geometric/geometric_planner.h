@@ -58,6 +58,9 @@ struct GeometricResult {
   double seconds = 0;         // wall time spent on it: set-up and every run
   int runs = 0;               // planner runs (a later run continues the earlier one's tree)
   bool straight = false;      // the straight line was valid: solved without sampling
+  /// Sampling found no path and the straight approach into the goal opening along its
+  /// normal was taken instead (narrow doorways: see GeometricSolver's approach path).
+  bool approached = false;
   bool converged = false;     // nothing left to improve: straight, or at the lower bound
   bool wall_limited = false;  // an iteration-bounded solve stopped at a wall-clock bound instead
 };

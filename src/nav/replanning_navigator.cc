@@ -125,6 +125,11 @@ sim::NavDecision ReplanningNavigator::mend(const sim::LidarScan& scan, const sim
         (next.status == snav::PlanStatus::NoRoute ? "no route is left" : "no path found around it");
     return out;
   }
+  return adopt(next, here);
+}
+
+sim::NavDecision ReplanningNavigator::adopt(const snav::Plan& next, const map::Point& here) {
+  sim::NavDecision out;
   plan_ = next;
   room_index_ = 0;
   closed_streak_.clear();
@@ -133,6 +138,17 @@ sim::NavDecision ReplanningNavigator::mend(const sim::LidarScan& scan, const sim
   if (boost::geometry::distance(plan_.path.front(), here) > 1e-6)
     out.path.insert(out.path.begin(), here);  // from where the robot is
   return out;
+}
+
+sim::NavDecision ReplanningNavigator::on_stuck(const sim::Pose2& pose, double time) {
+  (void)time;
+  track(pose);
+  const map::Point here(pose.x, pose.y);
+  const semantic::Endpoint start{last_room_, plannable(here), ""};
+  const snav::Plan next = planner_.plan(start, plan_.goal, s_.replan_effort);
+  // No new plan from here: take up the old path again rather than give up on a guess.
+  if (next.status != snav::PlanStatus::Success) return {};
+  return adopt(next, here);
 }
 
 }  // namespace snav::nav

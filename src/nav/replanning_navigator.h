@@ -56,6 +56,9 @@ class ReplanningNavigator : public sim::Navigator {
   /// sensor's offset from the axle): elsewhere a scan has nothing to look at.
   bool wants_scan(const sim::Pose2& pose) override;
   sim::NavDecision on_scan(const sim::LidarScan& scan, const sim::Pose2& pose) override;
+  /// Plans again from the pose, with every doorway cut so far still cut: a stuck robot may
+  /// have drifted where the old path no longer leads cleanly.
+  sim::NavDecision on_stuck(const sim::Pose2& pose, double time) override;
 
   const std::vector<Detection>& detections() const { return detections_; }
   const std::vector<Replan>& replans() const { return replans_; }
@@ -67,6 +70,8 @@ class ReplanningNavigator : public sim::Navigator {
  private:
   void track(const sim::Pose2& pose);
   sim::NavDecision mend(const sim::LidarScan& scan, const sim::Pose2& pose, sgraph::Id cut);
+  /// The plan becomes `next`, tracked from `here`.
+  sim::NavDecision adopt(const snav::Plan& next, const map::Point& here);
   /// A start for the planner at the robot's position: the point itself, or the nearest one
   /// with the planner's clearance within 0.3 m.
   map::Point plannable(const map::Point& p) const;

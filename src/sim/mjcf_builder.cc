@@ -7,6 +7,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "sim/drive_limits.h"
+
 namespace snav::sim {
 namespace {
 
@@ -81,7 +83,15 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
       j->SetAttribute("axis", nums({b.axis[0], b.axis[1], b.axis[2]}).c_str());
       j->SetAttribute("damping", "0.001");
     }
-    if (b.mass > 0) {
+    if (b.mass <= 0) {
+      // A link without mass gets a speck at its own origin. Left to the compiler's
+      // boundmass, MuJoCo 2.2.2 put the free body's gram at its world position: a TurtleBot3
+      // placed 14 m from the origin carried it 14 m away and tipped over on its nose.
+      XMLElement* in = child(body, "inertial");
+      in->SetAttribute("pos", "0 0 0");
+      in->SetAttribute("mass", "0.001");
+      in->SetAttribute("diaginertia", "1e-6 1e-6 1e-6");
+    } else {
       XMLElement* in = child(body, "inertial");
       in->SetAttribute("pos", nums({b.inertial_origin.pos[0], b.inertial_origin.pos[1],
                                     b.inertial_origin.pos[2]})
@@ -121,8 +131,7 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
       set_class(e, 1, 3);
     }
   }
-  const double torque = r.drive.max_torque > 0 ? r.drive.max_torque : s.wheel_torque;
-  const double speed = r.drive.max_wheel_speed > 0 ? r.drive.max_wheel_speed : s.wheel_speed;
+  const DriveLimits limits = drive_limits(r, s);
   std::vector<std::pair<std::string, std::string>> wheels;  // actuator, joint
   for (std::size_t k = 0; k < r.drive.left_joints.size(); ++k)
     wheels.emplace_back(wheel_actuator("left", k), r.drive.left_joints[k]);
@@ -132,17 +141,15 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
     XMLElement* a = child(actuators, "velocity");
     a->SetAttribute("name", name.c_str());
     a->SetAttribute("joint", joint.c_str());
-    a->SetAttribute("kv", nums({s.wheel_kv > 0 ? s.wheel_kv : wheel_gain(torque, speed)}).c_str());
+    a->SetAttribute("kv", nums({limits.wheel_gain}).c_str());
     a->SetAttribute("ctrllimited", "true");
-    a->SetAttribute("ctrlrange", nums({-speed, speed}).c_str());
+    a->SetAttribute("ctrlrange", nums({-limits.wheel_speed, limits.wheel_speed}).c_str());
     a->SetAttribute("forcelimited", "true");
-    a->SetAttribute("forcerange", nums({-torque, torque}).c_str());
+    a->SetAttribute("forcerange", nums({-limits.wheel_torque, limits.wheel_torque}).c_str());
   }
 }
 
 }  // namespace
-
-double wheel_gain(double torque, double speed) { return torque / (0.05 * speed); }
 
 std::string wheel_actuator(const std::string& side, std::size_t k) {
   return "wheel_" + side + (k == 0 ? std::string() : "_" + std::to_string(k + 1));
@@ -161,8 +168,8 @@ void SceneSettings::validate() const {
   need(std::isfinite(wheel_kv) && wheel_kv >= 0, "wheel_kv must be >= 0 (0: from the robot)");
   need(integrator == "implicit" || integrator == "Euler" || integrator == "RK4",
        "integrator must be implicit, Euler or RK4");
-  need(std::isfinite(wheel_torque) && wheel_torque > 0, "wheel_torque must be > 0");
-  need(std::isfinite(wheel_speed) && wheel_speed > 0, "wheel_speed must be > 0");
+  need(std::isfinite(wheel_torque) && wheel_torque >= 0, "wheel_torque must be >= 0 (0: from the robot)");
+  need(std::isfinite(wheel_speed) && wheel_speed >= 0, "wheel_speed must be >= 0 (0: from the robot)");
   need(std::isfinite(wheel_friction) && wheel_friction > 0, "wheel_friction must be > 0");
   need(std::isfinite(body_friction) && body_friction >= 0, "body_friction must be >= 0");
 }

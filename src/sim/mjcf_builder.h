@@ -19,10 +19,12 @@ struct SceneSettings {
   double wall_thickness = 0.1;  // metres, outside the free space (half a typical 0.2 m wall)
   double timestep = 0.002;      // seconds
   std::string integrator = "implicit";  // implicit, Euler or RK4 (MuJoCo's names)
-  /// Velocity actuator gain, N m s / rad; 0 derives it from the robot (wheel_gain).
+  static constexpr double kDefaultWheelSpeed = 20.0;  // rad/s, when nothing gives one
+  /// The wheels' velocity gain (N m s / rad), torque (N m) and speed limit (rad/s); 0 takes
+  /// them from the robot (drive_limits: the URDF's limits, its mass and wheel radius).
   double wheel_kv = 0;
-  double wheel_torque = 1.5;            // N m, when the URDF gives no effort limit
-  double wheel_speed = 20.0;            // rad/s, when the URDF gives no velocity limit
+  double wheel_torque = 0;
+  double wheel_speed = 0;
   double wheel_friction = 1.2;          // tangential friction of the wheels on the floor
   double body_friction = 0.02;          // every other robot geom (casters slide)
   /// The doorways whose door can move during a run (a mocap body `door_<id>` each); nullopt:
@@ -45,11 +47,6 @@ double door_open_z(const SceneSettings& s);
 /// The name of the velocity actuator of the k-th driven wheel (front to back) of a side
 /// ("left", "right"): `wheel_left`, `wheel_left_2`, ...
 std::string wheel_actuator(const std::string& side, std::size_t k);
-
-/// The wheels' velocity gain for a motor of `torque` N m and `speed` rad/s: full torque at
-/// 5% of the top speed's error, so every robot follows its commands as closely as its motor
-/// allows (one gain for all made a 6 N m rover answer a 0.1 rad/s error with 0.2 N m).
-double wheel_gain(double torque, double speed);
 
 /// The MJCF document. Geom names: `floor`, `room_<id>_<name>` (floor tints, no collision),
 /// `wall_<k>`, `door_<id>` (body and geom; a static geom for a shut door without a body),

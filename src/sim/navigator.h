@@ -32,6 +32,13 @@ class Navigator {
   }
   /// Each scan, with the robot's axle pose at the scan's time.
   virtual NavDecision on_scan(const LidarScan& scan, const Pose2& pose) = 0;
+  /// The robot made no progress and has backed off: a new path from `pose` (at simulated
+  /// `time`), or Continue to take up the old one again, or Stop. By default: Continue.
+  virtual NavDecision on_stuck(const Pose2& pose, double time) {
+    (void)pose;
+    (void)time;
+    return {};
+  }
 };
 
 }  // namespace snav::sim

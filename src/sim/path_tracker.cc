@@ -10,8 +10,10 @@ void TrackerSettings::validate() const {
   auto need = [](bool ok, const char* what) {
     if (!ok) throw std::invalid_argument(std::string("tracker setting ") + what);
   };
-  need(max_speed > 0 && max_speed < 10, "max_speed must be in (0, 10) m/s");
-  need(min_speed >= 0 && min_speed <= max_speed, "min_speed must be in [0, max_speed]");
+  need(std::isfinite(max_speed) && max_speed >= 0 && max_speed < 10,
+       "max_speed must be in [0, 10) m/s (0: the robot's top speed)");
+  need(min_speed >= 0 && (max_speed == 0 || min_speed <= max_speed),
+       "min_speed must be in [0, max_speed]");
   need(max_turn_rate > 0, "max_turn_rate must be > 0");
   need(max_accel > 0 && max_turn_accel > 0, "accelerations must be > 0");
   need(lookahead > 0.01, "lookahead must be > 0.01 m");
@@ -21,11 +23,18 @@ void TrackerSettings::validate() const {
   need(min_turn_radius >= 0 && approach_distance >= 0, "radii and distances must be >= 0");
   need(goal_tolerance > 0, "goal_tolerance must be > 0");
   need(rotate_in_place > 0 && rotate_in_place <= M_PI, "rotate_in_place must be in (0, pi]");
+  need(std::isfinite(corner_cut) && corner_cut > 0, "corner_cut must be > 0 m");
+  need(min_corner_lookahead > 0.01 && min_corner_lookahead <= min_lookahead,
+       "min_corner_lookahead must be in (0.01 m, min_lookahead]");
+  need(std::isfinite(slow_distance) && slow_distance >= 0, "slow_distance must be >= 0 m");
+  need(slow_fraction > 0 && slow_fraction <= 1, "slow_fraction must be in (0, 1]");
 }
 
 PathTracker::PathTracker(std::vector<map::Point> path, const TrackerSettings& s)
     : path_(std::move(path)), s_(s) {
   s_.validate();
+  if (s_.max_speed <= 0)
+    throw std::invalid_argument("path tracker: max_speed must be > 0 (fit_tracker sets it)");
   if (path_.size() < 2)
     throw std::invalid_argument("path tracker: the path needs two points or more");
 }
@@ -37,7 +46,31 @@ void PathTracker::replace_path(std::vector<map::Point> path) {
   brake_first_ = true;
 }
 
-VelocityCommand PathTracker::update(const Pose2& pose, double dt) {
+std::pair<double, double> PathTracker::bend_limits(const map::Point& here, double ahead,
+                                                   double span) const {
+  map::Point from = here;
+  std::size_t seg = seg_;
+  if (ahead > 0) {
+    from = lookahead_point(path_, here, seg_, ahead);
+    seg = nearest_segment(path_, from, seg_);
+  }
+  const double lookahead = std::clamp(
+      corner_lookahead(path_bend_radius(path_, from, seg, span), s_.corner_cut),
+      s_.min_corner_lookahead, s_.lookahead);
+  // Speed and lookahead go together (Nav2's velocity-scaled lookahead): a short lookahead
+  // at speed steers late and overshoots.
+  const double v = std::max(s_.min_speed, lookahead / s_.lookahead_time);
+  return {lookahead, v};
+}
+
+void PathTracker::realign(const Pose2& pose) {
+  seg_ = nearest_segment(path_, map::Point(pose.x, pose.y), 0);
+  v_ = w_ = 0;
+  brake_first_ = false;
+  align_first_ = true;
+}
+
+VelocityCommand PathTracker::update(const Pose2& pose, double dt, double clearance) {
   const map::Point here(pose.x, pose.y);
   VelocityCommand cmd;
   const double to_goal = boost::geometry::distance(here, path_.back());
@@ -72,8 +105,16 @@ VelocityCommand PathTracker::update(const Pose2& pose, double dt) {
   seg_ = nearest_segment(path_, here, seg_);
   // Slow (starting, or slowed for a tight turn) means a short lookahead: a long one cuts
   // inside the corner, and the corner of a doorway is its jamb.
-  const double lookahead =
-      std::clamp(s_.lookahead_time * std::abs(v_), s_.min_lookahead, s_.lookahead);
+  double lookahead = std::clamp(s_.lookahead_time * std::abs(v_), s_.min_lookahead, s_.lookahead);
+  // A bend here shortens the lookahead (pure pursuit cuts inside a bend by more the longer
+  // it looks ahead); bends further on cap the speed so that the robot can brake for them.
+  const auto [bend_lookahead, bend_speed] = bend_limits(here, 0, lookahead);
+  lookahead = std::min(lookahead, bend_lookahead);
+  double speed_cap = bend_speed;
+  for (double ahead : {0.15, 0.3, 0.45, 0.6}) {
+    const double v_b = bend_limits(here, ahead, s_.lookahead).second;
+    speed_cap = std::min(speed_cap, std::sqrt(v_b * v_b + 2 * s_.max_accel * ahead));
+  }
   const map::Point target = lookahead_point(path_, here, seg_, lookahead);
   const double err = heading_error(pose, target);
   double v = 0, w = 0;
@@ -84,8 +125,9 @@ VelocityCommand PathTracker::update(const Pose2& pose, double dt) {
     w = std::copysign(s_.max_turn_rate, err);  // turn on the spot first
   } else {
     const double k = pursuit_curvature(pose, target);
-    v = regulated_speed(s_.max_speed, k, s_.min_turn_radius, to_goal, s_.approach_distance,
-                        s_.min_speed);
+    v = regulated_speed(std::min(s_.max_speed, speed_cap), k, s_.min_turn_radius, to_goal,
+                        s_.approach_distance, s_.min_speed);
+    v = proximity_speed(v, clearance, s_.slow_distance, s_.slow_fraction);
     w = v * k;
     if (std::abs(w) > s_.max_turn_rate) {  // keep the curvature, slow down
       v *= s_.max_turn_rate / std::abs(w);

@@ -84,6 +84,32 @@ double regulated_speed(double v_max, double curvature, double min_radius, double
   return std::max(v, std::min(v_min, v_max));
 }
 
+double path_bend_radius(const std::vector<map::Point>& path, const map::Point& p, std::size_t seg,
+                        double span) {
+  const map::Point a = lookahead_point(path, p, seg, 0);
+  const map::Point b = lookahead_point(path, p, seg, 0.5 * span);
+  const map::Point c = lookahead_point(path, p, seg, span);
+  // Circumradius: |ab| |bc| |ca| / (4 area).
+  const double ab = boost::geometry::distance(a, b), bc = boost::geometry::distance(b, c),
+               ca = boost::geometry::distance(c, a);
+  const double cross =
+      (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());  // 2 area
+  if (std::abs(cross) < 1e-12 || ab < 1e-9 || bc < 1e-9)
+    return std::numeric_limits<double>::infinity();
+  return ab * bc * ca / (2 * std::abs(cross));
+}
+
+double corner_lookahead(double radius, double cut) {
+  if (!std::isfinite(radius)) return std::numeric_limits<double>::infinity();
+  if (cut >= radius) return radius;
+  return std::sqrt(std::max(0.0, 2 * radius * cut - cut * cut));
+}
+
+double proximity_speed(double v, double clearance, double slow_distance, double min_fraction) {
+  if (slow_distance <= 0 || clearance >= slow_distance) return v;
+  return v * std::clamp(clearance / slow_distance, min_fraction, 1.0);
+}
+
 double rate_limit(double current, double target, double max_rate, double dt) {
   const double step = max_rate * dt;
   return current + std::clamp(target - current, -step, step);

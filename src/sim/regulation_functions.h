@@ -32,6 +32,19 @@ double heading_error(const Pose2& pose, const map::Point& target);
 /// the goal (within approach_distance, linearly, but not below v_min).
 double regulated_speed(double v_max, double curvature, double min_radius, double distance_to_goal,
                        double approach_distance, double v_min);
+/// Radius of the path's bend over the `span` metres ahead of the projection of `p` on segment
+/// `seg`: the circle through the projection and the points span/2 and span further on
+/// (infinite on a straight stretch or at the path's end).
+double path_bend_radius(const std::vector<map::Point>& path, const map::Point& p, std::size_t seg,
+                        double span);
+/// The longest lookahead that cuts at most `cut` metres inside a bend of radius `radius`:
+/// pure pursuit on a circle of radius R with lookahead L settles on the circle of radius
+/// sqrt(R^2 - L^2), so L <= sqrt(2 R cut - cut^2).
+double corner_lookahead(double radius, double cut);
+/// Regulated speed near obstacles (Nav2's proximity heuristic): `v` scaled by clearance /
+/// `slow_distance` when the clearance beyond the footprint is below it, but not below
+/// `min_fraction` of `v`.
+double proximity_speed(double v, double clearance, double slow_distance, double min_fraction);
 /// Moves `current` towards `target` by at most `max_rate * dt`.
 double rate_limit(double current, double target, double max_rate, double dt);
 /// Wheel angular speeds (left, right) for body speeds v (m/s) and w (rad/s).

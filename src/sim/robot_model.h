@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/robot_profile.h"
+
 namespace snav::sim {
 
 struct Pose3 {
@@ -59,6 +61,7 @@ struct RobotModel {
   DiffDrive drive;
   double footprint_radius = 0;  // smallest disc about the axle centre holding every geom
   std::string scan_link;        // the 2D lidar's frame: a link named *scan*, *lidar* or *laser*
+  RobotProfile profile;         // published limits from a file beside the URDF, if any
   std::vector<std::string> warnings;
 };
 

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "geometric/geometric_planner.h"
+#include "sim/drive_limits.h"
 #include "sim/mujoco_world.h"
 
 namespace snav::sim {
@@ -22,6 +23,10 @@ const char* to_string(RunStatus s) {
       return "Timeout";
     case RunStatus::Stuck:
       return "Stuck";
+    case RunStatus::Slipping:
+      return "Slipping";
+    case RunStatus::Stalled:
+      return "Stalled";
     case RunStatus::PlanFailed:
       return "PlanFailed";
     case RunStatus::NoRoute:
@@ -41,6 +46,9 @@ void RunSettings::validate() const {
   need(std::isfinite(control_rate) && control_rate >= 1 && control_rate <= 1000,
        "control_rate must be in [1, 1000] Hz");
   need(stuck_time > 0 && stuck_distance > 0, "stuck_time and stuck_distance must be > 0");
+  need(recoveries >= 0 && recoveries <= 100, "recoveries must be in [0, 100]");
+  need(std::isfinite(backoff_distance) && backoff_distance >= 0 && backoff_distance <= 2,
+       "backoff_distance must be in [0, 2] m");
   need(std::isfinite(wall_clock_limit) && wall_clock_limit > 0 && wall_clock_limit <= 86400,
        "wall_clock_limit must be in (0, 86400] s (every run has one)");
   for (const DoorEvent& e : door_events) {
@@ -51,6 +59,8 @@ void RunSettings::validate() const {
        "stop_time must be in [0, 60] s");
   lidar.validate();
   tracker.validate();
+  motion.validate();
+  turn_loop.validate();
   scene.validate();
 }
 
@@ -59,7 +69,15 @@ namespace {
 struct RobotIds {
   int root_body = -1, qpos = -1;
   std::vector<int> left, right;  // the wheels' actuators, a side at one speed
+  std::vector<int> left_dof, right_dof;  // the wheels' joints' velocity addresses
 };
+
+/// A side's mean wheel speed at the rim, m/s.
+double rim_speed(const mjData* d, const std::vector<int>& dofs, double radius) {
+  double sum = 0;
+  for (int a : dofs) sum += d->qvel[a];
+  return dofs.empty() ? 0.0 : radius * sum / static_cast<double>(dofs.size());
+}
 
 Pose2 axle_pose(const mjData* d, const RobotIds& ids, const RobotModel& r) {
   const double* q = d->qpos + ids.qpos;
@@ -68,6 +86,9 @@ Pose2 axle_pose(const mjData* d, const RobotIds& ids, const RobotModel& r) {
   // The axle centre lies axle_x ahead of the root along the heading.
   return {q[0] + std::cos(yaw) * r.drive.axle_x, q[1] + std::sin(yaw) * r.drive.axle_x, yaw};
 }
+
+constexpr double kBackoffSpeed = 0.1;  // m/s, reversing in a recovery
+constexpr double kBackoffTime = 3.0;   // s at most
 
 bool is_obstacle(const char* name) {
   return name && (std::strncmp(name, "wall_", 5) == 0 || std::strncmp(name, "door_", 5) == 0);
@@ -114,6 +135,13 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
     ids.left.push_back(world.id(mjOBJ_ACTUATOR, wheel_actuator("left", k)));
   for (std::size_t k = 0; k < robot.drive.right_joints.size(); ++k)
     ids.right.push_back(world.id(mjOBJ_ACTUATOR, wheel_actuator("right", k)));
+  for (const auto& [joints, dofs] : {std::pair{&robot.drive.left_joints, &ids.left_dof},
+                                     std::pair{&robot.drive.right_joints, &ids.right_dof}})
+    for (const std::string& j : *joints) {
+      const int id = world.id(mjOBJ_JOINT, j);
+      if (id < 0) throw SimError("the scene has no wheel joint " + j);
+      dofs->push_back(m->jnt_dofadr[id]);
+    }
   const auto missing = [](const std::vector<int>& v) {
     return v.empty() || std::find(v.begin(), v.end(), -1) != v.end();
   };
@@ -143,7 +171,11 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
     }
   };
 
-  PathTracker tracker(path, s.tracker);
+  const DriveLimits limits = drive_limits(robot, s.scene);
+  PathTracker tracker(path, fit_tracker(robot, limits, s.tracker));
+  MotionMonitor motion(s.motion, robot.drive.turning_separation);
+  TurnRateLoop turn_loop(s.turn_loop);
+  double measured_w = 0;  // over the last control step
   const int substeps =
       std::max(1, static_cast<int>(std::lround(1.0 / (s.control_rate * m->opt.timestep))));
   const double dt = substeps * m->opt.timestep;
@@ -157,6 +189,9 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   const double z0 = d->qpos[ids.qpos + 2];
   double observer_seconds = 0;
   double stuck_since = 0;
+  bool backing_off = false;  // a recovery: reversing from backoff_from until backoff_until
+  Pose2 backoff_from;
+  double backoff_until = 0;
   out.min_clearance = map.sdf().distance(last.x, last.y);
   out.status = RunStatus::Timeout;
 
@@ -189,6 +224,20 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   double stop_until = 0;
   RunStatus stop_status = RunStatus::NoRoute;
 
+  // A navigator's decision: a new path for the tracker, or a stop with its status; false
+  // for Continue.
+  auto follow = [&](NavDecision nd) {
+    if (nd.kind == NavDecision::Kind::NewPath) {
+      tracker.replace_path(std::move(nd.path));
+    } else if (nd.kind == NavDecision::Kind::Stop) {
+      stopping = true;
+      stop_until = d->time + s.stop_time;
+      stop_status = nd.stop_status;
+      out.message = nd.message;
+    }
+    return nd.kind != NavDecision::Kind::Continue;
+  };
+
   while (d->time < s.max_time) {
     const Pose2 pose = axle_pose(d, ids, robot);
     apply_doors(pose);
@@ -196,29 +245,33 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
       next_scan = d->time + scan_period;
       const LidarScan scan = cast_scan(m, d, scan_body, s.lidar);
       ++out.scans;
-      NavDecision nd = navigator->on_scan(scan, pose);
-      if (nd.kind == NavDecision::Kind::NewPath) {
-        tracker.replace_path(std::move(nd.path));
-      } else if (nd.kind == NavDecision::Kind::Stop) {
-        stopping = true;
-        stop_until = d->time + s.stop_time;
-        stop_status = nd.stop_status;
-        out.message = nd.message;
-      }
+      follow(navigator->on_scan(scan, pose));
     }
     if (stopping && d->time >= stop_until) {
       out.status = stop_status;
       break;
     }
-    VelocityCommand cmd = tracker.update(pose, dt);
+    if (backing_off && (std::hypot(pose.x - backoff_from.x, pose.y - backoff_from.y) >=
+                            s.backoff_distance ||
+                        d->time >= backoff_until)) {
+      // Backed off: plan again from here (the navigator's choice), or take up the path.
+      backing_off = false;
+      if (!follow(navigator ? navigator->on_stuck(pose, d->time) : NavDecision{}))
+        tracker.realign(pose);
+    }
+    VelocityCommand cmd =
+        backing_off
+            ? VelocityCommand{-kBackoffSpeed, 0, false}
+            : tracker.update(pose, dt, map.sdf().distance(pose.x, pose.y) - robot.footprint_radius);
     if (stopping) cmd = VelocityCommand{};  // stop in place, still simulated for contacts
     if (cmd.at_goal && std::abs(cmd.v) < 1e-3 && std::abs(cmd.w) < 1e-3) {
       out.status = RunStatus::Success;
       out.time_to_goal = d->time;
       break;
     }
+    const double wheel_w = turn_loop.update(cmd.w, measured_w, dt);
     const auto [wl, wr] =
-        wheel_speeds(cmd.v, cmd.w, robot.drive.turning_separation, robot.drive.wheel_radius);
+        wheel_speeds(cmd.v, wheel_w, robot.drive.turning_separation, robot.drive.wheel_radius);
     for (int a : ids.left) d->ctrl[a] = wl;
     for (int a : ids.right) d->ctrl[a] = wr;
     try {
@@ -239,6 +292,21 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
       break;
     }
     const Pose2 now = axle_pose(d, ids, robot);
+    MotionFault fault = MotionFault::None;
+    {
+      // Measured over the control step, at the axle centre, against what was commanded.
+      const double c = std::cos(last.yaw), sn = std::sin(last.yaw);
+      MotionSample ms;
+      ms.dt = dt;
+      ms.cmd_v = cmd.v;
+      ms.cmd_w = cmd.w;
+      ms.v = (c * (now.x - last.x) + sn * (now.y - last.y)) / dt;
+      ms.w = std::remainder(now.yaw - last.yaw, 2 * M_PI) / dt;
+      ms.rim_left = rim_speed(d, ids.left_dof, robot.drive.wheel_radius);
+      ms.rim_right = rim_speed(d, ids.right_dof, robot.drive.wheel_radius);
+      fault = motion.add(ms);
+      measured_w = ms.w;
+    }
     out.max_sink = std::max(out.max_sink, z0 - d->qpos[ids.qpos + 2]);
     out.driven_length += std::hypot(now.x - last.x, now.y - last.y);
     last = now;
@@ -249,20 +317,42 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
     ++samples;
     out.xte_max = std::max(out.xte_max, e);
     out.min_clearance = std::min(out.min_clearance, map.sdf().distance(now.x, now.y));
+    if (fault != MotionFault::None) {
+      out.status = fault == MotionFault::Slipping ? RunStatus::Slipping : RunStatus::Stalled;
+      out.message = motion.describe(fault);
+      break;
+    }
     // Only translation counts as progress: a robot spinning on the spot is stuck too.
     if (std::hypot(now.x - stuck_ref.x, now.y - stuck_ref.y) > s.stuck_distance) {
       stuck_ref = now;
       stuck_since = d->time;
     } else if (d->time - stuck_since > s.stuck_time) {
-      out.status = RunStatus::Stuck;
-      out.message = "no progress for " + std::to_string(s.stuck_time) + " s";
-      break;
+      // Recovery (Nav2's back-up, then a new plan from the pose): backing off only where
+      // the map leaves room behind the robot.
+      if (out.recoveries < s.recoveries && !backing_off && !stopping) {
+        ++out.recoveries;
+        const double behind = map.sdf().distance(now.x - std::cos(now.yaw) * s.backoff_distance,
+                                                 now.y - std::sin(now.yaw) * s.backoff_distance);
+        backing_off = true;
+        backoff_from = now;
+        backoff_until = behind > robot.footprint_radius + 0.02 ? d->time + kBackoffTime : d->time;
+        stuck_ref = now;
+        stuck_since = d->time;
+      } else {
+        out.status = RunStatus::Stuck;
+        out.message = "no progress for " + std::to_string(s.stuck_time) + " s" +
+                      (out.recoveries ? " after " + std::to_string(out.recoveries) +
+                                            " recovery attempt(s)"
+                                      : std::string());
+        break;
+      }
     }
     if (observer) {
       // The observer's time is not the simulation's: it neither counts towards the wall-clock
       // limit nor the real-time factor, so rendering never changes a run's result.
       const auto t_obs = std::chrono::steady_clock::now();
-      RunFrame f{d->time,        now, cmd.v, "running", &out.trajectory, &out.contact_events,
+      RunFrame f{d->time,          now,           cmd.v,           motion.speed(),
+                 motion.slip(),    "running",     &out.trajectory, &out.contact_events,
                  &tracker.path()};
       observer->on_step(m, d, f);
       observer_seconds +=
@@ -281,6 +371,7 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() -
       observer_seconds;
   out.xte_rms = samples ? std::sqrt(xte2 / samples) : 0;
+  out.motion = motion.figures();
   if (out.contacts > 0 && out.status != RunStatus::SimUnstable) {
     out.status = RunStatus::Collision;
     const ContactEvent& c = out.contact_events.front();
@@ -292,6 +383,8 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
     RunFrame f{d->time,
                axle_pose(d, ids, robot),
                0.0,
+               motion.speed(),
+               motion.slip(),
                to_string(out.status),
                &out.trajectory,
                &out.contact_events,

@@ -9,11 +9,13 @@
 #include "map/global_map.h"
 #include "sim/lidar.h"
 #include "sim/mjcf_builder.h"
+#include "sim/motion_monitor.h"
 #include "sim/navigator.h"
 #include "sim/path_tracker.h"
 #include "sim/robot_model.h"
 #include "sim/run_observer.h"
 #include "sim/run_status.h"
+#include "sim/turn_rate_loop.h"
 
 namespace snav::sim {
 
@@ -40,8 +42,15 @@ struct RunSettings {
   double control_rate = 50;       // Hz
   double stuck_time = 10;         // s without stuck_distance of progress ends the run as Stuck
   double stuck_distance = 0.05;   // m
+  /// Before a run ends Stuck: this many recoveries, each backing off `backoff_distance`
+  /// (where the map leaves room behind) and then planning again from the pose (the
+  /// navigator's on_stuck) or re-aligning with the path.
+  int recoveries = 2;
+  double backoff_distance = 0.15;  // m
   double wall_clock_limit = 300;  // s of real time for the whole rollout
   TrackerSettings tracker;
+  TurnRateLoopSettings turn_loop;
+  MotionSettings motion;  // when a run ends as Slipping or Stalled
   SceneSettings scene;
   std::vector<DoorEvent> door_events;  // applied in time order
   LidarSettings lidar;                 // scans for the navigator (none without one)
@@ -66,7 +75,9 @@ struct RunResult {
   double min_clearance = 0;                  // min SDF distance at the axle centre, m
   double footprint_radius = 0;               // the robot's, m (clearance above it means no contact)
   double max_sink = 0;                       // deepest the root went below its start height, m
+  MotionFigures motion;                      // measured against commanded, wheel slip
   int contacts = 0;                          // contact onsets with a wall or a door
+  int recoveries = 0;                        // recoveries from no progress begun
   std::vector<ContactEvent> contact_events;  // the first few
   std::vector<Pose2> trajectory;             // at the control rate
   std::vector<DoorChangeLog> door_log;       // every door that moved, when

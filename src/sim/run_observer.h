@@ -16,7 +16,9 @@ struct ContactEvent;
 struct RunFrame {
   double time = 0;
   Pose2 pose;
-  double speed = 0;  // commanded forward speed, m/s
+  double speed = 0;           // commanded forward speed, m/s
+  double measured_speed = 0;  // measured forward speed (smoothed over 0.3 s), m/s
+  double slip = 0;            // share of the wheels' rolling that did not move the robot
   const char* status = "";
   const std::vector<Pose2>* trajectory = nullptr;
   const std::vector<ContactEvent>* contacts = nullptr;

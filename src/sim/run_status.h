@@ -4,7 +4,20 @@
 
 namespace snav::sim {
 
-enum class RunStatus { Success, Collision, Timeout, Stuck, PlanFailed, NoRoute, SimUnstable };
+/// Slipping and Stalled: the robot could not follow its commands (its wheels spun on the
+/// floor, or its motors could not turn them), diagnosed from wheel odometry and the body's
+/// motion before the run would have timed out.
+enum class RunStatus {
+  Success,
+  Collision,
+  Timeout,
+  Stuck,
+  Slipping,
+  Stalled,
+  PlanFailed,
+  NoRoute,
+  SimUnstable
+};
 const char* to_string(RunStatus s);
 
 }  // namespace snav::sim

@@ -501,8 +501,6 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
       refuse(file, "joint " + w.joint, "the wheels' radii differ", "use wheels of one radius");
   DiffDrive& drive = robot.drive;
   drive.wheel_radius = wheels.front().radius;
-  drive.max_wheel_speed = wheels.front().speed;
-  drive.max_torque = wheels.front().effort;
   double left_y = 0, right_y = 0;
   for (const Wheel* w : lefts) drive.left_joints.push_back(w->joint), left_y += w->y;
   for (const Wheel* w : rights) drive.right_joints.push_back(w->joint), right_y += w->y;
@@ -510,9 +508,11 @@ RobotModel import_urdf_text(const std::string& xml, const std::string& file) {
   drive.wheelbase = lefts.front()->x - lefts.back()->x;
   drive.turning_separation =
       drive.separation * (1 + std::pow(drive.wheelbase / drive.separation, 2));
+  // The weakest wheel's limit holds for its side; a wheel without one (0) does not lift it.
+  const auto lowest = [](double a, double b) { return a <= 0 ? b : b <= 0 ? a : std::min(a, b); };
   for (const Wheel& w : wheels) {
-    drive.max_wheel_speed = std::min(drive.max_wheel_speed, w.speed);
-    drive.max_torque = std::min(drive.max_torque, w.effort);
+    drive.max_wheel_speed = lowest(drive.max_wheel_speed, w.speed);
+    drive.max_torque = lowest(drive.max_torque, w.effort);
     drive.axle_x += w.x / wheels.size();
     drive.axle_z += w.z / wheels.size();
   }
@@ -552,7 +552,9 @@ RobotModel import_urdf(const std::string& path) {
       throw std::invalid_argument(path + ": cannot open the URDF (" + e.reason() + ")");
     throw;
   }
-  return import_urdf_text(text, path);
+  RobotModel robot = import_urdf_text(text, path);
+  robot.profile = load_robot_profile(path);
+  return robot;
 }
 
 }  // namespace snav::sim

@@ -18,6 +18,7 @@ namespace snav::sim {
 /// outside [0, 1e4] kg or an impossible inertia, a joint axis of length 0, a driven wheel's
 /// effort or velocity limit <= 0, not a differential drive, unsupported collision geometry
 /// only: the limits keep what it accepts within what MuJoCo compiles and simulates.
+/// A profile beside the URDF (robot_profile.h) is read into `profile`.
 RobotModel import_urdf(const std::string& path);
 /// The same from URDF text; `name` stands for the file in messages.
 RobotModel import_urdf_text(const std::string& xml, const std::string& name);

@@ -76,7 +76,7 @@ check changed-seed-resume 0 "$snav" regress "$tmp/reseeded.yaml" --out "$tmp/res
 said "1 result(s) were made from other inputs .*: running them again: kitchen-to-lounge" \
   "resume says which case it reruns"
 said "resume: 3 case(s) done, 1 to run" "resume kept the other three"
-sed 's/max_time: 90/max_time: 91/' "$tmp/smoke.yaml" >"$tmp/all_changed.yaml"
+sed 's/max_time: 150/max_time: 151/' "$tmp/smoke.yaml" >"$tmp/all_changed.yaml"
 cp -r "$tmp/base" "$tmp/allc"
 check all-changed-resume 2 "$snav" regress "$tmp/all_changed.yaml" --out "$tmp/allc" --resume --render none
 said "none of its 4 result(s) was made from this campaign's inputs" "all stale named"

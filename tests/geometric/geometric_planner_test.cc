@@ -105,6 +105,29 @@ TEST(GeometricPlanner, AVisibleGoalIsTheStraightLineWithoutSampling) {
   EXPECT_GT(sampled.samples, 0);
 }
 
+TEST(GeometricPlanner, ANarrowOpeningSamplingMissesIsApproachedAlongItsNormal) {
+  // A 0.43 m robot in the 0.9 m doorway: its centre crosses on y 1.47..1.53 only. From a
+  // start low and to the side, 40 iterations of sampling do not line up with the slot; the
+  // straight approach through a point in front of it does, and the result says so.
+  const map::GlobalMap m = two_rooms();
+  const PlanningRegion f_r = PlanningRegion::from_map(m, {1}, {100}, 0.5);
+  GeometricProblem p = problem(f_r, Validity::Region);
+  p.radius = 0.43;
+  p.iterations = 40;
+  p.start = map::Point(1.0, 0.6);
+  p.goal = map::Point(4.1, 1.5);
+  p.goal_opening = GoalOpening{map::Point(4.1, 1.49), map::Point(4.1, 1.51)};
+  const GeometricResult r = solve(m, p);
+  ASSERT_TRUE(r.solved);
+  EXPECT_TRUE(r.approached);
+  EXPECT_FALSE(r.straight);
+  ASSERT_EQ(r.path.size(), 3u);
+  EXPECT_NEAR(r.path.back().x(), 4.1, 1e-9);
+  EXPECT_NEAR(r.path[1].y(), 1.5, 1e-9);  // in front of the opening, on its normal
+  EXPECT_LT(r.path[1].x(), 4.1);          // on the start's side
+  EXPECT_TRUE(path_is_valid(m, r.path, 0.43 - 1e-3));
+}
+
 TEST(GeometricPlanner, AGoalOpeningIsReachedAnywhereAlongIt) {
   const map::GlobalMap m = two_rooms();
   const PlanningRegion f_r = PlanningRegion::from_map(m, {1}, {100}, 0.5);

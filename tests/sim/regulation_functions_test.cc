@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "sim/path_tracker.h"
 
@@ -52,8 +53,14 @@ TEST(Regulation, SpeedLimitsRatesAndWheels) {
   EXPECT_DOUBLE_EQ(r, (0.5 + 0.1) / 0.05);
 }
 
-TEST(PathTracker, TurnsOnTheSpotThenDrivesAndStopsAtTheGoal) {
+TrackerSettings tracker_at(double max_speed) {
   TrackerSettings s;
+  s.max_speed = max_speed;
+  return s;
+}
+
+TEST(PathTracker, TurnsOnTheSpotThenDrivesAndStopsAtTheGoal) {
+  const TrackerSettings s = tracker_at(0.5);
   PathTracker t({map::Point(0, 0), map::Point(0, 2)}, s);  // the path runs along +y
   VelocityCommand c = t.update({0, 0, 0}, 0.02);           // facing +x: 90 degrees off
   EXPECT_DOUBLE_EQ(c.v, 0.0);
@@ -67,7 +74,7 @@ TEST(PathTracker, TurnsOnTheSpotThenDrivesAndStopsAtTheGoal) {
 }
 
 TEST(PathTracker, ANewPathBehindIsTakenUpStoppedAndFacingIt) {
-  TrackerSettings s;
+  const TrackerSettings s = tracker_at(0.5);
   PathTracker t({map::Point(0, 0), map::Point(5, 0)}, s);  // along +x
   VelocityCommand c;
   for (int k = 0; k < 200; ++k) c = t.update({1, 0, 0}, 0.02);
@@ -88,6 +95,67 @@ TEST(PathTracker, ANewPathBehindIsTakenUpStoppedAndFacingIt) {
   // ... and drives once it does.
   for (int k = 0; k < 50; ++k) c = t.update({1, 0, M_PI}, 0.02);
   EXPECT_GT(c.v, 0.1);
+}
+
+TEST(PathTracker, NeedsASpeedFromTheRobotOrTheUser) {
+  // 0 means "the robot's": fit_tracker resolves it; the tracker itself refuses it.
+  EXPECT_THROW(PathTracker({map::Point(0, 0), map::Point(1, 0)}, TrackerSettings{}),
+               std::invalid_argument);
+}
+
+TEST(Regulation, BendRadiusOfAnArcAndOfAStraight) {
+  std::vector<map::Point> arc;
+  for (int k = 0; k <= 100; ++k) {
+    const double a = M_PI * k / 100;
+    arc.emplace_back(0.4 * std::cos(a), 0.4 * std::sin(a));
+  }
+  EXPECT_NEAR(path_bend_radius(arc, arc[10], 10, 0.3), 0.4, 0.01);
+  EXPECT_TRUE(std::isinf(path_bend_radius(kL, map::Point(1, 0), 0, 0.5)));  // straight ahead
+  // A sharp corner within the span reads as a tight bend.
+  EXPECT_LT(path_bend_radius(kL, map::Point(3.8, 0), 0, 0.4), 0.3);
+}
+
+TEST(Regulation, CornerLookaheadKeepsPurePursuitsCutWithinItsBound) {
+  // Pure pursuit on a circle of radius R with lookahead L settles on radius sqrt(R^2 - L^2):
+  // the lookahead given for a cut c must give exactly that cut.
+  for (double R : {0.3, 0.5, 1.0, 3.0})
+    for (double cut : {0.02, 0.04}) {
+      const double L = corner_lookahead(R, cut);
+      EXPECT_NEAR(R - std::sqrt(R * R - L * L), cut, 1e-9) << R << " " << cut;
+    }
+  EXPECT_TRUE(std::isinf(corner_lookahead(std::numeric_limits<double>::infinity(), 0.04)));
+}
+
+TEST(Regulation, ProximitySlowsNearObstaclesButNotBelowItsFloor) {
+  EXPECT_DOUBLE_EQ(proximity_speed(0.5, 1.0, 0.25, 0.4), 0.5);   // far: untouched
+  EXPECT_DOUBLE_EQ(proximity_speed(0.5, 0.2, 0.25, 0.4), 0.4);   // scaled with clearance
+  EXPECT_DOUBLE_EQ(proximity_speed(0.5, 0.01, 0.25, 0.4), 0.2);  // floored
+  EXPECT_DOUBLE_EQ(proximity_speed(0.5, 0.01, 0.0, 0.4), 0.5);   // switched off
+}
+
+TEST(PathTracker, SlowsForABendAheadAndTakesItWithinTheCut) {
+  // A U-turn of radius 0.4 m after 3 m of straight: the tracker, stepped along its own
+  // commands (a perfect robot), stays within the corner cut plus a little.
+  std::vector<map::Point> path = {map::Point(0, 0), map::Point(3, 0)};
+  for (int k = 1; k <= 60; ++k) {
+    const double a = -M_PI / 2 + M_PI * k / 60;
+    path.emplace_back(3 + 0.4 * std::cos(a), 0.4 + 0.4 * std::sin(a));
+  }
+  path.emplace_back(0, 0.8);
+  PathTracker t(path, tracker_at(0.5));
+  Pose2 p{0, 0, 0};
+  double worst = 0, v_in_bend = 1;
+  for (int k = 0; k < 3000; ++k) {
+    const VelocityCommand c = t.update(p, 0.02);
+    if (c.at_goal) break;
+    p.x += c.v * std::cos(p.yaw) * 0.02;
+    p.y += c.v * std::sin(p.yaw) * 0.02;
+    p.yaw += c.w * 0.02;
+    worst = std::max(worst, cross_track_error(path, map::Point(p.x, p.y)));
+    if (p.x > 3.0 && c.v > 0) v_in_bend = std::min(v_in_bend, c.v);  // rolling in the bend
+  }
+  EXPECT_LT(worst, TrackerSettings{}.corner_cut + 0.01);
+  EXPECT_LT(v_in_bend, 0.35);  // slowed for the bend, not taken at 0.5 m/s
 }
 
 }  // namespace

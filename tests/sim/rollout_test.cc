@@ -12,6 +12,7 @@
 #include "semantic/endpoint.h"
 #include "sgraph/scene_loader.h"
 #include "sim/mujoco_world.h"
+#include "sim/sim_test_scenes.h"
 #include "sim/urdf_importer.h"
 #include "snav/snav_planner.h"
 #include "test_support.h"
@@ -19,11 +20,7 @@
 namespace snav::sim {
 namespace {
 
-const map::GlobalMap& paper() {
-  static const map::GlobalMap m = map::GlobalMap::build(
-      sgraph::load_scene(test::source_dir() + "/scenes/snav_paper.yaml").scene);
-  return m;
-}
+using test_scenes::paper;
 const RobotModel& diffbot() {
   static const RobotModel r = import_urdf(test::source_dir() + "/models/diffbot.urdf");
   return r;
@@ -62,8 +59,8 @@ TEST(Rollout, StraightDriveOfAKnownLength) {
   EXPECT_LT(r.xte_max, 0.02);               // no slip, no drift on a straight line
   EXPECT_LT(r.max_sink, 0.005);             // the wheels do not sink into the floor
   EXPECT_EQ(r.contacts, 0);
-  EXPECT_GT(r.time_to_goal, 4.0 / s.tracker.max_speed);
-  EXPECT_LT(r.time_to_goal, 4.0 / s.tracker.max_speed + 4.0);
+  EXPECT_GT(r.time_to_goal, 4.0 / TrackerSettings::kDefaultMaxSpeed);
+  EXPECT_LT(r.time_to_goal, 4.0 / TrackerSettings::kDefaultMaxSpeed + 4.0);
 }
 
 TEST(Rollout, PathThroughAWallEndsAsCollisionNamingTheWall) {
@@ -297,9 +294,7 @@ TEST(Rollout, NumericalBlowUpEndsAsSimUnstableWithMujocosWarning) {
 }
 
 TEST(Rollout, TurtleBot3FixtureDrives) {
-  const std::string shared = test::shared_dir();
-  if (shared.empty()) GTEST_SKIP() << "../shared is absent";
-  const RobotModel tb3 = import_urdf(shared + "/fixtures/turtlebot3_burger.urdf");
+  const RobotModel tb3 = import_urdf(test::source_dir() + "/models/turtlebot3/turtlebot3_burger.urdf");
   const RunResult r =
       drive_path(paper(), tb3, {map::Point(1.0, 3.0), map::Point(4.0, 3.0)}, RunSettings{});
   ASSERT_EQ(r.status, RunStatus::Success) << r.message;

@@ -69,9 +69,7 @@ TEST(UrdfImporter, Diffbot) {
 }
 
 TEST(UrdfImporter, TurtleBot3FixtureFallsBackToCollisionGeometry) {
-  const std::string shared = test::shared_dir();
-  if (shared.empty()) GTEST_SKIP() << "../shared is absent";
-  const RobotModel r = import_urdf(shared + "/fixtures/turtlebot3_burger.urdf");
+  const RobotModel r = import_urdf(test::source_dir() + "/models/turtlebot3/turtlebot3_burger.urdf");
   EXPECT_EQ(r.drive.left_joints.at(0), "wheel_left_joint");
   EXPECT_NEAR(r.drive.wheel_radius, 0.033, 1e-9);
   EXPECT_NEAR(r.drive.separation, 0.160, 1e-9);
@@ -304,9 +302,7 @@ TEST(UrdfImporter, RefusesXmlNestedTooDeep) {
 
 TEST(UrdfImporter, TheBundledRobotsCompile) {
   EXPECT_NO_THROW(compile_scene_with(import_urdf(test::source_dir() + "/models/diffbot.urdf")));
-  const std::string shared = test::shared_dir();
-  if (shared.empty()) GTEST_SKIP() << "../shared is absent";
-  EXPECT_NO_THROW(compile_scene_with(import_urdf(shared + "/fixtures/turtlebot3_burger.urdf")));
+  EXPECT_NO_THROW(compile_scene_with(import_urdf(test::source_dir() + "/models/turtlebot3/turtlebot3_burger.urdf")));
 }
 
 }  // namespace

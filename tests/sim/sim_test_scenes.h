@@ -1,0 +1,25 @@
+// The scenes and robots the sim tests share, loaded once per test binary.
+#pragma once
+
+#include <string>
+
+#include "map/global_map.h"
+#include "sgraph/scene_loader.h"
+#include "sim/robot_model.h"
+#include "sim/urdf_importer.h"
+#include "test_support.h"
+
+namespace snav::sim::test_scenes {
+
+inline const map::GlobalMap& paper() {
+  static const map::GlobalMap m = map::GlobalMap::build(
+      sgraph::load_scene(test::source_dir() + "/scenes/snav_paper.yaml").scene);
+  return m;
+}
+
+/// A bundled robot, by its path under models/.
+inline RobotModel robot(const std::string& file) {
+  return import_urdf(test::source_dir() + "/models/" + file);
+}
+
+}  // namespace snav::sim::test_scenes
