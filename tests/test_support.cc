@@ -10,11 +10,6 @@ namespace snav::test {
 
 std::string source_dir() { return SNAV_TEST_SOURCE_DIR; }
 
-std::string shared_dir() {
-  const std::filesystem::path p = std::filesystem::path(source_dir()) / ".." / "shared";
-  return std::filesystem::is_directory(p) ? p.lexically_normal().string() : std::string();
-}
-
 namespace {
 struct TempRoot {
   std::filesystem::path path;

@@ -9,8 +9,6 @@ namespace snav::test {
 
 /// The repository root (compiled in).
 std::string source_dir();
-/// shared/ beside the repository, or "" when absent (tests that need it skip).
-std::string shared_dir();
 
 /// A fresh empty folder under the system temp dir, removed at exit of the test binary.
 std::filesystem::path temp_dir();

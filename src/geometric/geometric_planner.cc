@@ -69,7 +69,9 @@ struct GeometricSolver::Impl {
   /// nearly as wide as a doorway leaves a slot of a few centimetres to cross it in, which a
   /// sampler rarely lines up with (a 0.67 m base in a 0.9 m doorway: PlanFailed for 1 query
   /// in 12 at 1500 iterations). From the start straight to a point in front of the opening,
-  /// then straight in: empty when either leg is blocked (the shortener straightens it).
+  /// then straight in; a start that lies in a doorway's slot itself (the previous
+  /// subproblem's end) first leaves it in one of 16 directions. Empty when no such path is
+  /// valid (the shortener straightens what is found).
   std::vector<map::Point> approach_path() const {
     if (!pb.goal_opening) return {};
     const map::Point &a = pb.goal_opening->a, &b = pb.goal_opening->b;
@@ -79,17 +81,29 @@ struct GeometricSolver::Impl {
     double nx = -dy / len, ny = dx / len;
     if (nx * (pb.start.x() - c.x()) + ny * (pb.start.y() - c.y()) < 0) nx = -nx, ny = -ny;
     const ob::SpaceInformationPtr& si = setup.si;
-    ob::ScopedState<> from(si->getStateSpace()), via(si->getStateSpace()), to(si->getStateSpace());
-    from[0] = pb.start.x();
-    from[1] = pb.start.y();
-    to[0] = c.x();
-    to[1] = c.y();
+    const auto state = [&](const map::Point& p) {
+      ob::ScopedState<> st(si->getStateSpace());
+      st[0] = p.x();
+      st[1] = p.y();
+      return st;
+    };
+    const auto clear = [&](const map::Point& p, const map::Point& q) {
+      return si->isValid(state(q).get()) && si->checkMotion(state(p).get(), state(q).get());
+    };
+    std::vector<map::Point> exits = {pb.start};
+    for (double d : {pb.radius + 0.1, pb.radius + 0.3})
+      for (int k = 0; k < 16; ++k)
+        exits.emplace_back(pb.start.x() + d * std::cos(k * M_PI / 8),
+                           pb.start.y() + d * std::sin(k * M_PI / 8));
     for (double d : {pb.radius + 0.1, pb.radius + 0.3, 2 * pb.radius + 0.3}) {
-      via[0] = c.x() + nx * d;
-      via[1] = c.y() + ny * d;
-      if (si->isValid(via.get()) && si->checkMotion(from.get(), via.get()) &&
-          si->checkMotion(via.get(), to.get()))
-        return {pb.start, map::Point(via[0], via[1]), c};
+      const map::Point via(c.x() + nx * d, c.y() + ny * d);
+      if (!clear(via, c)) continue;
+      for (const map::Point& e : exits) {
+        const bool from_start = boost::geometry::distance(e, pb.start) < 1e-12;
+        if (from_start ? clear(pb.start, via) : clear(pb.start, e) && clear(e, via))
+          return from_start ? std::vector<map::Point>{pb.start, via, c}
+                            : std::vector<map::Point>{pb.start, e, via, c};
+      }
     }
     return {};
   }

@@ -47,6 +47,9 @@ TrackingBound measure_tracking_bound(const RobotModel& robot, const RunSettings&
   spec.room_width = spec.room_depth = kRoom;
   static const map::GlobalMap room = map::GlobalMap::build(sgraph::make_grid_building(spec));
   RunSettings s = settings;
+  // The course's own scene, whatever the run's building: `run` and a campaign measure the
+  // same bound for one robot.
+  s.scene.wall_height = SceneSettings{}.wall_height;
   s.door_events.clear();
   s.scene.door_bodies.emplace();
   s.max_time = 600;

@@ -25,7 +25,6 @@ while (($#)); do
 done
 if [[ -z "$corpus" ]]; then corpus=$(mktemp -d); trap 'rm -rf "$corpus"' EXIT; fi
 mkdir -p "$corpus" && corpus="$(cd "$corpus" && pwd)"
-shared="$root/../shared/fixtures"
 
 seeds() {  # seeds TARGET: the seed files of a target, one per line
   case "$1" in
@@ -34,8 +33,7 @@ seeds() {  # seeds TARGET: the seed files of a target, one per line
          "$root"/tests/cli/bad_input/*.yaml | grep -v '/suite_' ;;
     graph_dump_fuzzer) ls "$root"/scenes/graph/*.yaml "$root"/tests/cli/bad_input/graph_*.yaml ;;
     urdf_importer_fuzzer)
-      ls "$root"/models/*.urdf "$root"/tests/cli/bad_input/*.urdf
-      [[ -d "$shared" ]] && ls "$shared"/*.urdf ;;
+      ls "$root"/models/*.urdf "$root"/models/*/*.urdf "$root"/tests/cli/bad_input/*.urdf ;;
     suite_parser_fuzzer) ls "$root"/scenes/suites/*.yaml "$root"/tests/cli/bad_input/suite_*.yaml ;;
     results_reader_fuzzer) ls "$root"/tests/cli/bad_input/*_results/results.jsonl "$here"/results/*.jsonl ;;
   esac

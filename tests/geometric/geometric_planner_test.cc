@@ -128,6 +128,32 @@ TEST(GeometricPlanner, ANarrowOpeningSamplingMissesIsApproachedAlongItsNormal) {
   EXPECT_TRUE(path_is_valid(m, r.path, 0.43 - 1e-3));
 }
 
+TEST(GeometricPlanner, AStartInADoorwaysSlotLeavesItBeforeTheApproach) {
+  // The previous subproblem ended in doorway 100's slot; this one crosses room 2 to the
+  // slot of doorway 101 (both 0.9 m, the robot 0.43 m): the start must leave its own slot
+  // first, along its normal.
+  const map::GlobalMap m = map::GlobalMap::build(
+      sgraph::parse_scene(
+          test::scene_yaml({test::rect_room_yaml(1, 0, 4, 0, 3), test::rect_room_yaml(2, 4.2, 8, 0, 3),
+                            test::rect_room_yaml(3, 4.2, 8, 3.2, 6)},
+                           {test::doorway_yaml(100, 1, 2, 4.1, 1.5),
+                            test::doorway_yaml(101, 2, 3, 6.0, 3.1)}),
+          "t.yaml")
+          .scene);
+  const PlanningRegion f_r = PlanningRegion::from_map(m, {2}, {100, 101}, 0.5);
+  GeometricProblem p = problem(f_r, Validity::Region);
+  p.radius = 0.43;
+  p.iterations = 40;
+  p.start = map::Point(4.1, 1.5);
+  p.goal = map::Point(6.0, 3.1);
+  p.goal_opening = GoalOpening{map::Point(5.99, 3.1), map::Point(6.01, 3.1)};
+  const GeometricResult r = solve(m, p);
+  ASSERT_TRUE(r.solved);
+  EXPECT_TRUE(r.approached);
+  EXPECT_EQ(r.path.size(), 4u);  // out of the slot, in front of the opening, in
+  EXPECT_TRUE(path_is_valid(m, r.path, 0.43 - 1e-3));
+}
+
 TEST(GeometricPlanner, AGoalOpeningIsReachedAnywhereAlongIt) {
   const map::GlobalMap m = two_rooms();
   const PlanningRegion f_r = PlanningRegion::from_map(m, {1}, {100}, 0.5);
