@@ -22,7 +22,7 @@ cases:
     from: lab
     to: office
     modes: [irrt, sgraphs, sps]
-    iterations: 4000
+    iterations: 8000  # plain IRRT* over the whole map misses this one at 4000 for a 0.29 m disc
     bounds:
       contacts: {max: 0}
   - id: storage-to-lobby
