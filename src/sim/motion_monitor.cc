@@ -49,7 +49,8 @@ MotionFault MotionMonitor::add(const MotionSample& m) {
   f_.wheel_travel += o * m.dt;
   f_.body_travel += b * m.dt;
 
-  if (std::abs(m.cmd_v - steady_v_) <= 0.02 * std::abs(steady_v_) && std::abs(m.cmd_v) > 1e-3) {
+  // Forward only: a recovery's reversing is no straight stretch of the route.
+  if (std::abs(m.cmd_v - steady_v_) <= 0.02 * std::abs(steady_v_) && m.cmd_v > 1e-3) {
     steady_for_ += m.dt;
   } else {
     steady_v_ = m.cmd_v;

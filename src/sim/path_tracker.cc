@@ -54,9 +54,9 @@ std::pair<double, double> PathTracker::bend_limits(const map::Point& here, doubl
     from = lookahead_point(path_, here, seg_, ahead);
     seg = nearest_segment(path_, from, seg_);
   }
-  const double lookahead = std::clamp(
-      corner_lookahead(path_bend_radius(path_, from, seg, span), s_.corner_cut),
-      s_.min_corner_lookahead, s_.lookahead);
+  const double bend = corner_lookahead(path_bend_radius(path_, from, seg, span), s_.corner_cut);
+  if (bend >= s_.lookahead) return {s_.lookahead, s_.max_speed};  // no bend to slow for
+  const double lookahead = std::max(bend, s_.min_corner_lookahead);
   // Speed and lookahead go together (Nav2's velocity-scaled lookahead): a short lookahead
   // at speed steers late and overshoots.
   const double v = std::max(s_.min_speed, lookahead / s_.lookahead_time);
@@ -64,7 +64,9 @@ std::pair<double, double> PathTracker::bend_limits(const map::Point& here, doubl
 }
 
 void PathTracker::realign(const Pose2& pose) {
-  seg_ = nearest_segment(path_, map::Point(pose.x, pose.y), 0);
+  // From the segment before the last: a path folding back on itself (a U-turn round a jamb)
+  // must not be taken up on its later leg.
+  seg_ = nearest_segment(path_, map::Point(pose.x, pose.y), seg_ > 0 ? seg_ - 1 : 0);
   v_ = w_ = 0;
   brake_first_ = false;
   align_first_ = true;

@@ -94,8 +94,9 @@ double path_bend_radius(const std::vector<map::Point>& path, const map::Point& p
                ca = boost::geometry::distance(c, a);
   const double cross =
       (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());  // 2 area
-  if (std::abs(cross) < 1e-12 || ab < 1e-9 || bc < 1e-9)
-    return std::numeric_limits<double>::infinity();
+  if (ab < 1e-9 || bc < 1e-9) return std::numeric_limits<double>::infinity();
+  // In line: straight on, or a path that turns straight back (a hairpin: the tightest bend).
+  if (std::abs(cross) < 1e-12) return ca < ab + bc - 1e-9 ? 0.0 : std::numeric_limits<double>::infinity();
   return ab * bc * ca / (2 * std::abs(cross));
 }
 

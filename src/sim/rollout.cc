@@ -256,8 +256,10 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
                         d->time >= backoff_until)) {
       // Backed off: plan again from here (the navigator's choice), or take up the path.
       backing_off = false;
-      if (!follow(navigator ? navigator->on_stuck(pose, d->time) : NavDecision{}))
-        tracker.realign(pose);
+      // At rest and facing the path first: the tracker's speed from before it got stuck
+      // would otherwise drive it back to where it was.
+      tracker.realign(pose);
+      follow(navigator ? navigator->on_stuck(pose, d->time) : NavDecision{});
     }
     VelocityCommand cmd =
         backing_off

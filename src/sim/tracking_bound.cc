@@ -53,6 +53,7 @@ TrackingBound measure_tracking_bound(const RobotModel& robot, const RunSettings&
   s.door_events.clear();
   s.scene.door_bodies.emplace();
   s.max_time = 600;
+  s.wall_clock_limit = 86400;  // a loaded machine must not change the bound: no wall clock
   TrackingBound b;
   // The course is wider than a narrow robot needs, but within the room for any robot that
   // fits a 0.9 m doorway.

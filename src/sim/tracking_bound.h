@@ -20,7 +20,7 @@ struct TrackingBound {
 };
 
 /// Drives `robot` with `settings` (its tracker, loops and scene; its doors and lidar are
-/// ignored) round a test course in an empty 10 m room: sharp corners of 45 to 135 degrees
+/// ignored) round a test course in an empty 10 m room: sharp corners of 90 and 141 degrees
 /// and U-turns of the radius a plan wraps round a doorway's jamb (footprint + margin), the
 /// bends a plan has. A robot that does not finish the course gets the default margin and its
 /// status (the run's own result will say what it does).

@@ -97,6 +97,13 @@ TEST(PathTracker, ANewPathBehindIsTakenUpStoppedAndFacingIt) {
   EXPECT_GT(c.v, 0.1);
 }
 
+TEST(PathTracker, AFastRobotIsNotHeldToTheDefaultSpeedOnAStraight) {
+  PathTracker t({map::Point(0, 0), map::Point(20, 0)}, tracker_at(1.2));
+  VelocityCommand c;
+  for (int k = 0; k < 300; ++k) c = t.update({2, 0, 0}, 0.02);
+  EXPECT_NEAR(c.v, 1.2, 1e-9);
+}
+
 TEST(PathTracker, NeedsASpeedFromTheRobotOrTheUser) {
   // 0 means "the robot's": fit_tracker resolves it; the tracker itself refuses it.
   EXPECT_THROW(PathTracker({map::Point(0, 0), map::Point(1, 0)}, TrackerSettings{}),
@@ -111,6 +118,9 @@ TEST(Regulation, BendRadiusOfAnArcAndOfAStraight) {
   }
   EXPECT_NEAR(path_bend_radius(arc, arc[10], 10, 0.3), 0.4, 0.01);
   EXPECT_TRUE(std::isinf(path_bend_radius(kL, map::Point(1, 0), 0, 0.5)));  // straight ahead
+  // A path that turns straight back is the tightest bend there is, not a straight.
+  const std::vector<map::Point> hairpin = {map::Point(0, 0), map::Point(1, 0), map::Point(0, 0)};
+  EXPECT_DOUBLE_EQ(path_bend_radius(hairpin, map::Point(0.5, 0), 0, 1.0), 0.0);
   // A sharp corner within the span reads as a tight bend.
   EXPECT_LT(path_bend_radius(kL, map::Point(3.8, 0), 0, 0.4), 0.3);
 }
