@@ -105,19 +105,29 @@ TEST(GeometricPlanner, AVisibleGoalIsTheStraightLineWithoutSampling) {
   EXPECT_GT(sampled.samples, 0);
 }
 
+// A 0.43 m robot from `start` to `opening` (the 2 cm of a 0.9 m doorway its centre can
+// cross, centred on `goal`), with 40 iterations of sampling: too few to line up with the slot.
+GeometricResult solve_narrow(const map::GlobalMap& m, const PlanningRegion& f_r,
+                             const map::Point& start, const map::Point& goal,
+                             const GoalOpening& opening) {
+  GeometricProblem p = problem(f_r, Validity::Region);
+  p.radius = 0.43;
+  p.iterations = 40;
+  p.start = start;
+  p.goal = goal;
+  p.goal_opening = opening;
+  return solve(m, p);
+}
+
 TEST(GeometricPlanner, ANarrowOpeningSamplingMissesIsApproachedAlongItsNormal) {
   // A 0.43 m robot in the 0.9 m doorway: its centre crosses on y 1.47..1.53 only. From a
   // start low and to the side, 40 iterations of sampling do not line up with the slot; the
   // straight approach through a point in front of it does, and the result says so.
   const map::GlobalMap m = two_rooms();
   const PlanningRegion f_r = PlanningRegion::from_map(m, {1}, {100}, 0.5);
-  GeometricProblem p = problem(f_r, Validity::Region);
-  p.radius = 0.43;
-  p.iterations = 40;
-  p.start = map::Point(1.0, 0.6);
-  p.goal = map::Point(4.1, 1.5);
-  p.goal_opening = GoalOpening{map::Point(4.1, 1.49), map::Point(4.1, 1.51)};
-  const GeometricResult r = solve(m, p);
+  const GeometricResult r =
+      solve_narrow(m, f_r, map::Point(1.0, 0.6), map::Point(4.1, 1.5),
+                   GoalOpening{map::Point(4.1, 1.49), map::Point(4.1, 1.51)});
   ASSERT_TRUE(r.solved);
   EXPECT_TRUE(r.approached);
   EXPECT_FALSE(r.straight);
@@ -141,13 +151,9 @@ TEST(GeometricPlanner, AStartInADoorwaysSlotLeavesItBeforeTheApproach) {
           "t.yaml")
           .scene);
   const PlanningRegion f_r = PlanningRegion::from_map(m, {2}, {100, 101}, 0.5);
-  GeometricProblem p = problem(f_r, Validity::Region);
-  p.radius = 0.43;
-  p.iterations = 40;
-  p.start = map::Point(4.1, 1.5);
-  p.goal = map::Point(6.0, 3.1);
-  p.goal_opening = GoalOpening{map::Point(5.99, 3.1), map::Point(6.01, 3.1)};
-  const GeometricResult r = solve(m, p);
+  const GeometricResult r =
+      solve_narrow(m, f_r, map::Point(4.1, 1.5), map::Point(6.0, 3.1),
+                   GoalOpening{map::Point(5.99, 3.1), map::Point(6.01, 3.1)});
   ASSERT_TRUE(r.solved);
   EXPECT_TRUE(r.approached);
   EXPECT_EQ(r.path.size(), 4u);  // out of the slot, in front of the opening, in
