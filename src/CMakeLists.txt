@@ -1,10 +1,16 @@
 # Core libraries, one per module; data flows one way (sgraph -> map -> ...). None links GL.
 
-configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.h @ONLY)
+configure_file(build_info.h.in ${PROJECT_BINARY_DIR}/include/snav/build_info.h @ONLY)
 
 # Operating-system facilities: reading input files safely, starting programs without a shell.
 add_library(snav_os os/input_file.cc os/child_process.cc)
-target_include_directories(snav_os PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Every library: its public headers under include/snav/<module>/, its internals under src/.
+function(snav_library_includes target)
+  target_include_directories(${target}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+endfunction()
+snav_library_includes(snav_os)
 target_link_libraries(snav_os PRIVATE snav_warnings)
 
 add_library(snav_sgraph
@@ -17,8 +23,7 @@ add_library(snav_sgraph
   sgraph/scene_writer.cc
   sgraph/grid_building.cc
 )
-target_include_directories(snav_sgraph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+snav_library_includes(snav_sgraph)
 target_link_libraries(snav_sgraph PUBLIC yaml-cpp snav_os PRIVATE snav_warnings)
 
 add_library(snav_map
@@ -30,6 +35,7 @@ add_library(snav_map
   map/global_map.cc
   map/map_svg.cc
 )
+snav_library_includes(snav_map)
 target_link_libraries(snav_map PUBLIC snav_sgraph Boost::headers PRIVATE PkgConfig::STB snav_warnings)
 # Boost.Geometry 1.74 rescale_policy trips GCC 12 -Wmaybe-uninitialized (a false positive in its headers).
 target_compile_options(snav_map PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
@@ -41,6 +47,7 @@ add_library(snav_semantic
   semantic/semantic_graph.cc
   semantic/endpoint.cc
 )
+snav_library_includes(snav_semantic)
 target_link_libraries(snav_semantic PUBLIC snav_map PRIVATE snav_warnings)
 
 find_package(ompl REQUIRED)
@@ -63,20 +70,23 @@ add_library(snav_geometric
   geometric/exact_optimum.cc
 )
 target_include_directories(snav_geometric SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+snav_library_includes(snav_geometric)
 target_link_libraries(snav_geometric PUBLIC snav_map ${OMPL_LIBRARIES} PRIVATE CGAL::CGAL snav_warnings)
 target_compile_options(snav_geometric PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
 add_library(snav_planner
-  snav/planner_settings.cc
-  snav/subproblem_solver.cc
-  snav/snav_planner.cc
+  planner/planner_settings.cc
+  planner/subproblem_solver.cc
+  planner/snav_planner.cc
 )
+snav_library_includes(snav_planner)
 target_link_libraries(snav_planner PUBLIC snav_semantic snav_geometric Threads::Threads PRIVATE snav_warnings)
 
 add_library(snav_nav
   nav/door_detector.cc
   nav/replanning_navigator.cc
 )
+snav_library_includes(snav_nav)
 target_link_libraries(snav_nav PUBLIC snav_planner snav_sim PRIVATE snav_warnings)
 
 add_library(snav_eval
@@ -94,6 +104,7 @@ add_library(snav_eval
   eval/progress.cc
   eval/stress_summary.cc
 )
+snav_library_includes(snav_eval)
 target_link_libraries(snav_eval PUBLIC snav_planner nlohmann_json::nlohmann_json PRIVATE snav_warnings)
 
 find_package(mujoco REQUIRED)
@@ -115,4 +126,5 @@ add_library(snav_sim
   sim/rollout.cc
 )
 target_include_directories(snav_sim SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
+snav_library_includes(snav_sim)
 target_link_libraries(snav_sim PUBLIC snav_geometric mujoco::mujoco ${urdfdom_LIBRARIES} PRIVATE tinyxml2::tinyxml2 Eigen3::Eigen snav_warnings)

@@ -57,7 +57,7 @@ snav_add_test(geometric_tests
           geometric/exact_optimum_test.cc geometric/polyanya_test.cc
   LIBS snav_geometric snav_eval LABELS unit)
 snav_add_test(semantic_tests SOURCES semantic/semantic_graph_test.cc LIBS snav_semantic LABELS unit)
-snav_add_test(snav_tests SOURCES snav/snav_planner_test.cc LIBS snav_planner snav_eval LABELS unit)
+snav_add_test(snav_tests SOURCES planner/snav_planner_test.cc LIBS snav_planner snav_eval LABELS unit)
 snav_add_test(sim_tests
   SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/rollout_test.cc
           sim/drive_limits_test.cc sim/motion_monitor_test.cc sim/turn_rate_loop_test.cc

@@ -10,15 +10,15 @@
 #include <memory>
 #include <sstream>
 
-#include "build_info.h"
+#include "snav/build_info.h"
 #include "cli/exit_codes.h"
 #include "cli/map_summary.h"
 #include "cli/output_file.h"
 #include "cli/plan_report.h"
 #include "cli/planner_options.h"
 #include "cli/scene_options.h"
-#include "eval/bench_report.h"
-#include "eval/planner_benchmark.h"
+#include "snav/eval/bench_report.h"
+#include "snav/eval/planner_benchmark.h"
 
 namespace snav::cli {
 namespace {
@@ -32,20 +32,20 @@ struct BenchArgs {
   bool json = false;
 };
 
-std::vector<snav::Mode> parse_modes(const std::string& list) {
-  std::vector<snav::Mode> out;
+std::vector<planner::Mode> parse_modes(const std::string& list) {
+  std::vector<planner::Mode> out;
   std::stringstream ss(list);
   std::string item;
   while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(snav::parse_mode(item));
+    if (!item.empty()) out.push_back(planner::parse_mode(item));
   return out;
 }
 
 nlohmann::json row_json(const eval::BenchQuery& q, const eval::BenchRow& r,
                         const eval::BenchSettings& s) {
   nlohmann::json j = {{"query", r.query},
-                      {"mode", snav::to_string(r.mode)},
-                      {"status", snav::to_string(r.status)},
+                      {"mode", planner::to_string(r.mode)},
+                      {"status", planner::to_string(r.status)},
                       {"samples", r.samples},
                       {"seconds", r.seconds},
                       {"start", {q.start.x(), q.start.y()}},
@@ -129,10 +129,10 @@ int run_bench(BenchArgs& a) {
   } else {
     std::printf("%-8s %7s %10s %18s %10s %20s %8s %8s\n", "mode", "success", "samples", "(IQR)",
                 "length", "(IQR)", "ratio", "p95");
-    for (snav::Mode m : a.bench.modes) {
-      const nlohmann::json& j = summary["modes"][snav::to_string(m)];
+    for (planner::Mode m : a.bench.modes) {
+      const nlohmann::json& j = summary["modes"][planner::to_string(m)];
       std::printf("%-8s %6.1f%% %10.0f %8.0f..%-8.0f %10.3f %9.3f..%-9.3f %8.4f %8.4f\n",
-                  snav::to_string(m), 100.0 * j["success_rate"].get<double>(),
+                  planner::to_string(m), 100.0 * j["success_rate"].get<double>(),
                   j["samples"]["median"].get<double>(), j["samples"]["q1"].get<double>(),
                   j["samples"]["q3"].get<double>(), j["length_m"]["median"].get<double>(),
                   j["length_m"]["q1"].get<double>(), j["length_m"]["q3"].get<double>(),

@@ -7,9 +7,9 @@
 #include "cli/exit_codes.h"
 #include "cli/map_summary.h"
 #include "cli/output_file.h"
-#include "eval/baseline.h"
-#include "eval/html_report.h"
-#include "eval/junit_report.h"
+#include "snav/eval/baseline.h"
+#include "snav/eval/html_report.h"
+#include "snav/eval/junit_report.h"
 
 namespace snav::cli {
 

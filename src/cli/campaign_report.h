@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "eval/suite.h"
+#include "snav/eval/suite.h"
 
 namespace snav::cli {
 

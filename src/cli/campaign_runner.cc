@@ -13,10 +13,10 @@
 #include "cli/campaign_report.h"
 #include "cli/map_summary.h"
 #include "cli/output_file.h"
-#include "eval/case_fingerprint.h"
-#include "eval/progress.h"
-#include "eval/result_store.h"
-#include "sim/robot_profile.h"
+#include "snav/eval/case_fingerprint.h"
+#include "snav/eval/progress.h"
+#include "snav/eval/result_store.h"
+#include "snav/sim/robot_profile.h"
 
 namespace snav::cli {
 

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "cli/case_runner.h"
-#include "eval/baseline.h"
-#include "eval/suite.h"
-#include "eval/suite_check.h"
+#include "snav/eval/baseline.h"
+#include "snav/eval/suite.h"
+#include "snav/eval/suite_check.h"
 
 namespace snav::cli {
 

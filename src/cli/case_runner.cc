@@ -6,13 +6,13 @@
 #include "cli/output_file.h"
 #include "cli/plan_report.h"
 #include "cli/run_report.h"
-#include "semantic/endpoint.h"
-#include "semantic/semantic_graph.h"
-#include "sgraph/scene_error.h"
-#include "sgraph/scene_loader.h"
-#include "sim/drive_limits.h"
-#include "sim/urdf_importer.h"
-#include "snav/snav_planner.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/semantic/semantic_graph.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sim/drive_limits.h"
+#include "snav/sim/urdf_importer.h"
+#include "snav/planner/snav_planner.h"
 #ifdef SNAV_WITH_RENDER
 #include "cli/plan_overlays.h"
 #endif
@@ -110,9 +110,9 @@ void CaseRunner::prepare(const eval::Suite& suite,
   }
 }
 
-snav::PlannerSettings CaseRunner::planner_settings(const eval::SuiteCase& c) {
-  snav::PlannerSettings ps;
-  ps.mode = snav::parse_mode(c.mode);
+planner::PlannerSettings CaseRunner::planner_settings(const eval::SuiteCase& c) {
+  planner::PlannerSettings ps;
+  ps.mode = planner::parse_mode(c.mode);
   ps.planner = c.planner;
   ps.iterations = c.iterations;
   if (c.time_budget > 0) ps.time_budget = c.time_budget;
@@ -135,9 +135,9 @@ sim::RunSettings CaseRunner::run_settings(const eval::SuiteCase& c) {
 CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* observer) {
   const map::GlobalMap& m = scene(c.scene).map;
   const sim::RobotModel& bot = robot(c.robot);
-  snav::PlannerSettings ps = planner_settings(c);
+  planner::PlannerSettings ps = planner_settings(c);
   ps.validate();
-  snav::SnavPlanner planner(m, ps);
+  planner::SnavPlanner planner(m, ps);
   for (long d : c.block) planner.block_doorway(d);
   const semantic::Endpoint from = semantic::resolve_endpoint(c.from, m);
   const semantic::Endpoint to = semantic::resolve_endpoint(c.to, m);
@@ -173,7 +173,7 @@ CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, sim::RunObserver* 
     if (const std::optional<double> best =
             exact_optimum(c.scene, ps.robot_radius).shortest(from.point, to.point)) {
       j["optimum_m"] = *best;
-      if (o.plan.status == snav::PlanStatus::Success && *best > 0)
+      if (o.plan.status == planner::PlanStatus::Success && *best > 0)
         j["ratio_to_optimum"] = o.plan.length / *best;
     }
   }

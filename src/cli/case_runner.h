@@ -10,16 +10,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "eval/suite.h"
-#include "geometric/exact_optimum.h"
-#include "map/global_map.h"
-#include "nav/replanning_navigator.h"
-#include "semantic/endpoint.h"
-#include "sim/robot_model.h"
-#include "sim/rollout.h"
-#include "sim/tracking_bound.h"
-#include "snav/plan.h"
-#include "snav/planner_settings.h"
+#include "snav/eval/suite.h"
+#include "snav/geometric/exact_optimum.h"
+#include "snav/map/global_map.h"
+#include "snav/nav/replanning_navigator.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/sim/robot_model.h"
+#include "snav/sim/rollout.h"
+#include "snav/sim/tracking_bound.h"
+#include "snav/planner/plan.h"
+#include "snav/planner/planner_settings.h"
 
 namespace snav::cli {
 
@@ -33,7 +33,7 @@ class CaseRunner {
   explicit CaseRunner(const nav::NavigatorSettings& navigation = {}) : nav_(navigation) {}
 
   struct Outcome {
-    snav::Plan plan;
+    planner::Plan plan;
     sim::RunResult run;
     nlohmann::json json;  // the run's result document (no verdict yet)
   };
@@ -68,7 +68,7 @@ class CaseRunner {
   double planning_radius(const std::string& path);
   const geometric::ExactOptimum& exact_optimum(const std::string& scene, double radius);
   sim::RunSettings run_settings(const eval::SuiteCase& c);
-  snav::PlannerSettings planner_settings(const eval::SuiteCase& c);
+  planner::PlannerSettings planner_settings(const eval::SuiteCase& c);
 
   nav::NavigatorSettings nav_;
   std::mutex mu_, render_mu_;

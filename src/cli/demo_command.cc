@@ -4,22 +4,22 @@
 #include <iostream>
 #include <memory>
 
-#include "build_info.h"
+#include "snav/build_info.h"
 #include "cli/exit_codes.h"
 #include "cli/map_summary.h"
 #include "cli/output_file.h"
 #include "cli/plan_report.h"
 #include "cli/scene_options.h"
-#include "geometric/exact_optimum.h"
-#include "map/map_svg.h"
-#include "semantic/endpoint.h"
-#include "sim/rollout.h"
+#include "snav/geometric/exact_optimum.h"
+#include "snav/map/map_svg.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/sim/rollout.h"
 #ifdef SNAV_WITH_RENDER
 #include "cli/plan_overlays.h"
 #endif
-#include "sim/tracking_bound.h"
-#include "sim/urdf_importer.h"
-#include "snav/snav_planner.h"
+#include "snav/sim/tracking_bound.h"
+#include "snav/sim/urdf_importer.h"
+#include "snav/planner/snav_planner.h"
 
 namespace snav::cli {
 namespace {
@@ -47,17 +47,17 @@ int run_demo(const DemoArgs& a) {
   // Plan across the building with S-Nav (sps) for the project's diffbot, with a margin beyond
   // its footprint, and compare with the exact optimum for that radius.
   const sim::RobotModel robot = sim::import_urdf(std::string(kSourceDir) + "/models/diffbot.urdf");
-  snav::PlannerSettings settings;
+  planner::PlannerSettings settings;
   settings.time_budget = a.time;
   settings.iterations = a.iterations;
   sim::RunSettings rs;
   rs.scene.wall_height = lm.loaded.scene.wall_height;
   settings.robot_radius =
       sim::planning_radius(robot, sim::measure_tracking_bound(robot, rs).margin);
-  snav::SnavPlanner planner(lm.map, settings);
+  planner::SnavPlanner planner(lm.map, settings);
   const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
   const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
-  const snav::Plan plan = planner.plan(from, to);
+  const planner::Plan plan = planner.plan(from, to);
   std::vector<map::Point> best_path;
   const geometric::ExactOptimum exact(lm.map.free_space(), settings.robot_radius);
   const std::optional<double> best = exact.shortest(from.point, to.point, &best_path);
@@ -68,7 +68,7 @@ int run_demo(const DemoArgs& a) {
   write_file_atomic(plan_path, plan_svg(lm.map, plan, best_path));
   std::cout << "plan drawn to " << plan_path
             << " (F_R tinted, subproblem goals, path in blue, optimum in green)\n";
-  if (plan.status != snav::PlanStatus::Success) return kExitFailure;
+  if (plan.status != planner::PlanStatus::Success) return kExitFailure;
 
   // Drive it in MuJoCo.
 #ifdef SNAV_WITH_RENDER

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/exit_codes.h"
-#include "snav_render/egl_context.h"
+#include "snav/render/egl_context.h"
 
 namespace snav::cli {
 

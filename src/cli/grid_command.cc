@@ -5,9 +5,9 @@
 
 #include "cli/exit_codes.h"
 #include "cli/output_file.h"
-#include "map/global_map.h"
-#include "sgraph/grid_building.h"
-#include "sgraph/scene_writer.h"
+#include "snav/map/global_map.h"
+#include "snav/sgraph/grid_building.h"
+#include "snav/sgraph/scene_writer.h"
 
 namespace snav::cli {
 namespace {

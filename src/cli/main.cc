@@ -7,7 +7,7 @@
 #include <functional>
 #include <iostream>
 
-#include "build_info.h"
+#include "snav/build_info.h"
 #include "cli/bench_command.h"
 #include "cli/demo_command.h"
 #include "cli/exit_codes.h"
@@ -23,7 +23,7 @@
 #ifdef SNAV_WITH_RENDER
 #include "cli/gl_info_command.h"
 #endif
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 
 int main(int argc, char** argv) {
   using namespace snav::cli;

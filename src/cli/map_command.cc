@@ -7,7 +7,7 @@
 #include "cli/map_summary.h"
 #include "cli/output_file.h"
 #include "cli/scene_options.h"
-#include "map/map_svg.h"
+#include "snav/map/map_svg.h"
 
 namespace snav::cli {
 namespace {

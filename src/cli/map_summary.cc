@@ -8,7 +8,7 @@
 #include <boost/version.hpp>
 #include <cstdio>
 
-#include "build_info.h"
+#include "snav/build_info.h"
 
 namespace snav::cli {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "map/global_map.h"
-#include "sgraph/scene.h"
+#include "snav/map/global_map.h"
+#include "snav/sgraph/scene.h"
 
 namespace snav::cli {
 

@@ -9,9 +9,9 @@
 #include "cli/campaign_runner.h"
 #include "cli/exit_codes.h"
 #include "cli/output_file.h"
-#include "eval/result_store.h"
-#include "eval/suite.h"
-#include "sgraph/scene_error.h"
+#include "snav/eval/result_store.h"
+#include "snav/eval/suite.h"
+#include "snav/sgraph/scene_error.h"
 
 namespace snav::cli {
 

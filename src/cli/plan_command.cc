@@ -10,10 +10,10 @@
 #include "cli/plan_report.h"
 #include "cli/planner_options.h"
 #include "cli/scene_options.h"
-#include "geometric/exact_optimum.h"
-#include "geometric/path_shortener.h"
-#include "semantic/endpoint.h"
-#include "snav/snav_planner.h"
+#include "snav/geometric/exact_optimum.h"
+#include "snav/geometric/path_shortener.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/planner/snav_planner.h"
 
 namespace snav::cli {
 namespace {
@@ -27,7 +27,7 @@ struct PlanArgs {
 };
 
 int run_plan(const PlanArgs& a) {
-  const snav::PlannerSettings settings = a.planner.resolve();
+  const planner::PlannerSettings settings = a.planner.resolve();
   LoadedMap lm = load_map(a.scene);
   const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
   const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
@@ -39,27 +39,27 @@ int run_plan(const PlanArgs& a) {
                                   "' lies in room " + std::to_string(e->room) +
                                   ", which --avoid-room forbids (fix: drop --avoid-room " +
                                   std::to_string(e->room) + " or move the endpoint)");
-  snav::SnavPlanner planner(lm.map, settings);
+  planner::SnavPlanner planner(lm.map, settings);
   for (sgraph::Id d : a.block) planner.block_doorway(d);
   for (sgraph::Id r : a.avoid) planner.forbid_room(r);
-  if (settings.mode == snav::Mode::Irrt && (!a.block.empty() || !a.avoid.empty()))
+  if (settings.mode == planner::Mode::Irrt && (!a.block.empty() || !a.avoid.empty()))
     std::cerr
         << "warning: irrt has no semantic layer: --block-door and --avoid-room do not reach it\n";
-  const snav::Plan plan = planner.plan(from, to);
+  const planner::Plan plan = planner.plan(from, to);
 
   std::optional<double> optimum;
   std::vector<map::Point> optimum_path;
   if (!a.no_optimum) {
     const std::set<sgraph::Id> blocked(a.block.begin(), a.block.end()),
         avoided(a.avoid.begin(), a.avoid.end());
-    const bool semantic_edits = settings.mode != snav::Mode::Irrt;
+    const bool semantic_edits = settings.mode != planner::Mode::Irrt;
     const geometric::ExactOptimum exact(
         semantic_edits ? lm.map.free_space_excluding(blocked, avoided) : lm.map.free_space(),
         settings.robot_radius);
     optimum = exact.shortest(from.point, to.point, &optimum_path);
   }
   nlohmann::json j = plan_json(lm.map, plan, optimum, optimum_path);
-  if (plan.status == snav::PlanStatus::Success)
+  if (plan.status == planner::PlanStatus::Success)
     j["valid_exact"] = geometric::path_is_valid(lm.map, plan.path, settings.robot_radius - 1e-3);
   if (!a.svg.empty()) {
     write_file_atomic(a.svg, plan_svg(lm.map, plan, optimum_path));
@@ -73,7 +73,7 @@ int run_plan(const PlanArgs& a) {
   } else {
     std::cout << plan_text(lm.map, plan, optimum);
   }
-  return plan.status == snav::PlanStatus::Success ? kExitDone : kExitFailure;
+  return plan.status == planner::PlanStatus::Success ? kExitDone : kExitFailure;
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 
 namespace snav::cli {
 
-render::RenderOverlays plan_overlays(const snav::Plan& plan) {
+render::RenderOverlays plan_overlays(const planner::Plan& plan) {
   render::RenderOverlays ov;
   ov.path = plan.path;
   ov.route_rooms = plan.route.rooms;

@@ -1,11 +1,11 @@
 // What the renderer draws of a plan: its path, its route's rooms and its subproblem goals.
 #pragma once
 
-#include "snav/plan.h"
-#include "snav_render/run_renderer.h"
+#include "snav/planner/plan.h"
+#include "snav/render/run_renderer.h"
 
 namespace snav::cli {
 
-render::RenderOverlays plan_overlays(const snav::Plan& plan);
+render::RenderOverlays plan_overlays(const planner::Plan& plan);
 
 }  // namespace snav::cli

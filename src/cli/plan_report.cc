@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "map/map_svg.h"
+#include "snav/map/map_svg.h"
 
 namespace snav::cli {
 
@@ -20,14 +20,14 @@ nlohmann::json points_json(const std::vector<map::Point>& pts) {
   return a;
 }
 
-nlohmann::json settings_json(const snav::PlannerSettings& s) {
-  return {{"mode", snav::to_string(s.mode)},
+nlohmann::json settings_json(const planner::PlannerSettings& s) {
+  return {{"mode", planner::to_string(s.mode)},
           {"planner", s.planner},
           {"time_budget_s", s.time_budget},
           {"iterations", s.iterations},
           {"seed", s.seed},
           {"robot_radius_m", s.robot_radius},
-          {"schedule", snav::to_string(s.schedule)},
+          {"schedule", planner::to_string(s.schedule)},
           {"carry_budget", s.carry_budget},
           {"stop_when_straight", s.stop_when_straight},
           {"threads", s.threads},
@@ -35,17 +35,17 @@ nlohmann::json settings_json(const snav::PlannerSettings& s) {
           {"shorten_rounds", s.shorten_rounds},
           {"tighten", s.tighten},
           {"doorway_goals", s.doorway_goals},
-          {"irrt_validity", snav::irrt_validity_name(s.irrt_validity)},
+          {"irrt_validity", planner::irrt_validity_name(s.irrt_validity)},
           {"motion_resolution_m", s.motion_resolution},
           {"edge_cost", semantic::to_string(s.semantic.edge_cost)},
           {"doorway_penalty", s.semantic.doorway_penalty}};
 }
 
-nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p,
+nlohmann::json plan_json(const map::GlobalMap& m, const planner::Plan& p,
                          std::optional<double> optimum,
                          const std::vector<map::Point>& optimum_path) {
   nlohmann::json subs = nlohmann::json::array();
-  for (const snav::SubproblemResult& s : p.subproblems)
+  for (const planner::SubproblemResult& s : p.subproblems)
     subs.push_back({{"room", s.problem.room},
                     {"start", {s.problem.start.x(), s.problem.start.y()}},
                     {"goal", {s.problem.goal.x(), s.problem.goal.y()}},
@@ -60,7 +60,7 @@ nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p,
                     {"straight", s.result.straight},
                     {"approached", s.result.approached},
                     {"wall_limited", s.result.wall_limited}});
-  nlohmann::json j = {{"status", snav::to_string(p.status)},
+  nlohmann::json j = {{"status", planner::to_string(p.status)},
                       {"start",
                        {{"text", p.start.text},
                         {"room", p.start.room},
@@ -92,13 +92,13 @@ nlohmann::json plan_json(const map::GlobalMap& m, const snav::Plan& p,
   if (optimum) {
     j["optimum_m"] = *optimum;
     j["optimum_path"] = points_json(optimum_path);
-    if (p.status == snav::PlanStatus::Success && *optimum > 0)
+    if (p.status == planner::PlanStatus::Success && *optimum > 0)
       j["ratio_to_optimum"] = p.length / *optimum;
   }
   return j;
 }
 
-std::string plan_text(const map::GlobalMap& m, const snav::Plan& p, std::optional<double> optimum) {
+std::string plan_text(const map::GlobalMap& m, const planner::Plan& p, std::optional<double> optimum) {
   std::string out;
   char line[512];
   if (p.route.found()) {
@@ -113,7 +113,7 @@ std::string plan_text(const map::GlobalMap& m, const snav::Plan& p, std::optiona
     out += "route: none (NoRoute)\n";
   }
   for (std::size_t k = 0; k < p.subproblems.size(); ++k) {
-    const snav::SubproblemResult& s = p.subproblems[k];
+    const planner::SubproblemResult& s = p.subproblems[k];
     std::snprintf(
         line, sizeof line,
         "  sub %zu: (%.2f, %.2f) -> (%.2f, %.2f) via %s: %s%s, %.2f m, %ld samples, %.3f s\n",
@@ -123,13 +123,13 @@ std::string plan_text(const map::GlobalMap& m, const snav::Plan& p, std::optiona
         s.result.samples, s.result.seconds);
     out += line;
   }
-  std::snprintf(line, sizeof line, "status %s: path %.3f m (raw %.3f m)", snav::to_string(p.status),
+  std::snprintf(line, sizeof line, "status %s: path %.3f m (raw %.3f m)", planner::to_string(p.status),
                 p.length, p.raw_length);
   out += line;
   if (optimum) {
     std::snprintf(line, sizeof line, ", optimum %.3f m", *optimum);
     out += line;
-    if (p.status == snav::PlanStatus::Success && *optimum > 0) {
+    if (p.status == planner::PlanStatus::Success && *optimum > 0) {
       std::snprintf(line, sizeof line, ", ratio %.4f", p.length / *optimum);
       out += line;
     }
@@ -141,7 +141,7 @@ std::string plan_text(const map::GlobalMap& m, const snav::Plan& p, std::optiona
   return out;
 }
 
-std::string plan_svg(const map::GlobalMap& m, const snav::Plan& p,
+std::string plan_svg(const map::GlobalMap& m, const planner::Plan& p,
                      const std::vector<map::Point>& optimum_path) {
   map::MapSvg svg(m);
   svg.add_map();

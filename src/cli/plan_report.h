@@ -5,24 +5,24 @@
 #include <optional>
 #include <string>
 
-#include "map/global_map.h"
-#include "snav/plan.h"
-#include "snav/planner_settings.h"
+#include "snav/map/global_map.h"
+#include "snav/planner/plan.h"
+#include "snav/planner/planner_settings.h"
 
 namespace snav::cli {
 
-nlohmann::json settings_json(const snav::PlannerSettings& s);
+nlohmann::json settings_json(const planner::PlannerSettings& s);
 /// Points as [[x, y], ...].
 nlohmann::json points_json(const std::vector<map::Point>& points);
 /// The plan; `optimum` (the exact shortest length) adds it, its polyline `optimum_path` and
 /// the plan's ratio to it.
-nlohmann::json plan_json(const map::GlobalMap& map, const snav::Plan& plan,
+nlohmann::json plan_json(const map::GlobalMap& map, const planner::Plan& plan,
                          std::optional<double> optimum,
                          const std::vector<map::Point>& optimum_path = {});
-std::string plan_text(const map::GlobalMap& map, const snav::Plan& plan,
+std::string plan_text(const map::GlobalMap& map, const planner::Plan& plan,
                       std::optional<double> optimum);
 /// The map with F_R tinted, the subproblem goals, the raw and shortened paths and the optimum.
-std::string plan_svg(const map::GlobalMap& map, const snav::Plan& plan,
+std::string plan_svg(const map::GlobalMap& map, const planner::Plan& plan,
                      const std::vector<map::Point>& optimum_path);
 
 }  // namespace snav::cli

@@ -5,11 +5,11 @@
 
 namespace snav::cli {
 
-snav::PlannerSettings PlannerOptions::resolve() const {
-  snav::PlannerSettings s = settings;
-  s.mode = snav::parse_mode(mode);
-  s.schedule = snav::parse_schedule(schedule);
-  s.irrt_validity = snav::parse_irrt_validity(irrt_validity);
+planner::PlannerSettings PlannerOptions::resolve() const {
+  planner::PlannerSettings s = settings;
+  s.mode = planner::parse_mode(mode);
+  s.schedule = planner::parse_schedule(schedule);
+  s.irrt_validity = planner::parse_irrt_validity(irrt_validity);
   // A time given is a wall-clock bound whatever else is set.
   if (s.iterations > 0 && time_option && time_option->count() > 0) {
     if (!(std::isfinite(s.time_budget) && s.time_budget > 0 && s.time_budget <= 3600))

@@ -4,18 +4,18 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "snav/planner_settings.h"
+#include "snav/planner/planner_settings.h"
 
 namespace snav::cli {
 
 struct PlannerOptions {
   std::string mode = "sps", schedule = "sequential", edge_cost = "transit",
               irrt_validity = "contours";
-  snav::PlannerSettings settings;
+  planner::PlannerSettings settings;
   const CLI::Option* time_option = nullptr;  // --time, to know whether it was given
 
   /// The settings with the textual options parsed; throws std::invalid_argument.
-  snav::PlannerSettings resolve() const;
+  planner::PlannerSettings resolve() const;
 };
 
 /// Adds --mode, --planner, --time, --iterations, --seed, --radius, --schedule, --threads,

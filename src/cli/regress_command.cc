@@ -11,9 +11,9 @@
 #include "cli/case_runner.h"
 #include "cli/exit_codes.h"
 #include "cli/slurm_campaign.h"
-#include "eval/baseline.h"
-#include "eval/suite.h"
-#include "eval/suite_check.h"
+#include "snav/eval/baseline.h"
+#include "snav/eval/suite.h"
+#include "snav/eval/suite_check.h"
 
 namespace snav::cli {
 namespace {

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <memory>
 
-#include "build_info.h"
+#include "snav/build_info.h"
 #include "cli/exit_codes.h"
 #include "cli/map_summary.h"
 #include "cli/output_file.h"
@@ -15,13 +15,13 @@
 #include "cli/planner_options.h"
 #include "cli/run_report.h"
 #include "cli/scene_options.h"
-#include "nav/replanning_navigator.h"
-#include "os/child_process.h"
-#include "semantic/endpoint.h"
-#include "sim/drive_limits.h"
-#include "sim/tracking_bound.h"
-#include "sim/urdf_importer.h"
-#include "snav/snav_planner.h"
+#include "snav/nav/replanning_navigator.h"
+#include "snav/os/child_process.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/sim/drive_limits.h"
+#include "snav/sim/tracking_bound.h"
+#include "snav/sim/urdf_importer.h"
+#include "snav/planner/snav_planner.h"
 #ifdef SNAV_WITH_RENDER
 #include "cli/plan_overlays.h"
 #endif
@@ -91,7 +91,7 @@ sim::DoorEvent parse_door_event(const std::string& spec) {
 }
 
 int run_run(const RunArgs& a) {
-  snav::PlannerSettings settings = a.planner.resolve();
+  planner::PlannerSettings settings = a.planner.resolve();
   sim::RunSettings rs = a.run;
   for (const std::string& d : a.doors) rs.door_events.push_back(parse_door_event(d));
   rs.validate();
@@ -129,9 +129,9 @@ int run_run(const RunArgs& a) {
     if (!lm.map.doorway(e.door))
       throw std::invalid_argument("--door: " + a.scene.scene + " has no doorway " +
                                   std::to_string(e.door));
-  snav::SnavPlanner planner(lm.map, settings);
+  planner::SnavPlanner planner(lm.map, settings);
   for (sgraph::Id d : a.block) planner.block_doorway(d);
-  const snav::Plan plan = planner.plan(from, to);
+  const planner::Plan plan = planner.plan(from, to);
   // The robot watches the doorways ahead with its lidar and replans around closed ones.
   std::unique_ptr<nav::ReplanningNavigator> navigator;
   if (!a.no_replan && !undrivable(plan))
@@ -194,7 +194,7 @@ int run_run(const RunArgs& a) {
         std::printf(
             "t = %.2f s: replanned without doorway %ld: %s, %.2f m, %d subproblem(s) "
             "solved, %d reused, %.3f s\n",
-            r.time, static_cast<long>(r.doorway), snav::to_string(r.status), r.length, r.solved,
+            r.time, static_cast<long>(r.doorway), planner::to_string(r.status), r.length, r.solved,
             r.reused, r.wall_seconds);
   }
   return result.status == sim::RunStatus::Success ? kExitDone : kExitFailure;

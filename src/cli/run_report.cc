@@ -2,18 +2,18 @@
 
 #include <set>
 
-#include "geometric/exact_optimum.h"
-#include "semantic/semantic_graph.h"
+#include "snav/geometric/exact_optimum.h"
+#include "snav/semantic/semantic_graph.h"
 
 namespace snav::cli {
 
-std::optional<sim::RunStatus> undrivable(const snav::Plan& plan) {
+std::optional<sim::RunStatus> undrivable(const planner::Plan& plan) {
   switch (plan.status) {
-    case snav::PlanStatus::NoRoute:
+    case planner::PlanStatus::NoRoute:
       return sim::RunStatus::NoRoute;
-    case snav::PlanStatus::PlanFailed:
+    case planner::PlanStatus::PlanFailed:
       return sim::RunStatus::PlanFailed;
-    case snav::PlanStatus::Success:
+    case planner::PlanStatus::Success:
       return std::nullopt;
   }
   return sim::RunStatus::PlanFailed;
@@ -25,7 +25,7 @@ nlohmann::json tracking_json(const sim::TrackingBound& b) {
           {"margin_m", b.margin}};
 }
 
-nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& r,
+nlohmann::json run_json(const planner::Plan& plan, const sim::RunResult& r,
                         const sim::RobotModel& robot) {
   nlohmann::json contacts = nlohmann::json::array();
   for (const sim::ContactEvent& c : r.contact_events)
@@ -63,7 +63,7 @@ nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& r,
             {"driven_wheels", robot.drive.left_joints.size() + robot.drive.right_joints.size()},
             {"profile", robot.profile.source}}},
           {"plan",
-           {{"status", snav::to_string(plan.status)},
+           {{"status", planner::to_string(plan.status)},
             {"route_rooms", plan.route.rooms},
             {"route_doorways", plan.route.doorways},
             {"length_m", plan.length},
@@ -110,7 +110,7 @@ void add_perception_json(nlohmann::json& j, const map::GlobalMap& m, const seman
                     {"doorway", r.doorway},
                     {"solved", r.solved},
                     {"reused", r.reused},
-                    {"status", snav::to_string(r.status)},
+                    {"status", planner::to_string(r.status)},
                     {"length_m", r.length}});
     // A from-scratch plan's length, where one was made for comparison (stress runs).
     if (r.scratch_length) reps.back()["scratch_length_m"] = *r.scratch_length;

@@ -4,24 +4,24 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "nav/replanning_navigator.h"
-#include "semantic/endpoint.h"
-#include "sim/rollout.h"
-#include "sim/tracking_bound.h"
-#include "snav/plan.h"
+#include "snav/nav/replanning_navigator.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/sim/rollout.h"
+#include "snav/sim/tracking_bound.h"
+#include "snav/planner/plan.h"
 
 namespace snav::cli {
 
 /// The run status of a plan that cannot be driven (NoRoute, PlanFailed), or nullopt when it
 /// can.
-std::optional<sim::RunStatus> undrivable(const snav::Plan& plan);
+std::optional<sim::RunStatus> undrivable(const planner::Plan& plan);
 
 /// `deterministic` holds status, metrics, contacts and the plan's figures (byte-identical
 /// for one seed on one machine with --iterations); `wall` holds real times.
 /// The robot's measured tracking bound and the margin its plans kept.
 nlohmann::json tracking_json(const sim::TrackingBound& bound);
 
-nlohmann::json run_json(const snav::Plan& plan, const sim::RunResult& run,
+nlohmann::json run_json(const planner::Plan& plan, const sim::RunResult& run,
                         const sim::RobotModel& robot);
 
 /// Adds what the robot saw and did about closed doors ("perception": detections with their

@@ -6,10 +6,10 @@
 #include "cli/exit_codes.h"
 #include "cli/output_file.h"
 #include "cli/scene_options.h"
-#include "semantic/endpoint.h"
-#include "sim/mjcf_builder.h"
-#include "sim/mujoco_world.h"
-#include "sim/urdf_importer.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/sim/mjcf_builder.h"
+#include "snav/sim/mujoco_world.h"
+#include "snav/sim/urdf_importer.h"
 
 namespace snav::cli {
 namespace {

@@ -4,8 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "map/global_map.h"
-#include "sgraph/scene_loader.h"
+#include "snav/map/global_map.h"
+#include "snav/sgraph/scene_loader.h"
 
 namespace snav::cli {
 

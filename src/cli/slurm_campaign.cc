@@ -10,8 +10,8 @@
 
 #include "cli/merge_command.h"
 #include "cli/output_file.h"
-#include "eval/result_store.h"
-#include "os/child_process.h"
+#include "snav/eval/result_store.h"
+#include "snav/os/child_process.h"
 
 namespace snav::cli {
 

@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "build_info.h"
+#include "snav/build_info.h"
 #include "cli/campaign_report.h"
 #include "cli/campaign_runner.h"
 #include "cli/case_runner.h"
@@ -17,12 +17,12 @@
 #include "cli/output_file.h"
 #include "cli/run_report.h"
 #include "cli/slurm_campaign.h"
-#include "eval/planner_benchmark.h"
-#include "eval/result_store.h"
-#include "eval/stress_summary.h"
-#include "semantic/endpoint.h"
-#include "semantic/semantic_graph.h"
-#include "sgraph/scene_loader.h"
+#include "snav/eval/planner_benchmark.h"
+#include "snav/eval/result_store.h"
+#include "snav/eval/stress_summary.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/semantic/semantic_graph.h"
+#include "snav/sgraph/scene_loader.h"
 
 namespace snav::cli {
 namespace {
@@ -188,7 +188,7 @@ int run_stress(const StressArgs& a) {
   if (!(a.near_min > 0 && a.near_min <= a.near_max))
     throw std::invalid_argument("--near MIN MAX: give 0 < MIN <= MAX metres");
   // Replanning mends the route's subproblems: irrt has neither a route nor subproblems.
-  if (snav::parse_mode(a.mode) == snav::Mode::Irrt)
+  if (planner::parse_mode(a.mode) == planner::Mode::Irrt)
     throw std::invalid_argument(
         "--mode irrt: cannot replan when a door closes (fix: use sps or sgraphs)");
   const map::GlobalMap m = map::GlobalMap::build(sgraph::load_scene(a.scene).scene);

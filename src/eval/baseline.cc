@@ -1,4 +1,4 @@
-#include "eval/baseline.h"
+#include "snav/eval/baseline.h"
 
 #include <cmath>
 #include <cstdio>
@@ -7,9 +7,9 @@
 #include <set>
 #include <sstream>
 
-#include "eval/suite_check.h"
-#include "os/input_file.h"
-#include "sgraph/scene_error.h"
+#include "snav/eval/suite_check.h"
+#include "snav/os/input_file.h"
+#include "snav/sgraph/scene_error.h"
 
 namespace snav::eval {
 namespace {

@@ -1,4 +1,4 @@
-#include "eval/bench_report.h"
+#include "snav/eval/bench_report.h"
 
 #include <ompl/base/PlannerStatus.h>
 #include <ompl/config.h>
@@ -16,7 +16,7 @@ namespace snav::eval {
 
 namespace {
 
-std::vector<double> column(const std::vector<BenchRow>& rows, snav::Mode m,
+std::vector<double> column(const std::vector<BenchRow>& rows, planner::Mode m,
                            double (*get)(const BenchRow&)) {
   std::vector<double> v;
   for (const BenchRow& r : rows)
@@ -35,13 +35,13 @@ std::string num(double v, const char* f = "%.6g") {
   return b;
 }
 
-ompl::base::PlannerStatus::StatusType ompl_status(snav::PlanStatus s) {
+ompl::base::PlannerStatus::StatusType ompl_status(planner::PlanStatus s) {
   switch (s) {
-    case snav::PlanStatus::Success:
+    case planner::PlanStatus::Success:
       return ompl::base::PlannerStatus::EXACT_SOLUTION;
-    case snav::PlanStatus::NoRoute:
+    case planner::PlanStatus::NoRoute:
       return ompl::base::PlannerStatus::ABORT;  // OMPL 1.5 has no INFEASIBLE
-    case snav::PlanStatus::PlanFailed:
+    case planner::PlanStatus::PlanFailed:
       return ompl::base::PlannerStatus::TIMEOUT;
   }
   return ompl::base::PlannerStatus::UNKNOWN;
@@ -72,11 +72,11 @@ std::string ompl_benchmark_log(const std::vector<BenchRow>& rows, const BenchSet
         << ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i))
                .asString();
   out << "\n" << s.modes.size() << " planners\n";
-  for (snav::Mode m : s.modes) {
-    out << "geometric_" << snav::to_string(m) << "\n";
+  for (planner::Mode m : s.modes) {
+    out << "geometric_" << planner::to_string(m) << "\n";
     out << "2 common properties\n";
     out << "planner = " << s.planner.planner
-        << "\nschedule = " << snav::to_string(s.planner.schedule) << "\n";
+        << "\nschedule = " << planner::to_string(s.planner.schedule) << "\n";
     out << "8 properties for each run\n";
     out << "optimum REAL\nratio to optimum REAL\nraw length REAL\nsamples INTEGER\nsolution length "
            "REAL\n"
@@ -99,13 +99,13 @@ std::string ompl_benchmark_log(const std::vector<BenchRow>& rows, const BenchSet
 
 nlohmann::json bench_summary(const std::vector<BenchRow>& rows, const BenchSettings& s) {
   nlohmann::json modes = nlohmann::json::object();
-  for (snav::Mode m : s.modes) {
+  for (planner::Mode m : s.modes) {
     std::size_t n = 0, ok = 0, no_route = 0;
     for (const BenchRow& r : rows)
       if (r.mode == m) {
         ++n;
         ok += r.success();
-        no_route += r.status == snav::PlanStatus::NoRoute;
+        no_route += r.status == planner::PlanStatus::NoRoute;
       }
     auto stats = [](const std::vector<double>& v) {
       return nlohmann::json{{"median", quantile(v, 0.5)},
@@ -117,7 +117,7 @@ nlohmann::json bench_summary(const std::vector<BenchRow>& rows, const BenchSetti
     std::vector<double> all_samples;
     for (const BenchRow& r : rows)
       if (r.mode == m) all_samples.push_back(static_cast<double>(r.samples));
-    modes[snav::to_string(m)] = {{"runs", n},
+    modes[planner::to_string(m)] = {{"runs", n},
                                  {"success_rate", n ? double(ok) / n : 0.0},
                                  {"no_route", no_route},
                                  {"samples", stats(all_samples)},
@@ -131,8 +131,8 @@ nlohmann::json bench_summary(const std::vector<BenchRow>& rows, const BenchSetti
 std::string bench_figure_svg(const std::vector<BenchRow>& rows, const BenchSettings& s,
                              const std::string& title) {
   BoxPanel samples{"samples", {}, "%.0f"}, ratio{"path length / optimum", {}, "%.3f"};
-  for (snav::Mode m : s.modes) {
-    BoxSeries all{snav::to_string(m), {}}, solved{snav::to_string(m), {}};
+  for (planner::Mode m : s.modes) {
+    BoxSeries all{planner::to_string(m), {}}, solved{planner::to_string(m), {}};
     for (const BenchRow& r : rows) {
       if (r.mode != m) continue;
       all.values.push_back(samples_of(r));

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "eval/statistics.h"
-#include "map/map_svg.h"
+#include "snav/map/map_svg.h"
 
 namespace snav::eval {
 namespace {

@@ -1,11 +1,11 @@
-#include "eval/case_fingerprint.h"
+#include "snav/eval/case_fingerprint.h"
 
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
 
-#include "os/input_file.h"
+#include "snav/os/input_file.h"
 
 namespace snav::eval {
 

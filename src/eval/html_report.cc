@@ -1,4 +1,4 @@
-#include "eval/html_report.h"
+#include "snav/eval/html_report.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,8 +8,8 @@
 
 #include "eval/box_plot.h"
 #include "eval/statistics.h"
-#include "eval/suite_check.h"
-#include "map/map_svg.h"
+#include "snav/eval/suite_check.h"
+#include "snav/map/map_svg.h"
 
 namespace snav::eval {
 namespace {

@@ -1,8 +1,8 @@
-#include "eval/junit_report.h"
+#include "snav/eval/junit_report.h"
 
 #include <cstdio>
 
-#include "map/map_svg.h"
+#include "snav/map/map_svg.h"
 
 namespace snav::eval {
 

@@ -1,11 +1,11 @@
-#include "eval/planner_benchmark.h"
+#include "snav/eval/planner_benchmark.h"
 
 #include <random>
 #include <stdexcept>
 
-#include "geometric/exact_optimum.h"
-#include "semantic/endpoint.h"
-#include "snav/snav_planner.h"
+#include "snav/geometric/exact_optimum.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/planner/snav_planner.h"
 
 namespace snav::eval {
 
@@ -77,13 +77,13 @@ std::vector<BenchRow> run_benchmark(
   s.validate();
   std::vector<BenchRow> rows;
   for (const BenchQuery& q : queries) {
-    for (snav::Mode mode : s.modes) {
-      snav::PlannerSettings ps = s.planner;
+    for (planner::Mode mode : s.modes) {
+      planner::PlannerSettings ps = s.planner;
       ps.mode = mode;
       ps.seed = s.planner.seed * 1000003u + static_cast<std::uint32_t>(q.index);
-      snav::SnavPlanner planner(map, ps);  // fresh: nothing reused between queries
+      planner::SnavPlanner planner(map, ps);  // fresh: nothing reused between queries
       semantic::Endpoint from{q.start_room, q.start, ""}, to{q.goal_room, q.goal, ""};
-      const snav::Plan p = planner.plan(from, to);
+      const planner::Plan p = planner.plan(from, to);
       BenchRow row;
       row.query = q.index;
       row.mode = mode;
@@ -94,7 +94,7 @@ std::vector<BenchRow> run_benchmark(
       row.seconds = p.total_seconds;
       row.optimum = q.optimum;
       row.route_rooms = p.route.rooms.size();
-      if (p.status == snav::PlanStatus::Success) row.path = p.path;
+      if (p.status == planner::PlanStatus::Success) row.path = p.path;
       rows.push_back(row);
       if (on_row) on_row(q, row);
     }

@@ -1,4 +1,4 @@
-#include "eval/progress.h"
+#include "snav/eval/progress.h"
 
 #include <cmath>
 

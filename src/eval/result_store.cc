@@ -1,4 +1,4 @@
-#include "eval/result_store.h"
+#include "snav/eval/result_store.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,7 +10,7 @@
 #include <initializer_list>
 #include <stdexcept>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 
 namespace snav::eval {
 

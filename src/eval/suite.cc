@@ -1,4 +1,4 @@
-#include "eval/suite.h"
+#include "snav/eval/suite.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,13 +7,13 @@
 #include <set>
 #include <sstream>
 
-#include "eval/planner_benchmark.h"
-#include "map/global_map.h"
-#include "semantic/endpoint.h"
-#include "sgraph/scene_error.h"
-#include "sgraph/scene_loader.h"
-#include "sgraph/yaml_document.h"
-#include "snav/planner_settings.h"
+#include "snav/eval/planner_benchmark.h"
+#include "snav/map/global_map.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sgraph/yaml_document.h"
+#include "snav/planner/planner_settings.h"
 
 namespace snav::eval {
 
@@ -98,7 +98,7 @@ class CaseReader {
     k.mode = field(c, "mode", "sps", tag);
     k.planner = field(c, "planner", "informedrrtstar", tag);
     k.expect_status = field(c, "expect", "Success", tag);
-    k.iterations = static_cast<long>(integer(c, "iterations", 1500, 1, snav::kMaxIterations, tag));
+    k.iterations = static_cast<long>(integer(c, "iterations", 1500, 1, planner::kMaxIterations, tag));
     // A time budget is honest wall time (what a robot gets) but not reproducible: a case
     // with `time:` and no `iterations:` of its own plans against the clock.
     k.time_budget = number(c, "time", 0, tag);

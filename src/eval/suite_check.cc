@@ -1,8 +1,8 @@
-#include "eval/suite_check.h"
+#include "snav/eval/suite_check.h"
 
 #include <sstream>
 
-#include "eval/baseline.h"
+#include "snav/eval/baseline.h"
 
 namespace snav::eval {
 

@@ -1,4 +1,4 @@
-#include "geometric/exact_optimum.h"
+#include "snav/geometric/exact_optimum.h"
 
 #include <stdexcept>
 #include <string>

@@ -1,4 +1,4 @@
-#include "geometric/geometric_planner.h"
+#include "snav/geometric/geometric_planner.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -16,7 +16,7 @@
 #include <stdexcept>
 
 #include "geometric/opening_goal.h"
-#include "geometric/planner_registry.h"
+#include "snav/geometric/planner_registry.h"
 #include "geometric/region_samplers.h"
 #include "geometric/space_setup.h"
 #include "geometric/validity_checkers.h"

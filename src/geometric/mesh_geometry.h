@@ -2,7 +2,7 @@
 // than kPointTolerance are one point, and a point that close to a line lies on it.
 #pragma once
 
-#include "map/geometry.h"
+#include "snav/map/geometry.h"
 
 namespace snav::geometric {
 

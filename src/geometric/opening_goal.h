@@ -6,7 +6,7 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "map/geometry.h"
+#include "snav/map/geometry.h"
 
 namespace snav::geometric {
 

@@ -1,4 +1,4 @@
-#include "geometric/path_shortener.h"
+#include "snav/geometric/path_shortener.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>

@@ -1,11 +1,11 @@
-#include "geometric/path_tightening.h"
+#include "snav/geometric/path_tightening.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "geometric/geometric_planner.h"
+#include "snav/geometric/geometric_planner.h"
 
 namespace snav::geometric {
 

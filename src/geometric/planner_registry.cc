@@ -1,4 +1,4 @@
-#include "geometric/planner_registry.h"
+#include "snav/geometric/planner_registry.h"
 
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/prm/PRMstar.h>

@@ -1,4 +1,4 @@
-#include "geometric/planning_region.h"
+#include "snav/geometric/planning_region.h"
 
 #include <algorithm>
 #include <cmath>

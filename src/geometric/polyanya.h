@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "geometric/navigation_mesh.h"
+#include "snav/geometric/navigation_mesh.h"
 
 namespace snav::geometric {
 

@@ -14,7 +14,7 @@
 #include <atomic>
 #include <memory>
 
-#include "geometric/planning_region.h"
+#include "snav/geometric/planning_region.h"
 
 namespace snav::geometric {
 

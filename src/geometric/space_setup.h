@@ -7,7 +7,7 @@
 
 #include <memory>
 
-#include "geometric/geometric_planner.h"
+#include "snav/geometric/geometric_planner.h"
 #include "geometric/region_samplers.h"
 
 namespace snav::geometric {

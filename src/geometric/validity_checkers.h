@@ -6,8 +6,8 @@
 
 #include <atomic>
 
-#include "geometric/planning_region.h"
-#include "map/global_map.h"
+#include "snav/geometric/planning_region.h"
+#include "snav/map/global_map.h"
 
 namespace snav::geometric {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <queue>
 
-#include "geometric/exact_optimum.h"
+#include "snav/geometric/exact_optimum.h"
 #include "geometric/mesh_geometry.h"
 
 namespace snav::geometric {

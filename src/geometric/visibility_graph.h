@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "map/geometry.h"
+#include "snav/map/geometry.h"
 
 namespace snav::geometric {
 

@@ -1,9 +1,9 @@
-#include "map/doorway_passage.h"
+#include "snav/map/doorway_passage.h"
 
 #include <cmath>
 #include <limits>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 
 namespace snav::map {
 namespace {

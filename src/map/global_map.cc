@@ -1,11 +1,11 @@
-#include "map/global_map.h"
+#include "snav/map/global_map.h"
 
 #include <algorithm>
 #include <iterator>
 #include <limits>
 #include <unordered_map>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 
 namespace snav::map {
 namespace bgi = boost::geometry::index;

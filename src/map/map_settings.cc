@@ -1,4 +1,4 @@
-#include "map/map_settings.h"
+#include "snav/map/map_settings.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "map/map_svg.h"
+#include "snav/map/map_svg.h"
 
 #include <stb_image_write.h>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sgraph/text.h"
+#include "snav/sgraph/text.h"
 
 namespace snav::map {
 namespace {

@@ -1,9 +1,9 @@
-#include "map/room_contour.h"
+#include "snav/map/room_contour.h"
 
 #include <cmath>
 
-#include "sgraph/scene_error.h"
-#include "sgraph/yaml_document.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/yaml_document.h"
 
 namespace snav::map {
 namespace {

@@ -1,4 +1,4 @@
-#include "nav/door_detector.h"
+#include "snav/nav/door_detector.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "nav/replanning_navigator.h"
+#include "snav/nav/replanning_navigator.h"
 
 #include <algorithm>
 #include <chrono>
@@ -15,8 +15,8 @@ void NavigatorSettings::validate() const {
                                 std::to_string(replan_effort) + ": must be in (0, 1]");
 }
 
-ReplanningNavigator::ReplanningNavigator(const map::GlobalMap& map, snav::SnavPlanner& planner,
-                                         const snav::Plan& initial,
+ReplanningNavigator::ReplanningNavigator(const map::GlobalMap& map, planner::SnavPlanner& planner,
+                                         const planner::Plan& initial,
                                          const NavigatorSettings& settings)
     : map_(map), planner_(planner), plan_(initial), s_(settings) {
   s_.validate();
@@ -88,7 +88,7 @@ sim::NavDecision ReplanningNavigator::mend(const sim::LidarScan& scan, const sim
   Replan rp;
   rp.time = scan.time;
   rp.doorway = cut;
-  if (planner_.settings().mode == snav::Mode::Irrt) {
+  if (planner_.settings().mode == planner::Mode::Irrt) {
     // Plain IRRT* has no semantic graph to cut the doorway from.
     replans_.push_back(rp);
     out.kind = sim::NavDecision::Kind::Stop;
@@ -100,35 +100,35 @@ sim::NavDecision ReplanningNavigator::mend(const sim::LidarScan& scan, const sim
   const semantic::Endpoint start{last_room_, plannable(here), ""};
   const auto t0 = std::chrono::steady_clock::now();
   planner_.block_doorway(cut);
-  snav::Plan next = planner_.plan(start, plan_.goal, s_.replan_effort);
+  planner::Plan next = planner_.plan(start, plan_.goal, s_.replan_effort);
   rp.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rp.status = next.status;
   rp.solved = next.planned_subproblems;
   rp.reused = next.reused_subproblems;
   rp.length = next.length;
   if (s_.measure_scratch) {
-    snav::SnavPlanner fresh(map_, planner_.settings());
+    planner::SnavPlanner fresh(map_, planner_.settings());
     for (sgraph::Id d : planner_.graph().blocked_doorways()) fresh.block_doorway(d);
     const auto t1 = std::chrono::steady_clock::now();
-    const snav::Plan scratch = fresh.plan(start, plan_.goal);
+    const planner::Plan scratch = fresh.plan(start, plan_.goal);
     rp.scratch_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-    if (scratch.status == snav::PlanStatus::Success) rp.scratch_length = scratch.length;
+    if (scratch.status == planner::PlanStatus::Success) rp.scratch_length = scratch.length;
   }
   replans_.push_back(rp);
-  if (next.status != snav::PlanStatus::Success) {
+  if (next.status != planner::PlanStatus::Success) {
     out.kind = sim::NavDecision::Kind::Stop;
-    out.stop_status = next.status == snav::PlanStatus::NoRoute ? sim::RunStatus::NoRoute
+    out.stop_status = next.status == planner::PlanStatus::NoRoute ? sim::RunStatus::NoRoute
                                                                : sim::RunStatus::PlanFailed;
     out.message =
         "doorway " + std::to_string(cut) + " seen closed: " +
-        (next.status == snav::PlanStatus::NoRoute ? "no route is left" : "no path found around it");
+        (next.status == planner::PlanStatus::NoRoute ? "no route is left" : "no path found around it");
     return out;
   }
   return adopt(next, here);
 }
 
-sim::NavDecision ReplanningNavigator::adopt(const snav::Plan& next, const map::Point& here) {
+sim::NavDecision ReplanningNavigator::adopt(const planner::Plan& next, const map::Point& here) {
   sim::NavDecision out;
   plan_ = next;
   room_index_ = 0;
@@ -145,9 +145,9 @@ sim::NavDecision ReplanningNavigator::on_stuck(const sim::Pose2& pose, double ti
   track(pose);
   const map::Point here(pose.x, pose.y);
   const semantic::Endpoint start{last_room_, plannable(here), ""};
-  const snav::Plan next = planner_.plan(start, plan_.goal, s_.replan_effort);
+  const planner::Plan next = planner_.plan(start, plan_.goal, s_.replan_effort);
   // No new plan from here: take up the old path again rather than give up on a guess.
-  if (next.status != snav::PlanStatus::Success) return {};
+  if (next.status != planner::PlanStatus::Success) return {};
   return adopt(next, here);
 }
 

@@ -1,4 +1,4 @@
-#include "os/child_process.h"
+#include "snav/os/child_process.h"
 
 #include <fcntl.h>
 #include <signal.h>

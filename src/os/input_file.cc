@@ -1,4 +1,4 @@
-#include "os/input_file.h"
+#include "snav/os/input_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

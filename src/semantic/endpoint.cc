@@ -1,4 +1,4 @@
-#include "semantic/endpoint.h"
+#include "snav/semantic/endpoint.h"
 
 #include <cmath>
 #include <cstdio>

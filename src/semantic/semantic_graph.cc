@@ -1,4 +1,4 @@
-#include "semantic/semantic_graph.h"
+#include "snav/semantic/semantic_graph.h"
 
 #include <cmath>
 #include <limits>

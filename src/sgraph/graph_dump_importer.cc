@@ -4,7 +4,7 @@
 #include <map>
 #include <set>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 
 namespace snav::sgraph {
 namespace {

@@ -2,8 +2,8 @@
 // situational_graphs_reasoning_msgs/Graph: Plane, Finite Room and Doorway nodes joined by edges.
 #pragma once
 
-#include "sgraph/scene_loader.h"
-#include "sgraph/yaml_document.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sgraph/yaml_document.h"
 
 namespace snav::sgraph {
 

@@ -1,4 +1,4 @@
-#include "sgraph/grid_building.h"
+#include "snav/sgraph/grid_building.h"
 
 #include <algorithm>
 #include <cmath>

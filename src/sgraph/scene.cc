@@ -1,4 +1,4 @@
-#include "sgraph/scene.h"
+#include "snav/sgraph/scene.h"
 
 #include <algorithm>
 

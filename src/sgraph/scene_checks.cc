@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <unordered_map>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 
 namespace snav::sgraph {
 namespace {

@@ -2,7 +2,7 @@
 // rooms, positive widths, enough planes, non-degenerate normals.
 #pragma once
 
-#include "sgraph/scene.h"
+#include "snav/sgraph/scene.h"
 
 namespace snav::sgraph {
 

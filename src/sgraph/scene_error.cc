@@ -1,6 +1,6 @@
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 
-#include "sgraph/text.h"
+#include "snav/sgraph/text.h"
 
 namespace snav::sgraph {
 namespace {

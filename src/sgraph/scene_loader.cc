@@ -1,11 +1,11 @@
-#include "sgraph/scene_loader.h"
+#include "snav/sgraph/scene_loader.h"
 
 #include <cstdio>
 
 #include "sgraph/graph_dump_importer.h"
 #include "sgraph/scene_checks.h"
-#include "sgraph/scene_error.h"
-#include "sgraph/yaml_document.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/yaml_document.h"
 
 namespace snav::sgraph {
 namespace {

@@ -1,4 +1,4 @@
-#include "sgraph/scene_writer.h"
+#include "snav/sgraph/scene_writer.h"
 
 #include <charconv>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "sgraph/yaml_document.h"
+#include "snav/sgraph/yaml_document.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "os/input_file.h"
-#include "sgraph/scene_error.h"
-#include "sgraph/text.h"
+#include "snav/os/input_file.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/text.h"
 
 namespace snav::sgraph {
 

@@ -1,11 +1,11 @@
-#include "sim/drive_limits.h"
+#include "snav/sim/drive_limits.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 
-#include "sim/mjcf_builder.h"
+#include "snav/sim/mjcf_builder.h"
 
 namespace snav::sim {
 

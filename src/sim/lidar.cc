@@ -1,4 +1,4 @@
-#include "sim/lidar.h"
+#include "snav/sim/lidar.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "sim/mjcf_builder.h"
+#include "snav/sim/mjcf_builder.h"
 
 #include <tinyxml2.h>
 
@@ -7,7 +7,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "sim/drive_limits.h"
+#include "snav/sim/drive_limits.h"
 
 namespace snav::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/motion_monitor.h"
+#include "snav/sim/motion_monitor.h"
 
 #include <cmath>
 #include <cstdio>

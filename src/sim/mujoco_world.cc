@@ -1,4 +1,4 @@
-#include "sim/mujoco_world.h"
+#include "snav/sim/mujoco_world.h"
 
 #include <cstring>
 #include <mutex>

@@ -1,4 +1,4 @@
-#include "sim/path_tracker.h"
+#include "snav/sim/path_tracker.h"
 
 #include <algorithm>
 #include <cmath>

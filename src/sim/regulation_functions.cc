@@ -1,4 +1,4 @@
-#include "sim/regulation_functions.h"
+#include "snav/sim/regulation_functions.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "sim/robot_profile.h"
+#include "snav/sim/robot_profile.h"
 
 #include <filesystem>
 #include <system_error>
 
-#include "sgraph/scene_error.h"
-#include "sgraph/yaml_document.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/yaml_document.h"
 
 namespace snav::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/rollout.h"
+#include "snav/sim/rollout.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,9 +7,9 @@
 #include <map>
 #include <stdexcept>
 
-#include "geometric/geometric_planner.h"
-#include "sim/drive_limits.h"
-#include "sim/mujoco_world.h"
+#include "snav/geometric/geometric_planner.h"
+#include "snav/sim/drive_limits.h"
+#include "snav/sim/mujoco_world.h"
 
 namespace snav::sim {
 

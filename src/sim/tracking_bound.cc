@@ -1,10 +1,10 @@
-#include "sim/tracking_bound.h"
+#include "snav/sim/tracking_bound.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "map/global_map.h"
-#include "sgraph/grid_building.h"
+#include "snav/map/global_map.h"
+#include "snav/sgraph/grid_building.h"
 
 namespace snav::sim {
 

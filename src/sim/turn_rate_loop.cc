@@ -1,4 +1,4 @@
-#include "sim/turn_rate_loop.h"
+#include "snav/sim/turn_rate_loop.h"
 
 #include <algorithm>
 #include <cmath>

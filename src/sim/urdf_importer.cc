@@ -1,4 +1,4 @@
-#include "sim/urdf_importer.h"
+#include "snav/sim/urdf_importer.h"
 
 #include <console_bridge/console.h>
 #include <tinyxml2.h>
@@ -16,8 +16,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "os/input_file.h"
-#include "sgraph/text.h"
+#include "snav/os/input_file.h"
+#include "snav/sgraph/text.h"
 
 namespace snav::sim {
 namespace {

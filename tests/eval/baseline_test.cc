@@ -1,8 +1,8 @@
-#include "eval/baseline.h"
+#include "snav/eval/baseline.h"
 
 #include <gtest/gtest.h>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 #include "test_support.h"
 
 namespace snav::eval {

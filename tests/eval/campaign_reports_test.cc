@@ -1,9 +1,9 @@
 // JUnit, HTML report and progress line of a regression campaign.
 #include <gtest/gtest.h>
 
-#include "eval/html_report.h"
-#include "eval/junit_report.h"
-#include "eval/progress.h"
+#include "snav/eval/html_report.h"
+#include "snav/eval/junit_report.h"
+#include "snav/eval/progress.h"
 
 namespace snav::eval {
 namespace {

@@ -1,10 +1,10 @@
-#include "eval/result_store.h"
+#include "snav/eval/result_store.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 #include "test_support.h"
 
 namespace snav::eval {

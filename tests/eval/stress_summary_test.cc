@@ -1,4 +1,4 @@
-#include "eval/stress_summary.h"
+#include "snav/eval/stress_summary.h"
 
 #include <gtest/gtest.h>
 

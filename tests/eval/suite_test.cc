@@ -1,10 +1,10 @@
-#include "eval/suite.h"
+#include "snav/eval/suite.h"
 
 #include <gtest/gtest.h>
 
-#include "eval/junit_report.h"
-#include "eval/suite_check.h"
-#include "sgraph/scene_error.h"
+#include "snav/eval/junit_report.h"
+#include "snav/eval/suite_check.h"
+#include "snav/sgraph/scene_error.h"
 #include "test_support.h"
 
 namespace snav::eval {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 
 namespace snav::fuzz {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "eval/html_report.h"
-#include "eval/junit_report.h"
-#include "eval/result_store.h"
-#include "eval/stress_summary.h"
+#include "snav/eval/html_report.h"
+#include "snav/eval/junit_report.h"
+#include "snav/eval/result_store.h"
+#include "snav/eval/stress_summary.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

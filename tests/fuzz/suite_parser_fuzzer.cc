@@ -1,6 +1,6 @@
 // libFuzzer target: regression-suite text, resolved against scenes/suites/ so that the
 // bundled scenes and robots are reachable (random pairs and door events are expanded).
-#include "eval/suite.h"
+#include "snav/eval/suite.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

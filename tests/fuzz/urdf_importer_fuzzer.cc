@@ -2,11 +2,11 @@
 // MJCF scene compiled by MuJoCo. A URDF the importer accepts must compile: a MuJoCo error
 // (SimError) after acceptance escapes and counts as a finding.
 #include "fuzz_support.h"
-#include "map/global_map.h"
-#include "sgraph/scene_loader.h"
-#include "sim/mjcf_builder.h"
-#include "sim/mujoco_world.h"
-#include "sim/urdf_importer.h"
+#include "snav/map/global_map.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sim/mjcf_builder.h"
+#include "snav/sim/mujoco_world.h"
+#include "snav/sim/urdf_importer.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const snav::map::GlobalMap map = snav::map::GlobalMap::build(

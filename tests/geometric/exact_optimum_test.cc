@@ -1,15 +1,15 @@
-#include "geometric/exact_optimum.h"
+#include "snav/geometric/exact_optimum.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "eval/planner_benchmark.h"
-#include "geometric/path_shortener.h"
+#include "snav/eval/planner_benchmark.h"
+#include "snav/geometric/path_shortener.h"
 #include "geometric/visibility_graph.h"
-#include "sgraph/grid_building.h"
-#include "sgraph/scene_loader.h"
+#include "snav/sgraph/grid_building.h"
+#include "snav/sgraph/scene_loader.h"
 #include "test_support.h"
 
 namespace snav::geometric {

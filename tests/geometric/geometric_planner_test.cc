@@ -1,10 +1,10 @@
-#include "geometric/geometric_planner.h"
+#include "snav/geometric/geometric_planner.h"
 
 #include <gtest/gtest.h>
 
-#include "geometric/path_shortener.h"
-#include "geometric/planner_registry.h"
-#include "sgraph/scene_loader.h"
+#include "snav/geometric/path_shortener.h"
+#include "snav/geometric/planner_registry.h"
+#include "snav/sgraph/scene_loader.h"
 #include "test_support.h"
 
 namespace snav::geometric {

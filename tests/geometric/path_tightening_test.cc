@@ -1,10 +1,10 @@
-#include "geometric/path_tightening.h"
+#include "snav/geometric/path_tightening.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "geometric/geometric_planner.h"
+#include "snav/geometric/geometric_planner.h"
 
 namespace snav::geometric {
 namespace {

@@ -1,10 +1,10 @@
-#include "geometric/planning_region.h"
+#include "snav/geometric/planning_region.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sgraph/scene_loader.h"
+#include "snav/sgraph/scene_loader.h"
 #include "test_support.h"
 
 namespace snav::geometric {

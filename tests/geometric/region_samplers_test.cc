@@ -7,7 +7,7 @@
 
 #include "geometric/space_setup.h"
 #include "geometric/validity_checkers.h"
-#include "sgraph/scene_loader.h"
+#include "snav/sgraph/scene_loader.h"
 #include "test_support.h"
 
 namespace snav::geometric {

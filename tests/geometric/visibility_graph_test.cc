@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "geometric/path_shortener.h"
-#include "sgraph/scene_loader.h"
+#include "snav/geometric/path_shortener.h"
+#include "snav/sgraph/scene_loader.h"
 #include "test_support.h"
 
 namespace snav::geometric {

@@ -1,9 +1,9 @@
-#include "map/doorway_passage.h"
+#include "snav/map/doorway_passage.h"
 
 #include <gtest/gtest.h>
 
-#include "sgraph/scene_error.h"
-#include "sgraph/scene_loader.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/scene_loader.h"
 #include "test_support.h"
 
 namespace snav::map {

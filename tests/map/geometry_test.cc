@@ -1,4 +1,4 @@
-#include "map/geometry.h"
+#include "snav/map/geometry.h"
 
 #include <gtest/gtest.h>
 

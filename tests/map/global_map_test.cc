@@ -1,11 +1,11 @@
-#include "map/global_map.h"
+#include "snav/map/global_map.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sgraph/scene_error.h"
-#include "sgraph/scene_loader.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/scene_loader.h"
 #include "test_support.h"
 
 namespace snav::map {

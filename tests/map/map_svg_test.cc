@@ -1,8 +1,8 @@
-#include "map/map_svg.h"
+#include "snav/map/map_svg.h"
 
 #include <gtest/gtest.h>
 
-#include "sgraph/scene_loader.h"
+#include "snav/sgraph/scene_loader.h"
 #include "test_support.h"
 
 namespace snav::map {

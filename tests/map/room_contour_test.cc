@@ -1,10 +1,10 @@
-#include "map/room_contour.h"
+#include "snav/map/room_contour.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 
 namespace snav::map {
 namespace {

@@ -1,4 +1,4 @@
-#include "map/signed_distance_field.h"
+#include "snav/map/signed_distance_field.h"
 
 #include <gtest/gtest.h>
 

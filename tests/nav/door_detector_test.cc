@@ -1,14 +1,14 @@
 // The lidar door rule, on synthetic scans and on MuJoCo's rays in the paper map.
-#include "nav/door_detector.h"
+#include "snav/nav/door_detector.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sgraph/scene_loader.h"
-#include "sim/mjcf_builder.h"
-#include "sim/mujoco_world.h"
-#include "sim/urdf_importer.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sim/mjcf_builder.h"
+#include "snav/sim/mujoco_world.h"
+#include "snav/sim/urdf_importer.h"
 #include "test_support.h"
 
 namespace snav::nav {

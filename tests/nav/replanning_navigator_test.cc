@@ -1,14 +1,14 @@
 // The robot meets closed doors in MuJoCo, sees them with its lidar, and mends its plan.
-#include "nav/replanning_navigator.h"
+#include "snav/nav/replanning_navigator.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "semantic/endpoint.h"
-#include "sgraph/scene_loader.h"
-#include "sim/rollout.h"
-#include "sim/urdf_importer.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sim/rollout.h"
+#include "snav/sim/urdf_importer.h"
 #include "test_support.h"
 
 namespace snav::nav {
@@ -25,22 +25,22 @@ const sim::RobotModel& diffbot() {
 }
 
 struct Outcome {
-  snav::Plan initial;
+  planner::Plan initial;
   sim::RunResult run;
   std::vector<Detection> detections;
   std::vector<Replan> replans;
 };
 
 Outcome drive(const char* from, const char* to, const std::vector<sim::DoorEvent>& doors) {
-  snav::PlannerSettings ps;
+  planner::PlannerSettings ps;
   ps.iterations = 1500;
   ps.seed = 3;
   ps.robot_radius = diffbot().footprint_radius + 0.08;
-  snav::SnavPlanner planner(paper(), ps);
+  planner::SnavPlanner planner(paper(), ps);
   Outcome o;
   o.initial = planner.plan(semantic::resolve_endpoint(from, paper()),
                            semantic::resolve_endpoint(to, paper()));
-  EXPECT_EQ(o.initial.status, snav::PlanStatus::Success);
+  EXPECT_EQ(o.initial.status, planner::PlanStatus::Success);
   ReplanningNavigator nav(paper(), planner, o.initial, {});
   sim::RunSettings rs;
   rs.door_events = doors;
@@ -50,7 +50,7 @@ Outcome drive(const char* from, const char* to, const std::vector<sim::DoorEvent
   return o;
 }
 
-bool on_route(const snav::Plan& p, sgraph::Id door) {
+bool on_route(const planner::Plan& p, sgraph::Id door) {
   for (sgraph::Id d : p.route.doorways)
     if (d == door) return true;
   return false;
@@ -69,7 +69,7 @@ TEST(ReplanningNavigator, DoorOnTheRouteClosesAheadDetourThroughTheOtherRoute) {
   // Seen within a few scans once in sight (the robot comes at the doorway along the corridor).
   EXPECT_LT(o.detections[0].time - o.run.door_log[0].time, 1.5);
   ASSERT_EQ(o.replans.size(), 1u);
-  EXPECT_EQ(o.replans[0].status, snav::PlanStatus::Success);
+  EXPECT_EQ(o.replans[0].status, planner::PlanStatus::Success);
   EXPECT_GE(o.replans[0].reused, 1);  // the lounge's subproblem, unchanged by the cut
   EXPECT_EQ(o.run.status, sim::RunStatus::Success) << o.run.message;
   EXPECT_EQ(o.run.contacts, 0);

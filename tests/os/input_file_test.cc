@@ -1,4 +1,4 @@
-#include "os/input_file.h"
+#include "snav/os/input_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

@@ -1,4 +1,4 @@
-#include "snav_render/egl_context.h"
+#include "snav/render/egl_context.h"
 
 #include <gtest/gtest.h>
 

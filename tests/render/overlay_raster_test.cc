@@ -1,11 +1,11 @@
-#include "snav_render/overlay_raster.h"
+#include "render/overlay_raster.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <vector>
 
-#include "snav_render/frame_encoder.h"
+#include "snav/render/frame_encoder.h"
 #include "test_support.h"
 
 namespace snav::render {

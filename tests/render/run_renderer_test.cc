@@ -1,6 +1,6 @@
 // A headless render of a bundled scene: frames are not blank, the robot and the walls show
 // where the cameras must see them, the MP4 is valid, and rendering never changes the run.
-#include "snav_render/run_renderer.h"
+#include "snav/render/run_renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -9,10 +9,10 @@
 #include <filesystem>
 #include <memory>
 
-#include "sgraph/scene_loader.h"
-#include "sim/rollout.h"
-#include "sim/urdf_importer.h"
-#include "snav_render/egl_context.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sim/rollout.h"
+#include "snav/sim/urdf_importer.h"
+#include "snav/render/egl_context.h"
 #include "test_support.h"
 
 namespace snav::render {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "map/global_map.h"
-#include "sgraph/scene_loader.h"
+#include "snav/map/global_map.h"
+#include "snav/sgraph/scene_loader.h"
 #include "test_support.h"
 
 namespace snav {

@@ -1,9 +1,9 @@
-#include "semantic/semantic_graph.h"
+#include "snav/semantic/semantic_graph.h"
 
 #include <gtest/gtest.h>
 
-#include "semantic/endpoint.h"
-#include "sgraph/scene_loader.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/sgraph/scene_loader.h"
 #include "test_support.h"
 
 namespace snav::semantic {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sgraph/scene_error.h"
-#include "sgraph/scene_loader.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/scene_loader.h"
 
 namespace snav::sgraph {
 namespace {

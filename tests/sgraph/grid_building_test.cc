@@ -1,14 +1,14 @@
-#include "sgraph/grid_building.h"
+#include "snav/sgraph/grid_building.h"
 
 #include <gtest/gtest.h>
 
 #include <numeric>
 #include <set>
 
-#include "map/global_map.h"
-#include "sgraph/scene_error.h"
-#include "sgraph/scene_loader.h"
-#include "sgraph/scene_writer.h"
+#include "snav/map/global_map.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sgraph/scene_writer.h"
 
 namespace snav::sgraph {
 namespace {

@@ -1,8 +1,8 @@
-#include "sgraph/scene_loader.h"
+#include "snav/sgraph/scene_loader.h"
 
 #include <gtest/gtest.h>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 #include "test_support.h"
 
 namespace snav::sgraph {

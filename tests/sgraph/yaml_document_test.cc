@@ -1,8 +1,8 @@
-#include "sgraph/yaml_document.h"
+#include "snav/sgraph/yaml_document.h"
 
 #include <gtest/gtest.h>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 
 namespace snav::sgraph {
 namespace {

@@ -1,8 +1,8 @@
-#include "sim/drive_limits.h"
+#include "snav/sim/drive_limits.h"
 
 #include <gtest/gtest.h>
 
-#include "sim/mjcf_builder.h"
+#include "snav/sim/mjcf_builder.h"
 #include "sim/sim_test_scenes.h"
 
 namespace snav::sim {

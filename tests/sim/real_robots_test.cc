@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "sim/rollout.h"
+#include "snav/sim/rollout.h"
 #include "sim/sim_test_scenes.h"
-#include "sim/tracking_bound.h"
+#include "snav/sim/tracking_bound.h"
 
 namespace snav::sim {
 namespace {

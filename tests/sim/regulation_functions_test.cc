@@ -1,11 +1,11 @@
-#include "sim/regulation_functions.h"
+#include "snav/sim/regulation_functions.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "sim/path_tracker.h"
+#include "snav/sim/path_tracker.h"
 
 namespace snav::sim {
 namespace {

@@ -1,8 +1,8 @@
-#include "sim/robot_profile.h"
+#include "snav/sim/robot_profile.h"
 
 #include <gtest/gtest.h>
 
-#include "sgraph/scene_error.h"
+#include "snav/sgraph/scene_error.h"
 #include "test_support.h"
 
 namespace snav::sim {

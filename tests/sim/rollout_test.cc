@@ -1,5 +1,5 @@
 // MJCF extrusion and physics-in-the-loop runs on the bundled scenes.
-#include "sim/rollout.h"
+#include "snav/sim/rollout.h"
 
 #include <gtest/gtest.h>
 
@@ -8,13 +8,13 @@
 #include <iterator>
 #include <limits>
 
-#include "geometric/path_shortener.h"
-#include "semantic/endpoint.h"
-#include "sgraph/scene_loader.h"
-#include "sim/mujoco_world.h"
+#include "snav/geometric/path_shortener.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sim/mujoco_world.h"
 #include "sim/sim_test_scenes.h"
-#include "sim/urdf_importer.h"
-#include "snav/snav_planner.h"
+#include "snav/sim/urdf_importer.h"
+#include "snav/planner/snav_planner.h"
 #include "test_support.h"
 
 namespace snav::sim {
@@ -243,14 +243,14 @@ TEST(NumericalTrouble, EveryRunHasAWallClockLimit) {
 
 RunResult plan_and_drive(const char* from, const char* to, std::uint32_t seed) {
   const map::GlobalMap& m = paper();
-  snav::PlannerSettings ps;
+  planner::PlannerSettings ps;
   ps.iterations = 1500;
   ps.seed = seed;
   ps.robot_radius = diffbot().footprint_radius + 0.08;
-  snav::SnavPlanner planner(m, ps);
-  const snav::Plan plan =
+  planner::SnavPlanner planner(m, ps);
+  const planner::Plan plan =
       planner.plan(semantic::resolve_endpoint(from, m), semantic::resolve_endpoint(to, m));
-  EXPECT_EQ(plan.status, snav::PlanStatus::Success);
+  EXPECT_EQ(plan.status, planner::PlanStatus::Success);
   return drive_path(m, diffbot(), plan.path, RunSettings{});
 }
 

@@ -3,10 +3,10 @@
 
 #include <string>
 
-#include "map/global_map.h"
-#include "sgraph/scene_loader.h"
-#include "sim/robot_model.h"
-#include "sim/urdf_importer.h"
+#include "snav/map/global_map.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sim/robot_model.h"
+#include "snav/sim/urdf_importer.h"
 #include "test_support.h"
 
 namespace snav::sim::test_scenes {

@@ -1,4 +1,4 @@
-#include "sim/urdf_importer.h"
+#include "snav/sim/urdf_importer.h"
 
 #include <gtest/gtest.h>
 
@@ -7,10 +7,10 @@
 #include <future>
 #include <vector>
 
-#include "map/global_map.h"
-#include "sgraph/scene_loader.h"
-#include "sim/mjcf_builder.h"
-#include "sim/mujoco_world.h"
+#include "snav/map/global_map.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sim/mjcf_builder.h"
+#include "snav/sim/mujoco_world.h"
 #include "test_support.h"
 
 namespace snav::sim {

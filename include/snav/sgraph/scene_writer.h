@@ -1,0 +1,14 @@
+// Writes a scene in the RoomsData-shaped format the loader reads (README, "The scene
+// format"), numbers in shortest round-trip form, so that loading what it wrote gives the scene.
+#pragma once
+
+#include <string>
+
+#include "snav/sgraph/scene.h"
+
+namespace snav::sgraph {
+
+/// The scene as YAML text; `comment` (may be empty) opens the file, one '#' line per line.
+std::string scene_to_yaml(const Scene& scene, const std::string& comment = {});
+
+}  // namespace snav::sgraph
