@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Every figure of the performance targets (BENCHMARKS.md, "Performance targets" and "Growth
+# Every figure of the performance targets (BENCHMARKS.md, "Targets" and "Growth
 # with the building"), one command after another on a quiet machine, each target's baseline
 # in the same run:
 #   benchmarks/performance_targets.sh OUT [STRESS_RUNS]

@@ -36,8 +36,9 @@ struct Checks {
       geometric::PlanningRegion::from_map(m, {1, 4, 7, 8}, {102, 106, 109}, 0.3);
   geometric::PlanningRegion box = geometric::PlanningRegion::from_box(m.bounds());
   geometric::SpaceSetup contour =
-      geometric::make_space(m, f_r, geometric::Validity::Region, 0.2, 0.02, 1);
-  geometric::SpaceSetup sdf = geometric::make_space(m, box, geometric::Validity::Sdf, 0.2, 0.02, 1);
+      geometric::make_space(m, {&f_r, geometric::Validity::Region, 0.2, 0.02, 1});
+  geometric::SpaceSetup sdf =
+      geometric::make_space(m, {&box, geometric::Validity::Sdf, 0.2, 0.02, 1});
   std::vector<ompl::base::State*> states;
   Checks() {
     std::mt19937 rng(3);

@@ -3,7 +3,7 @@
 configure_file(build_info.h.in ${PROJECT_BINARY_DIR}/include/snav/build_info.h @ONLY)
 
 # Operating-system facilities: reading input files safely, starting programs without a shell.
-add_library(snav_os os/input_file.cc os/child_process.cc)
+add_library(snav_os os/input_file.cc os/child_process.cc os/output_file.cc)
 # Every library: its public headers under include/snav/<module>/, its internals under src/.
 function(snav_library_includes target)
   target_include_directories(${target}
@@ -91,6 +91,7 @@ target_link_libraries(snav_nav PUBLIC snav_planner snav_sim PRIVATE snav_warning
 
 add_library(snav_eval
   eval/statistics.cc
+  eval/case_result.cc
   eval/planner_benchmark.cc
   eval/bench_report.cc
   eval/suite.cc
@@ -105,7 +106,7 @@ add_library(snav_eval
   eval/stress_summary.cc
 )
 snav_library_includes(snav_eval)
-target_link_libraries(snav_eval PUBLIC snav_planner nlohmann_json::nlohmann_json PRIVATE snav_warnings)
+target_link_libraries(snav_eval PUBLIC snav_planner snav_sim nlohmann_json::nlohmann_json PRIVATE snav_warnings)
 
 find_package(mujoco REQUIRED)
 find_package(tinyxml2 REQUIRED)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Generates the bundled scenes in scenes/ (run from anywhere; overwrites them). Grid
-buildings of any size come from `snav grid` (README), not from here.
+buildings of any size come from `snav grid` (docs/cli.md), not from here.
 
 Every room is a rectangle [x0, x1] x [y0, y1] in a building frame; walls between rooms are
 0.2 m thick, so neighbouring rooms' contours are 0.2 m apart and each doorway sits in that

@@ -12,9 +12,9 @@
 
 #include "snav/build_info.h"
 #include "cli/exit_codes.h"
-#include "cli/map_summary.h"
-#include "cli/output_file.h"
-#include "cli/plan_report.h"
+#include "snav/harness/map_summary.h"
+#include "snav/os/output_file.h"
+#include "snav/harness/plan_report.h"
 #include "cli/planner_options.h"
 #include "cli/scene_options.h"
 #include "snav/eval/bench_report.h"
@@ -60,11 +60,11 @@ nlohmann::json row_json(const eval::BenchQuery& q, const eval::BenchRow& r,
   if (r.success()) {
     j["length_m"] = r.length;
     j["raw_length_m"] = r.raw_length;
-    j["path"] = points_json(r.path);
+    j["path"] = harness::points_json(r.path);
   }
   if (r.optimum) {
     j["optimum_m"] = *r.optimum;
-    j["optimum_path"] = points_json(q.optimum_path);
+    j["optimum_path"] = harness::points_json(q.optimum_path);
   }
   if (r.success() && r.optimum) j["ratio_to_optimum"] = r.ratio();
   return j;
@@ -74,15 +74,15 @@ int run_bench(BenchArgs& a) {
   a.bench.planner = a.planner.resolve();
   a.bench.modes = parse_modes(a.modes);
   a.bench.validate();
-  LoadedMap lm = load_map(a.scene);
-  make_folder(a.out);
+  LoadedMap lm = load_scene_map(a.scene);
+  os::make_folder(a.out);
   std::cerr << "bench: making " << a.bench.queries << " queries (with their exact optima)...\n";
   const std::vector<eval::BenchQuery> queries = eval::make_queries(lm.map, a.bench);
 
   const std::string rows_path = a.out + "/runs.jsonl";
   std::ofstream rows_file(rows_path, std::ios::trunc);
   if (!rows_file)
-    throw OutputError(rows_path + ": cannot be written (fix: give --out a folder you can write)");
+    throw os::OutputError(rows_path + ": cannot be written (fix: give --out a folder you can write)");
   const std::size_t total = queries.size() * a.bench.modes.size();
   std::size_t done = 0, failed = 0;
   const bool tty = isatty(STDERR_FILENO);
@@ -90,7 +90,7 @@ int run_bench(BenchArgs& a) {
   auto on_row = [&](const eval::BenchQuery& q, const eval::BenchRow& r) {
     rows_file << row_json(q, r, a.bench).dump() << "\n";
     rows_file.flush();  // a killed benchmark keeps every finished run
-    if (!rows_file) throw OutputError(rows_path + ": write failed (fix: free disk space)");
+    if (!rows_file) throw os::OutputError(rows_path + ": write failed (fix: free disk space)");
     ++done;
     failed += !r.success();
     if (tty || done % std::max<std::size_t>(1, total / 20) == 0 || done == total) {
@@ -108,22 +108,22 @@ int run_bench(BenchArgs& a) {
 
   char host[256] = {0};
   gethostname(host, sizeof host - 1);
-  write_file_atomic(
+  os::write_file_atomic(
       a.out + "/ompl_benchmark.log",
       eval::ompl_benchmark_log(rows, a.bench, std::filesystem::path(a.scene.scene).stem().string(),
                                host, seconds));
   char title[256];
   std::snprintf(title, sizeof title, "%s: %d queries, %.3g s budget, %s", a.scene.scene.c_str(),
                 a.bench.queries, a.bench.planner.time_budget, a.bench.planner.planner.c_str());
-  write_file_atomic(a.out + "/results.svg", eval::bench_figure_svg(rows, a.bench, title));
+  os::write_file_atomic(a.out + "/results.svg", eval::bench_figure_svg(rows, a.bench, title));
   nlohmann::json summary = {{"scene", a.scene.scene},
                             {"queries", a.bench.queries},
                             {"seed", a.bench.seed},
-                            {"settings", settings_json(a.bench.planner)},
+                            {"settings", harness::settings_json(a.bench.planner)},
                             {"modes", eval::bench_summary(rows, a.bench)},
                             {"seconds", seconds},
-                            {"provenance", provenance_json()}};
-  write_file_atomic(a.out + "/summary.json", summary.dump(2) + "\n");
+                            {"provenance", harness::provenance_json()}};
+  os::write_file_atomic(a.out + "/summary.json", summary.dump(2) + "\n");
   if (a.json) {
     std::cout << summary.dump(2) << "\n";
   } else {

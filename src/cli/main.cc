@@ -14,7 +14,7 @@
 #include "cli/grid_command.h"
 #include "cli/map_command.h"
 #include "cli/merge_command.h"
-#include "cli/output_file.h"
+#include "snav/os/output_file.h"
 #include "cli/plan_command.h"
 #include "cli/regress_command.h"
 #include "cli/run_command.h"
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const OutputError& e) {
+  } catch (const snav::os::OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::filesystem::filesystem_error& e) {

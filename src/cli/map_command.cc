@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "cli/exit_codes.h"
-#include "cli/map_summary.h"
-#include "cli/output_file.h"
+#include "snav/harness/map_summary.h"
+#include "snav/os/output_file.h"
 #include "cli/scene_options.h"
 #include "snav/map/map_svg.h"
 
@@ -20,21 +20,21 @@ struct MapArgs {
 };
 
 int run_map(const MapArgs& a) {
-  LoadedMap lm = load_map(a.scene);
+  LoadedMap lm = load_scene_map(a.scene);
   if (!a.svg.empty()) {
     map::MapSvg svg(lm.map);
     if (a.sdf) svg.add_sdf();
     svg.add_map();
-    write_file_atomic(a.svg, svg.str());
+    os::write_file_atomic(a.svg, svg.str());
     std::cerr << "wrote " << a.svg << "\n";
   }
   if (a.json) {
-    nlohmann::json j = map_summary_json(lm.loaded.scene, lm.map);
+    nlohmann::json j = harness::map_summary_json(lm.loaded.scene, lm.map);
     j["warnings"] = lm.loaded.warnings;
     j["timing"] = {{"load_s", lm.load_seconds}, {"reconstruct_s", lm.build_seconds}};
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << map_summary_text(lm.loaded.scene, lm.map);
+    std::cout << harness::map_summary_text(lm.loaded.scene, lm.map);
   }
   return kExitDone;
 }

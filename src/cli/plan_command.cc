@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "cli/exit_codes.h"
-#include "cli/map_summary.h"
-#include "cli/output_file.h"
-#include "cli/plan_report.h"
+#include "snav/harness/map_summary.h"
+#include "snav/os/output_file.h"
+#include "snav/harness/plan_report.h"
 #include "cli/planner_options.h"
 #include "cli/scene_options.h"
 #include "snav/geometric/exact_optimum.h"
@@ -28,7 +28,7 @@ struct PlanArgs {
 
 int run_plan(const PlanArgs& a) {
   const planner::PlannerSettings settings = a.planner.resolve();
-  LoadedMap lm = load_map(a.scene);
+  LoadedMap lm = load_scene_map(a.scene);
   const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
   const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
   // A forbidden room may not be entered, so a query that starts or ends in one is a
@@ -58,20 +58,20 @@ int run_plan(const PlanArgs& a) {
         settings.robot_radius);
     optimum = exact.shortest(from.point, to.point, &optimum_path);
   }
-  nlohmann::json j = plan_json(lm.map, plan, optimum, optimum_path);
+  nlohmann::json j = harness::plan_json(lm.map, plan, optimum, optimum_path);
   if (plan.status == planner::PlanStatus::Success)
     j["valid_exact"] = geometric::path_is_valid(lm.map, plan.path, settings.robot_radius - 1e-3);
   if (!a.svg.empty()) {
-    write_file_atomic(a.svg, plan_svg(lm.map, plan, optimum_path));
+    os::write_file_atomic(a.svg, harness::plan_svg(lm.map, plan, optimum_path));
     std::cerr << "wrote " << a.svg << "\n";
   }
   if (a.json) {
-    j["settings"] = settings_json(settings);
+    j["settings"] = harness::settings_json(settings);
     j["scene"] = a.scene.scene;
-    j["provenance"] = provenance_json();
+    j["provenance"] = harness::provenance_json();
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << plan_text(lm.map, plan, optimum);
+    std::cout << harness::plan_text(lm.map, plan, optimum);
   }
   return plan.status == planner::PlanStatus::Success ? kExitDone : kExitFailure;
 }

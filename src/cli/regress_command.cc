@@ -6,11 +6,11 @@
 #include <map>
 #include <memory>
 
-#include "cli/campaign_report.h"
-#include "cli/campaign_runner.h"
-#include "cli/case_runner.h"
+#include "snav/harness/campaign_report.h"
+#include "snav/harness/campaign_runner.h"
+#include "snav/harness/case_runner.h"
 #include "cli/exit_codes.h"
-#include "cli/slurm_campaign.h"
+#include "cli/slurm_options.h"
 #include "snav/eval/baseline.h"
 #include "snav/eval/suite.h"
 #include "snav/eval/suite_check.h"
@@ -23,31 +23,31 @@ struct RegressArgs {
   int jobs = 0;
   bool resume = false, update_baseline = false;
   bool slurm = false;
-  SlurmOptions slurm_options;
+  harness::SlurmOptions slurm_options;
   std::string status_dir, finish_dir;
 };
 
 int run_regress(const RegressArgs& a) {
-  if (!a.status_dir.empty()) return print_slurm_status(a.status_dir, std::cout);
-  if (!a.finish_dir.empty()) return finish_slurm_campaign(a.finish_dir);
+  if (!a.status_dir.empty()) return harness::print_slurm_status(a.status_dir, std::cout);
+  if (!a.finish_dir.empty()) return harness::finish_slurm_campaign(a.finish_dir);
   if (a.suite.empty()) throw std::invalid_argument("regress: give a SUITE (or --status DIR)");
   // Everything that can refuse the input does so before DIR is touched.
   const eval::Suite suite = eval::load_suite(a.suite);
-  const std::vector<const eval::SuiteCase*> mine = shard_cases(suite, a.shard);
-  const RenderPolicy render = parse_render_policy(a.render);
+  const std::vector<const eval::SuiteCase*> mine = harness::shard_cases(suite, a.shard);
+  const harness::RenderPolicy render = harness::parse_render_policy(a.render);
   if (a.update_baseline && a.baseline.empty())
     throw std::invalid_argument("--update-baseline needs --baseline FILE");
   eval::Baseline baseline;
   if (!a.baseline.empty() && (!a.update_baseline || std::filesystem::exists(a.baseline)))
     baseline = eval::read_baseline(a.baseline);
-  CaseRunner runner;
+  harness::CaseRunner runner;
   runner.prepare(suite, mine);
   if (a.slurm) {
     if (!a.shard.empty() || a.resume)
       throw std::invalid_argument(
           "--slurm makes its own shards and resumes them: drop --shard "
           "and --resume");
-    CampaignSpec spec;
+    harness::CampaignSpec spec;
     spec.kind = "regress";
     spec.name = suite.name;
     spec.out = a.out;
@@ -60,14 +60,15 @@ int run_regress(const RegressArgs& a) {
     // While the baseline is rewritten the shards do not judge by it; the merge rewrites it.
     if (!spec.baseline.empty() && !a.update_baseline)
       spec.task_args.insert(spec.task_args.end(), {"--baseline", spec.baseline});
-    return submit_slurm_campaign(spec, a.slurm_options);
+    return harness::submit_slurm_campaign(spec, a.slurm_options);
   }
 
-  const Judge judge = regress_judge(baseline, a.update_baseline);
-  CampaignRun campaign{a.out, a.jobs, a.resume, render, {}};
-  campaign.fingerprints = fingerprint_cases(mine, regress_settings());
-  const std::map<std::string, nlohmann::json> done = run_campaign(mine, runner, campaign, judge);
-  return finish_campaign(suite, mine, done, {a.out, a.baseline, a.update_baseline, {}});
+  const harness::Judge judge = harness::regress_judge(baseline, a.update_baseline);
+  harness::CampaignRun campaign{a.out, a.jobs, a.resume, render, {}};
+  campaign.fingerprints = harness::fingerprint_cases(mine, harness::regress_settings());
+  const std::map<std::string, eval::CaseResult> done = harness::run_campaign(mine, runner, campaign, judge);
+  return exit_status(
+      harness::finish_campaign(suite, mine, done, {a.out, a.baseline, a.update_baseline, {}}));
 }
 
 }  // namespace

@@ -9,11 +9,12 @@
 
 #include "snav/build_info.h"
 #include "cli/exit_codes.h"
-#include "cli/map_summary.h"
-#include "cli/output_file.h"
-#include "cli/plan_report.h"
+#include "snav/harness/map_summary.h"
+#include "snav/harness/case_runner.h"
+#include "snav/os/output_file.h"
+#include "snav/harness/plan_report.h"
 #include "cli/planner_options.h"
-#include "cli/run_report.h"
+#include "snav/harness/run_report.h"
 #include "cli/scene_options.h"
 #include "snav/nav/replanning_navigator.h"
 #include "snav/os/child_process.h"
@@ -23,7 +24,7 @@
 #include "snav/sim/urdf_importer.h"
 #include "snav/planner/snav_planner.h"
 #ifdef SNAV_WITH_RENDER
-#include "cli/plan_overlays.h"
+#include "snav/harness/plan_overlays.h"
 #endif
 
 namespace snav::cli {
@@ -66,9 +67,9 @@ sim::DoorEvent parse_door_event(const std::string& spec) {
 /// video that is a folder or a device, or not an .mp4, and a missing ffmpeg are refused now,
 /// not after the run has been driven.
 [[maybe_unused]] void check_media_paths(const std::string& dir, const std::string& video) {
-  if (!dir.empty()) check_output_folder(dir);
+  if (!dir.empty()) os::check_output_folder(dir);
   if (video.empty()) return;
-  check_output_file(video);
+  os::check_output_file(video);
   std::string ext = std::filesystem::path(video).extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext != ".mp4")
@@ -91,15 +92,24 @@ sim::DoorEvent parse_door_event(const std::string& spec) {
 }
 
 int run_run(const RunArgs& a) {
-  planner::PlannerSettings settings = a.planner.resolve();
-  sim::RunSettings rs = a.run;
-  for (const std::string& d : a.doors) rs.door_events.push_back(parse_door_event(d));
-  rs.validate();
+  harness::CaseSpec spec;
+  spec.scene = a.scene;
+  spec.robot = a.robot;
+  spec.from = a.from;
+  spec.to = a.to;
+  spec.planner = a.planner.resolve();  // --radius: the least radius planned for
+  spec.margin = a.margin;
+  spec.run = a.run;
+  for (const std::string& d : a.doors) spec.run.door_events.push_back(parse_door_event(d));
+  spec.run.validate();
+  spec.block = a.block;
+  spec.replan = !a.no_replan;
+  harness::ObserverFactory observe;
+  std::shared_ptr<sim::RunObserver> renderer;
 #ifdef SNAV_WITH_RENDER
   // The render settings are checked before anything runs.
-  const bool rendering = !a.render_dir.empty() || !a.video.empty();
-  render::RenderSettings r;
-  if (rendering) {
+  if (!a.render_dir.empty() || !a.video.empty()) {
+    render::RenderSettings r;
     r.frames_dir = a.render_dir.empty() ? "" : a.render_dir + "/frames";
     r.summary = a.render_dir.empty() ? "" : a.render_dir + "/summary.png";
     r.video = a.video.empty() && !a.render_dir.empty() ? a.render_dir + "/run.mp4" : a.video;
@@ -109,68 +119,40 @@ int run_run(const RunArgs& a) {
     r.png_every = a.png_every;
     r.validate();
     check_media_paths(a.render_dir, r.video);
+    observe = [r, &renderer](const map::GlobalMap& m, const planner::Plan& plan) {
+      renderer = std::make_shared<render::RunRenderer>(m, harness::plan_overlays(plan), r);
+      return renderer;
+    };
   }
+#else
+  if (!a.render_dir.empty() || !a.video.empty())
+    throw std::invalid_argument(
+        "this snav was built without the render library (SNAV_BUILD_RENDER=OFF)");
 #endif
-  LoadedMap lm = load_map(a.scene);
-  rs.scene.wall_height = lm.loaded.scene.wall_height;
-  const sim::RobotModel robot = sim::import_urdf(a.robot);
+  harness::CaseRunner runner;
+  const LoadedMap& lm = runner.scene(spec.scene);
+  print_warnings(lm);
+  const sim::RobotModel& robot = runner.robot(spec.robot);
   for (const std::string& w : robot.warnings) std::cerr << "warning: " << w << "\n";
-  // A tracking speed the robot cannot reach is refused before anything runs.
-  sim::fit_tracker(robot, sim::drive_limits(robot, rs.scene), rs.tracker);
-  // Plan for the robot's footprint plus a margin for tracking error: --margin, or more when
-  // the robot's measured tracking bound asks for it (and --radius when that is larger still).
-  const sim::TrackingBound bound = sim::measure_tracking_bound(robot, rs);
-  settings.robot_radius =
-      std::max(settings.robot_radius, sim::planning_radius(robot, std::max(a.margin, bound.margin)));
-  settings.validate();
-  const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
-  const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
-  for (const sim::DoorEvent& e : rs.door_events)
+  for (const sim::DoorEvent& e : spec.run.door_events)
     if (!lm.map.doorway(e.door))
       throw std::invalid_argument("--door: " + a.scene.scene + " has no doorway " +
                                   std::to_string(e.door));
-  planner::SnavPlanner planner(lm.map, settings);
-  for (sgraph::Id d : a.block) planner.block_doorway(d);
-  const planner::Plan plan = planner.plan(from, to);
-  // The robot watches the doorways ahead with its lidar and replans around closed ones.
-  std::unique_ptr<nav::ReplanningNavigator> navigator;
-  if (!a.no_replan && !undrivable(plan))
-    navigator =
-        std::make_unique<nav::ReplanningNavigator>(lm.map, planner, plan, nav::NavigatorSettings{});
-  sim::RunResult result;
-  if (const auto status = undrivable(plan)) {
-    result.status = *status;
-  } else {
+  runner.check(spec);  // a speed the robot cannot reach, an endpoint outside the rooms
+  const harness::CaseRunner::Outcome o = runner.run(spec, observe);
+  const sim::RunResult& result = o.run;
 #ifdef SNAV_WITH_RENDER
-    std::unique_ptr<render::RunRenderer> renderer;
-    if (rendering) renderer = std::make_unique<render::RunRenderer>(lm.map, plan_overlays(plan), r);
-    result = sim::drive_path(lm.map, robot, plan.path, rs, renderer.get(), navigator.get());
-    if (renderer)
-      std::cerr << "render: " << renderer->frames() << " frames"
-                << (a.render_dir.empty()
-                        ? ""
-                        : " in " + a.render_dir + " (frames/, summary.png, run.mp4)")
-                << (a.video.empty() ? "" : ", video " + a.video) << "\n";
-#else
-    if (!a.render_dir.empty() || !a.video.empty())
-      throw std::invalid_argument(
-          "this snav was built without the render library (SNAV_BUILD_RENDER=OFF)");
-    result = sim::drive_path(lm.map, robot, plan.path, rs, nullptr, navigator.get());
+  if (renderer)
+    std::cerr << "render: " << static_cast<render::RunRenderer&>(*renderer).frames() << " frames"
+              << (a.render_dir.empty() ? ""
+                                       : " in " + a.render_dir + " (frames/, summary.png, run.mp4)")
+              << (a.video.empty() ? "" : ", video " + a.video) << "\n";
 #endif
-  }
-  nlohmann::json j = run_json(plan, result, robot);
-  j["tracking"] = tracking_json(bound);
-  add_perception_json(j, lm.map, from, to, settings.robot_radius, a.block, navigator != nullptr,
-                      navigator ? navigator->detections() : std::vector<nav::Detection>{},
-                      navigator ? navigator->replans() : std::vector<nav::Replan>{}, result);
-  j["seed"] = settings.seed;
-  j["scene"] = a.scene.scene;
-  j["settings"] = settings_json(settings);
-  j["settings"]["max_time_s"] = rs.max_time;
-  j["provenance"] = provenance_json();
-  j["wall"]["planning_s"] = plan.total_seconds;
-  j["wall"]["simulation_s"] = result.wall_seconds;
-  j["wall"]["real_time_factor"] = result.real_time_factor();
+  eval::CaseResult r = o.result;
+  r.case_id = "run";
+  r.pass = result.status == sim::RunStatus::Success;
+  r.provenance = harness::provenance_json();
+  const nlohmann::json j = r.to_json();
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -183,19 +165,17 @@ int run_run(const RunArgs& a) {
     std::printf(
         "min clearance %.3f m (footprint %.3f m), %d contact(s); planning %.3f s, simulation %.3f "
         "s (%.1fx real time)\n",
-        result.min_clearance, result.footprint_radius, result.contacts, plan.total_seconds,
+        result.min_clearance, result.footprint_radius, result.contacts, o.plan.total_seconds,
         result.wall_seconds, result.real_time_factor());
-    if (navigator)
-      for (const nav::Detection& d : navigator->detections())
-        std::printf("t = %.2f s: doorway %ld seen closed from %.2f m (%d of %d rays hit)\n", d.time,
-                    static_cast<long>(d.doorway), d.distance, d.hits, d.considered);
-    if (navigator)
-      for (const nav::Replan& r : navigator->replans())
-        std::printf(
-            "t = %.2f s: replanned without doorway %ld: %s, %.2f m, %d subproblem(s) "
-            "solved, %d reused, %.3f s\n",
-            r.time, static_cast<long>(r.doorway), planner::to_string(r.status), r.length, r.solved,
-            r.reused, r.wall_seconds);
+    for (const nav::Detection& d : o.detections)
+      std::printf("t = %.2f s: doorway %ld seen closed from %.2f m (%d of %d rays hit)\n", d.time,
+                  static_cast<long>(d.doorway), d.distance, d.hits, d.considered);
+    for (const nav::Replan& r : o.replans)
+      std::printf(
+          "t = %.2f s: replanned without doorway %ld: %s, %.2f m, %d subproblem(s) "
+          "solved, %d reused, %.3f s\n",
+          r.time, static_cast<long>(r.doorway), planner::to_string(r.status), r.length, r.solved,
+          r.reused, r.wall_seconds);
   }
   return result.status == sim::RunStatus::Success ? kExitDone : kExitFailure;
 }

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "cli/exit_codes.h"
-#include "cli/output_file.h"
+#include "snav/os/output_file.h"
 #include "cli/scene_options.h"
 #include "snav/semantic/endpoint.h"
 #include "snav/sim/mjcf_builder.h"
@@ -20,7 +20,7 @@ struct SceneArgs {
 };
 
 int run_scene(const SceneArgs& a) {
-  LoadedMap lm = load_map(a.scene);
+  LoadedMap lm = load_scene_map(a.scene);
   sim::SceneSettings s;
   s.wall_height = lm.loaded.scene.wall_height;
   std::optional<sim::RobotModel> robot;
@@ -41,7 +41,7 @@ int run_scene(const SceneArgs& a) {
   sim::ModelPtr model = sim::load_model_from_xml(xml);
   for (const std::string& w : sim::take_mujoco_warnings())
     std::cerr << "warning: MuJoCo: " << w << "\n";
-  write_file_atomic(a.out, xml);
+  os::write_file_atomic(a.out, xml);
   std::cerr << "wrote " << a.out << " (" << model->ngeom << " geoms, " << model->nbody
             << " bodies, " << model->nmocap << " doors)\n";
   return kExitDone;

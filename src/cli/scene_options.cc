@@ -1,8 +1,6 @@
 #include "cli/scene_options.h"
 
-#include <chrono>
 #include <iostream>
-#include <stdexcept>
 
 namespace snav::cli {
 
@@ -16,22 +14,14 @@ void add_scene_options(CLI::App& cmd, SceneOptions& opts) {
       ->capture_default_str();
 }
 
-LoadedMap load_map(const SceneOptions& opts) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  sgraph::LoadedScene loaded = sgraph::load_scene(opts.scene, opts.doorways);
-  const auto t1 = Clock::now();
-  map::GlobalMap m = [&] {
-    try {
-      return map::GlobalMap::build(loaded.scene, opts.map);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(opts.scene + ": " + e.what());  // name the file
-    }
-  }();
-  const auto t2 = Clock::now();
-  for (const std::string& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
-  return {std::move(loaded), std::move(m), std::chrono::duration<double>(t1 - t0).count(),
-          std::chrono::duration<double>(t2 - t1).count()};
+void print_warnings(const LoadedMap& loaded) {
+  for (const std::string& w : loaded.loaded.warnings) std::cerr << "warning: " << w << "\n";
+}
+
+LoadedMap load_scene_map(const SceneOptions& opts) {
+  LoadedMap m = harness::load_map(opts);
+  print_warnings(m);
+  return m;
 }
 
 }  // namespace snav::cli

@@ -66,10 +66,11 @@ std::vector<std::string> baseline_metrics(const SuiteCase& c) {
   return out;
 }
 
-std::map<std::string, std::string> baseline_entry(const SuiteCase& c, const nlohmann::json& r) {
+std::map<std::string, std::string> baseline_entry(const SuiteCase& c, const CaseResult& r) {
   std::map<std::string, std::string> out;
   for (const std::string& metric : baseline_metrics(c))
-    if (const nlohmann::json* v = metric_at(r, metric); v && (v->is_number() || v->is_string()))
+    if (const std::optional<nlohmann::json> v = metric_at(r, metric);
+        v && (v->is_number() || v->is_string()))
       out[metric] = format_value(*v);
   return out;
 }
@@ -83,7 +84,7 @@ std::string baseline_text(const std::string& suite_name, const Baseline& b) {
   return out;
 }
 
-std::vector<MetricDelta> compare_to_baseline(const SuiteCase& c, const nlohmann::json& r,
+std::vector<MetricDelta> compare_to_baseline(const SuiteCase& c, const CaseResult& r,
                                              const std::map<std::string, std::string>& entry) {
   std::vector<MetricDelta> out;
   const std::map<std::string, std::string> now = baseline_entry(c, r);

@@ -25,9 +25,19 @@ std::string fmt(const nlohmann::json* v, const char* f = "%.3f") {
   return b;
 }
 
-double number_or_nan(const nlohmann::json& r, const std::string& metric) {
-  const nlohmann::json* v = metric_at(r, metric);
+std::string fmt(const std::optional<nlohmann::json>& v, const char* f = "%.3f") {
+  return fmt(v ? &*v : nullptr, f);
+}
+
+double number_or_nan(const CaseResult& r, const std::string& metric) {
+  const std::optional<nlohmann::json> v = metric_at(r, metric);
   return v && v->is_number() ? v->get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// A provenance field (versions and host) as text.
+std::string provenance_field(const nlohmann::json& provenance, const char* key) {
+  const auto it = provenance.is_object() ? provenance.find(key) : provenance.end();
+  return it == provenance.end() ? "" : fmt(&*it);
 }
 
 struct Plotted {
@@ -62,12 +72,12 @@ window.addEventListener('load', function () {
 
 }  // namespace
 
-std::string html_report(const std::vector<nlohmann::json>& results, const ReportInfo& info) {
+std::string html_report(const std::vector<CaseResult>& results, const ReportInfo& info) {
   std::size_t passed = 0;
-  std::map<std::string, std::vector<const nlohmann::json*>> by_mode;
-  for (const nlohmann::json& r : results) {
-    passed += r.value("pass", false);
-    by_mode[r.value("mode", "?")].push_back(&r);
+  std::map<std::string, std::vector<const CaseResult*>> by_mode;
+  for (const CaseResult& r : results) {
+    passed += r.pass;
+    by_mode[r.mode.empty() ? "?" : r.mode].push_back(&r);
   }
   const std::size_t failed = results.size() - passed;
   std::string h =
@@ -78,8 +88,8 @@ std::string html_report(const std::vector<nlohmann::json>& results, const Report
        xml_escape(info.suite_file) +
        (info.baseline_file.empty() ? ", no baseline"
                                    : ", baseline " + xml_escape(info.baseline_file)) +
-       ". snav " + fmt(metric_at(info.provenance, "snav_version")) + " on " +
-       fmt(metric_at(info.provenance, "host")) + ", " + fmt(metric_at(info.provenance, "utc")) +
+       ". snav " + provenance_field(info.provenance, "snav_version") + " on " +
+       provenance_field(info.provenance, "host") + ", " + provenance_field(info.provenance, "utc") +
        ".</p>\n";
   h += "<table id=\"summary\"><tr><th class=\"l\">cases</th><th>passed</th><th>failed</th>"
        "<th>missing</th></tr>\n<tr><td class=\"l\">" +
@@ -109,18 +119,18 @@ std::string html_report(const std::vector<nlohmann::json>& results, const Report
   for (const Plotted& p : kPlots) panels.push_back({p.title, {}, p.format});
   for (const auto& [mode, rs] : by_mode) {
     std::size_t ok = 0, reached = 0;
-    for (const nlohmann::json* r : rs) {
-      ok += r->value("pass", false);
-      reached += r->value("status", "") == "Success";
+    for (const CaseResult* r : rs) {
+      ok += r->pass;
+      reached += r->succeeded();
     }
     h += "<tr><td class=\"l\">" + xml_escape(mode) + "</td><td>" + std::to_string(rs.size()) +
          "</td><td>" + std::to_string(ok) + "</td><td>" + std::to_string(reached) + "</td>";
     for (std::size_t k = 0; k < std::size(kPlots); ++k) {
       BoxSeries s{mode, {}};
-      for (const nlohmann::json* r : rs) {
+      for (const CaseResult* r : rs) {
         // Time to goal only means something for runs that got there, the simulation's
         // metrics only for runs that were driven.
-        const std::string status = r->value("status", ""), metric = kPlots[k].metric;
+        const std::string status = r->status_name(), metric = kPlots[k].metric;
         if (metric == "time_to_goal_s" && status != "Success") continue;
         if (metric == "cross_track_error_m.max" &&
             (status == "NoRoute" || status == "PlanFailed" || status == "Error"))
@@ -141,22 +151,22 @@ std::string html_report(const std::vector<nlohmann::json>& results, const Report
   // The failed cases first, with what was rendered of them.
   h += "<h2>Failed cases</h2>\n";
   if (failed == 0) h += "<p class=\"pass\">None.</p>\n";
-  for (const nlohmann::json& r : results) {
-    if (r.value("pass", false)) continue;
-    const std::string id = r.value("case", "");
+  for (const CaseResult& r : results) {
+    if (r.pass) continue;
+    const std::string& id = r.case_id;
     h += "<h3 id=\"fail-" + xml_escape(id) + "\"><code>" + xml_escape(id) +
-         "</code></h3>\n<p class=\"bad\">" + xml_escape(r.value("failure", "")) + "</p>\n";
-    const nlohmann::json media = r.value("media", nlohmann::json::object());
+         "</code></h3>\n<p class=\"bad\">" + xml_escape(r.failure) + "</p>\n";
+    const std::map<std::string, std::string>& media = r.media;
     h += "<div class=\"media\">";
-    if (media.contains("summary"))
+    if (media.count("summary"))
       h += "<img alt=\"summary of " + xml_escape(id) + "\" src=\"" +
-           xml_escape(media["summary"].get<std::string>()) + "\">";
-    if (media.contains("plan"))
-      h += "<img alt=\"plan of " + xml_escape(id) + "\" src=\"" +
-           xml_escape(media["plan"].get<std::string>()) + "\">";
-    if (media.contains("video"))
-      h += "<video controls preload=\"metadata\" src=\"" +
-           xml_escape(media["video"].get<std::string>()) + "\"></video>";
+           xml_escape(media.at("summary")) + "\">";
+    if (media.count("plan"))
+      h += "<img alt=\"plan of " + xml_escape(id) + "\" src=\"" + xml_escape(media.at("plan")) +
+           "\">";
+    if (media.count("video"))
+      h += "<video controls preload=\"metadata\" src=\"" + xml_escape(media.at("video")) +
+           "\"></video>";
     if (media.empty()) h += "<p>Nothing rendered (run with --render failures or all).</p>";
     h += "</div>\n";
   }
@@ -166,24 +176,23 @@ std::string html_report(const std::vector<nlohmann::json>& results, const Report
        "mode</th><th class=\"l\">status</th><th class=\"l\">verdict</th><th>planned m</th>"
        "<th>/ optimum</th><th>time to goal s</th><th>max xte m</th><th>contacts</th>"
        "<th>planning s</th><th class=\"l\">against baseline</th></tr>\n";
-  for (const nlohmann::json& r : results) {
-    const bool ok = r.value("pass", false);
+  for (const CaseResult& r : results) {
+    const bool ok = r.pass;
     std::string base;
-    if (r.contains("baseline") && r["baseline"].is_array()) {
-      for (const nlohmann::json& d : r["baseline"]) {
-        if (d.value("value", "") == d.value("baseline", "") && d.value("ok", true)) continue;
-        base += std::string(d.value("ok", true) ? "" : "<b class=\"bad\">") +
-                xml_escape(d.value("metric", "")) + " " + xml_escape(d.value("value", "-")) +
-                " (was " + xml_escape(d.value("baseline", "-")) + ")" +
-                (d.value("ok", true) ? "" : "</b>") + "<br>";
+    if (r.baseline) {
+      for (const MetricDelta& d : *r.baseline) {
+        if (d.value == d.baseline && d.ok) continue;
+        base += std::string(d.ok ? "" : "<b class=\"bad\">") + xml_escape(d.metric) + " " +
+                xml_escape(d.value) + " (was " + xml_escape(d.baseline) + ")" +
+                (d.ok ? "" : "</b>") + "<br>";
       }
       if (base.empty()) base = "same";
     }
     h += std::string("<tr class=\"") + (ok ? "pass" : "fail") + "\"><td class=\"l\"><code>" +
-         xml_escape(r.value("case", "")) + "</code></td><td class=\"l\">" +
-         xml_escape(r.value("mode", "")) + "</td><td class=\"l\">" +
-         xml_escape(r.value("status", "")) + "</td><td class=\"l " + (ok ? "pass" : "fail") +
-         "\">" + (ok ? "pass" : "FAIL: " + xml_escape(r.value("failure", ""))) + "</td><td>" +
+         xml_escape(r.case_id) + "</code></td><td class=\"l\">" + xml_escape(r.mode) +
+         "</td><td class=\"l\">" + xml_escape(r.status_name()) + "</td><td class=\"l " +
+         (ok ? "pass" : "fail") + "\">" + (ok ? "pass" : "FAIL: " + xml_escape(r.failure)) +
+         "</td><td>" +
          fmt(metric_at(r, "planned_length_m")) + "</td><td>" +
          fmt(metric_at(r, "ratio_to_optimum"), "%.4f") + "</td><td>" +
          fmt(metric_at(r, "time_to_goal_s"), "%.2f") + "</td><td>" +

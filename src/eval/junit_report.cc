@@ -6,26 +6,23 @@
 
 namespace snav::eval {
 
-std::string junit_xml(const std::string& suite_name, const std::vector<nlohmann::json>& results,
+std::string junit_xml(const std::string& suite_name, const std::vector<CaseResult>& results,
                       const std::vector<std::string>& missing) {
   using map::xml_escape;
   std::string body;
   int failures = 0;
   double total = 0;
-  for (const nlohmann::json& r : results) {
-    double seconds = 0;
-    if (r.contains("wall") && r["wall"].is_object())
-      for (const auto& [k, v] : r["wall"].items())
-        if (v.is_number() && k != "real_time_factor") seconds += v.get<double>();
+  for (const CaseResult& r : results) {
+    const double seconds = r.wall ? r.wall->total() : 0;
     total += seconds;
     char t[32];
     std::snprintf(t, sizeof t, "%.3f", seconds);
     body += "  <testcase classname=\"" + xml_escape(suite_name) + "\" name=\"" +
-            xml_escape(r.value("case", "")) + "\" time=\"" + t + "\"";
-    if (!r.value("pass", false)) {
+            xml_escape(r.case_id) + "\" time=\"" + t + "\"";
+    if (!r.pass) {
       ++failures;
-      body += "><failure message=\"" + xml_escape(r.value("failure", "")) + "\">" +
-              xml_escape(r.value("message", "")) + "</failure></testcase>\n";
+      body += "><failure message=\"" + xml_escape(r.failure) + "\">" +
+              xml_escape(r.message) + "</failure></testcase>\n";
     } else {
       body += "/>\n";
     }

@@ -157,8 +157,8 @@ std::string result_shape_problem(const nlohmann::json& j) {
   return {};
 }
 
-std::map<std::string, nlohmann::json> read_results(const std::string& path, std::size_t* skipped) {
-  std::map<std::string, nlohmann::json> out;
+std::map<std::string, CaseResult> read_results(const std::string& path, std::size_t* skipped) {
+  std::map<std::string, CaseResult> out;
   if (skipped) *skipped = 0;
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return out;  // no file yet: no results
@@ -193,18 +193,21 @@ std::map<std::string, nlohmann::json> read_results(const std::string& path, std:
       refuse("is not JSON");
       continue;
     }
-    if (const std::string why = result_shape_problem(j); !why.empty()) {
-      refuse(why);
+    CaseResult r;
+    try {
+      r = CaseResult::from_json(j);
+    } catch (const std::invalid_argument& e) {
+      refuse(e.what());
       continue;
     }
-    const std::string id = j["case"].get<std::string>();
+    const std::string id = r.case_id;
     if (const auto it = first_line.find(id); it != first_line.end()) {
       refuse("case '" + id + "' is also at line " + std::to_string(it->second) +
              ": one result a case");
       continue;
     }
     first_line[id] = n;
-    out[id] = std::move(j);
+    out[id] = std::move(r);
   }
   return out;
 }
@@ -218,8 +221,8 @@ ResultAppender::~ResultAppender() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void ResultAppender::append(const nlohmann::json& j) {
-  const std::string line = j.dump() + "\n";
+void ResultAppender::append(const CaseResult& r) {
+  const std::string line = r.to_json().dump() + "\n";
   // One write of the whole line: O_APPEND makes it land at the end in one piece.
   const ssize_t n = ::write(fd_, line.data(), line.size());
   if (n != static_cast<ssize_t>(line.size()))

@@ -363,7 +363,7 @@ Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& p
     } catch (const YAML::Exception& e) {
       // A shape the reader did not foresee (found by fuzzing): refused with its line.
       throw SceneError(doc.where(c), tag, "unexpected structure: " + e.msg,
-                       "compare the case with the suite format in the README");
+                       "compare the case with the suite format (docs/regression.md)");
     }
     // `random`, `random_doors` and `modes` may sit in `defaults`; a case's own `from`/`to`
     // or `mode` keeps it from taking the defaults' `random` or `modes`.

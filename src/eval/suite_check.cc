@@ -6,16 +6,7 @@
 
 namespace snav::eval {
 
-const nlohmann::json* metric_at(const nlohmann::json& r, const std::string& dotted) {
-  const nlohmann::json* node = &r;
-  std::stringstream ss(dotted);
-  std::string part;
-  while (node && std::getline(ss, part, '.'))
-    node = node->is_object() && node->contains(part) ? &(*node)[part] : nullptr;
-  return node;
-}
-
-CaseVerdict check_case(const SuiteCase& c, const nlohmann::json& r,
+CaseVerdict check_case(const SuiteCase& c, const CaseResult& r,
                        const std::map<std::string, std::string>* baseline) {
   CaseVerdict v;
   auto fail = [&](const std::string& message) {
@@ -23,16 +14,14 @@ CaseVerdict check_case(const SuiteCase& c, const nlohmann::json& r,
     v.message = message;
     return v;
   };
-  const std::string status = r.value("status", "");
+  const std::string status = r.status_name();
   if (status != c.expect_status) {
     std::string m = "status " + status + ", expected " + c.expect_status;
-    if (r.contains("message") && r["message"].is_string() &&
-        !r["message"].get<std::string>().empty())
-      m += " (" + r["message"].get<std::string>() + ")";
+    if (!r.message.empty()) m += " (" + r.message + ")";
     return fail(m);
   }
   for (const auto& [metric, bound] : c.bounds) {
-    const nlohmann::json* node = metric_at(r, metric);
+    const std::optional<nlohmann::json> node = metric_at(r, metric);
     // null: written, but not measured in this run (a speed ratio with no straight stretch).
     if (node && node->is_null()) continue;
     if (!node || !node->is_number())

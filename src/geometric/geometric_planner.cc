@@ -122,8 +122,7 @@ GeometricSolver::GeometricSolver(const map::GlobalMap& map, const GeometricProbl
   init_ompl();
   Impl& m = *impl_;
   m.pb = pb;
-  m.setup = make_space(map, *pb.region, pb.validity, pb.radius, pb.motion_resolution, pb.seed,
-                       pb.validity_region);
+  m.setup = make_space(map, pb.space());
   const ob::SpaceInformationPtr& si = m.setup.si;
   const ob::StateSpacePtr& space = si->getStateSpace();
   ob::ScopedState<> start(space), goal(space);

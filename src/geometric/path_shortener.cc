@@ -23,13 +23,13 @@ class SeededSimplifier : public ompl::geometric::PathSimplifier {
 }  // namespace
 
 std::vector<map::Point> shorten_path(const map::GlobalMap& map, const std::vector<map::Point>& path,
-                                     const PlanningRegion& region, Validity validity, double radius,
-                                     double motion_resolution, int rounds, std::uint32_t seed,
-                                     const TightenSettings* tighten, const Deadline& deadline,
-                                     const PlanningRegion* valid_region) {
+                                     const SpaceSpec& space, const ShortenSettings& settings) {
+  const int rounds = settings.rounds;
+  const TightenSettings* tighten = settings.tighten;
+  const Deadline& deadline = settings.deadline;
+  const std::uint32_t seed = space.seed;
   if (path.size() < 3 || (rounds <= 0 && !tighten)) return path;
-  SpaceSetup setup =
-      make_space(map, region, validity, radius, motion_resolution, seed, valid_region);
+  SpaceSetup setup = make_space(map, space);
   ompl::geometric::PathGeometric p(setup.si);
   ompl::base::ScopedState<> s(setup.si->getStateSpace());
   for (const map::Point& q : path) {

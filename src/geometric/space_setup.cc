@@ -10,9 +10,13 @@ namespace snav::geometric {
 
 namespace ob = ompl::base;
 
-SpaceSetup make_space(const map::GlobalMap& map, const PlanningRegion& region, Validity validity,
-                      double radius, double motion_resolution, std::uint32_t seed,
-                      const PlanningRegion* valid_region) {
+SpaceSetup make_space(const map::GlobalMap& map, const SpaceSpec& spec) {
+  if (!spec.region) throw std::invalid_argument("a planning space needs a region");
+  const PlanningRegion& region = *spec.region;
+  const Validity validity = spec.validity;
+  const double radius = spec.radius, motion_resolution = spec.motion_resolution;
+  const std::uint32_t seed = spec.seed;
+  const PlanningRegion* valid_region = spec.valid_region;
   SpaceSetup out;
   out.counter = std::make_shared<SampleCounter>();
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);

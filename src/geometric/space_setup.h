@@ -18,10 +18,7 @@ struct SpaceSetup {
   std::function<long()> validity_checks;
 };
 
-/// Builds and sets up the space information for sampling in `region` with `validity`; Region
-/// validity tests against `valid_region`'s contours (null: `region`'s own).
-SpaceSetup make_space(const map::GlobalMap& map, const PlanningRegion& region, Validity validity,
-                      double radius, double motion_resolution, std::uint32_t seed,
-                      const PlanningRegion* valid_region = nullptr);
+/// Builds and sets up the space information for sampling in `spec.region` with its validity.
+SpaceSetup make_space(const map::GlobalMap& map, const SpaceSpec& spec);
 
 }  // namespace snav::geometric

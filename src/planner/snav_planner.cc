@@ -155,9 +155,11 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
   const geometric::Deadline deadline = query_deadline_;
   plan.path = settings_.shorten
                   ? geometric::shorten_path(
-                        map_, plan.raw_path, region, validity, settings_.robot_radius,
-                        settings_.motion_resolution, settings_.shorten_rounds, settings_.seed,
-                        settings_.tighten ? &settings_.tightening : nullptr, deadline, valid_region)
+                        map_, plan.raw_path,
+                        {&region, validity, settings_.robot_radius, settings_.motion_resolution,
+                         settings_.seed, valid_region},
+                        {settings_.shorten_rounds,
+                         settings_.tighten ? &settings_.tightening : nullptr, deadline})
                   : plan.raw_path;
   plan.shorten_seconds = since(t2);
   plan.length = geometric::path_length(plan.path);

@@ -147,7 +147,7 @@ LoadedScene from_document(const YamlDocument& doc) {
   if (doc.root["rooms"]) return from_rooms_document(doc);
   throw SceneError({doc.file, doc.line_offset + 1}, "",
                    "neither a RoomsData scene (`rooms:`) nor a Graph dump (`nodes:`)",
-                   "see shared/spec/sgraph-scene.md for the accepted shapes");
+                   "see docs/scene-format.md for the accepted shapes");
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Every row of the README's "Bad input" table, run as written: the exit status and the
-# message fragment must be what the table says, and a refused input writes nothing (no
-# `out/` appears). The table is the test's data, so the README cannot drift from the code.
+# Every row of the "Bad input" table in docs/errors.md, run as written: the exit status and
+# the message fragment must be what the table says, and a refused input writes nothing (no
+# `out/` appears). The table is the test's data, so docs/errors.md cannot drift from the code.
 source "$(dirname "${BASH_SOURCE[0]}")/e2e_lib.sh" "$1" "$2"
 work="$tmp/work"; mkdir -p "$work"
 for d in tests scenes models; do ln -s "$root/$d" "$work/$d"; done
@@ -21,7 +21,7 @@ while IFS= read -r line; do
   if [[ $want -eq 2 && -e "$work/out" ]]; then fail "row $num ($what): a refused input wrote out/"; fi
   rm -rf "$work/out"
   echo "ok   row $num: $what"
-done < <(sed -n '/<!-- bad-input-table:begin -->/,/<!-- bad-input-table:end -->/p' "$root/README.md" \
+done < <(sed -n '/<!-- bad-input-table:begin -->/,/<!-- bad-input-table:end -->/p' "$root/docs/errors.md" \
          | grep -E '^\| *[0-9]+ *\|')
-((rows >= 25)) || fail "the README's bad-input table has $rows rows, want at least 25"
+((rows >= 25)) || fail "the bad-input table of docs/errors.md has $rows rows, want at least 25"
 exit $((fails > 0))

@@ -4,6 +4,7 @@
 
 #include "snav/sgraph/scene_error.h"
 #include "test_support.h"
+#include "eval/case_result_support.h"
 
 namespace snav::eval {
 namespace {
@@ -23,7 +24,7 @@ TEST(Baseline, TextRoundTripsSortedWithoutNoise) {
                             {"cross_track_error_m", {{"max", 0.05}, {"rms", 0.01}}},
                             {"wall", {{"planning_s", 0.3}}}};
   Baseline b;
-  b["b-case"] = baseline_entry(c, r);
+  b["b-case"] = baseline_entry(c, test::result_of(r));
   b["a-case"] = {{"status", "NoRoute"}};
   const std::string text = baseline_text("s", b);
   EXPECT_EQ(text.find("wall"), std::string::npos);  // wall times are noise, never recorded
@@ -39,14 +40,14 @@ TEST(Baseline, ComparesEachMetricWithinItsTolerance) {
   const std::map<std::string, std::string> was = {
       {"status", "Success"}, {"contacts", "0"}, {"time_to_goal_s", "30"}};
   nlohmann::json r = {{"status", "Success"}, {"contacts", 0}, {"time_to_goal_s", 31.9}};
-  for (const MetricDelta& d : compare_to_baseline(c, r, was)) EXPECT_TRUE(d.ok) << d.message;
+  for (const MetricDelta& d : compare_to_baseline(c, test::result_of(r), was)) EXPECT_TRUE(d.ok) << d.message;
   r["time_to_goal_s"] = 32.1;  // beyond 0.5 + 5% of 30 = 2.0 s
   r["contacts"] = 1;
   int bad = 0;
-  for (const MetricDelta& d : compare_to_baseline(c, r, was)) bad += !d.ok;
+  for (const MetricDelta& d : compare_to_baseline(c, test::result_of(r), was)) bad += !d.ok;
   EXPECT_EQ(bad, 2);
   r = {{"status", "Collision"}, {"contacts", 0}};
-  const std::vector<MetricDelta> ds = compare_to_baseline(c, r, was);
+  const std::vector<MetricDelta> ds = compare_to_baseline(c, test::result_of(r), was);
   bool status_bad = false, missing_bad = false;
   for (const MetricDelta& d : ds) {
     status_bad |=

@@ -4,6 +4,7 @@
 #include "snav/eval/html_report.h"
 #include "snav/eval/junit_report.h"
 #include "snav/eval/progress.h"
+#include "eval/case_result_support.h"
 
 namespace snav::eval {
 namespace {
@@ -29,8 +30,14 @@ std::vector<nlohmann::json> two_results() {
        {"wall", {{"planning_s", 0.1}}}}};
 }
 
+std::vector<CaseResult> results_of(const std::vector<nlohmann::json>& docs) {
+  std::vector<CaseResult> out;
+  for (const nlohmann::json& d : docs) out.push_back(test::result_of(d));
+  return out;
+}
+
 TEST(JunitReport, OneTestcasePerCaseMissingAsErrors) {
-  const std::string x = junit_xml("s&t", two_results(), {"lost"});
+  const std::string x = junit_xml("s&t", results_of(two_results()), {"lost"});
   EXPECT_NE(x.find("<testsuite name=\"s&amp;t\" tests=\"3\" failures=\"1\" errors=\"1\""),
             std::string::npos)
       << x;
@@ -43,7 +50,7 @@ TEST(HtmlReport, SummaryPlotsFailuresWithMediaAndEveryCase) {
   ReportInfo info;
   info.suite_name = "demo";
   info.missing = {"lost"};
-  const std::string h = html_report(two_results(), info);
+  const std::string h = html_report(results_of(two_results()), info);
   EXPECT_NE(h.find("<table id=\"summary\">"), std::string::npos);
   EXPECT_NE(h.find("<svg"), std::string::npos);
   EXPECT_NE(h.find("path length / optimum"), std::string::npos);

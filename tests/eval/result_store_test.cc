@@ -6,6 +6,7 @@
 
 #include "snav/sgraph/scene_error.h"
 #include "test_support.h"
+#include "eval/case_result_support.h"
 
 namespace snav::eval {
 namespace {
@@ -35,19 +36,19 @@ TEST(ResultStore, AppendsWholeLinesAndSkipsACutOffOne) {
   EXPECT_TRUE(read_results(path).empty());  // a missing file reads as empty
   {
     ResultAppender w(path);
-    w.append(record("a", 1));
-    w.append(record("b", 2));
+    w.append(test::result_of(record("a", 1)));
+    w.append(test::result_of(record("b", 2)));
   }
   {
     ResultAppender w(path);  // reopening appends
-    w.append(record("c", 3));
+    w.append(test::result_of(record("c", 3)));
   }
   std::ofstream(path, std::ios::app) << "{\"case\": \"d\", \"x\"";  // a kill mid-line
   std::size_t skipped = 0;
   const auto r = read_results(path, &skipped);
   EXPECT_EQ(r.size(), 3u);
   EXPECT_EQ(skipped, 1u);
-  EXPECT_EQ(r.at("c").at("x"), 3);
+  EXPECT_EQ(r.at("c").figures.at("x"), 3);
   EXPECT_THROW(ResultAppender("/nonexistent/dir/r.jsonl"), std::runtime_error);
 }
 

@@ -1,6 +1,7 @@
 #include "snav/eval/stress_summary.h"
 
 #include <gtest/gtest.h>
+#include "eval/case_result_support.h"
 
 namespace snav::eval {
 namespace {
@@ -19,21 +20,23 @@ nlohmann::json run(const std::string& status, bool route, int contacts = 0, int 
 }
 
 TEST(StressVerdict, RouteDecidesTheStatusAndNothingMayTouch) {
-  EXPECT_TRUE(stress_verdict(run("Success", true)).pass);
-  EXPECT_TRUE(stress_verdict(run("NoRoute", false)).pass);
-  EXPECT_EQ(stress_verdict(run("NoRoute", true)).message.rfind("status NoRoute though a route", 0),
+  EXPECT_TRUE(stress_verdict(test::result_of(run("Success", true))).pass);
+  EXPECT_TRUE(stress_verdict(test::result_of(run("NoRoute", false))).pass);
+  EXPECT_EQ(stress_verdict(test::result_of(run("NoRoute", true))).message.rfind("status NoRoute though a route", 0),
             0u);
-  EXPECT_EQ(stress_verdict(run("Success", false)).message,
+  EXPECT_EQ(stress_verdict(test::result_of(run("Success", false))).message,
             "status Success though no route existed");
-  EXPECT_EQ(stress_verdict(run("Success", true, 2)).message, "2 contact(s)");
-  EXPECT_EQ(stress_verdict(run("Success", true, 0, 1)).message, "1 false detection(s)");
-  EXPECT_EQ(stress_verdict(run("SimUnstable", true)).message.rfind("crashed: SimUnstable", 0), 0u);
-  EXPECT_FALSE(stress_verdict(run("Stuck", true)).pass);
+  EXPECT_EQ(stress_verdict(test::result_of(run("Success", true, 2))).message, "2 contact(s)");
+  EXPECT_EQ(stress_verdict(test::result_of(run("Success", true, 0, 1))).message, "1 false detection(s)");
+  EXPECT_EQ(stress_verdict(test::result_of(run("SimUnstable", true))).message.rfind("crashed: SimUnstable", 0), 0u);
+  EXPECT_FALSE(stress_verdict(test::result_of(run("Stuck", true))).pass);
 }
 
 TEST(StressSummary, CountsAndStatistics) {
-  const nlohmann::json s = stress_summary(
-      {run("Success", true), run("NoRoute", true), run("NoRoute", false), run("Error", true)});
+  const nlohmann::json s =
+      stress_summary({test::result_of(run("Success", true)), test::result_of(run("NoRoute", true)),
+                      test::result_of(run("NoRoute", false)), test::result_of(run("Error", true))})
+          .to_json();
   EXPECT_EQ(s["runs"], 4);
   EXPECT_EQ(s["route_existed"], 3);
   EXPECT_NEAR(s["success_when_route_existed"].get<double>(), 1.0 / 3, 1e-12);
@@ -44,7 +47,7 @@ TEST(StressSummary, CountsAndStatistics) {
   EXPECT_EQ(s["subproblems_reused"], 4);
   EXPECT_NEAR(s["replan_over_scratch"]["median"].get<double>(), 0.25, 1e-12);
   EXPECT_NEAR(s["detour_ratio"]["max"].get<double>(), 1.2, 1e-12);
-  EXPECT_EQ(stress_summary({})["detour_ratio"]["n"], 0);
+  EXPECT_EQ(stress_summary({}).detour_ratio.n, 0u);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "snav/eval/suite_check.h"
 #include "snav/sgraph/scene_error.h"
 #include "test_support.h"
+#include "eval/case_result_support.h"
 
 namespace snav::eval {
 namespace {
@@ -45,15 +46,16 @@ TEST(SuiteCheck, StatusThenEveryBound) {
   c.bounds["cross_track_error_m.max"] = {0.0, 0.1};
   nlohmann::json r = {
       {"status", "Success"}, {"contacts", 0}, {"cross_track_error_m", {{"max", 0.05}}}};
-  EXPECT_TRUE(check_case(c, r).pass);
+  EXPECT_TRUE(check_case(c, test::result_of(r)).pass);
   r["cross_track_error_m"]["max"] = 0.2;
-  const CaseVerdict v = check_case(c, r);
+  const CaseVerdict v = check_case(c, test::result_of(r));
   EXPECT_FALSE(v.pass);
   EXPECT_EQ(v.message, "metric cross_track_error_m.max = 0.2 above max 0.1");
   r["status"] = "Collision";
-  EXPECT_EQ(check_case(c, r).message, "status Collision, expected Success");
-  r = {{"status", "Success"}};
-  EXPECT_EQ(check_case(c, r).message, "metric contacts is missing from the result");
+  EXPECT_EQ(check_case(c, test::result_of(r)).message, "status Collision, expected Success");
+  r = {{"status", "Success"}, {"contacts", 0}};
+  EXPECT_EQ(check_case(c, test::result_of(r)).message,
+            "metric cross_track_error_m.max is missing from the result");
 }
 
 std::string suite_with(const std::string& cases) {
@@ -203,12 +205,12 @@ TEST(SuiteCheck, BaselineToleranceDecides) {
   const std::map<std::string, std::string> base = {{"status", "Success"},
                                                    {"planned_length_m", "10"}};
   nlohmann::json r = {{"status", "Success"}, {"planned_length_m", 10.19}};
-  EXPECT_TRUE(check_case(c, r, &base).pass);
+  EXPECT_TRUE(check_case(c, test::result_of(r), &base).pass);
   r["planned_length_m"] = 10.21;
-  const CaseVerdict v = check_case(c, r, &base);
+  const CaseVerdict v = check_case(c, test::result_of(r), &base);
   EXPECT_FALSE(v.pass);
   EXPECT_EQ(v.message, "metric planned_length_m = 10.21, baseline 10 (tolerance abs 0 + rel 0.02)");
-  EXPECT_TRUE(check_case(c, r).pass);  // without a baseline only status and bounds count
+  EXPECT_TRUE(check_case(c, test::result_of(r)).pass);  // without a baseline only status and bounds count
 }
 
 // The refusal of a suite, or "accepted".
@@ -363,7 +365,7 @@ TEST(JunitReport, NamesAndMessagesAreEscapedToValidXml) {
                             {"pass", false},
                             {"failure", std::string("metric <x> & \x1b[31m\x00", 19)},
                             {"message", "tab\there \xff"}};
-  const std::string x = junit_xml("suite<'&'>", {r}, {"lost\x07"});
+  const std::string x = junit_xml("suite<'&'>", {test::result_of(r)}, {"lost\x07"});
   EXPECT_NE(x.find("<testsuite name=\"suite&lt;&apos;&amp;&apos;&gt;\""), std::string::npos) << x;
   EXPECT_NE(x.find("name=\"a&apos;b&quot;c\""), std::string::npos) << x;
   EXPECT_NE(x.find("failure message=\"metric &lt;x&gt; &amp; \xef\xbf\xbd[31m\xef\xbf\xbd\""),

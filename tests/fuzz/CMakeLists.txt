@@ -16,7 +16,7 @@ snav_add_fuzzer(results_reader_fuzzer results_reader_fuzzer.cc snav_eval)
 
 # CI's short run: a few seconds per target from the seed corpus, plus the committed
 # reproducers; a fixed seed and input count, so CI passes or fails the same way every time
-# (the random-seeded long runs, README "Fuzzing and sanitizers", look for new findings).
+# (the random-seeded long runs, docs/testing.md, look for new findings).
 add_test(NAME fuzz.short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers.sh ${PROJECT_BINARY_DIR}
          --seconds 60 --runs 2000 --seed 1)
 set_tests_properties(fuzz.short PROPERTIES LABELS "fuzz" TIMEOUT 600)

@@ -17,11 +17,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const std::string path = "/tmp/snav_results_fuzz_" + std::to_string(::getpid()) + ".jsonl";
   return snav::fuzz::accept_or_refuse(data, size, [](const std::string& text) {
     std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
-    std::vector<nlohmann::json> results;
-    for (auto& [id, j] : snav::eval::read_results(path)) results.push_back(j);
+    std::vector<snav::eval::CaseResult> results;
+    for (auto& [id, r] : snav::eval::read_results(path)) {
+      results.push_back(r);
+      snav::eval::CaseResult::from_json(r.to_json());  // what was read writes back readable
+    }
     snav::eval::junit_xml("fuzz", results, {"missing"});
     snav::eval::html_report(results, snav::eval::ReportInfo{});
-    for (const nlohmann::json& r : results) snav::eval::stress_verdict(r);
+    for (const snav::eval::CaseResult& r : results) snav::eval::stress_verdict(r);
     snav::eval::stress_summary(results);
   });
 }

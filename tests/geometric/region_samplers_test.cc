@@ -17,7 +17,7 @@ TEST(RegionInformedSampler, SamplesInsideTheRegionAndTheEllipseAndCountsThem) {
   const map::GlobalMap m =
       map::GlobalMap::build(sgraph::parse_scene(test::two_room_scene(), "t.yaml").scene);
   const PlanningRegion region = PlanningRegion::from_map(m, {1, 2}, {100}, 0.3);
-  SpaceSetup setup = make_space(m, region, Validity::Region, 0.2, 0.02, 3);
+  SpaceSetup setup = make_space(m, {&region, Validity::Region, 0.2, 0.02, 3});
   ompl::base::ScopedState<> a(setup.si->getStateSpace()), b(setup.si->getStateSpace());
   a[0] = 1.0, a[1] = 1.0, b[0] = 7.0, b[1] = 1.0;
   auto pdef = std::make_shared<ompl::base::ProblemDefinition>(setup.si);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "snav/eval/case_result.h"
 #include "snav/eval/suite.h"
 
 namespace snav::eval {
@@ -23,21 +24,14 @@ Baseline read_baseline(const std::string& path);
 std::vector<std::string> baseline_metrics(const SuiteCase& c);
 
 /// The baseline lines of one case's result (metrics the result lacks are left out).
-std::map<std::string, std::string> baseline_entry(const SuiteCase& c, const nlohmann::json& result);
+std::map<std::string, std::string> baseline_entry(const SuiteCase& c, const CaseResult& result);
 
 /// The whole file's text: a header naming the suite, then the sorted lines.
 std::string baseline_text(const std::string& suite_name, const Baseline& b);
 
-struct MetricDelta {
-  std::string metric;
-  std::string value, baseline;  // as written
-  bool ok = true;
-  std::string message;  // when not ok: the value, the baseline and the tolerance
-};
-
 /// Compares a result with its case's baseline entry, metric by metric, within the case's
 /// tolerances (status must be equal).
-std::vector<MetricDelta> compare_to_baseline(const SuiteCase& c, const nlohmann::json& result,
+std::vector<MetricDelta> compare_to_baseline(const SuiteCase& c, const CaseResult& result,
                                              const std::map<std::string, std::string>& entry);
 
 }  // namespace snav::eval

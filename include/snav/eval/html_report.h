@@ -3,6 +3,8 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+
+#include "snav/eval/case_result.h"
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,6 +22,6 @@ struct ReportInfo {
 /// cross-track error and planning time, the failed cases with their summary image and video
 /// (a result's "media" paths, relative to the report folder), and every case's row with its
 /// metrics against the baseline. `results` are in suite order.
-std::string html_report(const std::vector<nlohmann::json>& results, const ReportInfo& info);
+std::string html_report(const std::vector<CaseResult>& results, const ReportInfo& info);
 
 }  // namespace snav::eval

@@ -3,6 +3,8 @@
 // at most one cut-off last line, which readers skip.
 #pragma once
 
+#include "snav/eval/case_result.h"
+
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -17,7 +19,7 @@ std::string result_shape_problem(const nlohmann::json& j);
 /// without its newline that is not a result was cut off by a kill: it is dropped and counted
 /// in `skipped`. Any other line that is not a result, or nests deeper than any result does,
 /// is refused: sgraph::SceneError naming the file, the line and the fix.
-std::map<std::string, nlohmann::json> read_results(const std::string& path,
+std::map<std::string, CaseResult> read_results(const std::string& path,
                                                    std::size_t* skipped = nullptr);
 
 /// Appends result lines to a file (created when missing), each durable once append returns.
@@ -28,8 +30,8 @@ class ResultAppender {
   ResultAppender(const ResultAppender&) = delete;
   ResultAppender& operator=(const ResultAppender&) = delete;
 
-  /// Writes `j` as one line and syncs it to disk; throws std::runtime_error on failure.
-  void append(const nlohmann::json& j);
+  /// Writes `r` as one line and syncs it to disk; throws std::runtime_error on failure.
+  void append(const CaseResult& r);
 
  private:
   std::string path_;

@@ -17,7 +17,7 @@ namespace snav::geometric {
 /// arc's chords come within 0.2 (1 - cos(pi/32)) = 0.96 mm of the corner, and a path that
 /// wraps a corner is at most 0.2 (1 - sin(pi/32) / (pi/32)) = 0.32 mm per radian turned
 /// shorter than the true one. Finer arcs cost search time: 64 points made four times the
-/// search nodes on a 1,024-room grid (BENCHMARKS.md, "The exact optimum").
+/// search nodes on a 1,024-room grid (BENCHMARKS.md, "The yardstick: the exact optimum").
 map::MultiPolygon shrink_free_space(const map::MultiPolygon& free, double radius,
                                     int points_per_circle = 32);
 

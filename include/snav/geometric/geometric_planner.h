@@ -23,6 +23,18 @@ struct GoalOpening {
   map::Point a, b;
 };
 
+/// The OMPL space a problem is planned and shortened in: where samples are drawn, what is
+/// valid, for which robot radius, how finely motions are checked, and the seed.
+struct SpaceSpec {
+  const PlanningRegion* region = nullptr;  // sampled in (and, for Region, what is valid)
+  Validity validity = Validity::Region;
+  double radius = 0.2;              // m
+  double motion_resolution = 0.02;  // m between checked states of a motion
+  std::uint32_t seed = 1;
+  /// Region validity: the contours tested against (null: `region`'s).
+  const PlanningRegion* valid_region = nullptr;
+};
+
 struct GeometricProblem {
   map::Point start, goal;
   /// When set, the goal is this segment instead of the point `goal` (which then names it in
@@ -47,6 +59,10 @@ struct GeometricProblem {
   /// An iteration-bounded solve stops here too (a query's wall-clock bound); it says so in
   /// `wall_limited`.
   Deadline deadline;
+
+  SpaceSpec space() const {
+    return {region, validity, radius, motion_resolution, seed, validity_region};
+  }
 };
 
 struct GeometricResult {

@@ -10,15 +10,15 @@
 
 namespace snav::geometric {
 
-/// Returns the shortened path; `path` must be valid under (`region`, `validity`). Never
-/// longer than the input. `tighten` null: OMPL's shortcutting only. Its rounds and the
-/// tightening stop at `deadline`. `valid_region` as for make_space.
+struct ShortenSettings {
+  int rounds = 0;                           // of OMPL's shortcutting and vertex reduction
+  const TightenSettings* tighten = nullptr;  // null: OMPL's shortcutting only
+  Deadline deadline;                         // the rounds and the tightening stop here
+};
+
+/// Returns the shortened path; `path` must be valid in `space`. Never longer than the input.
 std::vector<map::Point> shorten_path(const map::GlobalMap& map, const std::vector<map::Point>& path,
-                                     const PlanningRegion& region, Validity validity, double radius,
-                                     double motion_resolution, int rounds, std::uint32_t seed,
-                                     const TightenSettings* tighten = nullptr,
-                                     const Deadline& deadline = std::nullopt,
-                                     const PlanningRegion* valid_region = nullptr);
+                                     const SpaceSpec& space, const ShortenSettings& settings);
 
 /// Whether every point of the polyline, every `step` metres, has exact clearance >= radius
 /// in the map (the exact test, independent of the planner's validity).

@@ -23,7 +23,7 @@ enum class EdgeCost {
 const char* to_string(EdgeCost c);
 
 struct SemanticSettings {
-  EdgeCost edge_cost = EdgeCost::Transit;  // the benchmark's choice (README, "Semantic edge costs")
+  EdgeCost edge_cost = EdgeCost::Transit;  // the benchmark's choice (docs/planning.md)
   double doorway_penalty = 0.0;            // p_d, in the units of the edge cost
 
   void validate() const;  // throws std::invalid_argument

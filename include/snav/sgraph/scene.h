@@ -1,5 +1,5 @@
 // The S-Graphs data model: rooms bounded by wall planes, and doorways joining them.
-// Plain values mirroring situational_graphs_msgs/RoomsData (see shared/spec/sgraph-scene.md).
+// Plain values mirroring situational_graphs_msgs/RoomsData (see docs/scene-format.md).
 // Units: metres, frame `map`, z up.
 #pragma once
 

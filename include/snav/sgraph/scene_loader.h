@@ -1,4 +1,4 @@
-// Loads a scene from any of the accepted shapes (shared/spec/sgraph-scene.md):
+// Loads a scene from any of the accepted shapes (docs/scene-format.md):
 // RoomsData-shaped YAML/JSON with doorways, a raw `ros2 topic echo` dump (unknown fields,
 // `---` streams), or a situational_graphs_reasoning_msgs/Graph dump.
 #pragma once

@@ -1,5 +1,5 @@
-// Writes a scene in the RoomsData-shaped format the loader reads (README, "The scene
-// format"), numbers in shortest round-trip form, so that loading what it wrote gives the scene.
+// Writes a scene in the RoomsData-shaped format the loader reads
+// (docs/scene-format.md), numbers in shortest round-trip form, so that loading what it wrote gives the scene.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-# Bad input fixture: a room centre outside its own planes (README, "Bad input").
+# Bad input fixture: a room centre outside its own planes (docs/errors.md).
 rooms:
   - id: 1
     name: west

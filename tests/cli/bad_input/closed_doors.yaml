@@ -1,4 +1,4 @@
-# Bad input fixture: the only doorway is closed (README, "Bad input").
+# Bad input fixture: the only doorway is closed (docs/errors.md).
 rooms:
   - id: 1
     name: west

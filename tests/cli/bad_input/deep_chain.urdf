@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: a chain of 100 links below the lidar (README, "Bad input"). -->
+<!-- Bad input fixture: a chain of 100 links below the lidar (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

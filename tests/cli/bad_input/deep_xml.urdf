@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: an element nested 1000 deep in a gazebo element (README, "Bad input"). -->
+<!-- Bad input fixture: an element nested 1000 deep in a gazebo element (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

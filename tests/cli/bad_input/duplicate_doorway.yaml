@@ -1,4 +1,4 @@
-# Bad input fixture: doorway 100 listed twice (README, "Bad input").
+# Bad input fixture: doorway 100 listed twice (docs/errors.md).
 rooms:
   - id: 1
     name: west

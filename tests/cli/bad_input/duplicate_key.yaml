@@ -1,4 +1,4 @@
-# Bad input fixture: a room with two `name` keys (README, "Bad input").
+# Bad input fixture: a room with two `name` keys (docs/errors.md).
 rooms:
   - id: 1
     name: west

@@ -1,4 +1,4 @@
-# Bad input fixture: two rooms with id 1 (README, "Bad input").
+# Bad input fixture: two rooms with id 1 (docs/errors.md).
 rooms:
   - id: 1
     name: west

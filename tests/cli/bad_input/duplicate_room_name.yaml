@@ -1,4 +1,4 @@
-# Bad input fixture: two rooms named west (README, "Bad input").
+# Bad input fixture: two rooms named west (docs/errors.md).
 rooms:
   - id: 1
     name: west

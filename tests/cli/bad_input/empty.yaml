@@ -1,1 +1,1 @@
-# Bad input fixture: nothing but this comment (README, "Bad input").
+# Bad input fixture: nothing but this comment (docs/errors.md).

@@ -1,4 +1,4 @@
-# Bad input fixture: a doorway 3 m away from the wall between its rooms (README, "Bad input").
+# Bad input fixture: a doorway 3 m away from the wall between its rooms (docs/errors.md).
 rooms:
   - id: 1
     name: west

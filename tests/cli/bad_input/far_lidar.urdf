@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: the lidar 1e10 m above the base (README, "Bad input"). -->
+<!-- Bad input fixture: the lidar 1e10 m above the base (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

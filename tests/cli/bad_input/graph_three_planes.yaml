@@ -1,4 +1,4 @@
-# Bad input fixture: a Graph dump whose room has edges to three planes (README, "Bad input").
+# Bad input fixture: a Graph dump whose room has edges to three planes (docs/errors.md).
 name: Prior
 nodes:
 - id: 1001

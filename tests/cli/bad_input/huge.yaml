@@ -1,4 +1,4 @@
-# Bad input fixture: a coordinate of 1e300 m (README, "Bad input").
+# Bad input fixture: a coordinate of 1e300 m (docs/errors.md).
 rooms:
   - id: 1
     name: west

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: a base of 1e30 kg (README, "Bad input"). -->
+<!-- Bad input fixture: a base of 1e30 kg (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

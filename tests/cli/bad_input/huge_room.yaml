@@ -1,4 +1,4 @@
-# Bad input fixture: one room 9 km across, as a scene in millimetres would be (README, "Bad input").
+# Bad input fixture: one room 9 km across, as a scene in millimetres would be (docs/errors.md).
 rooms:
   - id: 1
     name: west

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: three links joined in a cycle, apart from the robot's tree (README, "Bad input"). -->
+<!-- Bad input fixture: three links joined in a cycle, apart from the robot's tree (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

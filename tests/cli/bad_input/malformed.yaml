@@ -1,4 +1,4 @@
-# Bad input fixture: a flow map that is never closed (README, "Bad input").
+# Bad input fixture: a flow map that is never closed (docs/errors.md).
 rooms:
   - id: 1
     name: west

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: every collision geometry a mesh file (README, "Bad input"). -->
+<!-- Bad input fixture: every collision geometry a mesh file (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

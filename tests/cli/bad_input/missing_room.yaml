@@ -1,4 +1,4 @@
-# Bad input fixture: a doorway to room 3, which does not exist (README, "Bad input").
+# Bad input fixture: a doorway to room 3, which does not exist (docs/errors.md).
 rooms:
   - id: 1
     name: west

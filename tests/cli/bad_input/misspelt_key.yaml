@@ -1,4 +1,4 @@
-# Bad input fixture: a misspelt doorway key, `widht` (README, "Bad input").
+# Bad input fixture: a misspelt doorway key, `widht` (docs/errors.md).
 rooms:
   - id: 1
     name: west

@@ -1,4 +1,4 @@
-# Bad input fixture: a plane offset that is not a number (README, "Bad input").
+# Bad input fixture: a plane offset that is not a number (docs/errors.md).
 rooms:
   - id: 1
     name: west

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: the chassis collision box of size nan x 0.2 x 0.08 (README, "Bad input"). -->
+<!-- Bad input fixture: the chassis collision box of size nan x 0.2 x 0.08 (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: a wheel of mass -0.2 kg (README, "Bad input"). -->
+<!-- Bad input fixture: a wheel of mass -0.2 kg (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

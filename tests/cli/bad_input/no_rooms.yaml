@@ -1,3 +1,3 @@
-# Bad input fixture: an empty rooms list (README, "Bad input").
+# Bad input fixture: an empty rooms list (docs/errors.md).
 rooms: []
 doorways: []

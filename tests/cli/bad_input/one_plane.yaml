@@ -1,4 +1,4 @@
-# Bad input fixture: a room with one x-plane and no y-planes (README, "Bad input").
+# Bad input fixture: a room with one x-plane and no y-planes (docs/errors.md).
 rooms:
   - id: 1
     name: west

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: the diffbot without its right wheel (README, "Bad input"). -->
+<!-- Bad input fixture: the diffbot without its right wheel (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

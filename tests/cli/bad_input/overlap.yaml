@@ -1,4 +1,4 @@
-# Bad input fixture: the east room starts 0.5 m inside the west one (README, "Bad input").
+# Bad input fixture: the east room starts 0.5 m inside the west one (docs/errors.md).
 rooms:
   - id: 1
     name: west

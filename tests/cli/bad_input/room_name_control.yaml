@@ -1,4 +1,4 @@
-# Bad input fixture: a room name with a terminal escape (README, "Bad input").
+# Bad input fixture: a room name with a terminal escape (docs/errors.md).
 rooms:
   - id: 1
     name: "west\e[31m"

@@ -1,4 +1,4 @@
-# Bad input fixture: a room name that is not UTF-8 (Latin-1) (README, "Bad input").
+# Bad input fixture: a room name that is not UTF-8 (Latin-1) (docs/errors.md).
 rooms:
   - id: 1
     name: café

@@ -1,4 +1,4 @@
-# Bad input fixture: a doorway joining room 1 to itself (README, "Bad input").
+# Bad input fixture: a doorway joining room 1 to itself (docs/errors.md).
 rooms:
   - id: 1
     name: west

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: a joint whose child link base_scan is also its parent (README, "Bad input"). -->
+<!-- Bad input fixture: a joint whose child link base_scan is also its parent (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

@@ -1,4 +1,4 @@
-# Bad input fixture: a bound whose min exceeds its max (README, "Bad input").
+# Bad input fixture: a bound whose min exceeds its max (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

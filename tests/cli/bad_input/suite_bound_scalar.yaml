@@ -1,4 +1,4 @@
-# Bad input fixture: a bound given as a number, not {min, max} (README, "Bad input").
+# Bad input fixture: a bound given as a number, not {min, max} (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

@@ -1,4 +1,4 @@
-# Bad input fixture: a suite name with a terminal escape (README, "Bad input").
+# Bad input fixture: a suite name with a terminal escape (docs/errors.md).
 name: "bad\e[2J"
 defaults:
   scene: two_rooms.yaml

@@ -1,4 +1,4 @@
-# Bad input fixture: two cases with the id west-east (README, "Bad input").
+# Bad input fixture: two cases with the id west-east (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

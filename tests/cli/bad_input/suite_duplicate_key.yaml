@@ -1,4 +1,4 @@
-# Bad input fixture: a case with `mode` twice: YAML would keep the first (README, "Bad input").
+# Bad input fixture: a case with `mode` twice: YAML would keep the first (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

@@ -1,4 +1,4 @@
-# Bad input fixture: a start point inside the wall between the rooms (README, "Bad input").
+# Bad input fixture: a start point inside the wall between the rooms (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

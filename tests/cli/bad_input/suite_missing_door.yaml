@@ -1,4 +1,4 @@
-# Bad input fixture: a door event on doorway 999, which the scene lacks (README, "Bad input").
+# Bad input fixture: a door event on doorway 999, which the scene lacks (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

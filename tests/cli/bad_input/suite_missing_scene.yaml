@@ -1,4 +1,4 @@
-# Bad input fixture: a case naming a scene that is not there (README, "Bad input").
+# Bad input fixture: a case naming a scene that is not there (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

@@ -1,4 +1,4 @@
-# Bad input fixture: `bonds` for `bounds`, a bound silently dropped (README, "Bad input").
+# Bad input fixture: `bonds` for `bounds`, a bound silently dropped (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

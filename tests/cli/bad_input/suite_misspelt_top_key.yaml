@@ -1,4 +1,4 @@
-# Bad input fixture: a misspelt top-level key, `defualts` (README, "Bad input").
+# Bad input fixture: a misspelt top-level key, `defualts` (docs/errors.md).
 name: bad
 defualts:
   scene: two_rooms.yaml

@@ -1,4 +1,4 @@
-# Bad input fixture: a suite whose cases list is empty (README, "Bad input").
+# Bad input fixture: a suite whose cases list is empty (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

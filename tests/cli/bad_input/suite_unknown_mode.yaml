@@ -1,4 +1,4 @@
-# Bad input fixture: a case in mode `fast` (README, "Bad input").
+# Bad input fixture: a case in mode `fast` (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

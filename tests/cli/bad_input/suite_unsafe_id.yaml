@@ -1,4 +1,4 @@
-# Bad input fixture: a case id that is a shell injection; ids name files (README, "Bad input").
+# Bad input fixture: a case id that is a shell injection; ids name files (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

@@ -1,4 +1,4 @@
-# Bad input fixture: a case with `time: 0` (README, "Bad input").
+# Bad input fixture: a case with `time: 0` (docs/errors.md).
 name: bad
 defaults:
   scene: two_rooms.yaml

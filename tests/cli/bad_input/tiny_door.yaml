@@ -1,4 +1,4 @@
-# Bad input fixture: a doorway 1e-300 m wide (README, "Bad input").
+# Bad input fixture: a doorway 1e-300 m wide (docs/errors.md).
 rooms:
   - id: 1
     name: west

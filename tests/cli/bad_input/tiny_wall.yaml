@@ -1,4 +1,4 @@
-# Bad input fixture: walls 1e-300 m high (README, "Bad input").
+# Bad input fixture: walls 1e-300 m high (docs/errors.md).
 wall_height: 1e-300
 rooms:
   - id: 1

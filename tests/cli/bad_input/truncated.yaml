@@ -1,4 +1,4 @@
-# Bad input fixture: the file cut off in the middle of the second room (README, "Bad input").
+# Bad input fixture: the file cut off in the middle of the second room (docs/errors.md).
 rooms:
   - id: 1
     name: west

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: the caster link is the child of two joints (README, "Bad input"). -->
+<!-- Bad input fixture: the caster link is the child of two joints (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

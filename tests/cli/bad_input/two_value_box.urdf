@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: the chassis collision box with two sizes, not three (README, "Bad input"). -->
+<!-- Bad input fixture: the chassis collision box with two sizes, not three (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

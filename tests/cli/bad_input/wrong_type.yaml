@@ -1,2 +1,2 @@
-# Bad input fixture: `rooms` is a number, not a list (README, "Bad input").
+# Bad input fixture: `rooms` is a number, not a list (docs/errors.md).
 rooms: 5

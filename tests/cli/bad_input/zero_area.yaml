@@ -1,4 +1,4 @@
-# Bad input fixture: a corridor of length 0 along its free axis (README, "Bad input").
+# Bad input fixture: a corridor of length 0 along its free axis (docs/errors.md).
 rooms:
   - id: 1
     name: west

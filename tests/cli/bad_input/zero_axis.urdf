@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: a continuous caster joint of axis 0 0 0 (README, "Bad input"). -->
+<!-- Bad input fixture: a continuous caster joint of axis 0 0 0 (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

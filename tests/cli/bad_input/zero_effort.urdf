@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Bad input fixture: the left wheel's effort limit 0 N m (README, "Bad input"). -->
+<!-- Bad input fixture: the left wheel's effort limit 0 N m (docs/errors.md). -->
 <robot name="diffbot">
   <link name="base_link">
     <inertial>

@@ -1,4 +1,4 @@
-# Bad input fixture: a doorway of width 0 (README, "Bad input").
+# Bad input fixture: a doorway of width 0 (docs/errors.md).
 rooms:
   - id: 1
     name: west

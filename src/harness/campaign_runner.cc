@@ -1,4 +1,4 @@
-#include "cli/campaign_runner.h"
+#include "snav/harness/campaign_runner.h"
 
 #include <unistd.h>
 
@@ -10,15 +10,15 @@
 #include <set>
 #include <thread>
 
-#include "cli/campaign_report.h"
-#include "cli/map_summary.h"
-#include "cli/output_file.h"
+#include "snav/harness/campaign_report.h"
+#include "snav/harness/map_summary.h"
+#include "snav/os/output_file.h"
 #include "snav/eval/case_fingerprint.h"
 #include "snav/eval/progress.h"
 #include "snav/eval/result_store.h"
 #include "snav/sim/robot_profile.h"
 
-namespace snav::cli {
+namespace snav::harness {
 
 std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const std::string& text) {
   int shard = 0, shards = 1;
@@ -33,33 +33,27 @@ std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const 
 }
 
 Judge regress_judge(const eval::Baseline& baseline, bool updating) {
-  return [&baseline, updating](const eval::SuiteCase& c, nlohmann::json& j) {
+  return [&baseline, updating](const eval::SuiteCase& c, eval::CaseResult& r) {
     const auto base = baseline.find(c.id);
     const std::map<std::string, std::string>* entry =
         base == baseline.end() ? nullptr : &base->second;
-    j.erase("baseline");
-    if (entry) {
-      nlohmann::json deltas = nlohmann::json::array();
-      for (const eval::MetricDelta& d : eval::compare_to_baseline(c, j, *entry))
-        deltas.push_back(
-            {{"metric", d.metric}, {"value", d.value}, {"baseline", d.baseline}, {"ok", d.ok}});
-      j["baseline"] = deltas;
-    }
+    r.baseline.reset();
+    if (entry) r.baseline = eval::compare_to_baseline(c, r, *entry);
     // While rewriting the baseline its old values are shown, not enforced.
-    return eval::check_case(c, j, updating ? nullptr : entry);
+    return eval::check_case(c, r, updating ? nullptr : entry);
   };
 }
 
-void record_verdict(const Judge& judge, const eval::SuiteCase& c, nlohmann::json& result) {
+void record_verdict(const Judge& judge, const eval::SuiteCase& c, eval::CaseResult& result) {
   const eval::CaseVerdict v = judge(c, result);
-  result["pass"] = v.pass;
-  result["failure"] = v.message;
+  result.pass = v.pass;
+  result.failure = v.message;
 }
 
-bool made_from(const nlohmann::json& result, const std::map<std::string, std::string>& fingerprints,
-               const std::string& id) {
+bool made_from(const eval::CaseResult& result,
+               const std::map<std::string, std::string>& fingerprints, const std::string& id) {
   const auto f = fingerprints.find(id);
-  return f != fingerprints.end() && result.value("fingerprint", "") == f->second;
+  return f != fingerprints.end() && result.fingerprint == f->second;
 }
 
 nlohmann::json regress_settings() { return {{"command", "regress"}}; }
@@ -75,19 +69,19 @@ std::map<std::string, std::string> fingerprint_cases(
 }
 
 void attach_media(CaseRunner& runner, const eval::SuiteCase& c, const CaseRunner::Outcome& o,
-                  const std::string& out, nlohmann::json& j) {
+                  const std::string& out, eval::CaseResult& r) {
   const std::string folder = media_folder(c.id);
   try {
-    nlohmann::json media = nlohmann::json::object();
+    std::map<std::string, std::string> media;
     for (const auto& [kind, file] : runner.render(c, o, out + "/report/" + folder))
       media[kind] = folder + "/" + file;
-    j["media"] = media;
+    r.media = media;
   } catch (const std::exception& e) {
-    j["media_error"] = e.what();  // the verdict stands; the report says why there is no video
+    r.media_error = e.what();  // the verdict stands; the report says why there is no video
   }
 }
 
-std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval::SuiteCase*>& mine,
+std::map<std::string, eval::CaseResult> run_campaign(const std::vector<const eval::SuiteCase*>& mine,
                                                    CaseRunner& runner, const CampaignRun& a,
                                                    const Judge& judge) {
   if (a.jobs < 0) throw std::invalid_argument("--jobs must be >= 0 (0 = all cores)");
@@ -99,10 +93,10 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
   // With --resume the cases already in DIR are not run again; a line cut off by a kill is
   // dropped (and its case run again). Without it DIR's results start empty. DIR is read and
   // judged before anything in it changes.
-  std::map<std::string, nlohmann::json> done;
+  std::map<std::string, eval::CaseResult> done;
   if (a.resume) {
     std::size_t cut = 0;
-    std::map<std::string, nlohmann::json> found = eval::read_results(results_path, &cut);
+    std::map<std::string, eval::CaseResult> found = eval::read_results(results_path, &cut);
     if (cut) std::fprintf(stderr, "resume: dropped %zu cut-off line(s)\n", cut);
     std::map<std::string, const eval::SuiteCase*> ids;
     for (const eval::SuiteCase* c : mine) ids[c->id] = c;
@@ -137,11 +131,11 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
                    stale.size(), list.c_str());
     }
   }
-  make_folder(a.out);
+  os::make_folder(a.out);
   {
     std::string lines;
-    for (const auto& [id, j] : done) lines += j.dump() + "\n";
-    write_file_atomic(results_path, lines);
+    for (const auto& [id, r] : done) lines += r.to_json().dump() + "\n";
+    os::write_file_atomic(results_path, lines);
   }
   std::vector<const eval::SuiteCase*> todo;
   for (const eval::SuiteCase* c : mine)
@@ -164,21 +158,24 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
         if (fatal) return;
       }
       const eval::SuiteCase& c = *todo[i];
-      nlohmann::json j;
+      eval::CaseResult j;
       CaseRunner::Outcome o;
       bool ran = false;
       try {
         o = runner.run(c);
-        j = o.json;
+        j = o.result;
         ran = true;
       } catch (const std::exception& e) {
-        j = {{"status", "Error"}, {"message", e.what()}, {"mode", c.mode}, {"seed", c.seed}};
+        j.status.reset();  // "Error"
+        j.message = e.what();
+        j.mode = c.mode;
+        j.figures = {{"seed", c.seed}};
       }
       record_verdict(judge, c, j);
-      const bool pass = j["pass"].get<bool>();
-      j["case"] = c.id;
-      j["fingerprint"] = fingerprint(c.id);
-      j["provenance"] = provenance;
+      const bool pass = j.pass;
+      j.case_id = c.id;
+      j.fingerprint = fingerprint(c.id);
+      j.provenance = provenance;
       if (ran && (a.render == RenderPolicy::All || (a.render == RenderPolicy::Failures && !pass)))
         attach_media(runner, c, o, a.out, j);
       std::lock_guard<std::mutex> lock(mu);
@@ -189,7 +186,7 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
         return;
       }
       done[c.id] = j;
-      progress.finished(c.id, pass, j["failure"].get<std::string>());
+      progress.finished(c.id, pass, j.failure);
     }
   };
   const int jobs =
@@ -203,4 +200,4 @@ std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval:
   return done;
 }
 
-}  // namespace snav::cli
+}  // namespace snav::harness

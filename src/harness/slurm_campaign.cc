@@ -1,4 +1,4 @@
-#include "cli/slurm_campaign.h"
+#include "snav/harness/slurm_campaign.h"
 
 #include <chrono>
 #include <filesystem>
@@ -8,12 +8,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cli/merge_command.h"
-#include "cli/output_file.h"
+#include "snav/harness/campaign_merge.h"
+#include "snav/os/output_file.h"
 #include "snav/eval/result_store.h"
 #include "snav/os/child_process.h"
 
-namespace snav::cli {
+namespace snav::harness {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -21,16 +21,6 @@ using nlohmann::json;
 void SlurmOptions::validate() const {
   if (shards < 1 || shards > 100000) throw std::invalid_argument("--shards must be in [1, 100000]");
   if (retries < 0 || retries > 100) throw std::invalid_argument("--retries must be in [0, 100]");
-}
-
-void add_slurm_options(CLI::App& cmd, SlurmOptions& o) {
-  cmd.add_option("--shards", o.shards, "--slurm: array tasks")->capture_default_str();
-  cmd.add_option("--partition", o.partition, "--slurm: sbatch --partition");
-  cmd.add_option("--time-limit", o.time_limit, "--slurm: sbatch --time per task, e.g. 30:00");
-  cmd.add_option("--sbatch-arg", o.sbatch_args,
-                 "--slurm: one more sbatch argument, as it is (repeatable; --sbatch-arg=--qos=x)");
-  cmd.add_option("--retries", o.retries, "--slurm: resubmissions of shards that did not complete")
-      ->capture_default_str();
 }
 
 namespace {
@@ -58,7 +48,7 @@ json read_campaign(const std::string& dir) {
 }
 
 void write_campaign(const json& c) {
-  write_file_atomic(c["out"].get<std::string>() + "/slurm/campaign.json", c.dump(2) + "\n");
+  os::write_file_atomic(c["out"].get<std::string>() + "/slurm/campaign.json", c.dump(2) + "\n");
 }
 
 /// The job id sbatch --parsable printed ("id" or "id;cluster").
@@ -180,8 +170,8 @@ int submit_slurm_campaign(const CampaignSpec& spec, const SlurmOptions& o) {
       "\nrc=$?\n"
       "if [[ $rc -le 1 ]]; then echo \"{\\\"exit_status\\\": $rc}\" > " +
       shard_dir + "/complete.json; fi\nexit $rc\n";
-  write_file_atomic((out / "slurm" / "task.sh").string(), task);
-  write_file_atomic((out / "slurm" / "finish.sh").string(),
+  os::write_file_atomic((out / "slurm" / "task.sh").string(), task);
+  os::write_file_atomic((out / "slurm" / "finish.sh").string(),
                     "#!/bin/bash\n# Written by snav --slurm: resubmit or merge.\nexec " +
                         quoted(snav) + " regress --slurm-finish " + quoted(out.string()) + "\n");
   for (const char* f : {"task.sh", "finish.sh"})
@@ -223,7 +213,7 @@ int finish_slurm_campaign(const std::string& dir) {
     std::cout << r.output;
     rc = r.status;
   } else {
-    MergeArgs m;
+    MergeSpec m;
     m.suite = c["suite"].get<std::string>();
     m.out = out;
     m.baseline = c["baseline"].get<std::string>();
@@ -232,7 +222,8 @@ int finish_slurm_campaign(const std::string& dir) {
       const std::string s = out + "/shards/" + std::to_string(i);
       if (fs::exists(s + "/results.jsonl")) m.shards.push_back(s);
     }
-    rc = merge_shards(m);
+    // The exit status `snav merge` gives: 0 all passed, 1 failures or missing cases.
+    rc = merge_shards(m).clean() ? 0 : 1;
   }
   c["merged"] = {{"exit_status", rc}, {"attempts", attempts}};
   write_campaign(c);
@@ -278,4 +269,4 @@ int print_slurm_status(const std::string& dir, std::ostream& out) {
   return 0;
 }
 
-}  // namespace snav::cli
+}  // namespace snav::harness

@@ -9,7 +9,7 @@
 #include "snav/planner/plan.h"
 #include "snav/planner/planner_settings.h"
 
-namespace snav::cli {
+namespace snav::harness {
 
 nlohmann::json settings_json(const planner::PlannerSettings& s);
 /// Points as [[x, y], ...].
@@ -25,4 +25,4 @@ std::string plan_text(const map::GlobalMap& map, const planner::Plan& plan,
 std::string plan_svg(const map::GlobalMap& map, const planner::Plan& plan,
                      const std::vector<map::Point>& optimum_path);
 
-}  // namespace snav::cli
+}  // namespace snav::harness

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace snav::cli {
+namespace snav::os {
 
 /// An output path that cannot be written; the message names it and the fix. The CLI
 /// reports it as bad usage (exit 2).
@@ -29,4 +29,4 @@ void make_folder(const std::string& dir);
 /// it is not a regular file, the disk is full); a failed write leaves no temporary file.
 void write_file_atomic(const std::string& path, const std::string& contents);
 
-}  // namespace snav::cli
+}  // namespace snav::os

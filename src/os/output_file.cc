@@ -1,11 +1,11 @@
-#include "cli/output_file.h"
+#include "snav/os/output_file.h"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 
-namespace snav::cli {
+namespace snav::os {
 
 namespace fs = std::filesystem;
 
@@ -64,4 +64,4 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
   }
 }
 
-}  // namespace snav::cli
+}  // namespace snav::os

@@ -8,9 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "snav/eval/case_result.h"
 #include "snav/eval/suite.h"
 
-namespace snav::cli {
+namespace snav::harness {
 
 struct CampaignOutput {
   std::string out;       // DIR
@@ -19,14 +20,19 @@ struct CampaignOutput {
   std::vector<std::pair<std::string, std::string>> summary;  // extra rows for the report
 };
 
+/// What a campaign came to.
+struct CampaignTally {
+  std::size_t passed = 0, failed = 0, missing = 0;
+  bool clean() const { return failed == 0 && missing == 0; }
+};
+
 /// Writes the campaign's files for `cases` (the suite's cases this run is answerable for)
-/// from `results` (by case id), prints the summary line and returns the exit status:
-/// 0 all passed, 1 a failure or a missing case.
-int finish_campaign(const eval::Suite& suite, const std::vector<const eval::SuiteCase*>& cases,
-                    const std::map<std::string, nlohmann::json>& results,
+/// from `results` (by case id), prints the summary line and returns the tally.
+CampaignTally finish_campaign(const eval::Suite& suite, const std::vector<const eval::SuiteCase*>& cases,
+                    const std::map<std::string, eval::CaseResult>& results,
                     const CampaignOutput& output);
 
 /// The folder of a case's media under report/ (case ids may hold '/').
 std::string media_folder(const std::string& case_id);
 
-}  // namespace snav::cli
+}  // namespace snav::harness

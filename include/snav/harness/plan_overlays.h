@@ -4,8 +4,8 @@
 #include "snav/planner/plan.h"
 #include "snav/render/run_renderer.h"
 
-namespace snav::cli {
+namespace snav::harness {
 
 render::RenderOverlays plan_overlays(const planner::Plan& plan);
 
-}  // namespace snav::cli
+}  // namespace snav::harness

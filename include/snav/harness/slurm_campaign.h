@@ -6,12 +6,11 @@
 // DIR/slurm/campaign.json records the campaign and every attempt's job ids.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
 
-namespace snav::cli {
+namespace snav::harness {
 
 /// What each shard runs: `snav <task_args> --out DIR/shards/<i> --shard <i>/N --resume
 /// --jobs J`, and how the finish job merges the shards.
@@ -34,9 +33,6 @@ struct SlurmOptions {
   void validate() const;                 // throws std::invalid_argument
 };
 
-/// Adds --shards, --partition, --time-limit, --sbatch-arg and --retries to `cmd`.
-void add_slurm_options(CLI::App& cmd, SlurmOptions& options);
-
 /// Writes DIR/slurm/ (campaign.json, task.sh, finish.sh), submits the array and the finish
 /// job, prints their ids and returns 0 without waiting. The suite must already be checked.
 int submit_slurm_campaign(const CampaignSpec& spec, const SlurmOptions& options);
@@ -51,4 +47,4 @@ int finish_slurm_campaign(const std::string& dir);
 /// holds and their states, and whether the merge has been written. Returns 0.
 int print_slurm_status(const std::string& dir, std::ostream& out);
 
-}  // namespace snav::cli
+}  // namespace snav::harness

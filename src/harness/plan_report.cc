@@ -1,10 +1,10 @@
-#include "cli/plan_report.h"
+#include "snav/harness/plan_report.h"
 
 #include <cstdio>
 
 #include "snav/map/map_svg.h"
 
-namespace snav::cli {
+namespace snav::harness {
 
 namespace {
 std::string room_label(const map::GlobalMap& m, sgraph::Id id) {
@@ -157,4 +157,4 @@ std::string plan_svg(const map::GlobalMap& m, const planner::Plan& p,
   return svg.str();
 }
 
-}  // namespace snav::cli
+}  // namespace snav::harness

@@ -8,7 +8,7 @@
 #include "snav/map/global_map.h"
 #include "snav/sgraph/scene.h"
 
-namespace snav::cli {
+namespace snav::harness {
 
 /// Rooms, doorways (and which rooms each joins), free area, bounding box, SDF size.
 nlohmann::json map_summary_json(const sgraph::Scene& scene, const map::GlobalMap& map);
@@ -19,4 +19,4 @@ nlohmann::json versions_json();
 /// Versions and host, for every result document.
 nlohmann::json provenance_json();
 
-}  // namespace snav::cli
+}  // namespace snav::harness

@@ -1,4 +1,4 @@
-#include "cli/map_summary.h"
+#include "snav/harness/map_summary.h"
 
 #include <mujoco/mujoco.h>
 #include <ompl/config.h>
@@ -10,7 +10,7 @@
 
 #include "snav/build_info.h"
 
-namespace snav::cli {
+namespace snav::harness {
 
 nlohmann::json versions_json() {
   return {{"snav_version", kVersion},
@@ -117,4 +117,4 @@ std::string map_summary_text(const sgraph::Scene& scene, const map::GlobalMap& m
   return out;
 }
 
-}  // namespace snav::cli
+}  // namespace snav::harness

@@ -1,6 +1,6 @@
-#include "cli/plan_overlays.h"
+#include "snav/harness/plan_overlays.h"
 
-namespace snav::cli {
+namespace snav::harness {
 
 render::RenderOverlays plan_overlays(const planner::Plan& plan) {
   render::RenderOverlays ov;
@@ -12,4 +12,4 @@ render::RenderOverlays plan_overlays(const planner::Plan& plan) {
   return ov;
 }
 
-}  // namespace snav::cli
+}  // namespace snav::harness

@@ -1,17 +1,16 @@
-#include "cli/campaign_report.h"
+#include "snav/harness/campaign_report.h"
 
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 
-#include "cli/exit_codes.h"
-#include "cli/map_summary.h"
-#include "cli/output_file.h"
+#include "snav/harness/map_summary.h"
+#include "snav/os/output_file.h"
 #include "snav/eval/baseline.h"
 #include "snav/eval/html_report.h"
 #include "snav/eval/junit_report.h"
 
-namespace snav::cli {
+namespace snav::harness {
 
 std::string media_folder(const std::string& case_id) {
   std::string s = case_id;
@@ -20,9 +19,10 @@ std::string media_folder(const std::string& case_id) {
   return "media/" + s;
 }
 
-int finish_campaign(const eval::Suite& suite, const std::vector<const eval::SuiteCase*>& cases,
-                    const std::map<std::string, nlohmann::json>& results, const CampaignOutput& o) {
-  std::vector<nlohmann::json> ordered;
+CampaignTally finish_campaign(const eval::Suite& suite, const std::vector<const eval::SuiteCase*>& cases,
+                    const std::map<std::string, eval::CaseResult>& results,
+                              const CampaignOutput& o) {
+  std::vector<eval::CaseResult> ordered;
   std::vector<std::string> missing;
   std::string lines;
   for (const eval::SuiteCase* c : cases) {
@@ -32,11 +32,11 @@ int finish_campaign(const eval::Suite& suite, const std::vector<const eval::Suit
       continue;
     }
     ordered.push_back(it->second);
-    lines += it->second.dump() + "\n";
+    lines += it->second.to_json().dump() + "\n";
   }
   // The same whole lines, now in suite order (a parallel run appends them as they finish).
-  write_file_atomic(o.out + "/results.jsonl", lines);
-  write_file_atomic(o.out + "/junit.xml", eval::junit_xml(suite.name, ordered, missing));
+  os::write_file_atomic(o.out + "/results.jsonl", lines);
+  os::write_file_atomic(o.out + "/junit.xml", eval::junit_xml(suite.name, ordered, missing));
 
   eval::ReportInfo info;
   info.suite_name = suite.name;
@@ -49,8 +49,8 @@ int finish_campaign(const eval::Suite& suite, const std::vector<const eval::Suit
   const std::time_t now = std::time(nullptr);
   std::strftime(utc, sizeof utc, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   info.provenance["utc"] = utc;
-  make_folder(o.out + "/report");
-  write_file_atomic(o.out + "/report/index.html", eval::html_report(ordered, info));
+  os::make_folder(o.out + "/report");
+  os::write_file_atomic(o.out + "/report/index.html", eval::html_report(ordered, info));
 
   if (o.update_baseline && !o.baseline.empty()) {
     eval::Baseline b;
@@ -62,16 +62,18 @@ int finish_campaign(const eval::Suite& suite, const std::vector<const eval::Suit
     for (const eval::SuiteCase* c : cases)
       if (auto it = results.find(c->id); it != results.end())
         b[c->id] = eval::baseline_entry(*c, it->second);
-    write_file_atomic(o.baseline, eval::baseline_text(suite.name, b));
+    os::write_file_atomic(o.baseline, eval::baseline_text(suite.name, b));
     std::fprintf(stderr, "baseline %s rewritten (%zu cases)\n", o.baseline.c_str(), b.size());
   }
 
-  std::size_t failed = 0;
-  for (const nlohmann::json& r : ordered) failed += !r.value("pass", false);
-  std::printf("%zu passed, %zu failed", ordered.size() - failed, failed);
-  if (!missing.empty()) std::printf(", %zu missing", missing.size());
+  CampaignTally tally;
+  for (const eval::CaseResult& r : ordered) tally.failed += !r.pass;
+  tally.passed = ordered.size() - tally.failed;
+  tally.missing = missing.size();
+  std::printf("%zu passed, %zu failed", tally.passed, tally.failed);
+  if (tally.missing) std::printf(", %zu missing", tally.missing);
   std::printf("; report %s/report/index.html\n", o.out.c_str());
-  return failed || !missing.empty() ? kExitFailure : kExitDone;
+  return tally;
 }
 
-}  // namespace snav::cli
+}  // namespace snav::harness

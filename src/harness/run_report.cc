@@ -1,23 +1,11 @@
-#include "cli/run_report.h"
+#include "snav/harness/run_report.h"
 
 #include <set>
 
 #include "snav/geometric/exact_optimum.h"
 #include "snav/semantic/semantic_graph.h"
 
-namespace snav::cli {
-
-std::optional<sim::RunStatus> undrivable(const planner::Plan& plan) {
-  switch (plan.status) {
-    case planner::PlanStatus::NoRoute:
-      return sim::RunStatus::NoRoute;
-    case planner::PlanStatus::PlanFailed:
-      return sim::RunStatus::PlanFailed;
-    case planner::PlanStatus::Success:
-      return std::nullopt;
-  }
-  return sim::RunStatus::PlanFailed;
-}
+namespace snav::harness {
 
 nlohmann::json tracking_json(const sim::TrackingBound& b) {
   return {{"course_status", sim::to_string(b.status)},
@@ -25,17 +13,15 @@ nlohmann::json tracking_json(const sim::TrackingBound& b) {
           {"margin_m", b.margin}};
 }
 
-nlohmann::json run_json(const planner::Plan& plan, const sim::RunResult& r,
-                        const sim::RobotModel& robot) {
+nlohmann::json run_figures(const planner::Plan& plan, const sim::RunResult& r,
+                           const sim::RobotModel& robot) {
   nlohmann::json contacts = nlohmann::json::array();
   for (const sim::ContactEvent& c : r.contact_events)
     contacts.push_back({{"time_s", c.time},
                         {"at", {c.x, c.y}},
                         {"robot_geom", c.robot_geom},
                         {"other_geom", c.other_geom}});
-  return {{"status", sim::to_string(r.status)},
-          {"message", r.message},
-          {"time_to_goal_s", r.time_to_goal},
+  return {{"time_to_goal_s", r.time_to_goal},
           {"sim_time_s", r.sim_time},
           {"planned_length_m", r.planned_length},
           {"driven_length_m", r.driven_length},
@@ -51,7 +37,6 @@ nlohmann::json run_json(const planner::Plan& plan, const sim::RunResult& r,
                                                         : nlohmann::json()},
             {"wheel_travel_m", r.motion.wheel_travel},
             {"wheel_slip", r.motion.wheel_slip()}}},
-          {"contacts", r.contacts},
           {"recoveries", r.recoveries},
           {"contact_events", contacts},
           {"steps", r.steps},
@@ -70,11 +55,11 @@ nlohmann::json run_json(const planner::Plan& plan, const sim::RunResult& r,
             {"samples", plan.samples}}}};
 }
 
-void add_perception_json(nlohmann::json& j, const map::GlobalMap& m, const semantic::Endpoint& from,
-                         const semantic::Endpoint& to, double radius,
-                         const std::vector<sgraph::Id>& block, bool replan,
-                         const std::vector<nav::Detection>& detections,
-                         const std::vector<nav::Replan>& replans, const sim::RunResult& run) {
+void add_perception(eval::CaseResult& result, const map::GlobalMap& m,
+                    const semantic::Endpoint& from, const semantic::Endpoint& to, double radius,
+                    const std::vector<sgraph::Id>& block, bool replan,
+                    const std::vector<nav::Detection>& detections,
+                    const std::vector<nav::Replan>& replans, const sim::RunResult& run) {
   // Whether the door was closed at time t, from the simulation's log (for grading only:
   // the navigator never sees it).
   auto closed_at = [&](long door, double t) {
@@ -83,68 +68,46 @@ void add_perception_json(nlohmann::json& j, const map::GlobalMap& m, const seman
       if (e.door == door && e.time <= t + 1e-9) closed = e.closed;
     return closed;
   };
-  nlohmann::json dets = nlohmann::json::array(), reps = nlohmann::json::array(),
-                 log = nlohmann::json::array();
-  int false_detections = 0;
+  eval::Perception p;
+  p.replan = replan;
+  p.scans = run.scans;
   std::set<sgraph::Id> seen_closed;
   for (const nav::Detection& d : detections) {
     const bool real = closed_at(d.doorway, d.time);
-    false_detections += !real;
+    p.false_detections += !real;
     if (real) seen_closed.insert(d.doorway);
     // Latency: from the door's last closing before the detection.
     std::optional<double> since;
     for (const sim::DoorChangeLog& e : run.door_log)
       if (e.door == d.doorway && e.closed && e.time <= d.time + 1e-9) since = d.time - e.time;
-    dets.push_back({{"time_s", d.time},
-                    {"doorway", d.doorway},
-                    {"distance_m", d.distance},
-                    {"rays", d.considered},
-                    {"hits", d.hits},
-                    {"false_detection", !real},
-                    {"latency_s", since ? nlohmann::json(*since) : nlohmann::json()}});
+    p.detections.push_back({d.time, d.doorway, d.distance, d.considered, d.hits, !real, since});
   }
-  // Wall-clock times live in "wall" only: everything else in a result repeats exactly.
-  nlohmann::json replan_s = nlohmann::json::array(), scratch_s = nlohmann::json::array();
+  // Wall-clock times live in `wall` only: everything else in a result repeats exactly.
+  eval::WallTimes& wall = result.wall ? *result.wall : result.wall.emplace();
+  std::vector<double> scratch_s;
   for (const nav::Replan& r : replans) {
-    reps.push_back({{"time_s", r.time},
-                    {"doorway", r.doorway},
-                    {"solved", r.solved},
-                    {"reused", r.reused},
-                    {"status", planner::to_string(r.status)},
-                    {"length_m", r.length}});
     // A from-scratch plan's length, where one was made for comparison (stress runs).
-    if (r.scratch_length) reps.back()["scratch_length_m"] = *r.scratch_length;
-    replan_s.push_back(r.wall_seconds);
+    p.replans.push_back({r.time, r.doorway, r.solved, r.reused, planner::to_string(r.status),
+                         r.length, r.scratch_length});
+    wall.replan_s.push_back(r.wall_seconds);
     if (r.scratch_seconds) scratch_s.push_back(*r.scratch_seconds);
   }
-  j["wall"]["replan_s"] = replan_s;
-  if (!scratch_s.empty()) j["wall"]["replan_from_scratch_s"] = scratch_s;
-  for (const sim::DoorChangeLog& e : run.door_log)
-    log.push_back({{"time_s", e.time}, {"doorway", e.door}, {"closed", e.closed}});
-  j["perception"] = {{"replan", replan},
-                     {"scans", run.scans},
-                     {"detection_count", detections.size()},
-                     {"replan_count", replans.size()},
-                     {"detections", dets},
-                     {"false_detections", false_detections},
-                     {"replans", reps},
-                     {"door_log", log}};
+  if (!scratch_s.empty()) wall.replan_from_scratch_s = scratch_s;
+  for (const sim::DoorChangeLog& e : run.door_log) p.door_log.push_back({e.time, e.door, e.closed});
+  result.perception = p;
   // Was there a way at all with the doors that were shut at the end (and the cut ones)?
   std::set<sgraph::Id> shut(block.begin(), block.end());
   for (const sim::DoorChangeLog& e : run.door_log)
     if (closed_at(e.door, run.sim_time)) shut.insert(e.door);
   semantic::SemanticGraph g(m);
   for (sgraph::Id d : shut) g.block_doorway(d);
-  j["route_existed"] = g.search(from.room, to.room).found();
+  result.route_existed = g.search(from.room, to.room).found();
   // The detour: what was driven against the optimum had the closures been known in advance.
   if (!seen_closed.empty() && run.status == sim::RunStatus::Success) {
     const geometric::ExactOptimum exact(m.free_space_excluding(seen_closed, {}), radius);
-    if (const std::optional<double> best = exact.shortest(from.point, to.point)) {
-      j["detour"] = {{"driven_m", run.driven_length},
-                     {"optimum_with_closures_m", *best},
-                     {"ratio", run.driven_length / *best}};
-    }
+    if (const std::optional<double> best = exact.shortest(from.point, to.point))
+      result.detour = eval::Detour{run.driven_length, *best, run.driven_length / *best};
   }
 }
 
-}  // namespace snav::cli
+}  // namespace snav::harness

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "cli/case_runner.h"
+#include "snav/harness/case_runner.h"
 #include "snav/eval/baseline.h"
 #include "snav/eval/suite.h"
 #include "snav/eval/suite_check.h"
 
-namespace snav::cli {
+namespace snav::harness {
 
 struct CampaignRun {
   std::string out;  // DIR
@@ -36,7 +36,7 @@ std::map<std::string, std::string> fingerprint_cases(
     const std::vector<const eval::SuiteCase*>& cases, const nlohmann::json& settings);
 
 /// Judges one result (adds what it likes to it, e.g. the baseline comparison).
-using Judge = std::function<eval::CaseVerdict(const eval::SuiteCase&, nlohmann::json&)>;
+using Judge = std::function<eval::CaseVerdict(const eval::SuiteCase&, eval::CaseResult&)>;
 
 /// How `snav regress` (and `snav merge`) judge a result: the case's expected status and
 /// bounds, and `baseline`'s values within the tolerances (shown, not enforced, while
@@ -44,11 +44,11 @@ using Judge = std::function<eval::CaseVerdict(const eval::SuiteCase&, nlohmann::
 Judge regress_judge(const eval::Baseline& baseline, bool updating);
 
 /// Judges `result` of `c` and records the verdict in it (`pass`, `failure`).
-void record_verdict(const Judge& judge, const eval::SuiteCase& c, nlohmann::json& result);
+void record_verdict(const Judge& judge, const eval::SuiteCase& c, eval::CaseResult& result);
 
 /// Whether `result` of case `id` was made from the inputs `fingerprints` holds for it (a case
 /// without a fingerprint there matches nothing).
-bool made_from(const nlohmann::json& result, const std::map<std::string, std::string>& fingerprints,
+bool made_from(const eval::CaseResult& result, const std::map<std::string, std::string>& fingerprints,
                const std::string& id);
 
 /// The cases of slice `shard` ("I/N", "" = all): those whose index mod N is I.
@@ -60,12 +60,12 @@ std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const 
 /// baseline may have moved; the verdict is never the old run's); DIR is refused
 /// (std::invalid_argument, before it changes) when it holds results of cases not in `cases`, or
 /// none of its results match: another suite wrote it. Throws when DIR's results cannot be written.
-std::map<std::string, nlohmann::json> run_campaign(const std::vector<const eval::SuiteCase*>& cases,
+std::map<std::string, eval::CaseResult> run_campaign(const std::vector<const eval::SuiteCase*>& cases,
                                                    CaseRunner& runner, const CampaignRun& run,
                                                    const Judge& judge);
 
 /// Renders `c` again into DIR/report/media/<case> and records the files in `result`.
 void attach_media(CaseRunner& runner, const eval::SuiteCase& c, const CaseRunner::Outcome& o,
-                  const std::string& out, nlohmann::json& result);
+                  const std::string& out, eval::CaseResult& result);
 
-}  // namespace snav::cli
+}  // namespace snav::harness

@@ -1,0 +1,280 @@
+#include "snav/harness/case_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "snav/harness/plan_report.h"
+#include "snav/harness/run_report.h"
+#include "snav/os/output_file.h"
+#include "snav/planner/snav_planner.h"
+#include "snav/semantic/endpoint.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sim/drive_limits.h"
+#include "snav/sim/urdf_importer.h"
+#ifdef SNAV_WITH_RENDER
+#include "snav/harness/plan_overlays.h"
+#endif
+
+namespace snav::harness {
+
+LoadedMap load_map(const SceneSource& source) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  sgraph::LoadedScene loaded = sgraph::load_scene(source.scene, source.doorways);
+  const auto t1 = Clock::now();
+  map::GlobalMap m = [&] {
+    try {
+      return map::GlobalMap::build(loaded.scene, source.map);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(source.scene + ": " + e.what());  // name the file
+    }
+  }();
+  const auto t2 = Clock::now();
+  return {std::move(loaded), std::move(m), std::chrono::duration<double>(t1 - t0).count(),
+          std::chrono::duration<double>(t2 - t1).count()};
+}
+
+double planning_radius(const sim::RobotModel& robot, const sim::TrackingBound& bound,
+                       double margin, double floor) {
+  return std::max(floor, sim::planning_radius(robot, std::max(margin, bound.margin)));
+}
+
+std::optional<sim::RunStatus> undrivable(const planner::Plan& plan) {
+  switch (plan.status) {
+    case planner::PlanStatus::NoRoute:
+      return sim::RunStatus::NoRoute;
+    case planner::PlanStatus::PlanFailed:
+      return sim::RunStatus::PlanFailed;
+    case planner::PlanStatus::Success:
+      return std::nullopt;
+  }
+  return sim::RunStatus::PlanFailed;
+}
+
+RenderPolicy parse_render_policy(const std::string& s) {
+  if (s == "none") return RenderPolicy::None;
+  if (s == "failures") return RenderPolicy::Failures;
+  if (s == "all") return RenderPolicy::All;
+  throw std::invalid_argument("--render '" + s + "': use failures, all or none");
+}
+
+namespace {
+
+/// A scene's cache key: every input its map is built from.
+std::string scene_key(const SceneSource& s) {
+  const map::MapSettings& m = s.map;
+  char settings[256];
+  std::snprintf(settings, sizeof settings, "%.17g %.17g %.17g %.17g %.17g %.17g",
+                m.sdf_resolution, m.sdf_margin, m.overlap_tolerance, m.passage.snap_distance,
+                m.passage.overlap, m.passage.end_tolerance);
+  return s.scene + '\n' + s.doorways + '\n' + settings;
+}
+
+}  // namespace
+
+const LoadedMap& CaseRunner::scene(const SceneSource& source) {
+  const std::string key = scene_key(source);
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = scenes_.find(key);
+  if (it == scenes_.end())
+    it = scenes_.emplace(key, std::make_unique<LoadedMap>(load_map(source))).first;
+  return *it->second;
+}
+
+const sim::RobotModel& CaseRunner::robot(const std::string& path) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = robots_.find(path);
+  if (it == robots_.end())
+    it = robots_.emplace(path, std::make_unique<Robot>(Robot{sim::import_urdf(path), {}})).first;
+  return it->second->model;
+}
+
+const sim::TrackingBound& CaseRunner::tracking(const std::string& path) {
+  const sim::RobotModel& model = robot(path);
+  // Measured under the lock: once per robot, and a second thread wanting it would wait anyway.
+  std::lock_guard<std::mutex> lock(mu_);
+  Robot& r = *robots_.at(path);
+  if (!r.bound) r.bound = sim::measure_tracking_bound(model, sim::RunSettings{});
+  return *r.bound;
+}
+
+const geometric::ExactOptimum& CaseRunner::exact_optimum(const SceneSource& source,
+                                                         double radius) {
+  const map::GlobalMap& m = scene(source).map;
+  std::lock_guard<std::mutex> lock(mu_);
+  auto& g = optima_[{scene_key(source), radius}];
+  if (!g) g = std::make_unique<geometric::ExactOptimum>(m.free_space(), radius);
+  return *g;
+}
+
+void CaseRunner::check(const CaseSpec& s) {
+  const map::GlobalMap& m = scene(s.scene).map;
+  const sim::RobotModel& bot = robot(s.robot);
+  semantic::resolve_endpoint(s.from, m);
+  semantic::resolve_endpoint(s.to, m);
+  planner::PlannerSettings ps = s.planner;
+  ps.robot_radius = planning_radius(bot, tracking(s.robot), s.margin, s.planner.robot_radius);
+  ps.validate();
+  sim::RunSettings rs = s.run;
+  rs.scene.wall_height = scene(s.scene).loaded.scene.wall_height;
+  rs.validate();
+  sim::fit_tracker(bot, sim::drive_limits(bot, rs.scene), rs.tracker);
+}
+
+CaseRunner::Outcome CaseRunner::run(const CaseSpec& s, const ObserverFactory& observe) {
+  const map::GlobalMap& m = scene(s.scene).map;
+  const sim::RobotModel& bot = robot(s.robot);
+  const sim::TrackingBound& bound = tracking(s.robot);
+  planner::PlannerSettings ps = s.planner;
+  ps.robot_radius = planning_radius(bot, bound, s.margin, s.planner.robot_radius);
+  ps.validate();
+  sim::RunSettings rs = s.run;
+  rs.scene.wall_height = scene(s.scene).loaded.scene.wall_height;
+  planner::SnavPlanner planner(m, ps);
+  for (sgraph::Id d : s.block) planner.block_doorway(d);
+  const semantic::Endpoint from = semantic::resolve_endpoint(s.from, m);
+  const semantic::Endpoint to = semantic::resolve_endpoint(s.to, m);
+  Outcome o;
+  o.radius = ps.robot_radius;
+  o.plan = planner.plan(from, to);
+  if (const auto status = undrivable(o.plan)) {
+    o.run.status = *status;
+  } else {
+    const std::shared_ptr<sim::RunObserver> observer = observe ? observe(m, o.plan) : nullptr;
+    if (s.replan) {
+      nav::ReplanningNavigator navigator(m, planner, o.plan, nav_);
+      o.run = sim::drive_path(m, bot, o.plan.path, rs, observer.get(), &navigator);
+      o.detections = navigator.detections();
+      o.replans = navigator.replans();
+    } else {
+      o.run = sim::drive_path(m, bot, o.plan.path, rs, observer.get());
+    }
+  }
+  // The optimum of the query with the closures the planner knows of is not the free map's;
+  // it is measured for unblocked queries only.
+  if (s.block.empty())
+    o.optimum = exact_optimum(s.scene, ps.robot_radius).shortest(from.point, to.point,
+                                                                  &o.optimum_path);
+
+  eval::CaseResult& r = o.result;
+  r.status = o.run.status;
+  r.message = o.run.message;
+  r.mode = planner::to_string(ps.mode);
+  r.contacts = o.run.contacts;
+  nlohmann::json& j = r.figures;
+  j = run_figures(o.plan, o.run, bot);
+  j["tracking"] = tracking_json(bound);
+  r.wall = eval::WallTimes{o.plan.total_seconds, o.run.wall_seconds, o.run.real_time_factor(),
+                           {}, std::nullopt};
+  add_perception(r, m, from, to, ps.robot_radius, s.block, s.replan, o.detections, o.replans,
+                 o.run);
+  j["scene"] = s.scene.scene;
+  j["planner"] = ps.planner;
+  j["from"] = s.from;
+  j["to"] = s.to;
+  j["iterations"] = ps.iterations;
+  // A time budget is written where it bounds the query: no iteration bound, or a wall limit.
+  if (ps.iterations == 0 || ps.wall_limit > 0) j["time_budget_s"] = ps.time_budget;
+  j["seed"] = ps.seed;
+  j["settings"] = settings_json(ps);
+  j["settings"]["max_time_s"] = rs.max_time;
+  if (o.optimum) {
+    j["optimum_m"] = *o.optimum;
+    if (o.plan.status == planner::PlanStatus::Success && *o.optimum > 0)
+      j["ratio_to_optimum"] = o.plan.length / *o.optimum;
+  }
+  return o;
+}
+
+CaseSpec CaseRunner::spec(const eval::SuiteCase& c) {
+  CaseSpec s;
+  s.scene.scene = c.scene;
+  s.robot = c.robot;
+  s.from = c.from;
+  s.to = c.to;
+  planner::PlannerSettings& ps = s.planner;
+  ps.mode = planner::parse_mode(c.mode);
+  ps.planner = c.planner;
+  ps.iterations = c.iterations;
+  if (c.time_budget > 0) ps.time_budget = c.time_budget;
+  // `time:` with `iterations:` bounds the query's wall time as well.
+  if (c.iterations > 0 && c.time_budget > 0) ps.wall_limit = c.time_budget;
+  ps.seed = c.seed;
+  ps.robot_radius = 0;  // the robot's own planning radius, nothing more
+  s.run.max_time = c.max_time;
+  for (const eval::DoorChange& d : c.doors)
+    s.run.door_events.push_back({d.door, d.time, d.closed, d.within});
+  s.block = c.block;
+  s.replan = c.replan;
+  return s;
+}
+
+void CaseRunner::prepare(const eval::Suite& suite,
+                         const std::vector<const eval::SuiteCase*>& cases) {
+  for (const eval::SuiteCase* c : cases) {
+    const std::string tag = "case '" + c->id + "'";
+    const sgraph::SourceLocation at{suite.file, c->line};
+    if (c->robot.empty())
+      throw sgraph::SceneError(at, tag, "has no `robot`", "name a URDF, e.g. models/diffbot.urdf");
+    const CaseSpec s = spec(*c);
+    const map::GlobalMap& m = scene(s.scene).map;
+    robot(c->robot);
+    for (const std::string* end : {&c->from, &c->to}) {
+      try {
+        semantic::resolve_endpoint(*end, m);
+      } catch (const std::exception& e) {
+        throw sgraph::SceneError(at, tag, e.what(), "give x,y inside a room, a room id or name");
+      }
+    }
+    for (long d : c->block)
+      if (!m.doorway(d))
+        throw sgraph::SceneError(
+            at, tag,
+            "`block` names doorway " + std::to_string(d) + ", which " + c->scene + " does not have",
+            "list the scene's doorway ids");
+    for (const eval::DoorChange& d : c->doors)
+      if (!m.doorway(d.door))
+        throw sgraph::SceneError(at, tag,
+                                 "`doors` names doorway " + std::to_string(d.door) + ", which " +
+                                     c->scene + " does not have",
+                                 "list the scene's doorway ids");
+    // Every setting the run will use, checked now: a bad one must refuse the campaign
+    // before DIR is touched, not end each case in `Error`.
+    try {
+      check(s);
+    } catch (const std::invalid_argument& e) {
+      throw sgraph::SceneError(at, tag, e.what(), "give the case a setting in range");
+    }
+  }
+}
+
+CaseRunner::Outcome CaseRunner::run(const eval::SuiteCase& c, const ObserverFactory& observer) {
+  return run(spec(c), observer);
+}
+
+std::map<std::string, std::string> CaseRunner::render(const eval::SuiteCase& c, const Outcome& o,
+                                                      const std::string& dir) {
+  const map::GlobalMap& m = scene(spec(c).scene).map;
+  os::make_folder(dir);
+  std::map<std::string, std::string> out;
+  os::write_file_atomic(dir + "/plan.svg", plan_svg(m, o.plan, o.optimum_path));
+  out["plan"] = "plan.svg";
+#ifdef SNAV_WITH_RENDER
+  if (!undrivable(o.plan)) {
+    std::lock_guard<std::mutex> lock(render_mu_);
+    render::RenderSettings r;
+    r.summary = dir + "/summary.png";
+    r.video = dir + "/run.mp4";
+    // The same run again: planning and driving repeat from the seed.
+    run(c, [&r](const map::GlobalMap& map, const planner::Plan& plan) {
+      return std::make_shared<render::RunRenderer>(map, plan_overlays(plan), r);
+    });
+    out["summary"] = "summary.png";
+    out["video"] = "run.mp4";
+  }
+#endif
+  return out;
+}
+
+}  // namespace snav::harness
