@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "snav/sim/mujoco_error_guard.h"
+
 namespace snav::sim {
 
 void LidarSettings::validate() const {
@@ -35,7 +37,7 @@ LidarScan cast_scan(const mjModel* m, const mjData* d, int body, const LidarSett
     const double a = scan.yaw + scan.angle(k);
     mjtNum origin[3] = {p[0], p[1], p[2]}, dir[3] = {std::cos(a), std::sin(a), 0};
     int geom = -1;
-    const mjtNum r = mj_ray(m, d, origin, dir, groups, 1, -1, &geom);
+    const mjtNum r = guarded([&] { return mj_ray(m, d, origin, dir, groups, 1, -1, &geom); });
     scan.ranges[k] = (r < 0 || r > s.range_max) ? s.range_max : std::max<double>(r, s.range_min);
   }
   return scan;

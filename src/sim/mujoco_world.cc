@@ -1,31 +1,8 @@
 #include "snav/sim/mujoco_world.h"
 
 #include <cstring>
-#include <mutex>
 
 namespace snav::sim {
-namespace {
-
-thread_local std::vector<std::string> t_warnings;
-
-void throw_error(const char* msg) { throw SimError(std::string("MuJoCo error: ") + msg); }
-void keep_warning(const char* msg) { t_warnings.emplace_back(msg); }
-
-}  // namespace
-
-void install_mujoco_handlers() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    mju_user_error = throw_error;
-    mju_user_warning = keep_warning;
-  });
-}
-
-std::vector<std::string> take_mujoco_warnings() {
-  std::vector<std::string> out;
-  out.swap(t_warnings);
-  return out;
-}
 
 ModelPtr load_model_from_xml(const std::string& xml) {
   install_mujoco_handlers();
@@ -43,23 +20,28 @@ ModelPtr load_model_from_xml(const std::string& xml) {
   const int i = mj_findFileVFS(vfs, name);
   std::memcpy(vfs->filedata[i], xml.data(), xml.size());
   char error[1024] = {0};
-  mjModel* m = mj_loadXML(name, vfs, error, sizeof error);
+  // The compiler reports into `error`; the guard catches what MuJoCo raises outside it.
+  mjModel* m = guarded([&] { return mj_loadXML(name, vfs, error, sizeof error); });
   if (!m) throw SimError(std::string("MuJoCo cannot compile the scene: ") + error);
   return ModelPtr(m);
 }
 
 MujocoWorld::MujocoWorld(std::shared_ptr<const mjModel> model) : model_(std::move(model)) {
-  install_mujoco_handlers();
-  data_.reset(mj_makeData(model_.get()));
+  const mjModel* m = model_.get();
+  data_.reset(guarded([m] { return mj_makeData(m); }));
   if (!data_) throw SimError("MuJoCo: cannot allocate mjData");
-  mj_forward(model_.get(), data_.get());
+  mjData* d = data_.get();
+  guarded([m, d] { mj_forward(m, d); });
 }
 
 void MujocoWorld::step() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
   try {
-    mj_step(model_.get(), data_.get());
+    guarded([m, d] { mj_step(m, d); });
   } catch (const SimError&) {
-    mj_resetData(model_.get(), data_.get());
+    // The step stopped midway (its stack still in use): start the data afresh.
+    guarded([m, d] { mj_resetData(m, d); });
     throw;
   }
 }

@@ -28,6 +28,7 @@ struct LidarScan {
 };
 
 /// Casts the fan from body `body`'s frame (its origin and heading) in `data`'s current state.
+/// Throws SimError when MuJoCo raises an error.
 LidarScan cast_scan(const mjModel* model, const mjData* data, int body, const LidarSettings& s);
 
 }  // namespace snav::sim

@@ -1,6 +1,6 @@
 // The MuJoCo world of one run, RAII over mjModel and mjData. MuJoCo never calls exit():
-// its error handler throws (SimError) and warnings are collected; a run reads them and ends
-// as SimUnstable.
+// each call that can raise an error runs in a guard (mujoco_error_guard.h) that turns it into
+// SimError, and warnings are collected; a run reads them and ends as SimUnstable.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -10,13 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace snav::sim {
+#include "snav/sim/mujoco_error_guard.h"
 
-/// A MuJoCo error (mju_error) turned into an exception.
-class SimError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace snav::sim {
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -26,11 +22,6 @@ struct DataDeleter {
 };
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
-
-/// Installs the throwing error handler and the collecting warning handler (once per process).
-void install_mujoco_handlers();
-/// Warnings MuJoCo reported on this thread since the last call, then clears them.
-std::vector<std::string> take_mujoco_warnings();
 
 /// Compiles MJCF text (through MuJoCo's virtual file system: no file is written). Throws
 /// SimError with MuJoCo's message when it does not compile.
