@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "snav/sim/mjcf_names.h"
 #include "snav/sim/rollout.h"
 #include "render/overlay_raster.h"
 #include "snav/render/video_writer.h"
@@ -100,7 +101,7 @@ void RunRenderer::ensure_gl(const mjModel* m) {
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);
   for (int b = 1; b < m->nbody; ++b) {
     const char* name = mj_id2name(m, mjOBJ_BODY, b);
-    if (name && std::strncmp(name, "robot_", 6) == 0 && m->body_parentid[b] == 0)
+    if (sim::mjcf::has_prefix(name, sim::mjcf::kRobotPrefix) && m->body_parentid[b] == 0)
       gl_->robot_body = b;
   }
   gl_->top = top_camera(m, map_.bounds(), s_.width, s_.height);

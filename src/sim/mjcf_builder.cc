@@ -63,7 +63,7 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
     XMLElement* parent = b.parent < 0 ? world : elems[b.parent];
     XMLElement* body = child(parent, "body");
     elems[k] = body;
-    body->SetAttribute("name", ("robot_" + b.link).c_str());
+    body->SetAttribute("name", mjcf::robot(b.link).c_str());
     if (b.parent < 0) {
       // The axle centre on the floor at (x, y): the root sits radius - axle height above it.
       const double c = std::cos(place.yaw), sn = std::sin(place.yaw);
@@ -71,7 +71,7 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
       body->SetAttribute(
           "pos", nums({place.x - c * r.drive.axle_x, place.y - sn * r.drive.axle_x, z}).c_str());
       body->SetAttribute("quat", yaw_quat(place.yaw).c_str());
-      child(body, "freejoint")->SetAttribute("name", "robot_root");
+      child(body, "freejoint")->SetAttribute("name", mjcf::kRobotRoot);
     } else {
       body->SetAttribute("pos", nums({b.origin.pos[0], b.origin.pos[1], b.origin.pos[2]}).c_str());
       body->SetAttribute("quat", quat_str(b.origin.quat).c_str());
@@ -103,7 +103,7 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
     }
     for (const RobotGeom& g : b.geoms) {
       XMLElement* e = child(body, "geom");
-      e->SetAttribute("name", ("robot_" + g.name).c_str());
+      e->SetAttribute("name", mjcf::robot(g.name).c_str());
       e->SetAttribute("pos", nums({g.origin.pos[0], g.origin.pos[1], g.origin.pos[2]}).c_str());
       e->SetAttribute("quat", quat_str(g.origin.quat).c_str());
       switch (g.shape) {
@@ -120,7 +120,7 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
           e->SetAttribute("size", nums({g.size[0]}).c_str());
           break;
       }
-      e->SetAttribute("material", g.wheel ? "wheel" : "robot");
+      e->SetAttribute("material", g.wheel ? mjcf::kWheelMaterial : mjcf::kRobotMaterial);
       e->SetAttribute("friction",
                       nums({g.wheel ? s.wheel_friction : s.body_friction, 0.005, 0.0001}).c_str());
       // MuJoCo mixes two geoms' friction by the element-wise maximum unless their priority
@@ -134,9 +134,9 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
   const DriveLimits limits = drive_limits(r, s);
   std::vector<std::pair<std::string, std::string>> wheels;  // actuator, joint
   for (std::size_t k = 0; k < r.drive.left_joints.size(); ++k)
-    wheels.emplace_back(wheel_actuator("left", k), r.drive.left_joints[k]);
+    wheels.emplace_back(mjcf::wheel_actuator(mjcf::kLeft, k), r.drive.left_joints[k]);
   for (std::size_t k = 0; k < r.drive.right_joints.size(); ++k)
-    wheels.emplace_back(wheel_actuator("right", k), r.drive.right_joints[k]);
+    wheels.emplace_back(mjcf::wheel_actuator(mjcf::kRight, k), r.drive.right_joints[k]);
   for (const auto& [name, joint] : wheels) {
     XMLElement* a = child(actuators, "velocity");
     a->SetAttribute("name", name.c_str());
@@ -150,10 +150,6 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
 }
 
 }  // namespace
-
-std::string wheel_actuator(const std::string& side, std::size_t k) {
-  return "wheel_" + side + (k == 0 ? std::string() : "_" + std::to_string(k + 1));
-}
 
 void SceneSettings::validate() const {
   auto need = [](bool ok, const char* what) {
@@ -182,7 +178,7 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
   tinyxml2::XMLDocument doc;
   XMLElement* root = doc.NewElement("mujoco");
   doc.InsertFirstChild(root);
-  root->SetAttribute("model", "snav_scene");
+  root->SetAttribute("model", mjcf::kModel);
   XMLElement* compiler = child(root, "compiler");
   compiler->SetAttribute("angle", "radian");
   compiler->SetAttribute("boundmass", "0.001");
@@ -203,7 +199,7 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
   quality->SetAttribute("offsamples", "1");
   XMLElement* asset = child(root, "asset");
   XMLElement* tex = child(asset, "texture");
-  tex->SetAttribute("name", "grid");
+  tex->SetAttribute("name", mjcf::kGridTexture);
   tex->SetAttribute("type", "2d");
   tex->SetAttribute("builtin", "checker");
   tex->SetAttribute("rgb1", "0.82 0.82 0.80");
@@ -219,12 +215,12 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
       e->SetAttribute("texrepeat", "8 8");
     }
   };
-  material("floor", "1 1 1 1", "grid");
-  material("wall", "0.55 0.58 0.62 1");
-  material("door", "0.85 0.15 0.12 1");
-  material("room", "0.35 0.65 0.40 0.25");
-  material("robot", "0.15 0.35 0.80 1");
-  material("wheel", "0.12 0.12 0.12 1");
+  material(mjcf::kFloorMaterial, "1 1 1 1", mjcf::kGridTexture);
+  material(mjcf::kWallMaterial, "0.55 0.58 0.62 1");
+  material(mjcf::kDoorMaterial, "0.85 0.15 0.12 1");
+  material(mjcf::kRoomMaterial, "0.35 0.65 0.40 0.25");
+  material(mjcf::kRobotMaterial, "0.15 0.35 0.80 1");
+  material(mjcf::kWheelMaterial, "0.12 0.12 0.12 1");
 
   XMLElement* world = child(root, "worldbody");
   const map::Box& b = m.bounds();
@@ -233,18 +229,18 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
   const double hx = 0.5 * (b.max_corner().x() - b.min_corner().x()) + 2,
                hy = 0.5 * (b.max_corner().y() - b.min_corner().y()) + 2;
   XMLElement* light = child(world, "light");
-  light->SetAttribute("name", "sun");
+  light->SetAttribute("name", mjcf::kSun);
   light->SetAttribute("directional", "true");
   light->SetAttribute("pos", nums({cx, cy, 20}).c_str());
   light->SetAttribute("dir", "0.2 0.3 -1");
   light->SetAttribute("diffuse", "0.7 0.7 0.7");
   light->SetAttribute("castshadow", "false");
   XMLElement* floor = child(world, "geom");
-  floor->SetAttribute("name", "floor");
+  floor->SetAttribute("name", mjcf::kFloor);
   floor->SetAttribute("type", "plane");
   floor->SetAttribute("pos", nums({cx, cy, 0}).c_str());
   floor->SetAttribute("size", nums({hx, hy, 0.1}).c_str());
-  floor->SetAttribute("material", "floor");
+  floor->SetAttribute("material", mjcf::kFloorMaterial);
   floor->SetAttribute("friction", "1 0.005 0.0001");
   set_class(floor, 1, 1);
 
@@ -281,7 +277,7 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
                    std::lround(std::floor((y - b.min_corner().y()) / kTile))};
     Static& t = tiles[key];
     if (!t.body) {
-      t.name = "tile_" + std::to_string(key.first) + "_" + std::to_string(key.second);
+      t.name = mjcf::tile_body(key.first, key.second);
       t.body = child(world, "body");
       t.body->SetAttribute("name", t.name.c_str());
     }
@@ -297,13 +293,12 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
     const double hx = 0.5 * (r.box.max_corner().x() - r.box.min_corner().x()),
                  hy = 0.5 * (r.box.max_corner().y() - r.box.min_corner().y());
     XMLElement* g = static_geom(r.center.x(), r.center.y(), 0.003, box_radius(hx, hy, 0.0005));
-    g->SetAttribute(
-        "name", ("room_" + std::to_string(r.id) + (r.name.empty() ? "" : "_" + r.name)).c_str());
+    g->SetAttribute("name", mjcf::room_geom(r.id, r.name).c_str());
     g->SetAttribute("type", "box");
     // Clear of the floor: no z-fighting.
     g->SetAttribute("pos", nums({r.center.x(), r.center.y(), 0.003}).c_str());
     g->SetAttribute("size", nums({hx, hy, 0.0005}).c_str());
-    g->SetAttribute("material", "room");
+    g->SetAttribute("material", mjcf::kRoomMaterial);
     g->SetAttribute("group", 1);
     set_class(g, 0, 0);
   }
@@ -330,12 +325,12 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
       // Pieces overlap by the thickness, as whole walls do at corners: no seam to slip into.
       const double hx = piece / 2 + t / 2, hy = t / 2, hz = s.wall_height / 2;
       XMLElement* g = static_geom(px, py, hz, box_radius(hx, hy, hz));
-      g->SetAttribute("name", ("wall_" + std::to_string(k++)).c_str());
+      g->SetAttribute("name", mjcf::wall_geom(k++).c_str());
       g->SetAttribute("type", "box");
       g->SetAttribute("pos", nums({px, py, hz}).c_str());
       g->SetAttribute("quat", yaw_quat(std::atan2(dy, dx)).c_str());
       g->SetAttribute("size", nums({hx, hy, hz}).c_str());
-      g->SetAttribute("material", "wall");
+      g->SetAttribute("material", mjcf::kWallMaterial);
       set_class(g, 1, 1);
     }
   }
@@ -348,7 +343,7 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
     const double ax = d.jamb1b.x() - d.jamb1a.x(), ay = d.jamb1b.y() - d.jamb1a.y();
     const double mx = 0.5 * (d.mouth1.x() + d.mouth2.x()), my = 0.5 * (d.mouth1.y() + d.mouth2.y());
     const double hx = d.width / 2, hy = std::max(0.025, d.depth / 2), hz = s.wall_height / 2;
-    const std::string name = "door_" + std::to_string(d.id);
+    const std::string name = mjcf::door(d.id);
     XMLElement* g = nullptr;
     if (movable) {
       Static door;
@@ -371,7 +366,7 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
     g->SetAttribute("name", name.c_str());
     g->SetAttribute("type", "box");
     g->SetAttribute("size", nums({hx, hy, hz}).c_str());
-    g->SetAttribute("material", "door");
+    g->SetAttribute("material", mjcf::kDoorMaterial);
     set_class(g, 2, 2);
   }
 
@@ -395,7 +390,7 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
   for (const auto& [key, tile] : tiles) statics.push_back(&tile);
   for (const Static& door : doors) statics.push_back(&door);
   for (std::size_t i = 0; i < statics.size(); ++i) {
-    exclude("world", statics[i]->name);
+    exclude(mjcf::kWorldBody, statics[i]->name);
     for (std::size_t j = i + 1; j < statics.size(); ++j)
       if (i < tiles.size() && may_meet(*statics[i], *statics[j]))  // door pairs: one geom each
         exclude(statics[i]->name, statics[j]->name);

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "snav/sim/mjcf_names.h"
+
 namespace snav::sim {
 
 ModelPtr load_model_from_xml(const std::string& xml) {
@@ -47,7 +49,7 @@ void MujocoWorld::step() {
 }
 
 void MujocoWorld::set_door(long door_id, bool closed, double closed_z, double open_z) {
-  const int body = id(mjOBJ_BODY, "door_" + std::to_string(door_id));
+  const int body = id(mjOBJ_BODY, mjcf::door(door_id));
   if (body < 0) throw std::invalid_argument("no door body for doorway " + std::to_string(door_id));
   const int mocap = model_->body_mocapid[body];
   data_->mocap_pos[3 * mocap + 2] = closed ? closed_z : open_z;

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <stdexcept>
 
 #include "snav/geometric/geometric_planner.h"
 #include "snav/sim/drive_limits.h"
+#include "snav/sim/mjcf_names.h"
 #include "snav/sim/mujoco_world.h"
 
 namespace snav::sim {
@@ -90,10 +90,6 @@ Pose2 axle_pose(const mjData* d, const RobotIds& ids, const RobotModel& r) {
 constexpr double kBackoffSpeed = 0.1;  // m/s, reversing in a recovery
 constexpr double kBackoffTime = 3.0;   // s at most
 
-bool is_obstacle(const char* name) {
-  return name && (std::strncmp(name, "wall_", 5) == 0 || std::strncmp(name, "door_", 5) == 0);
-}
-
 }  // namespace
 
 SceneSettings run_scene(const RunSettings& s) {
@@ -129,12 +125,12 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   const mjModel* m = world.model();
   mjData* d = world.data();
   RobotIds ids;
-  ids.root_body = world.id(mjOBJ_BODY, "robot_" + robot.bodies.front().link);
-  ids.qpos = m->jnt_qposadr[world.id(mjOBJ_JOINT, "robot_root")];
+  ids.root_body = world.id(mjOBJ_BODY, mjcf::robot(robot.bodies.front().link));
+  ids.qpos = m->jnt_qposadr[world.id(mjOBJ_JOINT, mjcf::kRobotRoot)];
   for (std::size_t k = 0; k < robot.drive.left_joints.size(); ++k)
-    ids.left.push_back(world.id(mjOBJ_ACTUATOR, wheel_actuator("left", k)));
+    ids.left.push_back(world.id(mjOBJ_ACTUATOR, mjcf::wheel_actuator(mjcf::kLeft, k)));
   for (std::size_t k = 0; k < robot.drive.right_joints.size(); ++k)
-    ids.right.push_back(world.id(mjOBJ_ACTUATOR, wheel_actuator("right", k)));
+    ids.right.push_back(world.id(mjOBJ_ACTUATOR, mjcf::wheel_actuator(mjcf::kRight, k)));
   for (const auto& [joints, dofs] : {std::pair{&robot.drive.left_joints, &ids.left_dof},
                                      std::pair{&robot.drive.right_joints, &ids.right_dof}})
     for (const std::string& j : *joints) {
@@ -203,7 +199,7 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
       if (r1 == r2) continue;
       if (r2) std::swap(g1, g2);
       const char* other = mj_id2name(m, mjOBJ_GEOM, g2);
-      if (!is_obstacle(other)) continue;
+      if (!mjcf::is_obstacle(other)) continue;
       auto it = last_touch.find({g1, g2});
       const bool fresh = it == last_touch.end() || d->time - it->second > 0.25;
       last_touch[{g1, g2}] = d->time;
@@ -216,7 +212,7 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
     }
   };
 
-  const int scan_body = world.id(mjOBJ_BODY, "robot_" + robot.scan_link);
+  const int scan_body = world.id(mjOBJ_BODY, mjcf::robot(robot.scan_link));
   if (navigator && scan_body < 0) throw SimError("the robot has no scan link body");
   const double scan_period = 1.0 / s.lidar.rate;
   double next_scan = 0;

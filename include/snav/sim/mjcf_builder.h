@@ -10,6 +10,7 @@
 #include <string>
 
 #include "snav/map/global_map.h"
+#include "snav/sim/mjcf_names.h"
 #include "snav/sim/robot_model.h"
 
 namespace snav::sim {
@@ -44,15 +45,15 @@ struct RobotPlacement {
 /// Where an open door's body waits: below the floor, where nothing collides with it.
 double door_open_z(const SceneSettings& s);
 
-/// The name of the velocity actuator of the k-th driven wheel (front to back) of a side
-/// ("left", "right"): `wheel_left`, `wheel_left_2`, ...
-std::string wheel_actuator(const std::string& side, std::size_t k);
+// Callers of sim::wheel_actuator keep working.
+using mjcf::wheel_actuator;
 
-/// The MJCF document. Geom names: `floor`, `room_<id>_<name>` (floor tints, no collision),
-/// `wall_<k>`, `door_<id>` (body and geom; a static geom for a shut door without a body),
-/// `robot_<link>_col<k>`; bodies `tile_<i>_<j>` (the static geoms of a 16 m square);
-/// joint `robot_root`; actuators `wheel_left`, `wheel_right` (a skid steer's further wheels:
-/// `wheel_left_2`, ..., front to back; see wheel_actuator).
+/// The MJCF document; its names are those of mjcf_names.h. Geom names: `floor`,
+/// `room_<id>_<name>` (floor tints, no collision), `wall_<k>`, `door_<id>` (body and geom; a
+/// static geom for a shut door without a body), `robot_<link>_col<k>`; bodies `tile_<i>_<j>`
+/// (the static geoms of a 16 m square); joint `robot_root`; actuators `wheel_left`,
+/// `wheel_right` (a skid steer's further wheels: `wheel_left_2`, ..., front to back; see
+/// wheel_actuator).
 std::string build_mjcf(const map::GlobalMap& map, const SceneSettings& settings,
                        const std::optional<RobotPlacement>& robot = std::nullopt);
 
