@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "snav/geometric/geometric_planner.h"
@@ -68,7 +69,7 @@ namespace {
 
 struct RobotIds {
   int root_body = -1, qpos = -1;
-  std::vector<int> left, right;  // the wheels' actuators, a side at one speed
+  std::vector<int> left, right;          // the wheels' actuators, a side at one speed
   std::vector<int> left_dof, right_dof;  // the wheels' joints' velocity addresses
 };
 
@@ -90,6 +91,438 @@ Pose2 axle_pose(const mjData* d, const RobotIds& ids, const RobotModel& r) {
 constexpr double kBackoffSpeed = 0.1;  // m/s, reversing in a recovery
 constexpr double kBackoffTime = 3.0;   // s at most
 
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+/// One run, a phase per member function: run() sets up, then takes control steps until a
+/// stop test ends the run, then makes the result.
+class Rollout {
+ public:
+  Rollout(const map::GlobalMap& map, const RobotModel& robot, const std::vector<map::Point>& path,
+          const RunSettings& s, RunObserver* observer, Navigator* navigator)
+      : map_(map), robot_(robot), path_(path), s_(s), observer_(observer), navigator_(navigator) {}
+
+  RunResult run();
+
+ private:
+  // Set-up.
+  bool load_world();  // false: MuJoCo warned while compiling (the result says so)
+  void find_robot();
+  void schedule_doors();
+  void start_tracking();
+  void find_scan_body();
+
+  // One control step; false once a stop test has ended the run.
+  bool control_step();
+  void apply_doors(const Pose2& at);
+  void scan(const Pose2& pose);
+  void follow(NavDecision nd);
+  void end_backoff(const Pose2& pose);
+  VelocityCommand command(const Pose2& pose);
+  void drive_wheels(const VelocityCommand& cmd);
+  bool simulate();  // false: numerical trouble (SimUnstable)
+  void check_contacts();
+  MotionFault measure(const VelocityCommand& cmd, const Pose2& now);
+  void record(const Pose2& now);
+  void check_clearance(const Pose2& now);
+
+  // Stop tests: true ends the run with its status.
+  bool navigator_stop_due();
+  bool reached_goal(const VelocityCommand& cmd);
+  bool motion_fault(MotionFault fault);
+  bool stuck(const Pose2& now);
+  bool over_wall_clock();
+
+  // The observer's frames.
+  RunFrame frame(const Pose2& pose, double speed, const char* status) const;
+  void observe(const Pose2& now, const VelocityCommand& cmd);
+
+  RunResult finish();
+
+  const map::GlobalMap& map_;
+  const RobotModel& robot_;
+  const std::vector<map::Point>& path_;
+  const RunSettings& s_;
+  RunObserver* const observer_;
+  Navigator* const navigator_;
+  RunResult out_;
+
+  std::optional<MujocoWorld> world_;
+  const mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+  RobotIds ids_;
+
+  // Door events, in time order, and which have fired.
+  std::vector<DoorEvent> doors_;
+  std::vector<bool> fired_;
+
+  std::optional<PathTracker> tracker_;
+  std::optional<MotionMonitor> motion_;
+  std::optional<TurnRateLoop> turn_loop_;
+  double measured_w_ = 0;  // over the last control step
+  int substeps_ = 1;
+  double dt_ = 0;
+  std::chrono::steady_clock::time_point wall0_;
+  double observer_seconds_ = 0;
+  // Contact pairs and when each last touched: a new contact counts once the pair has been
+  // apart for 0.25 s (MuJoCo's contacts flicker while two geoms graze).
+  std::map<std::pair<int, int>, double> last_touch_;
+  double xte2_ = 0;
+  long samples_ = 0;
+  Pose2 last_, stuck_ref_;
+  double z0_ = 0;
+  double stuck_since_ = 0;
+  bool backing_off_ = false;  // a recovery: reversing from backoff_from_ until backoff_until_
+  Pose2 backoff_from_;
+  double backoff_until_ = 0;
+
+  int scan_body_ = -1;
+  double scan_period_ = 0;
+  double next_scan_ = 0;
+  bool stopping_ = false;  // a navigator said Stop: wheels at rest until stop_until_
+  double stop_until_ = 0;
+  RunStatus stop_status_ = RunStatus::NoRoute;
+};
+
+RunResult Rollout::run() {
+  out_.planned_length = geometric::path_length(path_);
+  out_.footprint_radius = robot_.footprint_radius;
+  if (!load_world()) return out_;
+  find_robot();
+  schedule_doors();
+  start_tracking();
+  find_scan_body();
+  while (d_->time < s_.max_time)
+    if (!control_step()) break;
+  return finish();
+}
+
+bool Rollout::load_world() {
+  const double yaw0 = std::atan2(path_[1].y() - path_[0].y(), path_[1].x() - path_[0].x());
+  const std::string xml =
+      build_mjcf(map_, run_scene(s_), RobotPlacement{&robot_, path_[0].x(), path_[0].y(), yaw0});
+  std::shared_ptr<const mjModel> model(load_model_from_xml(xml).release(), ModelDeleter());
+  for (const std::string& w : take_mujoco_warnings()) {
+    out_.status = RunStatus::SimUnstable;
+    out_.message = "MuJoCo warned while compiling: " + w;
+    return false;
+  }
+  world_.emplace(model);
+  m_ = world_->model();
+  d_ = world_->data();
+  return true;
+}
+
+void Rollout::find_robot() {
+  MujocoWorld& world = *world_;
+  ids_.root_body = world.id(mjOBJ_BODY, mjcf::robot(robot_.bodies.front().link));
+  ids_.qpos = m_->jnt_qposadr[world.id(mjOBJ_JOINT, mjcf::kRobotRoot)];
+  for (std::size_t k = 0; k < robot_.drive.left_joints.size(); ++k)
+    ids_.left.push_back(world.id(mjOBJ_ACTUATOR, mjcf::wheel_actuator(mjcf::kLeft, k)));
+  for (std::size_t k = 0; k < robot_.drive.right_joints.size(); ++k)
+    ids_.right.push_back(world.id(mjOBJ_ACTUATOR, mjcf::wheel_actuator(mjcf::kRight, k)));
+  for (const auto& [joints, dofs] : {std::pair{&robot_.drive.left_joints, &ids_.left_dof},
+                                     std::pair{&robot_.drive.right_joints, &ids_.right_dof}})
+    for (const std::string& j : *joints) {
+      const int id = world.id(mjOBJ_JOINT, j);
+      if (id < 0) throw SimError("the scene has no wheel joint " + j);
+      dofs->push_back(m_->jnt_dofadr[id]);
+    }
+  const auto missing = [](const std::vector<int>& v) {
+    return v.empty() || std::find(v.begin(), v.end(), -1) != v.end();
+  };
+  if (ids_.root_body < 0 || missing(ids_.left) || missing(ids_.right))
+    throw SimError("the scene has no robot");
+}
+
+void Rollout::schedule_doors() {
+  doors_ = s_.door_events;
+  std::stable_sort(doors_.begin(), doors_.end(),
+                   [](const DoorEvent& a, const DoorEvent& b) { return a.time < b.time; });
+  for (const DoorEvent& e : doors_)
+    if (!map_.doorway(e.door))
+      throw std::invalid_argument("door event: the map has no doorway " + std::to_string(e.door));
+  fired_.assign(doors_.size(), false);
+}
+
+void Rollout::start_tracking() {
+  const DriveLimits limits = drive_limits(robot_, s_.scene);
+  tracker_.emplace(path_, fit_tracker(robot_, limits, s_.tracker));
+  motion_.emplace(s_.motion, robot_.drive.turning_separation);
+  turn_loop_.emplace(s_.turn_loop);
+  substeps_ =
+      std::max(1, static_cast<int>(std::lround(1.0 / (s_.control_rate * m_->opt.timestep))));
+  dt_ = substeps_ * m_->opt.timestep;
+  wall0_ = std::chrono::steady_clock::now();
+  last_ = axle_pose(d_, ids_, robot_);
+  stuck_ref_ = last_;
+  z0_ = d_->qpos[ids_.qpos + 2];
+  out_.min_clearance = map_.sdf().distance(last_.x, last_.y);
+  out_.status = RunStatus::Timeout;
+}
+
+void Rollout::find_scan_body() {
+  scan_body_ = world_->id(mjOBJ_BODY, mjcf::robot(robot_.scan_link));
+  if (navigator_ && scan_body_ < 0) throw SimError("the robot has no scan link body");
+  scan_period_ = 1.0 / s_.lidar.rate;
+}
+
+bool Rollout::control_step() {
+  const Pose2 pose = axle_pose(d_, ids_, robot_);
+  apply_doors(pose);
+  scan(pose);
+  if (navigator_stop_due()) return false;
+  end_backoff(pose);
+  const VelocityCommand cmd = command(pose);
+  if (reached_goal(cmd)) return false;
+  drive_wheels(cmd);
+  if (!simulate()) return false;
+  const Pose2 now = axle_pose(d_, ids_, robot_);
+  const MotionFault fault = measure(cmd, now);
+  record(now);
+  check_clearance(now);
+  if (motion_fault(fault)) return false;
+  if (stuck(now)) return false;
+  observe(now, cmd);
+  return !over_wall_clock();
+}
+
+// Door events fire in time order; one waiting for the robot to come near holds back none of
+// the others.
+void Rollout::apply_doors(const Pose2& at) {
+  for (std::size_t k = 0; k < doors_.size(); ++k) {
+    const DoorEvent& e = doors_[k];
+    if (fired_[k] || e.time > d_->time + 1e-9) continue;
+    if (e.within > 0) {
+      const map::Point c = map_.doorway(e.door)->center;
+      if (std::hypot(at.x - c.x(), at.y - c.y()) > e.within) continue;
+    }
+    fired_[k] = true;
+    world_->set_door(e.door, e.closed, s_.scene.wall_height / 2, door_open_z(s_.scene));
+    out_.door_log.push_back({e.door, d_->time, e.closed});
+  }
+}
+
+void Rollout::scan(const Pose2& pose) {
+  if (navigator_ && !stopping_ && d_->time + 1e-9 >= next_scan_ && navigator_->wants_scan(pose)) {
+    next_scan_ = d_->time + scan_period_;
+    const LidarScan lidar = cast_scan(m_, d_, scan_body_, s_.lidar);
+    ++out_.scans;
+    follow(navigator_->on_scan(lidar, pose));
+  }
+}
+
+// A navigator's decision: a new path for the tracker, or a stop with its status.
+void Rollout::follow(NavDecision nd) {
+  if (nd.kind == NavDecision::Kind::NewPath) {
+    tracker_->replace_path(std::move(nd.path));
+  } else if (nd.kind == NavDecision::Kind::Stop) {
+    stopping_ = true;
+    stop_until_ = d_->time + s_.stop_time;
+    stop_status_ = nd.stop_status;
+    out_.message = nd.message;
+  }
+}
+
+bool Rollout::navigator_stop_due() {
+  if (!stopping_ || d_->time < stop_until_) return false;
+  out_.status = stop_status_;
+  return true;
+}
+
+void Rollout::end_backoff(const Pose2& pose) {
+  if (!backing_off_ ||
+      !(std::hypot(pose.x - backoff_from_.x, pose.y - backoff_from_.y) >= s_.backoff_distance ||
+        d_->time >= backoff_until_))
+    return;
+  // Backed off: plan again from here (the navigator's choice), or take up the path.
+  backing_off_ = false;
+  // At rest and facing the path first: the tracker's speed from before it got stuck would
+  // otherwise drive it back to where it was.
+  tracker_->realign(pose);
+  follow(navigator_ ? navigator_->on_stuck(pose, d_->time) : NavDecision{});
+}
+
+VelocityCommand Rollout::command(const Pose2& pose) {
+  VelocityCommand cmd =
+      backing_off_ ? VelocityCommand{-kBackoffSpeed, 0, false}
+                   : tracker_->update(
+                         pose, dt_, map_.sdf().distance(pose.x, pose.y) - robot_.footprint_radius);
+  if (stopping_) cmd = VelocityCommand{};  // stop in place, still simulated for contacts
+  return cmd;
+}
+
+bool Rollout::reached_goal(const VelocityCommand& cmd) {
+  if (!(cmd.at_goal && std::abs(cmd.v) < 1e-3 && std::abs(cmd.w) < 1e-3)) return false;
+  out_.status = RunStatus::Success;
+  out_.time_to_goal = d_->time;
+  return true;
+}
+
+void Rollout::drive_wheels(const VelocityCommand& cmd) {
+  const double wheel_w = turn_loop_->update(cmd.w, measured_w_, dt_);
+  const auto [wl, wr] =
+      wheel_speeds(cmd.v, wheel_w, robot_.drive.turning_separation, robot_.drive.wheel_radius);
+  for (int a : ids_.left) d_->ctrl[a] = wl;
+  for (int a : ids_.right) d_->ctrl[a] = wr;
+}
+
+bool Rollout::simulate() {
+  try {
+    for (int k = 0; k < substeps_; ++k) {
+      world_->step();
+      ++out_.steps;
+      check_contacts();
+    }
+  } catch (const SimError& e) {
+    out_.status = RunStatus::SimUnstable;
+    out_.message = e.what();
+    return false;
+  }
+  const std::vector<std::string> warnings = take_mujoco_warnings();
+  if (!warnings.empty()) {
+    out_.status = RunStatus::SimUnstable;
+    out_.message = "MuJoCo: " + warnings.front();
+    return false;
+  }
+  return true;
+}
+
+void Rollout::check_contacts() {
+  for (int c = 0; c < d_->ncon; ++c) {
+    int g1 = d_->contact[c].geom1, g2 = d_->contact[c].geom2;
+    const bool r1 = m_->body_rootid[m_->geom_bodyid[g1]] == ids_.root_body;
+    const bool r2 = m_->body_rootid[m_->geom_bodyid[g2]] == ids_.root_body;
+    if (r1 == r2) continue;
+    if (r2) std::swap(g1, g2);
+    const char* other = mj_id2name(m_, mjOBJ_GEOM, g2);
+    if (!mjcf::is_obstacle(other)) continue;
+    auto it = last_touch_.find({g1, g2});
+    const bool fresh = it == last_touch_.end() || d_->time - it->second > 0.25;
+    last_touch_[{g1, g2}] = d_->time;
+    if (fresh) {
+      ++out_.contacts;
+      if (out_.contact_events.size() < 20)
+        out_.contact_events.push_back({d_->time, d_->contact[c].pos[0], d_->contact[c].pos[1],
+                                       mj_id2name(m_, mjOBJ_GEOM, g1), other});
+    }
+  }
+}
+
+// Measured over the control step, at the axle centre, against what was commanded.
+MotionFault Rollout::measure(const VelocityCommand& cmd, const Pose2& now) {
+  const double c = std::cos(last_.yaw), sn = std::sin(last_.yaw);
+  MotionSample ms;
+  ms.dt = dt_;
+  ms.cmd_v = cmd.v;
+  ms.cmd_w = cmd.w;
+  ms.v = (c * (now.x - last_.x) + sn * (now.y - last_.y)) / dt_;
+  ms.w = std::remainder(now.yaw - last_.yaw, 2 * M_PI) / dt_;
+  ms.rim_left = rim_speed(d_, ids_.left_dof, robot_.drive.wheel_radius);
+  ms.rim_right = rim_speed(d_, ids_.right_dof, robot_.drive.wheel_radius);
+  const MotionFault fault = motion_->add(ms);
+  measured_w_ = ms.w;
+  return fault;
+}
+
+void Rollout::record(const Pose2& now) {
+  out_.max_sink = std::max(out_.max_sink, z0_ - d_->qpos[ids_.qpos + 2]);
+  out_.driven_length += std::hypot(now.x - last_.x, now.y - last_.y);
+  last_ = now;
+  out_.trajectory.push_back(now);
+  // Against the path being tracked now (a replan replaces it).
+  const double e = cross_track_error(tracker_->path(), map::Point(now.x, now.y));
+  xte2_ += e * e;
+  ++samples_;
+  out_.xte_max = std::max(out_.xte_max, e);
+}
+
+void Rollout::check_clearance(const Pose2& now) {
+  out_.min_clearance = std::min(out_.min_clearance, map_.sdf().distance(now.x, now.y));
+}
+
+bool Rollout::motion_fault(MotionFault fault) {
+  if (fault == MotionFault::None) return false;
+  out_.status = fault == MotionFault::Slipping ? RunStatus::Slipping : RunStatus::Stalled;
+  out_.message = motion_->describe(fault);
+  return true;
+}
+
+bool Rollout::stuck(const Pose2& now) {
+  // Only translation counts as progress: a robot spinning on the spot is stuck too.
+  if (std::hypot(now.x - stuck_ref_.x, now.y - stuck_ref_.y) > s_.stuck_distance) {
+    stuck_ref_ = now;
+    stuck_since_ = d_->time;
+    return false;
+  }
+  if (!(d_->time - stuck_since_ > s_.stuck_time)) return false;
+  // Recovery (Nav2's back-up, then a new plan from the pose): backing off only where the map
+  // leaves room behind the robot.
+  if (out_.recoveries < s_.recoveries && !backing_off_ && !stopping_) {
+    ++out_.recoveries;
+    const double behind = map_.sdf().distance(now.x - std::cos(now.yaw) * s_.backoff_distance,
+                                              now.y - std::sin(now.yaw) * s_.backoff_distance);
+    backing_off_ = true;
+    backoff_from_ = now;
+    backoff_until_ = behind > robot_.footprint_radius + 0.02 ? d_->time + kBackoffTime : d_->time;
+    stuck_ref_ = now;
+    stuck_since_ = d_->time;
+    return false;
+  }
+  out_.status = RunStatus::Stuck;
+  out_.message =
+      "no progress for " + std::to_string(s_.stuck_time) + " s" +
+      (out_.recoveries ? " after " + std::to_string(out_.recoveries) + " recovery attempt(s)"
+                       : std::string());
+  return true;
+}
+
+bool Rollout::over_wall_clock() {
+  if (!(seconds_since(wall0_) - observer_seconds_ > s_.wall_clock_limit)) return false;
+  out_.status = RunStatus::Timeout;
+  out_.message = "wall-clock limit reached";
+  return true;
+}
+
+RunFrame Rollout::frame(const Pose2& pose, double speed, const char* status) const {
+  return RunFrame{d_->time,
+                  pose,
+                  speed,
+                  motion_->speed(),
+                  motion_->slip(),
+                  status,
+                  &out_.trajectory,
+                  &out_.contact_events,
+                  &tracker_->path()};
+}
+
+void Rollout::observe(const Pose2& now, const VelocityCommand& cmd) {
+  if (!observer_) return;
+  // The observer's time is not the simulation's: it neither counts towards the wall-clock
+  // limit nor the real-time factor, so rendering never changes a run's result.
+  const auto t_obs = std::chrono::steady_clock::now();
+  observer_->on_step(m_, d_, frame(now, cmd.v, "running"));
+  observer_seconds_ += seconds_since(t_obs);
+}
+
+RunResult Rollout::finish() {
+  out_.sim_time = d_->time;
+  out_.wall_seconds = seconds_since(wall0_) - observer_seconds_;
+  out_.xte_rms = samples_ ? std::sqrt(xte2_ / samples_) : 0;
+  out_.motion = motion_->figures();
+  if (out_.contacts > 0 && out_.status != RunStatus::SimUnstable) {
+    out_.status = RunStatus::Collision;
+    const ContactEvent& c = out_.contact_events.front();
+    out_.message = "robot geom " + c.robot_geom + " touched " + c.other_geom +
+                   " at t = " + std::to_string(c.time) + " s";
+  }
+  if (out_.status == RunStatus::Timeout && out_.message.empty()) out_.message = "max_time reached";
+  if (observer_)
+    observer_->on_end(m_, d_, frame(axle_pose(d_, ids_, robot_), 0.0, to_string(out_.status)));
+  return std::move(out_);
+}
+
 }  // namespace
 
 SceneSettings run_scene(const RunSettings& s) {
@@ -109,287 +542,7 @@ RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
   // A start at its goal plans a path of one point: the robot is there already, and the
   // tracker's goal test ends the run at once (Success, 0 m driven).
   if (path.size() == 1) return drive_path(map, robot, {path[0], path[0]}, s, observer, navigator);
-  RunResult out;
-  out.planned_length = geometric::path_length(path);
-  out.footprint_radius = robot.footprint_radius;
-  const double yaw0 = std::atan2(path[1].y() - path[0].y(), path[1].x() - path[0].x());
-  const std::string xml =
-      build_mjcf(map, run_scene(s), RobotPlacement{&robot, path[0].x(), path[0].y(), yaw0});
-  std::shared_ptr<const mjModel> model(load_model_from_xml(xml).release(), ModelDeleter());
-  for (const std::string& w : take_mujoco_warnings()) {
-    out.status = RunStatus::SimUnstable;
-    out.message = "MuJoCo warned while compiling: " + w;
-    return out;
-  }
-  MujocoWorld world(model);
-  const mjModel* m = world.model();
-  mjData* d = world.data();
-  RobotIds ids;
-  ids.root_body = world.id(mjOBJ_BODY, mjcf::robot(robot.bodies.front().link));
-  ids.qpos = m->jnt_qposadr[world.id(mjOBJ_JOINT, mjcf::kRobotRoot)];
-  for (std::size_t k = 0; k < robot.drive.left_joints.size(); ++k)
-    ids.left.push_back(world.id(mjOBJ_ACTUATOR, mjcf::wheel_actuator(mjcf::kLeft, k)));
-  for (std::size_t k = 0; k < robot.drive.right_joints.size(); ++k)
-    ids.right.push_back(world.id(mjOBJ_ACTUATOR, mjcf::wheel_actuator(mjcf::kRight, k)));
-  for (const auto& [joints, dofs] : {std::pair{&robot.drive.left_joints, &ids.left_dof},
-                                     std::pair{&robot.drive.right_joints, &ids.right_dof}})
-    for (const std::string& j : *joints) {
-      const int id = world.id(mjOBJ_JOINT, j);
-      if (id < 0) throw SimError("the scene has no wheel joint " + j);
-      dofs->push_back(m->jnt_dofadr[id]);
-    }
-  const auto missing = [](const std::vector<int>& v) {
-    return v.empty() || std::find(v.begin(), v.end(), -1) != v.end();
-  };
-  if (ids.root_body < 0 || missing(ids.left) || missing(ids.right))
-    throw SimError("the scene has no robot");
-
-  std::vector<DoorEvent> doors = s.door_events;
-  std::stable_sort(doors.begin(), doors.end(),
-                   [](const DoorEvent& a, const DoorEvent& b) { return a.time < b.time; });
-  for (const DoorEvent& e : doors)
-    if (!map.doorway(e.door))
-      throw std::invalid_argument("door event: the map has no doorway " + std::to_string(e.door));
-  // Door events fire in time order; one waiting for the robot to come near holds back
-  // none of the others.
-  std::vector<bool> fired(doors.size(), false);
-  auto apply_doors = [&](const Pose2& at) {
-    for (std::size_t k = 0; k < doors.size(); ++k) {
-      const DoorEvent& e = doors[k];
-      if (fired[k] || e.time > d->time + 1e-9) continue;
-      if (e.within > 0) {
-        const map::Point c = map.doorway(e.door)->center;
-        if (std::hypot(at.x - c.x(), at.y - c.y()) > e.within) continue;
-      }
-      fired[k] = true;
-      world.set_door(e.door, e.closed, s.scene.wall_height / 2, door_open_z(s.scene));
-      out.door_log.push_back({e.door, d->time, e.closed});
-    }
-  };
-
-  const DriveLimits limits = drive_limits(robot, s.scene);
-  PathTracker tracker(path, fit_tracker(robot, limits, s.tracker));
-  MotionMonitor motion(s.motion, robot.drive.turning_separation);
-  TurnRateLoop turn_loop(s.turn_loop);
-  double measured_w = 0;  // over the last control step
-  const int substeps =
-      std::max(1, static_cast<int>(std::lround(1.0 / (s.control_rate * m->opt.timestep))));
-  const double dt = substeps * m->opt.timestep;
-  const auto wall0 = std::chrono::steady_clock::now();
-  // Contact pairs and when each last touched: a new contact counts once the pair has been
-  // apart for 0.25 s (MuJoCo's contacts flicker while two geoms graze).
-  std::map<std::pair<int, int>, double> last_touch;
-  double xte2 = 0;
-  long samples = 0;
-  Pose2 last = axle_pose(d, ids, robot), stuck_ref = last;
-  const double z0 = d->qpos[ids.qpos + 2];
-  double observer_seconds = 0;
-  double stuck_since = 0;
-  bool backing_off = false;  // a recovery: reversing from backoff_from until backoff_until
-  Pose2 backoff_from;
-  double backoff_until = 0;
-  out.min_clearance = map.sdf().distance(last.x, last.y);
-  out.status = RunStatus::Timeout;
-
-  auto check_contacts = [&] {
-    for (int c = 0; c < d->ncon; ++c) {
-      int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
-      const bool r1 = m->body_rootid[m->geom_bodyid[g1]] == ids.root_body;
-      const bool r2 = m->body_rootid[m->geom_bodyid[g2]] == ids.root_body;
-      if (r1 == r2) continue;
-      if (r2) std::swap(g1, g2);
-      const char* other = mj_id2name(m, mjOBJ_GEOM, g2);
-      if (!mjcf::is_obstacle(other)) continue;
-      auto it = last_touch.find({g1, g2});
-      const bool fresh = it == last_touch.end() || d->time - it->second > 0.25;
-      last_touch[{g1, g2}] = d->time;
-      if (fresh) {
-        ++out.contacts;
-        if (out.contact_events.size() < 20)
-          out.contact_events.push_back({d->time, d->contact[c].pos[0], d->contact[c].pos[1],
-                                        mj_id2name(m, mjOBJ_GEOM, g1), other});
-      }
-    }
-  };
-
-  const int scan_body = world.id(mjOBJ_BODY, mjcf::robot(robot.scan_link));
-  if (navigator && scan_body < 0) throw SimError("the robot has no scan link body");
-  const double scan_period = 1.0 / s.lidar.rate;
-  double next_scan = 0;
-  bool stopping = false;  // a navigator said Stop: wheels at rest until stop_until
-  double stop_until = 0;
-  RunStatus stop_status = RunStatus::NoRoute;
-
-  // A navigator's decision: a new path for the tracker, or a stop with its status; false
-  // for Continue.
-  auto follow = [&](NavDecision nd) {
-    if (nd.kind == NavDecision::Kind::NewPath) {
-      tracker.replace_path(std::move(nd.path));
-    } else if (nd.kind == NavDecision::Kind::Stop) {
-      stopping = true;
-      stop_until = d->time + s.stop_time;
-      stop_status = nd.stop_status;
-      out.message = nd.message;
-    }
-    return nd.kind != NavDecision::Kind::Continue;
-  };
-
-  while (d->time < s.max_time) {
-    const Pose2 pose = axle_pose(d, ids, robot);
-    apply_doors(pose);
-    if (navigator && !stopping && d->time + 1e-9 >= next_scan && navigator->wants_scan(pose)) {
-      next_scan = d->time + scan_period;
-      const LidarScan scan = cast_scan(m, d, scan_body, s.lidar);
-      ++out.scans;
-      follow(navigator->on_scan(scan, pose));
-    }
-    if (stopping && d->time >= stop_until) {
-      out.status = stop_status;
-      break;
-    }
-    if (backing_off && (std::hypot(pose.x - backoff_from.x, pose.y - backoff_from.y) >=
-                            s.backoff_distance ||
-                        d->time >= backoff_until)) {
-      // Backed off: plan again from here (the navigator's choice), or take up the path.
-      backing_off = false;
-      // At rest and facing the path first: the tracker's speed from before it got stuck
-      // would otherwise drive it back to where it was.
-      tracker.realign(pose);
-      follow(navigator ? navigator->on_stuck(pose, d->time) : NavDecision{});
-    }
-    VelocityCommand cmd =
-        backing_off
-            ? VelocityCommand{-kBackoffSpeed, 0, false}
-            : tracker.update(pose, dt, map.sdf().distance(pose.x, pose.y) - robot.footprint_radius);
-    if (stopping) cmd = VelocityCommand{};  // stop in place, still simulated for contacts
-    if (cmd.at_goal && std::abs(cmd.v) < 1e-3 && std::abs(cmd.w) < 1e-3) {
-      out.status = RunStatus::Success;
-      out.time_to_goal = d->time;
-      break;
-    }
-    const double wheel_w = turn_loop.update(cmd.w, measured_w, dt);
-    const auto [wl, wr] =
-        wheel_speeds(cmd.v, wheel_w, robot.drive.turning_separation, robot.drive.wheel_radius);
-    for (int a : ids.left) d->ctrl[a] = wl;
-    for (int a : ids.right) d->ctrl[a] = wr;
-    try {
-      for (int k = 0; k < substeps; ++k) {
-        world.step();
-        ++out.steps;
-        check_contacts();
-      }
-    } catch (const SimError& e) {
-      out.status = RunStatus::SimUnstable;
-      out.message = e.what();
-      break;
-    }
-    const std::vector<std::string> warnings = take_mujoco_warnings();
-    if (!warnings.empty()) {
-      out.status = RunStatus::SimUnstable;
-      out.message = "MuJoCo: " + warnings.front();
-      break;
-    }
-    const Pose2 now = axle_pose(d, ids, robot);
-    MotionFault fault = MotionFault::None;
-    {
-      // Measured over the control step, at the axle centre, against what was commanded.
-      const double c = std::cos(last.yaw), sn = std::sin(last.yaw);
-      MotionSample ms;
-      ms.dt = dt;
-      ms.cmd_v = cmd.v;
-      ms.cmd_w = cmd.w;
-      ms.v = (c * (now.x - last.x) + sn * (now.y - last.y)) / dt;
-      ms.w = std::remainder(now.yaw - last.yaw, 2 * M_PI) / dt;
-      ms.rim_left = rim_speed(d, ids.left_dof, robot.drive.wheel_radius);
-      ms.rim_right = rim_speed(d, ids.right_dof, robot.drive.wheel_radius);
-      fault = motion.add(ms);
-      measured_w = ms.w;
-    }
-    out.max_sink = std::max(out.max_sink, z0 - d->qpos[ids.qpos + 2]);
-    out.driven_length += std::hypot(now.x - last.x, now.y - last.y);
-    last = now;
-    out.trajectory.push_back(now);
-    // Against the path being tracked now (a replan replaces it).
-    const double e = cross_track_error(tracker.path(), map::Point(now.x, now.y));
-    xte2 += e * e;
-    ++samples;
-    out.xte_max = std::max(out.xte_max, e);
-    out.min_clearance = std::min(out.min_clearance, map.sdf().distance(now.x, now.y));
-    if (fault != MotionFault::None) {
-      out.status = fault == MotionFault::Slipping ? RunStatus::Slipping : RunStatus::Stalled;
-      out.message = motion.describe(fault);
-      break;
-    }
-    // Only translation counts as progress: a robot spinning on the spot is stuck too.
-    if (std::hypot(now.x - stuck_ref.x, now.y - stuck_ref.y) > s.stuck_distance) {
-      stuck_ref = now;
-      stuck_since = d->time;
-    } else if (d->time - stuck_since > s.stuck_time) {
-      // Recovery (Nav2's back-up, then a new plan from the pose): backing off only where
-      // the map leaves room behind the robot.
-      if (out.recoveries < s.recoveries && !backing_off && !stopping) {
-        ++out.recoveries;
-        const double behind = map.sdf().distance(now.x - std::cos(now.yaw) * s.backoff_distance,
-                                                 now.y - std::sin(now.yaw) * s.backoff_distance);
-        backing_off = true;
-        backoff_from = now;
-        backoff_until = behind > robot.footprint_radius + 0.02 ? d->time + kBackoffTime : d->time;
-        stuck_ref = now;
-        stuck_since = d->time;
-      } else {
-        out.status = RunStatus::Stuck;
-        out.message = "no progress for " + std::to_string(s.stuck_time) + " s" +
-                      (out.recoveries ? " after " + std::to_string(out.recoveries) +
-                                            " recovery attempt(s)"
-                                      : std::string());
-        break;
-      }
-    }
-    if (observer) {
-      // The observer's time is not the simulation's: it neither counts towards the wall-clock
-      // limit nor the real-time factor, so rendering never changes a run's result.
-      const auto t_obs = std::chrono::steady_clock::now();
-      RunFrame f{d->time,          now,           cmd.v,           motion.speed(),
-                 motion.slip(),    "running",     &out.trajectory, &out.contact_events,
-                 &tracker.path()};
-      observer->on_step(m, d, f);
-      observer_seconds +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_obs).count();
-    }
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() -
-            observer_seconds >
-        s.wall_clock_limit) {
-      out.status = RunStatus::Timeout;
-      out.message = "wall-clock limit reached";
-      break;
-    }
-  }
-  out.sim_time = d->time;
-  out.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() -
-      observer_seconds;
-  out.xte_rms = samples ? std::sqrt(xte2 / samples) : 0;
-  out.motion = motion.figures();
-  if (out.contacts > 0 && out.status != RunStatus::SimUnstable) {
-    out.status = RunStatus::Collision;
-    const ContactEvent& c = out.contact_events.front();
-    out.message = "robot geom " + c.robot_geom + " touched " + c.other_geom +
-                  " at t = " + std::to_string(c.time) + " s";
-  }
-  if (out.status == RunStatus::Timeout && out.message.empty()) out.message = "max_time reached";
-  if (observer) {
-    RunFrame f{d->time,
-               axle_pose(d, ids, robot),
-               0.0,
-               motion.speed(),
-               motion.slip(),
-               to_string(out.status),
-               &out.trajectory,
-               &out.contact_events,
-               &tracker.path()};
-    observer->on_end(m, d, f);
-  }
-  return out;
+  return Rollout(map, robot, path, s, observer, navigator).run();
 }
 
 }  // namespace snav::sim
