@@ -17,9 +17,10 @@ ModelPtr load_model_from_xml(const std::string& xml) {
   auto holder = std::make_unique<Vfs>();
   mjVFS* vfs = &holder->v;
   const char* name = "snav_scene.xml";
-  if (mj_makeEmptyFileVFS(vfs, name, static_cast<int>(xml.size())) != 0)
+  const int size = static_cast<int>(xml.size());
+  if (guarded([&] { return mj_makeEmptyFileVFS(vfs, name, size); }) != 0)
     throw SimError("MuJoCo VFS: cannot hold the scene (" + std::to_string(xml.size()) + " bytes)");
-  const int i = mj_findFileVFS(vfs, name);
+  const int i = guarded([&] { return mj_findFileVFS(vfs, name); });
   std::memcpy(vfs->filedata[i], xml.data(), xml.size());
   char error[1024] = {0};
   // The compiler reports into `error`; the guard catches what MuJoCo raises outside it.

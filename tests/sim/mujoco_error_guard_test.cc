@@ -73,6 +73,16 @@ TEST(MujocoErrorGuard, AnErrorInsideIsASimErrorWithMujocosMessage) {
   EXPECT_EQ(geom, 0);
 }
 
+TEST(MujocoErrorGuard, AnEmptySceneIsASimErrorNotAnAbort) {
+  // MuJoCo's virtual file system refuses a file of 0 bytes with mju_error.
+  try {
+    load_model_from_xml("");
+    ADD_FAILURE() << "an empty scene loaded";
+  } catch (const SimError& e) {
+    EXPECT_NE(std::string(e.what()).find("positive filesize"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MujocoErrorGuard, AFailedStepIsASimErrorAndTheWorldStepsOnAfterIt) {
   MujocoWorld world(box_model());
   drop(world, 10);
