@@ -120,6 +120,7 @@ add_library(snav_sim
   sim/turn_rate_loop.cc
   sim/robot_profile.cc
   sim/tracking_bound.cc
+  sim/mujoco_error_guard.cc
   sim/mujoco_world.cc
   sim/regulation_functions.cc
   sim/path_tracker.cc

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "snav/sim/mjcf_names.h"
+#include "snav/sim/mujoco_error_guard.h"
 #include "snav/sim/rollout.h"
 #include "render/overlay_raster.h"
 #include "snav/render/video_writer.h"
@@ -96,9 +97,12 @@ void RunRenderer::ensure_gl(const mjModel* m) {
   gl_ = std::make_unique<Gl>(s_.egl);
   std::cerr << "render: GL_RENDERER " << gl_->egl.renderer() << " (" << gl_->egl.platform()
             << ")\n";
-  mjv_makeScene(m, &gl_->scn, 8000);
-  mjr_makeContext(m, &gl_->con, mjFONTSCALE_100);
-  mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);
+  Gl& gl = *gl_;
+  sim::guarded([&] {
+    mjv_makeScene(m, &gl.scn, 8000);
+    mjr_makeContext(m, &gl.con, mjFONTSCALE_100);
+    mjr_setBuffer(mjFB_OFFSCREEN, &gl.con);
+  });
   for (int b = 1; b < m->nbody; ++b) {
     const char* name = mj_id2name(m, mjOBJ_BODY, b);
     if (sim::mjcf::has_prefix(name, sim::mjcf::kRobotPrefix) && m->body_parentid[b] == 0)
@@ -170,15 +174,19 @@ void RunRenderer::render(const mjModel* m, mjData* d, const sim::RunFrame& f) {
   for (std::size_t v = 0; v < views.size(); ++v) {
     mjvCamera& cam = views[v] == CameraMode::Top ? gl_->top : gl_->follow;
     if (views[v] == CameraMode::Follow) cam.azimuth = f.pose.yaw * 180.0 / M_PI;
-    mjv_updateScene(m, d, &gl_->opt, nullptr, &cam, mjCAT_ALL, &gl_->scn);
     const mjrRect vp = {0, 0, W, H};
-    mjr_render(vp, &gl_->scn, &gl_->con);
     char text[160];
     // The command next to the motion: a robot that cannot follow shows it at a glance.
     std::snprintf(text, sizeof text, "t %.1f s   %s   v cmd %.2f / meas %.2f m/s   slip %.0f%%",
                   f.time, f.status, f.speed, f.measured_speed, 100 * f.slip);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, vp, text, nullptr, &gl_->con);
-    mjr_readPixels(view_.data(), nullptr, vp, &gl_->con);
+    Gl& gl = *gl_;
+    unsigned char* pixels = view_.data();
+    sim::guarded([&] {
+      mjv_updateScene(m, d, &gl.opt, nullptr, &cam, mjCAT_ALL, &gl.scn);
+      mjr_render(vp, &gl.scn, &gl.con);
+      mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, vp, text, nullptr, &gl.con);
+      mjr_readPixels(pixels, nullptr, vp, &gl.con);
+    });
     // OpenGL rows run bottom-up; images top-down. Views sit side by side.
     for (int y = 0; y < H; ++y)
       std::memcpy(&frame_[(static_cast<std::size_t>(y) * frame_width() + v * W) * 3],

@@ -8,9 +8,6 @@
 #include <mujoco/mujoco.h>
 
 #include <csetjmp>
-#include <cstdio>
-#include <cstdlib>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -31,50 +28,17 @@ struct ThreadState {
   char message[1024] = {};        // MuJoCo's last error on this thread
 };
 inline thread_local ThreadState t_state;
-inline thread_local std::vector<std::string> t_warnings;
 
 }  // namespace mujoco_guard_detail
 
-extern "C" {
-
-/// Installed as mju_user_error: never returns and never throws.
-inline void snav_sim_mujoco_error(const char* msg) noexcept {
-  mujoco_guard_detail::ThreadState& st = mujoco_guard_detail::t_state;
-  std::snprintf(st.message, sizeof st.message, "%s", msg ? msg : "(no message)");
-  if (st.guard) std::longjmp(*st.guard, 1);
-  // An error outside every guard: MuJoCo's state is broken past this point and there is no
-  // C++ frame to report it to, so the process ends here rather than compute on garbage.
-  std::fprintf(stderr, "MuJoCo error outside a guarded call: %s\n", st.message);
-  std::fflush(stderr);
-  std::abort();
-}
-
-/// Installed as mju_user_warning: keeps the warning for take_mujoco_warnings().
-inline void snav_sim_mujoco_warning(const char* msg) noexcept {
-  try {
-    mujoco_guard_detail::t_warnings.emplace_back(msg ? msg : "");
-  } catch (...) {
-    // Out of memory: the warning is lost, but nothing may unwind into MuJoCo.
-  }
-}
-
-}  // extern "C"
-
-/// Installs the error and warning handlers above (once per process; every guard does).
-inline void install_mujoco_handlers() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    mju_user_error = snav_sim_mujoco_error;
-    mju_user_warning = snav_sim_mujoco_warning;
-  });
-}
+/// Installs the error handler (which copies the message and longjmps to this thread's
+/// innermost guard; outside every guard it aborts with the message, since MuJoCo's state is
+/// broken past that point) and the warning handler (which keeps the warning for
+/// take_mujoco_warnings()). Once per process; every guard does it.
+void install_mujoco_handlers();
 
 /// Warnings MuJoCo reported on this thread since the last call, then clears them.
-inline std::vector<std::string> take_mujoco_warnings() {
-  std::vector<std::string> out;
-  out.swap(mujoco_guard_detail::t_warnings);
-  return out;
-}
+std::vector<std::string> take_mujoco_warnings();
 
 namespace mujoco_guard_detail {
 
