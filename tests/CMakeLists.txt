@@ -67,6 +67,8 @@ snav_add_test(sim_tests
 snav_add_test(nav_tests
   SOURCES nav/door_detector_test.cc nav/replanning_navigator_test.cc
   LIBS snav_nav LABELS sim)
+# Campaign logic called as a library: one test drives a real two-room case (hence `sim`).
+snav_add_test(harness_tests SOURCES harness/campaign_test.cc LIBS snav_harness LABELS sim)
 snav_add_test(eval_tests
   SOURCES eval/suite_test.cc eval/baseline_test.cc eval/result_store_test.cc eval/campaign_reports_test.cc eval/stress_summary_test.cc
   LIBS snav_eval LABELS unit)

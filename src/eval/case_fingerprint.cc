@@ -11,7 +11,7 @@ namespace snav::eval {
 
 nlohmann::json case_inputs_json(const SuiteCase& c) {
   nlohmann::json doors = nlohmann::json::array();
-  for (const DoorChange& d : c.doors)
+  for (const sim::DoorEvent& d : c.doors)
     doors.push_back(
         {{"door", d.door}, {"time", d.time}, {"closed", d.closed}, {"within", d.within}});
   nlohmann::json bounds = nlohmann::json::object();
@@ -22,13 +22,13 @@ nlohmann::json case_inputs_json(const SuiteCase& c) {
   for (const auto& [metric, t] : c.tolerances) tolerances[metric] = {t.abs, t.rel};
   return {{"from", c.from},
           {"to", c.to},
-          {"mode", c.mode},
+          {"mode", planner::to_string(c.mode)},
           {"planner", c.planner},
           {"iterations", c.iterations},
           {"time_budget", c.time_budget},
           {"seed", c.seed},
           {"max_time", c.max_time},
-          {"expect_status", c.expect_status},
+          {"expect_status", c.expect_status ? sim::to_string(*c.expect_status) : "Error"},
           {"block", c.block},
           {"doors", doors},
           {"replan", c.replan},

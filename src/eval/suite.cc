@@ -1,5 +1,7 @@
 #include "snav/eval/suite.h"
 
+#include "snav/eval/case_result.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -74,11 +76,16 @@ std::string id_problem(const std::string& id) {
   return {};
 }
 
-const std::set<std::string>& statuses() {
-  static const std::set<std::string> s = {"Success",    "Collision", "Timeout",
-                                          "Stuck",      "Slipping",  "Stalled",
-                                          "PlanFailed", "NoRoute",   "SimUnstable"};
-  return s;
+
+/// The planner mode `name`, written at `node`; refused with the file, the line and the case.
+planner::Mode mode_of(const sgraph::YamlDocument& doc, const YAML::Node& node,
+                      const std::string& name, const std::string& tag) {
+  try {
+    return planner::parse_mode(name);
+  } catch (const std::invalid_argument&) {
+    throw SceneError(doc.where(node), tag, "unknown mode '" + name + "'",
+                     "use irrt, sgraphs or sps");
+  }
 }
 
 class CaseReader {
@@ -95,9 +102,9 @@ class CaseReader {
     k.robot = resolve(base_, field(c, "robot", "", tag));
     k.from = field(c, "from", "", tag);
     k.to = field(c, "to", "", tag);
-    k.mode = field(c, "mode", "sps", tag);
+    k.mode = mode_of(doc_, c, field(c, "mode", "sps", tag), tag);
     k.planner = field(c, "planner", "informedrrtstar", tag);
-    k.expect_status = field(c, "expect", "Success", tag);
+    const std::string expect = field(c, "expect", "Success", tag);
     k.iterations = static_cast<long>(integer(c, "iterations", 1500, 1, planner::kMaxIterations, tag));
     // A time budget is honest wall time (what a robot gets) but not reproducible: a case
     // with `time:` and no `iterations:` of its own plans against the clock.
@@ -113,11 +120,15 @@ class CaseReader {
       throw SceneError(doc_.where(c), tag, "has no `scene`", "name a scene file");
     if (!(k.max_time > 0 && k.max_time <= 3600))
       throw SceneError(doc_.where(c), tag, "`max_time` must be in (0, 3600] s", "");
-    if (!statuses().count(k.expect_status))
+    try {
+      k.expect_status = parse_case_status(expect);
+      if (!k.expect_status) throw std::invalid_argument("Error is not a run's ending");
+    } catch (const std::invalid_argument&) {
       throw SceneError(
-          doc_.where(c), tag, "unknown expected status '" + k.expect_status + "'",
+          doc_.where(c), tag, "unknown expected status '" + expect + "'",
           "use Success, Collision, Timeout, Stuck, Slipping, Stalled, PlanFailed, NoRoute or "
           "SimUnstable");
+    }
     for (const YAML::Node& d :
          sgraph::read_sequence(doc_, holder(c, "block"), "block", tag, false)) {
       try {
@@ -141,7 +152,7 @@ class CaseReader {
                    near = static_cast<bool>(d[verb + "_within"]);
         if (!at && !near) continue;
         any = true;
-        DoorChange e{id, 0.0, closing, 0.0};
+        sim::DoorEvent e{id, 0.0, closing, 0.0};
         if (at) e.time = sgraph::read_number(doc_, d, verb + "_at", what);
         if (near) e.within = sgraph::read_number(doc_, d, verb + "_within", what);
         if (e.time < 0 || e.within < 0 || (near && e.within == 0))
@@ -386,8 +397,8 @@ Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& p
           throw SceneError(doc.where(m), tag, "`modes` holds a non-name",
                            "list irrt, sgraphs, sps");
         for (SuiteCase e : expanded) {
-          e.mode = m.Scalar();
-          e.id += "/" + e.mode;
+          e.mode = mode_of(doc, m, m.Scalar(), tag);
+          e.id += "/" + m.Scalar();
           per_mode.push_back(e);
         }
       }
@@ -403,10 +414,6 @@ Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& p
           "the suite expands to more than " + std::to_string(kMaxSuiteCases) + " cases",
           "split it into several suites, or use `snav stress` for many runs");
     for (const SuiteCase& e : expanded) {
-      static const std::set<std::string> modes = {"irrt", "sgraphs", "sps"};
-      if (!modes.count(e.mode))
-        throw SceneError(doc.where(c), tag, "unknown mode '" + e.mode + "'",
-                         "use irrt, sgraphs or sps");
       if (!ids.insert(e.id).second)
         throw SceneError(doc.where(c), tag, "duplicate case id '" + e.id + "'",
                          "give every case a unique id");

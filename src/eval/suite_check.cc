@@ -14,9 +14,9 @@ CaseVerdict check_case(const SuiteCase& c, const CaseResult& r,
     v.message = message;
     return v;
   };
-  const std::string status = r.status_name();
-  if (status != c.expect_status) {
-    std::string m = "status " + status + ", expected " + c.expect_status;
+  if (r.status != c.expect_status) {
+    const std::string expected = c.expect_status ? sim::to_string(*c.expect_status) : "Error";
+    std::string m = "status " + r.status_name() + ", expected " + expected;
     if (!r.message.empty()) m += " (" + r.message + ")";
     return fail(m);
   }

@@ -168,7 +168,7 @@ std::map<std::string, eval::CaseResult> run_campaign(const std::vector<const eva
       } catch (const std::exception& e) {
         j.status.reset();  // "Error"
         j.message = e.what();
-        j.mode = c.mode;
+        j.mode = planner::to_string(c.mode);
         j.figures = {{"seed", c.seed}};
       }
       record_verdict(judge, c, j);

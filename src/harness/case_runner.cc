@@ -194,7 +194,7 @@ CaseSpec CaseRunner::spec(const eval::SuiteCase& c) {
   s.from = c.from;
   s.to = c.to;
   planner::PlannerSettings& ps = s.planner;
-  ps.mode = planner::parse_mode(c.mode);
+  ps.mode = c.mode;
   ps.planner = c.planner;
   ps.iterations = c.iterations;
   if (c.time_budget > 0) ps.time_budget = c.time_budget;
@@ -203,8 +203,7 @@ CaseSpec CaseRunner::spec(const eval::SuiteCase& c) {
   ps.seed = c.seed;
   ps.robot_radius = 0;  // the robot's own planning radius, nothing more
   s.run.max_time = c.max_time;
-  for (const eval::DoorChange& d : c.doors)
-    s.run.door_events.push_back({d.door, d.time, d.closed, d.within});
+  s.run.door_events = c.doors;
   s.block = c.block;
   s.replan = c.replan;
   return s;
@@ -233,7 +232,7 @@ void CaseRunner::prepare(const eval::Suite& suite,
             at, tag,
             "`block` names doorway " + std::to_string(d) + ", which " + c->scene + " does not have",
             "list the scene's doorway ids");
-    for (const eval::DoorChange& d : c->doors)
+    for (const sim::DoorEvent& d : c->doors)
       if (!m.doorway(d.door))
         throw sgraph::SceneError(at, tag,
                                  "`doors` names doorway " + std::to_string(d.door) + ", which " +

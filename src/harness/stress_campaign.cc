@@ -40,7 +40,7 @@ eval::Suite stress_suite(const StressSpec& a, const map::GlobalMap& m) {
     c.robot = a.robot;
     c.from = semantic::format_point(p.start);
     c.to = semantic::format_point(p.goal);
-    c.mode = a.mode;
+    c.mode = planner::parse_mode(a.mode);
     c.iterations = a.iterations;
     c.seed = a.seed * 1000003u + static_cast<std::uint32_t>(k);
     c.max_time = a.max_time;

@@ -17,8 +17,8 @@ TEST(Suite, SmokeSuiteLoadsWithDefaultsAndPathsResolved) {
   ASSERT_EQ(s.cases.size(), 4u);
   EXPECT_EQ(s.cases[0].iterations, 1000);
   EXPECT_EQ(s.cases[1].iterations, 4000);  // a case overrides the defaults
-  EXPECT_EQ(s.cases[1].mode, "sgraphs");
-  EXPECT_EQ(s.cases[2].expect_status, "NoRoute");
+  EXPECT_EQ(s.cases[1].mode, planner::Mode::SGraphs);
+  EXPECT_EQ(s.cases[2].expect_status, sim::RunStatus::NoRoute);
   EXPECT_EQ(s.cases[2].block, std::vector<long>{109});
   EXPECT_NE(s.cases[0].scene.find("/scenes/snav_paper.yaml"), std::string::npos);
   ASSERT_TRUE(s.cases[0].bounds.count("contacts"));
@@ -74,7 +74,7 @@ TEST(Suite, RandomPairsAndModesExpandReproducibly) {
   EXPECT_EQ(a.cases[4].id, "rnd-000/irrt");
   EXPECT_EQ(a.cases[3].id, "rnd-003/sps");
   EXPECT_EQ(a.cases[0].from, a.cases[4].from);  // the same pairs in each mode
-  EXPECT_EQ(a.cases[4].mode, "irrt");
+  EXPECT_EQ(a.cases[4].mode, planner::Mode::Irrt);
   EXPECT_EQ(a.cases[1].seed, 51u);  // each pair its own planner seed
   EXPECT_NE(a.cases[0].from, a.cases[1].from);
   EXPECT_NE(a.cases[0].from, a.cases[0].to);
@@ -351,7 +351,7 @@ TEST(Suite, EveryCaseFieldMaySitInDefaults) {
   EXPECT_EQ(*s.cases[0].bounds.at("contacts").max, 0.0);
   const SuiteCase& b = s.cases[2];
   EXPECT_EQ(b.id, "b");  // its own `mode` over the defaults' `modes`
-  EXPECT_EQ(b.mode, "sgraphs");
+  EXPECT_EQ(b.mode, planner::Mode::SGraphs);
   EXPECT_TRUE(b.block.empty());
   EXPECT_EQ(*b.bounds.at("contacts").max, 2.0);         // its own bound replaces the default one
   EXPECT_EQ(*b.bounds.at("min_clearance_m").min, 0.1);  // and the others stay

@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "snav/planner/planner_settings.h"
+#include "snav/sim/rollout.h"
+
 namespace snav::eval {
 
 struct Bound {
@@ -20,27 +23,23 @@ struct Tolerance {
   double abs = 0, rel = 0;
 };
 
-/// A door moving in the simulation (the planner is not told): at `time` simulated seconds,
-/// or (with `within` > 0) once the robot comes within `within` metres of the doorway.
-struct DoorChange {
-  long door = 0;
-  double time = 0;
-  bool closed = true;
-  double within = 0;
-};
 
 struct SuiteCase {
   std::string id;            // unique within the suite
   std::string scene, robot;  // paths, relative to the suite file's folder
   std::string from, to;      // x,y, room id or name
-  std::string mode = "sps", planner = "informedrrtstar";
+  planner::Mode mode = planner::Mode::Sps;
+  std::string planner = "informedrrtstar";
   long iterations = 1500;  // reproducible by default; 0 when the case gives a time budget
   double time_budget = 0;  // s for the whole query (`time:`), instead of iterations
   std::uint32_t seed = 1;
   double max_time = 120;  // simulated seconds
-  std::string expect_status = "Success";
+  /// The status the case must end in; nullopt: "Error" (the case raises an error).
+  std::optional<sim::RunStatus> expect_status = sim::RunStatus::Success;
   std::vector<long> block;              // doorways blocked on the semantic layer
-  std::vector<DoorChange> doors;        // doors moved in the simulation only
+  /// Doors moved in the simulation only (the planner is not told): at a time, or once the
+  /// robot comes within a distance of the doorway.
+  std::vector<sim::DoorEvent> doors;
   bool replan = true;                   // the robot watches doorways with its lidar and replans
   std::map<std::string, Bound> bounds;  // metric (a dotted path into the run JSON) -> bounds
   std::map<std::string, Tolerance> tolerances;  // metric -> tolerance against the baseline
