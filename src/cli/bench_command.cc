@@ -18,6 +18,7 @@
 #include "cli/planner_options.h"
 #include "cli/scene_options.h"
 #include "snav/eval/bench_report.h"
+#include "snav/eval/case_result.h"
 #include "snav/eval/planner_benchmark.h"
 
 namespace snav::cli {
@@ -116,11 +117,13 @@ int run_bench(BenchArgs& a) {
   std::snprintf(title, sizeof title, "%s: %d queries, %.3g s budget, %s", a.scene.scene.c_str(),
                 a.bench.queries, a.bench.planner.time_budget, a.bench.planner.planner.c_str());
   os::write_file_atomic(a.out + "/results.svg", eval::bench_figure_svg(rows, a.bench, title));
-  nlohmann::json summary = {{"scene", a.scene.scene},
+  const std::vector<eval::ModeSummary> modes = eval::bench_summary(rows, a.bench);
+  const nlohmann::json summary = {{"schema_version", eval::kCaseResultSchema},
+                                  {"scene", a.scene.scene},
                             {"queries", a.bench.queries},
                             {"seed", a.bench.seed},
                             {"settings", harness::settings_json(a.bench.planner)},
-                            {"modes", eval::bench_summary(rows, a.bench)},
+                            {"modes", eval::bench_summary_json(modes)},
                             {"seconds", seconds},
                             {"provenance", harness::provenance_json()}};
   os::write_file_atomic(a.out + "/summary.json", summary.dump(2) + "\n");
@@ -129,16 +132,11 @@ int run_bench(BenchArgs& a) {
   } else {
     std::printf("%-8s %7s %10s %18s %10s %20s %8s %8s\n", "mode", "success", "samples", "(IQR)",
                 "length", "(IQR)", "ratio", "p95");
-    for (planner::Mode m : a.bench.modes) {
-      const nlohmann::json& j = summary["modes"][planner::to_string(m)];
+    for (const eval::ModeSummary& m : modes)
       std::printf("%-8s %6.1f%% %10.0f %8.0f..%-8.0f %10.3f %9.3f..%-9.3f %8.4f %8.4f\n",
-                  planner::to_string(m), 100.0 * j["success_rate"].get<double>(),
-                  j["samples"]["median"].get<double>(), j["samples"]["q1"].get<double>(),
-                  j["samples"]["q3"].get<double>(), j["length_m"]["median"].get<double>(),
-                  j["length_m"]["q1"].get<double>(), j["length_m"]["q3"].get<double>(),
-                  j["ratio_to_optimum"]["median"].get<double>(),
-                  j["ratio_to_optimum"]["p95"].get<double>());
-    }
+                  planner::to_string(m.mode), 100.0 * m.success_rate, m.samples.median,
+                  m.samples.q1, m.samples.q3, m.length_m.median, m.length_m.q1, m.length_m.q3,
+                  m.ratio_to_optimum.median, m.ratio_to_optimum.p95);
     std::printf("wrote %s/{runs.jsonl, ompl_benchmark.log, results.svg, summary.json}\n",
                 a.out.c_str());
   }

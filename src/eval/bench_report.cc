@@ -97,8 +97,28 @@ std::string ompl_benchmark_log(const std::vector<BenchRow>& rows, const BenchSet
   return out.str();
 }
 
-nlohmann::json bench_summary(const std::vector<BenchRow>& rows, const BenchSettings& s) {
-  nlohmann::json modes = nlohmann::json::object();
+nlohmann::json Quartiles::to_json() const {
+  return {{"median", median}, {"q1", q1}, {"q3", q3}, {"p95", p95}, {"max", max}};
+}
+
+nlohmann::json ModeSummary::to_json() const {
+  return {{"runs", runs},
+          {"success_rate", success_rate},
+          {"no_route", no_route},
+          {"samples", samples.to_json()},
+          {"length_m", length_m.to_json()},
+          {"ratio_to_optimum", ratio_to_optimum.to_json()},
+          {"seconds", seconds.to_json()}};
+}
+
+nlohmann::json bench_summary_json(const std::vector<ModeSummary>& modes) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const ModeSummary& m : modes) j[planner::to_string(m.mode)] = m.to_json();
+  return j;
+}
+
+std::vector<ModeSummary> bench_summary(const std::vector<BenchRow>& rows, const BenchSettings& s) {
+  std::vector<ModeSummary> modes;
   for (planner::Mode m : s.modes) {
     std::size_t n = 0, ok = 0, no_route = 0;
     for (const BenchRow& r : rows)
@@ -108,22 +128,15 @@ nlohmann::json bench_summary(const std::vector<BenchRow>& rows, const BenchSetti
         no_route += r.status == planner::PlanStatus::NoRoute;
       }
     auto stats = [](const std::vector<double>& v) {
-      return nlohmann::json{{"median", quantile(v, 0.5)},
-                            {"q1", quantile(v, 0.25)},
-                            {"q3", quantile(v, 0.75)},
-                            {"p95", quantile(v, 0.95)},
-                            {"max", quantile(v, 1.0)}};
+      return Quartiles{quantile(v, 0.5), quantile(v, 0.25), quantile(v, 0.75), quantile(v, 0.95),
+                       quantile(v, 1.0)};
     };
     std::vector<double> all_samples;
     for (const BenchRow& r : rows)
       if (r.mode == m) all_samples.push_back(static_cast<double>(r.samples));
-    modes[planner::to_string(m)] = {{"runs", n},
-                                 {"success_rate", n ? double(ok) / n : 0.0},
-                                 {"no_route", no_route},
-                                 {"samples", stats(all_samples)},
-                                 {"length_m", stats(column(rows, m, length_of))},
-                                 {"ratio_to_optimum", stats(column(rows, m, ratio_of))},
-                                 {"seconds", stats(column(rows, m, seconds_of))}};
+    modes.push_back({m, n, no_route, n ? double(ok) / n : 0.0, stats(all_samples),
+                     stats(column(rows, m, length_of)), stats(column(rows, m, ratio_of)),
+                     stats(column(rows, m, seconds_of))});
   }
   return modes;
 }

@@ -11,6 +11,7 @@
 #include "snav/harness/campaign_report.h"
 #include "snav/harness/campaign_runner.h"
 #include "snav/harness/case_runner.h"
+#include "snav/harness/slurm_campaign.h"
 #include "snav/sgraph/scene_error.h"
 #include "test_support.h"
 
@@ -199,6 +200,30 @@ TEST(CaseResultDocument, RoundTripsAndRefusesAnotherSchema) {
   other = j;
   other["status"] = "Teleported";
   EXPECT_THROW(eval::CaseResult::from_json(other), std::invalid_argument);
+}
+
+TEST(SlurmCampaignRecord, RoundTripsAndRefusesAPartialFile) {
+  SlurmCampaign c;
+  c.spec.kind = "regress";
+  c.spec.name = "smoke";
+  c.spec.out = "/abs/out";
+  c.spec.task_args = {"regress", "/abs/suite.yaml"};
+  c.spec.suite = "/abs/suite.yaml";
+  c.shards = 3;
+  c.retries = 2;
+  c.snav = "/abs/snav";
+  c.sbatch_args = {"--qos=x"};
+  c.attempts = {{"41", "42", {0, 1, 2}, 1.5}, {"43", "44", {1}, 2.5}};
+  c.merged_exit_status = 1;
+  c.merged_attempts = 2;
+  const nlohmann::json j = c.to_json();
+  EXPECT_EQ(SlurmCampaign::from_json(j).to_json(), j);
+  nlohmann::json partial = j;
+  partial.erase("retries");
+  EXPECT_THROW(SlurmCampaign::from_json(partial), std::invalid_argument);
+  partial = j;
+  partial["attempts"][0]["shards"] = "all";
+  EXPECT_THROW(SlurmCampaign::from_json(partial), std::invalid_argument);
 }
 
 }  // namespace

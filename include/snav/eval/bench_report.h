@@ -17,8 +17,28 @@ std::string ompl_benchmark_log(const std::vector<BenchRow>& rows, const BenchSet
                                const std::string& experiment, const std::string& host,
                                double total_seconds);
 
-/// Per mode: runs, success rate, median and IQR of samples, length and ratio, p95 ratio.
-nlohmann::json bench_summary(const std::vector<BenchRow>& rows, const BenchSettings& settings);
+/// Quartiles, 95th percentile and maximum of a column.
+struct Quartiles {
+  double median = 0, q1 = 0, q3 = 0, p95 = 0, max = 0;
+  nlohmann::json to_json() const;
+};
+
+/// One mode's figures: runs, success rate, NoRoute answers, and samples, length, ratio to
+/// the optimum and seconds.
+struct ModeSummary {
+  planner::Mode mode = planner::Mode::Sps;
+  std::size_t runs = 0, no_route = 0;
+  double success_rate = 0;
+  Quartiles samples, length_m, ratio_to_optimum, seconds;
+  nlohmann::json to_json() const;
+};
+
+/// Per mode, in the settings' order.
+std::vector<ModeSummary> bench_summary(const std::vector<BenchRow>& rows,
+                                       const BenchSettings& settings);
+
+/// The summaries keyed by mode name, as summary.json holds them.
+nlohmann::json bench_summary_json(const std::vector<ModeSummary>& modes);
 
 /// SVG with two panels of box plots per mode: samples, and path length / optimum.
 std::string bench_figure_svg(const std::vector<BenchRow>& rows, const BenchSettings& settings,

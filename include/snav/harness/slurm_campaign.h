@@ -6,6 +6,8 @@
 // DIR/slurm/campaign.json records the campaign and every attempt's job ids.
 #pragma once
 
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -31,6 +33,29 @@ struct SlurmOptions {
   std::vector<std::string> sbatch_args;  // passed to every sbatch as they are
   int retries = 2;                       // resubmissions of incomplete shards
   void validate() const;                 // throws std::invalid_argument
+};
+
+/// One submission: the job array of some shards and the finish job after it.
+struct SlurmAttempt {
+  std::string array_job, finish_job;
+  std::vector<int> shards;
+  double submitted_at = 0;  // epoch s when the array was handed to Slurm
+};
+
+/// DIR/slurm/campaign.json: the campaign as submitted, every attempt, and the merge.
+struct SlurmCampaign {
+  int schema_version = 1;
+  CampaignSpec spec;  // `out` absolute
+  int shards = 0, retries = 0;
+  std::string snav;   // the binary every task runs
+  std::string partition, time_limit;
+  std::vector<std::string> sbatch_args;
+  std::vector<SlurmAttempt> attempts;
+  std::optional<int> merged_exit_status;  // set once merged
+  int merged_attempts = 0;
+  nlohmann::json to_json() const;
+  /// Throws std::invalid_argument saying what is missing or of the wrong type.
+  static SlurmCampaign from_json(const nlohmann::json& j);
 };
 
 /// Writes DIR/slurm/ (campaign.json, task.sh, finish.sh), submits the array and the finish
