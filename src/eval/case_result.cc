@@ -115,6 +115,15 @@ json CaseResult::to_json() const {
 CaseResult CaseResult::from_json(const json& doc) {
   if (std::string why = result_shape_problem(doc); !why.empty())
     throw std::invalid_argument(why);
+  try {
+    return parse(doc);
+  } catch (const json::exception& e) {
+    // A field the shape check leaves untyped holds the wrong type: still a refusal.
+    throw std::invalid_argument(std::string("a field of the wrong type: ") + e.what());
+  }
+}
+
+CaseResult CaseResult::parse(const json& doc) {
   json j = doc;
   CaseResult r;
   if (const json v = take(j, "schema_version"); !v.is_null()) {

@@ -200,6 +200,12 @@ TEST(CaseResultDocument, RoundTripsAndRefusesAnotherSchema) {
   other = j;
   other["status"] = "Teleported";
   EXPECT_THROW(eval::CaseResult::from_json(other), std::invalid_argument);
+  other = j;
+  other["perception"]["scans"] = "many";  // a field the shape check leaves untyped
+  EXPECT_THROW(eval::CaseResult::from_json(other), std::invalid_argument);
+  other = j;
+  other["perception"]["door_log"] = {{{"doorway", "front"}}};
+  EXPECT_THROW(eval::CaseResult::from_json(other), std::invalid_argument);
 }
 
 TEST(SlurmCampaignRecord, RoundTripsAndRefusesAPartialFile) {

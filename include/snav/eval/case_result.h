@@ -107,6 +107,9 @@ struct CaseResult {
   nlohmann::json to_json() const;
   /// Throws std::invalid_argument saying what is wrong with the document's shape.
   static CaseResult from_json(const nlohmann::json& j);
+
+ private:
+  static CaseResult parse(const nlohmann::json& j);  // after the shape check
 };
 
 /// The value at a dotted path of the result document (e.g. `cross_track_error_m.max`), or
