@@ -108,16 +108,21 @@ const geometric::ExactOptimum& CaseRunner::exact_optimum(const SceneSource& sour
   return *g;
 }
 
+CaseRunner::Settings CaseRunner::settings(const CaseSpec& s) {
+  Settings out{s.planner, s.run};
+  out.planner.robot_radius =
+      planning_radius(robot(s.robot), tracking(s.robot), s.margin, s.planner.robot_radius);
+  out.planner.validate();
+  out.run.scene.wall_height = scene(s.scene).loaded.scene.wall_height;
+  return out;
+}
+
 void CaseRunner::check(const CaseSpec& s) {
   const map::GlobalMap& m = scene(s.scene).map;
   const sim::RobotModel& bot = robot(s.robot);
   semantic::resolve_endpoint(s.from, m);
   semantic::resolve_endpoint(s.to, m);
-  planner::PlannerSettings ps = s.planner;
-  ps.robot_radius = planning_radius(bot, tracking(s.robot), s.margin, s.planner.robot_radius);
-  ps.validate();
-  sim::RunSettings rs = s.run;
-  rs.scene.wall_height = scene(s.scene).loaded.scene.wall_height;
+  const sim::RunSettings rs = settings(s).run;
   rs.validate();
   sim::fit_tracker(bot, sim::drive_limits(bot, rs.scene), rs.tracker);
 }
@@ -126,11 +131,9 @@ CaseRunner::Outcome CaseRunner::run(const CaseSpec& s, const ObserverFactory& ob
   const map::GlobalMap& m = scene(s.scene).map;
   const sim::RobotModel& bot = robot(s.robot);
   const sim::TrackingBound& bound = tracking(s.robot);
-  planner::PlannerSettings ps = s.planner;
-  ps.robot_radius = planning_radius(bot, bound, s.margin, s.planner.robot_radius);
-  ps.validate();
-  sim::RunSettings rs = s.run;
-  rs.scene.wall_height = scene(s.scene).loaded.scene.wall_height;
+  const Settings resolved = settings(s);
+  const planner::PlannerSettings& ps = resolved.planner;
+  const sim::RunSettings& rs = resolved.run;
   planner::SnavPlanner planner(m, ps);
   for (sgraph::Id d : s.block) planner.block_doorway(d);
   const semantic::Endpoint from = semantic::resolve_endpoint(s.from, m);

@@ -129,6 +129,13 @@ class CaseRunner {
   const sim::TrackingBound& tracking(const std::string& path);
 
  private:
+  /// The settings a case plans and drives with: its planner settings at the robot's
+  /// planning radius (validated), its run settings with the scene's wall height.
+  struct Settings {
+    planner::PlannerSettings planner;
+    sim::RunSettings run;
+  };
+  Settings settings(const CaseSpec& spec);
   const geometric::ExactOptimum& exact_optimum(const SceneSource& scene, double radius);
 
   nav::NavigatorSettings nav_;
