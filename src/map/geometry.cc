@@ -131,4 +131,61 @@ double convex_min_width(const Polygon& poly) {
   return std::isfinite(best) ? best : 0.0;
 }
 
+bool is_convex(const Polygon& poly) {
+  if (!poly.inners().empty()) return false;
+  Polygon hull;
+  bg::convex_hull(poly, hull);
+  const double a = std::abs(bg::area(poly));
+  return std::abs(bg::area(hull)) - a <= 1e-9 * std::max(1.0, a);
+}
+
+double overlap_depth(const Polygon& poly) {
+  if (is_convex(poly)) return convex_min_width(poly);
+  const double perimeter = bg::perimeter(poly);
+  return perimeter > 0 ? 2.0 * std::abs(bg::area(poly)) / perimeter : 0.0;
+}
+
+namespace {
+// Distance from `p` to the nearest edge of any ring of `poly`.
+double distance_to_rings(const Polygon& poly, const Point& p) {
+  double best = std::numeric_limits<double>::infinity();
+  auto ring_distance = [&](const auto& ring) {
+    for (std::size_t k = 0; k + 1 < ring.size(); ++k)
+      best = std::min(best, bg::distance(p, Segment(ring[k], ring[k + 1])));
+  };
+  ring_distance(poly.outer());
+  for (const auto& inner : poly.inners()) ring_distance(inner);
+  return best;
+}
+}  // namespace
+
+Point interior_point(const Polygon& poly) {
+  Box box;
+  bg::envelope(poly, box);
+  constexpr int kGrid = 24;
+  Point best;
+  double best_d = -1;
+  double cx = 0.5 * (box.min_corner().x() + box.max_corner().x()),
+         cy = 0.5 * (box.min_corner().y() + box.max_corner().y());
+  double hx = 0.5 * (box.max_corner().x() - box.min_corner().x()),
+         hy = 0.5 * (box.max_corner().y() - box.min_corner().y());
+  // Three rounds, each a grid over a smaller window about the best point so far.
+  for (int round = 0; round < 3; ++round) {
+    for (int i = 0; i <= kGrid; ++i)
+      for (int j = 0; j <= kGrid; ++j) {
+        const Point q(cx - hx + 2 * hx * i / kGrid, cy - hy + 2 * hy * j / kGrid);
+        if (!bg::within(q, poly)) continue;
+        const double d = distance_to_rings(poly, q);
+        if (d > best_d) best_d = d, best = q;
+      }
+    if (best_d < 0) break;
+    cx = best.x();
+    cy = best.y();
+    hx *= 4.0 / kGrid;
+    hy *= 4.0 / kGrid;
+  }
+  if (best_d < 0) bg::point_on_surface(poly, best);  // thinner than the grid
+  return best;
+}
+
 }  // namespace snav::map

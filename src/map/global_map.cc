@@ -29,7 +29,7 @@ void check_overlaps(const sgraph::Scene& scene, const std::vector<RoomContour>& 
       std::vector<Polygon> common;
       bg::intersection(rooms[a].polygon, rooms[b].polygon, common);
       double width = 0;
-      for (const Polygon& p : common) width = std::max(width, convex_min_width(p));
+      for (const Polygon& p : common) width = std::max(width, overlap_depth(p));
       if (width > tolerance)
         throw SceneError(
             scene.rooms[b].where, "room " + std::to_string(rooms[b].id),

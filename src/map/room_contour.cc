@@ -29,6 +29,51 @@ void check_pair(const sgraph::Room& room, const std::vector<sgraph::Plane>& pair
                      "put room_center between the room's opposite walls");
 }
 
+Polygon::ring_type to_ring(const std::vector<sgraph::Vec2>& corners) {
+  Polygon::ring_type ring;
+  for (const sgraph::Vec2& v : corners) {
+    const Point p(v.x, v.y);
+    if (ring.empty() || !bg::equals(ring.back(), p)) ring.push_back(p);  // repeats mean nothing
+  }
+  if (ring.size() > 1 && bg::equals(ring.front(), ring.back())) ring.pop_back();  // closed by hand
+  if (!ring.empty()) ring.push_back(ring.front());
+  return ring;
+}
+
+RoomContour outline_contour(const sgraph::Room& room) {
+  Polygon poly;
+  poly.outer() = to_ring(room.contour);
+  for (const auto& h : room.holes) poly.inners().push_back(to_ring(h));
+  bg::correct(poly);
+  std::string why;
+  if (poly.outer().size() < 4 || !bg::is_valid(poly, why))
+    throw SceneError(room.where, tag(room),
+                     "its contour is not a simple polygon (" +
+                         (why.empty() ? std::string("fewer than 3 distinct corners") : why) + ")",
+                     "list the corners in order around the room, no edge crossing another; "
+                     "holes inside the outline and apart from each other");
+  RoomContour c;
+  c.id = room.id;
+  c.name = room.name;
+  c.polygon = poly;
+  c.area = std::abs(bg::area(poly));
+  if (c.area < kMinRoomArea)
+    throw SceneError(room.where, tag(room),
+                     "its contour encloses " + std::to_string(c.area) + " m^2 (zero or near zero)",
+                     "give the room's corners in metres");
+  bg::envelope(poly, c.box);
+  c.convex = is_convex(poly);
+  if (room.center_given) {
+    c.center = Point(room.center.x, room.center.y);
+    if (!bg::covered_by(c.center, poly))
+      throw SceneError(room.where, tag(room), "room_center is not inside its contour",
+                       "put room_center inside the room, or leave it out to have one chosen");
+  } else {
+    c.center = interior_point(poly);
+  }
+  return c;
+}
+
 }  // namespace
 
 HalfPlane inside_half_plane(const sgraph::Room& room, const sgraph::Plane& p) {
@@ -44,6 +89,7 @@ HalfPlane inside_half_plane(const sgraph::Room& room, const sgraph::Plane& p) {
 }
 
 RoomContour build_room_contour(const sgraph::Room& room) {
+  if (room.has_contour()) return outline_contour(room);
   std::vector<HalfPlane> halves;
   auto add_pair = [&](const std::vector<sgraph::Plane>& pair, const char* axis) {
     if (pair.empty()) return;

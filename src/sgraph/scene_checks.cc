@@ -32,6 +32,20 @@ void check_plane(const Room& room, const Plane& p) {
 }
 
 void check_room(const Room& r) {
+  if (r.has_contour()) {
+    // The outline's shape (simple, holes inside) is checked when the map is built.
+    if (!r.x_planes.empty() || !r.y_planes.empty())
+      throw SceneError(r.where, room_tag(r), "has both a contour and wall planes",
+                       "give a room either `contour:` or `x_planes:`/`y_planes:`, not both");
+    if (r.contour.size() < 3)
+      throw SceneError(r.where, room_tag(r), "its contour has fewer than 3 corners",
+                         "list at least three corners, in order around the room");
+    for (const auto& hole : r.holes)
+      if (hole.size() < 3)
+        throw SceneError(r.where, room_tag(r), "a hole has fewer than 3 corners",
+                         "list at least three corners, in order around the hole");
+    return;
+  }
   const std::size_t nx = r.x_planes.size(), ny = r.y_planes.size();
   const bool finite = nx == 2 && ny == 2;
   const bool corridor = (nx == 2 && ny == 0) || (nx == 0 && ny == 2);

@@ -15,8 +15,9 @@ namespace {
 // refused, and the other fields (those below, and any other) are ignored.
 const std::vector<std::string> kTopKeys = {"header", "default_door_width", "wall_height", "rooms",
                                            "doorways"};
-const std::vector<std::string> kRoomKeys = {
-    "id", "name", "neighbour_ids", "room_length", "room_center", "x_planes", "y_planes"};
+const std::vector<std::string> kRoomKeys = {"id",          "name",     "neighbour_ids",
+                                            "room_length", "room_center", "x_planes",
+                                            "y_planes",    "contour",  "holes"};
 const std::vector<std::string> kRoomForeign = {"header", "cluster_center", "cluster_array",
                                                "planes"};
 const std::vector<std::string> kPlaneKeys = {"id", "nx", "ny", "nz", "d"};
@@ -65,6 +66,30 @@ std::vector<Plane> read_planes(const YamlDocument& doc, const YAML::Node& room_n
   return planes;
 }
 
+// An outline: a list of [x, y] corners, at least three.
+std::vector<Vec2> read_outline(const YamlDocument& doc, const YAML::Node& list,
+                               const std::string& element) {
+  if (!list.IsSequence())
+    throw SceneError(doc.where(list), element, "an outline must be a list of [x, y] corners",
+                     "write it as `[[x0, y0], [x1, y1], [x2, y2], ...]`");
+  std::vector<Vec2> pts;
+  for (const YAML::Node& c : list) {
+    if (!c.IsSequence() || c.size() != 2)
+      throw SceneError(doc.where(c), element, "a corner is not a pair [x, y]",
+                       "write each corner as `[x, y]`, in metres");
+    YAML::Node pair(YAML::NodeType::Map);
+    pair["x"] = c[0];
+    pair["y"] = c[1];
+    pts.push_back({read_number(doc, pair, "x", element + " corner"),
+                   read_number(doc, pair, "y", element + " corner")});
+  }
+  if (pts.size() < 3)
+    throw SceneError(doc.where(list), element,
+                     "an outline has " + std::to_string(pts.size()) + " corners, fewer than 3",
+                     "list at least three corners, in order around the outline");
+  return pts;
+}
+
 Room read_room(const YamlDocument& doc, const YAML::Node& rn) {
   Room r;
   r.id = read_id(doc, rn, "id", "room");
@@ -80,12 +105,24 @@ Room read_room(const YamlDocument& doc, const YAML::Node& rn) {
     }
   }
   if (rn["room_length"]) r.length = read_xy(doc, rn, "room_length", tag);
+  if (rn["contour"] && !rn["contour"].IsNull()) {
+    r.contour = read_outline(doc, rn["contour"], tag + " contour");
+    for (const YAML::Node& h : read_sequence(doc, rn, "holes", tag, false))
+      r.holes.push_back(read_outline(doc, h, tag + " hole"));
+  } else if (rn["holes"] && !rn["holes"].IsNull()) {
+    throw SceneError(doc.where(rn["holes"]), tag, "has `holes` but no `contour`",
+                     "give the room's outline as `contour:`, or drop `holes:`");
+  }
   YAML::Node center = rn["room_center"];
-  if (!center || !center.IsMap())
-    throw SceneError(doc.where(rn), tag, "missing field `room_center` (a Pose)",
-                     "add `room_center: {position: {x: .., y: .., z: 0}}`");
-  check_keys(doc, center, tag + " room_center", kPoseKeys, UnknownKeys::RefuseTypos);
-  r.center = read_xy(doc, center, "position", tag + " room_center");
+  if (r.has_contour() && !center) {
+    r.center_given = false;  // the map picks a point inside the outline
+  } else {
+    if (!center || !center.IsMap())
+      throw SceneError(doc.where(rn), tag, "missing field `room_center` (a Pose)",
+                       "add `room_center: {position: {x: .., y: .., z: 0}}`");
+    check_keys(doc, center, tag + " room_center", kPoseKeys, UnknownKeys::RefuseTypos);
+    r.center = read_xy(doc, center, "position", tag + " room_center");
+  }
   r.x_planes = read_planes(doc, rn, "x_planes", tag);
   r.y_planes = read_planes(doc, rn, "y_planes", tag);
   return r;

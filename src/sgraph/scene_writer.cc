@@ -44,6 +44,13 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+void write_outline(std::ostringstream& o, const std::vector<Vec2>& ring) {
+  o << "[";
+  for (std::size_t k = 0; k < ring.size(); ++k)
+    o << (k ? ", " : "") << "[" << num(ring[k].x) << ", " << num(ring[k].y) << "]";
+  o << "]";
+}
+
 }  // namespace
 
 std::string scene_to_yaml(const Scene& s, const std::string& comment) {
@@ -60,11 +67,27 @@ std::string scene_to_yaml(const Scene& s, const std::string& comment) {
     o << "    neighbour_ids: [";
     for (std::size_t k = 0; k < r.neighbour_ids.size(); ++k)
       o << (k ? ", " : "") << r.neighbour_ids[k];
-    o << "]\n"
-      << "    room_length: {x: " << num(r.length.x) << ", y: " << num(r.length.y) << ", z: 0}\n"
-      << "    room_center:\n"
-      << "      position: {x: " << num(r.center.x) << ", y: " << num(r.center.y) << ", z: 0}\n"
-      << "      orientation: {x: 0, y: 0, z: 0, w: 1}\n";
+    o << "]\n";
+    if (!r.has_contour())
+      o << "    room_length: {x: " << num(r.length.x) << ", y: " << num(r.length.y) << ", z: 0}\n";
+    if (r.center_given)
+      o << "    room_center:\n"
+        << "      position: {x: " << num(r.center.x) << ", y: " << num(r.center.y) << ", z: 0}\n"
+        << "      orientation: {x: 0, y: 0, z: 0, w: 1}\n";
+    if (r.has_contour()) {
+      o << "    contour: ";
+      write_outline(o, r.contour);
+      o << "\n";
+      if (!r.holes.empty()) {
+        o << "    holes:\n";
+        for (const auto& h : r.holes) {
+          o << "      - ";
+          write_outline(o, h);
+          o << "\n";
+        }
+      }
+      continue;
+    }
     write_planes(o, "x_planes", r.x_planes);
     write_planes(o, "y_planes", r.y_planes);
   }

@@ -7,6 +7,7 @@
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/geometries/segment.hpp>
+#include <boost/geometry/algorithms/point_on_surface.hpp>
 #include <vector>
 
 namespace snav::map {
@@ -48,5 +49,18 @@ Polygon rectangle(double x0, double y0, double x1, double y1);
 /// Minimum width of a convex polygon: the smallest distance between two parallel lines that
 /// hold it (taken over its edge directions). Used for how deep two rooms overlap.
 double convex_min_width(const Polygon& poly);
+
+/// How deep a polygon of any shape is: convex_min_width for a convex one, else twice its
+/// area over its perimeter (a strip's width), since a thin L has a wide hull.
+double overlap_depth(const Polygon& poly);
+
+/// Whether the polygon is convex and has no holes (a straight line between two of its
+/// points stays in it).
+bool is_convex(const Polygon& poly);
+
+/// A point well inside `poly` (near the farthest from its boundary, found on a grid and
+/// refined): a label position and an inside point for an L-shaped or holed outline, whose
+/// centroid can lie outside.
+Point interior_point(const Polygon& poly);
 
 }  // namespace snav::map

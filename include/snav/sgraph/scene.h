@@ -31,7 +31,8 @@ struct Vec2 {
 };
 
 /// A room (RoomData): two x-planes and two y-planes for a finite room; two planes of one
-/// kind and a `length` along the free axis for a corridor.
+/// kind and a `length` along the free axis for a corridor. Or, beyond RoomData, a room given
+/// by its outline: a `contour` (a simple polygon of any shape) and the `holes` in it.
 struct Room {
   Id id = 0;
   std::string name;  // optional label (not in S-Graphs); queries may use it
@@ -40,9 +41,17 @@ struct Room {
   Vec2 center;  // room_center.position (x, y)
   std::vector<Plane> x_planes;
   std::vector<Plane> y_planes;
+  /// The outline's corners in order (either way round), and the outlines of columns or fixed
+  /// furniture inside it. Empty for a room of planes.
+  std::vector<Vec2> contour;
+  std::vector<std::vector<Vec2>> holes;
+  /// False for a contour room written without room_center: the map then picks a point well
+  /// inside the outline (the centroid of an L-shaped room can lie outside it).
+  bool center_given = true;
   SourceLocation where;
 
-  bool is_corridor() const { return x_planes.empty() != y_planes.empty(); }
+  bool has_contour() const { return !contour.empty(); }
+  bool is_corridor() const { return !has_contour() && x_planes.empty() != y_planes.empty(); }
   /// Name if present, else "room <id>", for messages and drawings.
   std::string label() const;
 };
