@@ -46,6 +46,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 enable_testing()
 
 add_subdirectory(src)
+add_subdirectory(src/building)
 if(SNAV_BUILD_RENDER)
   add_subdirectory(src/render)
 endif()

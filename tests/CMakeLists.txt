@@ -24,6 +24,9 @@ snav_add_test(map_tests
   SOURCES map/geometry_test.cc map/room_contour_test.cc map/doorway_passage_test.cc map/signed_distance_field_test.cc
           map/global_map_test.cc map/map_svg_test.cc
   LIBS snav_map LABELS unit)
+snav_add_test(building_tests
+  SOURCES building/import_result_test.cc
+  LIBS snav_building LABELS unit)
 snav_add_test(scenes_tests SOURCES scenes/bundled_scenes_test.cc LIBS snav_map LABELS unit)
 if(TARGET snav_render)
   snav_add_test(render_tests

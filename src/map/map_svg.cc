@@ -35,6 +35,18 @@ std::string base64(const std::vector<unsigned char>& in) {
 
 }  // namespace
 
+std::string png_data_uri(const unsigned char* pixels, int width, int height, int channels) {
+  std::vector<unsigned char> png;
+  stbi_write_png_to_func(
+      [](void* ctx, void* data, int size) {
+        auto* out = static_cast<std::vector<unsigned char>*>(ctx);
+        out->insert(out->end(), static_cast<unsigned char*>(data),
+                    static_cast<unsigned char*>(data) + size);
+      },
+      &png, width, height, channels, pixels, width * channels);
+  return "data:image/png;base64," + base64(png);
+}
+
 std::string xml_escape(const std::string& s) {
   // U+FFFD stands for what XML 1.0 cannot hold (C0 controls, U+FFFE, U+FFFF, bytes that
   // are not UTF-8) and for DEL and C1 controls (allowed, but terminal escapes), so that a
@@ -125,21 +137,13 @@ void MapSvg::add_sdf() {
       }
     }
   }
-  std::vector<unsigned char> png;
-  stbi_write_png_to_func(
-      [](void* ctx, void* data, int size) {
-        auto* out = static_cast<std::vector<unsigned char>*>(ctx);
-        out->insert(out->end(), static_cast<unsigned char*>(data),
-                    static_cast<unsigned char*>(data) + size);
-      },
-      &png, w, h, 3, rgb.data(), w * 3);
   const double x0 = f.origin().x() - 0.5 * f.resolution();
   const double y1 = f.origin().y() + (h - 0.5) * f.resolution();
   body_ += "<image x=\"" + fmt(sx(x0)) + "\" y=\"" + fmt(sy(y1)) + "\" width=\"" +
            fmt(w * f.resolution() * scale_) + "\" height=\"" + fmt(h * f.resolution() * scale_) +
            "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" opacity=\"0.85\" "
-           "href=\"data:image/png;base64," +
-           base64(png) + "\"/>\n";
+           "href=\"" +
+           png_data_uri(rgb.data(), w, h, 3) + "\"/>\n";
 }
 
 void MapSvg::add_map() {

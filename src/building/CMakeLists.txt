@@ -1,0 +1,11 @@
+# Building sources other than S-Graphs (BIM walls, iS-Graphs CSV, occupancy maps) in, and
+# other stacks' formats out.
+add_library(snav_building
+  import_result.cc
+  import_svg.cc
+)
+snav_library_includes(snav_building)
+target_link_libraries(snav_building
+  PUBLIC snav_map nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::STB snav_warnings)
+target_compile_options(snav_building PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
