@@ -46,6 +46,7 @@ target_compile_definitions(snav_map PUBLIC BOOST_GEOMETRY_NO_ROBUSTNESS)
 add_library(snav_semantic
   semantic/semantic_graph.cc
   semantic/endpoint.cc
+  semantic/room_geodesic.cc
 )
 snav_library_includes(snav_semantic)
 target_link_libraries(snav_semantic PUBLIC snav_map PRIVATE snav_warnings)

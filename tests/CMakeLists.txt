@@ -65,7 +65,7 @@ snav_add_test(sim_tests
   SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/rollout_test.cc
           sim/drive_limits_test.cc sim/motion_monitor_test.cc sim/turn_rate_loop_test.cc
           sim/robot_profile_test.cc sim/real_robots_test.cc sim/mujoco_error_guard_test.cc
-          sim/mjcf_names_test.cc
+          sim/mjcf_names_test.cc sim/mjcf_builder_test.cc
   LIBS snav_sim snav_planner LABELS sim)
 snav_add_test(nav_tests
   SOURCES nav/door_detector_test.cc nav/replanning_navigator_test.cc

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "snav/geometric/navigation_mesh.h"
+
 namespace snav::geometric {
 
 namespace bg = boost::geometry;
@@ -22,11 +24,26 @@ PlanningRegion PlanningRegion::from_map(const map::GlobalMap& m,
   for (sgraph::Id id : rooms) {
     const map::RoomContour* c = m.room(id);
     if (!c) throw std::invalid_argument("planning region: no room " + std::to_string(id));
-    Piece p;
-    p.polygon = c->polygon;
-    p.box = c->box;
-    p.area = c->area;
-    r.pieces_.push_back(std::move(p));
+    if (c->convex) {
+      Piece p;
+      p.polygon = c->polygon;
+      p.box = c->box;
+      p.area = c->area;
+      r.pieces_.push_back(std::move(p));
+      continue;
+    }
+    // An L-shaped or holed room: its convex cells, so that `inside` stays a test of
+    // half-planes (cells share edges only, so sampling stays uniform).
+    const NavigationMesh mesh(map::MultiPolygon{c->polygon});
+    for (const NavigationMesh::Cell& cell : mesh.cells()) {
+      Piece p;
+      for (int v : cell.v) p.polygon.outer().push_back(mesh.vertices()[v]);
+      p.polygon.outer().push_back(p.polygon.outer().front());
+      bg::correct(p.polygon);
+      p.area = std::abs(bg::area(p.polygon));
+      bg::envelope(p.polygon, p.box);
+      r.pieces_.push_back(std::move(p));
+    }
   }
   for (sgraph::Id id : doorways) {
     const map::DoorwayPassage* d = m.doorway(id);

@@ -35,7 +35,7 @@ void check_overlaps(const sgraph::Scene& scene, const std::vector<RoomContour>& 
             scene.rooms[b].where, "room " + std::to_string(rooms[b].id),
             "overlaps room " + std::to_string(rooms[a].id) + " by " + std::to_string(width) +
                 " m (more than the " + std::to_string(tolerance) + " m tolerance)",
-            "check both rooms' planes: neighbouring rooms meet at a wall, they do not overlap");
+            "check both rooms' planes or outlines: neighbouring rooms meet at a wall, they do not overlap");
     }
   }
 }

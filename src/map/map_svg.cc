@@ -148,10 +148,13 @@ void MapSvg::add_sdf() {
 
 void MapSvg::add_map() {
   map_added_ = true;
-  for (const RoomContour& r : map_.rooms())
-    body_ += "<path d=\"" + path_of(r.polygon.outer()) + "\" fill=\"" +
-             (r.corridor ? "#dfe8f0" : "#f3efe4") +
-             "\" fill-opacity=\"0.55\" stroke=\"#333\" stroke-width=\"2\"/>\n";
+  for (const RoomContour& r : map_.rooms()) {
+    std::string d = path_of(r.polygon.outer());
+    for (const auto& inner : r.polygon.inners()) d += " " + path_of(inner);  // columns
+    body_ += "<path d=\"" + d + "\" fill=\"" + (r.corridor ? "#dfe8f0" : "#f3efe4") +
+             "\" fill-opacity=\"0.55\" fill-rule=\"evenodd\" stroke=\"#333\" "
+             "stroke-width=\"2\"/>\n";
+  }
   for (const DoorwayPassage& d : map_.doorways()) {
     body_ += "<path d=\"" + path_of(d.polygon.outer()) + "\" fill=\"" +
              (d.open ? "#7cc47c" : "#d9534f") + "\" stroke=\"none\"/>\n";

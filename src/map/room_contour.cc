@@ -45,11 +45,28 @@ RoomContour outline_contour(const sgraph::Room& room) {
   poly.outer() = to_ring(room.contour);
   for (const auto& h : room.holes) poly.inners().push_back(to_ring(h));
   bg::correct(poly);
+  // The common mistakes in words of their own; Boost.Geometry's reason for the rest.
   std::string why;
-  if (poly.outer().size() < 4 || !bg::is_valid(poly, why))
-    throw SceneError(room.where, tag(room),
-                     "its contour is not a simple polygon (" +
-                         (why.empty() ? std::string("fewer than 3 distinct corners") : why) + ")",
+  if (poly.outer().size() < 4) {
+    why = "fewer than 3 distinct corners";
+  } else if (bg::intersects(poly.outer())) {
+    why = "its edges cross each other";
+  } else {
+    for (std::size_t h = 0; h < poly.inners().size() && why.empty(); ++h) {
+      Polygon hole;
+      hole.outer().assign(poly.inners()[h].begin(), poly.inners()[h].end());
+      bg::correct(hole);
+      Polygon outline;
+      outline.outer() = poly.outer();
+      if (hole.outer().size() < 4 || bg::intersects(hole.outer()))
+        why = "hole " + std::to_string(h + 1) + " crosses itself";
+      else if (!bg::within(hole, outline))
+        why = "hole " + std::to_string(h + 1) + " is not inside the outline";
+    }
+  }
+  if (std::string reason; why.empty() && !bg::is_valid(poly, reason)) why = reason;
+  if (!why.empty())
+    throw SceneError(room.where, tag(room), "its contour is not a simple polygon (" + why + ")",
                      "list the corners in order around the room, no edge crossing another; "
                      "holes inside the outline and apart from each other");
   RoomContour c;

@@ -118,30 +118,31 @@ void draw_disc(ImageView& img, Pixel p, double r, const Rgba& c) {
   }
 }
 
-void fill_convex(ImageView& img, const std::vector<Pixel>& poly, const Rgba& c) {
-  if (poly.size() < 3) return;
+void fill_polygon(ImageView& img, const std::vector<std::vector<Pixel>>& rings, const Rgba& c) {
   const Blend b(c);
-  double lo = poly[0].y, hi = poly[0].y;
-  for (const Pixel& p : poly) {
-    lo = std::min(lo, p.y);
-    hi = std::max(hi, p.y);
-  }
+  double lo = 1e300, hi = -1e300;
+  for (const auto& ring : rings)
+    for (const Pixel& p : ring) {
+      lo = std::min(lo, p.y);
+      hi = std::max(hi, p.y);
+    }
+  if (!(lo <= hi)) return;
   const int y0 = std::max(0, static_cast<int>(std::ceil(lo))),
             y1 = std::min(img.height - 1, static_cast<int>(std::floor(hi)));
+  std::vector<double> xs;
   for (int y = y0; y <= y1; ++y) {
-    // A convex polygon meets a row in one interval: between its edges' crossings.
-    double xa = 1e300, xb = -1e300;
-    for (std::size_t k = 0; k < poly.size(); ++k) {
-      const Pixel &p = poly[k], &q = poly[(k + 1) % poly.size()];
-      if ((p.y <= y && q.y >= y) || (q.y <= y && p.y >= y)) {
-        const double x = q.y == p.y ? p.x : p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y);
-        xa = std::min(xa, x);
-        xb = std::max(xb, x);
-        if (q.y == p.y) xb = std::max(xb, q.x), xa = std::min(xa, q.x);
+    // Even-odd over every ring's crossings of the row. The row is sampled just inside the
+    // polygon's extent, so that its first and last rows are painted as its inner rows are.
+    const double ys = std::clamp(static_cast<double>(y), lo + 1e-9, hi - 1e-9);
+    xs.clear();
+    for (const auto& ring : rings)
+      for (std::size_t k = 0; k < ring.size(); ++k) {
+        const Pixel &p = ring[k], &q = ring[(k + 1) % ring.size()];
+        if ((p.y <= ys) != (q.y <= ys)) xs.push_back(p.x + (ys - p.y) * (q.x - p.x) / (q.y - p.y));
       }
-    }
-    if (xa <= xb)
-      span(img, y, static_cast<int>(std::ceil(xa)), static_cast<int>(std::floor(xb)), b);
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2)
+      span(img, y, static_cast<int>(std::ceil(xs[k])), static_cast<int>(std::floor(xs[k + 1])), b);
   }
 }
 

@@ -44,7 +44,8 @@ class Projector {
 void draw_line(ImageView& img, Pixel a, Pixel b, double width, const Rgba& c);
 /// A filled disc.
 void draw_disc(ImageView& img, Pixel centre, double radius, const Rgba& c);
-/// A filled convex polygon (its vertices in order, either direction).
-void fill_convex(ImageView& img, const std::vector<Pixel>& polygon, const Rgba& c);
+/// A filled polygon of any shape: the pixels inside an odd number of `rings` (an outline and
+/// its holes; vertices in order, either direction).
+void fill_polygon(ImageView& img, const std::vector<std::vector<Pixel>>& rings, const Rgba& c);
 
 }  // namespace snav::render

@@ -138,10 +138,15 @@ void RunRenderer::draw_overlays(const mjvGLCamera& camera, int v, const sim::Run
   const bool above = camera.forward[2] < -0.99f;
   for (sgraph::Id id : overlays_.route_rooms)
     if (const map::RoomContour* r = above ? map_.room(id) : nullptr) {
-      std::vector<Pixel> quad;
-      for (const map::Point& c : r->polygon.outer())
-        if (const auto px = project(c.x(), c.y(), 0.006)) quad.push_back(*px);
-      fill_convex(img, quad, room_rgba);
+      std::vector<std::vector<Pixel>> rings;
+      auto add_ring = [&](const auto& ring) {
+        rings.emplace_back();
+        for (const map::Point& c : ring)
+          if (const auto px = project(c.x(), c.y(), 0.006)) rings.back().push_back(*px);
+      };
+      add_ring(r->polygon.outer());
+      for (const auto& inner : r->polygon.inners()) add_ring(inner);
+      fill_polygon(img, rings, room_rgba);
     }
   polyline(overlays_.path, 0.03, 4, path_rgba);
   // A replan's path, once it differs from the first plan's, in magenta.

@@ -5,6 +5,8 @@
 #include <queue>
 #include <stdexcept>
 
+#include "semantic/room_geodesic.h"
+
 namespace snav::semantic {
 
 namespace {
@@ -78,6 +80,7 @@ SemanticGraph::SemanticGraph(const map::GlobalMap& map, const SemanticSettings& 
   for (const map::RoomContour& r : map.rooms()) {
     room_node_[r.id] = static_cast<int>(nodes_.size());
     nodes_.push_back({true, r.id, r.center, {}});
+    if (!r.convex) geodesic_[r.id] = std::make_shared<const RoomGeodesic>(r);
   }
   for (const map::DoorwayPassage& d : map.doorways()) {
     const int dn = static_cast<int>(nodes_.size());
@@ -99,6 +102,12 @@ double SemanticGraph::edge_cost(sgraph::Id room, sgraph::Id door) const {
   const double dist = std::hypot(p.x() - d.x(), p.y() - d.y());
   return (settings_.edge_cost == EdgeCost::Squared ? dist * dist : dist) +
          settings_.doorway_penalty;
+}
+
+double SemanticGraph::crossing(sgraph::Id room, const map::Point& a, const map::Point& b) const {
+  const auto it = geodesic_.find(room);
+  if (it == geodesic_.end()) return std::hypot(a.x() - b.x(), a.y() - b.y());
+  return it->second->distance(a, b);
 }
 
 Route SemanticGraph::search(sgraph::Id start_room, sgraph::Id goal_room) const {
@@ -175,7 +184,9 @@ Route SemanticGraph::search_transit(sgraph::Id start_room, const map::Point& sta
   auto dist = [](const map::Point& a, const map::Point& b) {
     return std::hypot(a.x() - b.x(), a.y() - b.y());
   };
-  if (start_room == goal_room) {  // rooms are convex: the straight line is the way
+  if (start_room == goal_room && !geodesic_.count(start_room)) {
+    // A convex room: the straight line is the way (nothing is shorter). Around the corner of
+    // an L-shaped room, a way through the next room may be shorter: that is searched.
     route.rooms = {start_room};
     route.cost = dist(start, goal);
     route.status = RouteStatus::Found;
@@ -192,10 +203,10 @@ Route SemanticGraph::search_transit(sgraph::Id start_room, const map::Point& sta
     for (const auto& [d, unused] : room.edges) {
       (void)unused;
       if (d != from && passable(nodes_[d]) &&
-          relax(d, dist(pos(from), nodes_[d].pos) + settings_.doorway_penalty))
+          relax(d, crossing(room.id, pos(from), nodes_[d].pos) + settings_.doorway_penalty))
         via[d] = room.id;
     }
-    if (room.id == goal_room && relax(G, dist(pos(from), goal))) via[G] = room.id;
+    if (room.id == goal_room && relax(G, crossing(room.id, pos(from), goal))) via[G] = room.id;
   };
   const SearchTree t = best_first(
       nodes_.size() + 2, S, G, [&](int n) { return dist(pos(n), goal); },

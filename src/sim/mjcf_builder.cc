@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -149,6 +150,49 @@ void add_robot(XMLElement* world, XMLElement* actuators, const RobotPlacement& p
   }
 }
 
+// Boxes that tint a room's floor without spilling out of it: the room's box when it is a
+// rectangle; else, between each two heights where the outline has a corner, the boxes that
+// fit in the slab (a slab holds trapezoids only). The largest kTintBoxes are kept: a traced
+// outline of a hundred corners should not add a hundred geoms for a tint.
+std::vector<map::Box> tint_boxes(const map::RoomContour& r) {
+  if (std::abs(bg::area(r.box) - r.area) < 1e-9 * std::max(1.0, r.area)) return {r.box};
+  constexpr std::size_t kTintBoxes = 24;
+  std::vector<double> ys;
+  auto add_heights = [&](const auto& ring) {
+    for (const map::Point& p : ring) ys.push_back(p.y());
+  };
+  add_heights(r.polygon.outer());
+  for (const auto& inner : r.polygon.inners()) add_heights(inner);
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end(), [](double a, double b) { return b - a < 1e-6; }),
+           ys.end());
+  std::vector<map::Box> out;
+  const double x0 = r.box.min_corner().x() - 1, x1 = r.box.max_corner().x() + 1;
+  for (std::size_t k = 0; k + 1 < ys.size(); ++k) {
+    const double y0 = ys[k], y1 = ys[k + 1];
+    if (y1 - y0 < 1e-3) continue;
+    std::vector<map::Polygon> pieces;
+    bg::intersection(r.polygon, map::rectangle(x0, y0, x1, y1), pieces);
+    for (const map::Polygon& piece : pieces) {
+      // The trapezoid's sides at its bottom and top; the box spans what both have.
+      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+      for (const map::Point& p : piece.outer())
+        for (int e = 0; e < 2; ++e)
+          if (std::abs(p.y() - (e ? y1 : y0)) < 1e-6) {
+            lo[e] = std::min(lo[e], p.x());
+            hi[e] = std::max(hi[e], p.x());
+          }
+      const double a = std::max(lo[0], lo[1]), b = std::min(hi[0], hi[1]);
+      if (b - a > 1e-3) out.emplace_back(map::Point(a, y0), map::Point(b, y1));
+    }
+  }
+  std::stable_sort(out.begin(), out.end(), [](const map::Box& a, const map::Box& b) {
+    return bg::area(a) > bg::area(b);
+  });
+  if (out.size() > kTintBoxes) out.resize(kTintBoxes);
+  return out;
+}
+
 }  // namespace
 
 void SceneSettings::validate() const {
@@ -289,18 +333,24 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
   };
 
   for (const map::RoomContour& r : m.rooms()) {
-    // The room's box, tinted: a visual aid (the contour itself lies in the walls).
-    const double hx = 0.5 * (r.box.max_corner().x() - r.box.min_corner().x()),
-                 hy = 0.5 * (r.box.max_corner().y() - r.box.min_corner().y());
-    XMLElement* g = static_geom(r.center.x(), r.center.y(), 0.003, box_radius(hx, hy, 0.0005));
-    g->SetAttribute("name", mjcf::room_geom(r.id, r.name).c_str());
-    g->SetAttribute("type", "box");
-    // Clear of the floor: no z-fighting.
-    g->SetAttribute("pos", nums({r.center.x(), r.center.y(), 0.003}).c_str());
-    g->SetAttribute("size", nums({hx, hy, 0.0005}).c_str());
-    g->SetAttribute("material", mjcf::kRoomMaterial);
-    g->SetAttribute("group", 1);
-    set_class(g, 0, 0);
+    // The room tinted, a visual aid (the contour itself lies in the walls): its box, or for
+    // a room of another shape the boxes that fit in its horizontal slabs.
+    bool named = false;
+    for (const map::Box& b : tint_boxes(r)) {
+      const double hx = 0.5 * (b.max_corner().x() - b.min_corner().x()),
+                   hy = 0.5 * (b.max_corner().y() - b.min_corner().y());
+      const double cx = b.min_corner().x() + hx, cy = b.min_corner().y() + hy;
+      XMLElement* g = static_geom(cx, cy, 0.003, box_radius(hx, hy, 0.0005));
+      if (!named) g->SetAttribute("name", mjcf::room_geom(r.id, r.name).c_str());
+      named = true;
+      g->SetAttribute("type", "box");
+      // Clear of the floor: no z-fighting.
+      g->SetAttribute("pos", nums({cx, cy, 0.003}).c_str());
+      g->SetAttribute("size", nums({hx, hy, 0.0005}).c_str());
+      g->SetAttribute("material", mjcf::kRoomMaterial);
+      g->SetAttribute("group", 1);
+      set_class(g, 0, 0);
+    }
   }
 
   // Walls: the boundary of rooms joined by every doorway's passage (closed ones included, so
@@ -311,19 +361,26 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
   const map::MultiPolygon all = map::union_of(parts);
   int k = 0;
   const double t = s.wall_thickness;
-  for (const map::Segment& seg : map::boundary_segments(all)) {
-    const double dx = seg.second.x() - seg.first.x(), dy = seg.second.y() - seg.first.y();
+  auto wall = [&](const map::Point& a, const map::Point& b, bool extend_a, bool extend_b) {
+    const double dx = b.x() - a.x(), dy = b.y() - a.y();
     const double len = std::hypot(dx, dy);
-    if (len < 1e-6) continue;
+    if (len < 1e-6) return;
+    const double ux = dx / len, uy = dy / len;
     // Rings run with the free space on their right: the outside is on the left.
-    const double ox = -dy / len, oy = dx / len;
-    const int pieces = static_cast<int>(std::ceil(len / (0.5 * kTile)));
+    const double ox = -uy, oy = ux;
+    // Past a convex corner a wall runs on by half its thickness, as whole walls do, so the
+    // corner has no seam to slip into; past a reflex corner (an L's inner corner, a door's
+    // jamb) that would stand in the free space, and the next wall closes the corner anyway.
+    const double s0 = extend_a ? -t / 2 : 0.0, s1 = len + (extend_b ? t / 2 : 0.0);
+    const int pieces = static_cast<int>(std::ceil((s1 - s0) / (0.5 * kTile)));
+    const double piece = (s1 - s0) / pieces;
     for (int i = 0; i < pieces; ++i) {
-      const double u = (i + 0.5) / pieces, piece = len / pieces;
-      const double px = seg.first.x() + u * dx + ox * t / 2,
-                   py = seg.first.y() + u * dy + oy * t / 2;
-      // Pieces overlap by the thickness, as whole walls do at corners: no seam to slip into.
-      const double hx = piece / 2 + t / 2, hy = t / 2, hz = s.wall_height / 2;
+      // Inner joints overlap by the thickness; the ends stay where they were put.
+      const double lo = s0 + i * piece - (i > 0 ? t / 2 : 0.0),
+                   hi = s0 + (i + 1) * piece + (i + 1 < pieces ? t / 2 : 0.0);
+      const double mid = 0.5 * (lo + hi);
+      const double px = a.x() + mid * ux + ox * t / 2, py = a.y() + mid * uy + oy * t / 2;
+      const double hx = 0.5 * (hi - lo), hy = t / 2, hz = s.wall_height / 2;
       XMLElement* g = static_geom(px, py, hz, box_radius(hx, hy, hz));
       g->SetAttribute("name", mjcf::wall_geom(k++).c_str());
       g->SetAttribute("type", "box");
@@ -333,6 +390,20 @@ std::string build_mjcf(const map::GlobalMap& m, const SceneSettings& s,
       g->SetAttribute("material", mjcf::kWallMaterial);
       set_class(g, 1, 1);
     }
+  };
+  auto ring_walls = [&](const map::Polygon::ring_type& ring) {
+    const std::size_t n = ring.size() - 1;  // closed: the last point repeats the first
+    if (n < 3) return;
+    // Convex for the free space: the ring turns right there (the free space on its right).
+    auto convex = [&](std::size_t v) {
+      const map::Point &p = ring[(v + n - 1) % n], &q = ring[v], &r = ring[(v + 1) % n];
+      return (q.x() - p.x()) * (r.y() - q.y()) - (q.y() - p.y()) * (r.x() - q.x()) < 0;
+    };
+    for (std::size_t v = 0; v < n; ++v) wall(ring[v], ring[v + 1], convex(v), convex((v + 1) % n));
+  };
+  for (const map::Polygon& poly : all) {
+    ring_walls(poly.outer());
+    for (const auto& inner : poly.inners()) ring_walls(inner);
   }
 
   // Doors: a mocap body for each door that can move; a static geom for a doorway shut for good.

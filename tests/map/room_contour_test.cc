@@ -131,5 +131,60 @@ TEST(RoomContour, RefusesZeroArea) {
   }
 }
 
+
+sgraph::Room outline_room(std::vector<sgraph::Vec2> contour,
+                          std::vector<std::vector<sgraph::Vec2>> holes = {}) {
+  sgraph::Room r;
+  r.id = 7;
+  r.contour = std::move(contour);
+  r.holes = std::move(holes);
+  r.center_given = false;
+  return r;
+}
+
+std::string refusal(const sgraph::Room& r) {
+  try {
+    build_room_contour(r);
+  } catch (const sgraph::SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RoomContour, AnLShapedOutlineWithAColumnIsThatPolygon) {
+  // Given counter-clockwise, with the first corner repeated at the end.
+  const RoomContour c = build_room_contour(
+      outline_room({{0, 0}, {6, 0}, {6, 3}, {3, 3}, {3, 6}, {0, 6}, {0, 0}},
+                   {{{1, 1}, {1.5, 1}, {1.5, 1.5}, {1, 1.5}}}));
+  EXPECT_NEAR(c.area, 27.0 - 0.25, 1e-12);
+  EXPECT_FALSE(c.convex);
+  EXPECT_FALSE(c.corridor);
+  EXPECT_EQ(c.polygon.inners().size(), 1u);
+  // The chosen centre is well inside: not the centroid's side of the notch, not the column.
+  EXPECT_TRUE(bg::within(c.center, c.polygon));
+  EXPECT_GT(bg::distance(c.center, Point(3, 3)), 0.5);
+  EXPECT_TRUE(build_room_contour(outline_room({{0, 0}, {2, 0}, {2, 1}, {0, 1}})).convex);
+}
+
+TEST(RoomContour, TheCentreOfAThinUShapeIsInsideIt) {
+  // A U whose centroid lies in the gap between its arms.
+  const RoomContour c = build_room_contour(outline_room(
+      {{0, 0}, {5, 0}, {5, 5}, {4.6, 5}, {4.6, 0.4}, {0.4, 0.4}, {0.4, 5}, {0, 5}}));
+  EXPECT_TRUE(bg::within(c.center, c.polygon));
+}
+
+TEST(RoomContour, RefusesOutlinesThatCrossThemselvesOrHolesOutside) {
+  EXPECT_NE(refusal(outline_room({{0, 0}, {4, 4}, {4, 0}, {0, 4}})).find("not a simple polygon"),
+            std::string::npos);  // a bow tie
+  EXPECT_NE(refusal(outline_room({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{5, 5}, {6, 5}, {6, 6}}}))
+                .find("not a simple polygon"),
+            std::string::npos);
+  EXPECT_NE(refusal(outline_room({{0, 0}, {1, 0}, {2, 0}})).find("room 7"), std::string::npos);
+  sgraph::Room outside = outline_room({{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 4}, {0, 4}});
+  outside.center_given = true;
+  outside.center = {3, 3};  // in the notch
+  EXPECT_NE(refusal(outside).find("room_center is not inside"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace snav::map

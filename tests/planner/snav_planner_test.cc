@@ -20,6 +20,12 @@ const map::GlobalMap& paper() {
   return m;
 }
 
+const map::GlobalMap& outline_flat() {
+  static const map::GlobalMap m = map::GlobalMap::build(
+      sgraph::load_scene(test::source_dir() + "/scenes/outline_flat.yaml").scene);
+  return m;
+}
+
 PlannerSettings reproducible(Mode mode) {
   PlannerSettings s;
   s.mode = mode;
@@ -127,6 +133,26 @@ TEST_P(EveryMode, SameSeedSamePath) {
   for (std::size_t k = 0; k < a.path.size(); ++k)
     EXPECT_TRUE(boost::geometry::equals(a.path[k], b.path[k]));
   EXPECT_EQ(a.samples, b.samples);
+}
+
+// Rooms of any shape: round the inner corner of an L, past a column, along a slanted wall.
+TEST_P(EveryMode, RoomsGivenByTheirOutlineArePlannedRoundTheirCorners) {
+  const map::GlobalMap& m = outline_flat();
+  const std::vector<std::pair<std::string, std::string>> queries = {
+      {"2,7", "7,2"},      // both in the L: the straight line cuts its notch
+      {"1,1", "11,7"},     // living to hall, through the kitchen or the study
+      {"5,7.5", "3,3"}};   // study into the living room's far arm
+  for (const auto& [a, b] : queries) {
+    const auto from = semantic::resolve_endpoint(a, m), to = semantic::resolve_endpoint(b, m);
+    const Plan p = SnavPlanner(m, reproducible(GetParam())).plan(from, to);
+    ASSERT_EQ(p.status, PlanStatus::Success) << a << " -> " << b;
+    EXPECT_TRUE(geometric::path_is_valid(m, p.path, 0.2 - 1e-3)) << a << " -> " << b;
+    const geometric::ExactOptimum opt(m.free_space(), 0.2);
+    const double best = *opt.shortest(from.point, to.point);
+    EXPECT_GE(p.length, best - 2e-3);
+    // Within a few percent of the optimum: the restricted modes give the region's best path.
+    EXPECT_LT(p.length, best * 1.05) << to_string(GetParam()) << " " << a << " -> " << b;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, EveryMode, ::testing::Values(Mode::Irrt, Mode::SGraphs, Mode::Sps),
@@ -254,7 +280,7 @@ TEST(SnavPlanner, NoValidPathIsShorterThanTheOptimum) {
   const double tol = 1e-3, radius = 0.2 - tol;
   int checked = 0;
   static const map::GlobalMap grid5 = grid(5, 5, 7);
-  for (const map::GlobalMap* m : {&paper(), &grid5}) {
+  for (const map::GlobalMap* m : {&paper(), &grid5, &outline_flat()}) {
     const geometric::ExactOptimum opt(m->free_space(), radius);
     const auto pairs = eval::random_pairs(*m, 25, 5, 0.3);
     for (Mode mode : {Mode::Sps, Mode::SGraphs, Mode::Irrt}) {

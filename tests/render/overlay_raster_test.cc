@@ -46,19 +46,31 @@ TEST(OverlayRaster, ShapesStayInsideTheImage) {
   ImageView v = c.view();
   draw_line(v, Pixel{-100, -50}, Pixel{500, 300}, 9, kHalfRed);
   draw_disc(v, Pixel{63, 47}, 30, kHalfRed);
-  fill_convex(v, {Pixel{-10, -10}, Pixel{100, -10}, Pixel{100, 100}, Pixel{-10, 100}}, kHalfRed);
+  fill_polygon(v, {{Pixel{-10, -10}, Pixel{100, -10}, Pixel{100, 100}, Pixel{-10, 100}}}, kHalfRed);
   EXPECT_EQ(c.painted(), c.w * c.h);  // clipped, not written past the buffer (ASan checks)
 }
 
 TEST(OverlayRaster, AFilledSquareCoversItsArea) {
   Canvas c;
   ImageView v = c.view();
-  fill_convex(v, {Pixel{10, 10}, Pixel{29, 10}, Pixel{29, 29}, Pixel{10, 29}}, kHalfRed);
+  fill_polygon(v, {{Pixel{10, 10}, Pixel{29, 10}, Pixel{29, 29}, Pixel{10, 29}}}, kHalfRed);
   EXPECT_EQ(c.painted(), 20 * 20);
   Canvas d;
   ImageView w = d.view();
   draw_disc(w, Pixel{30, 24}, 10, kHalfRed);
   EXPECT_NEAR(d.painted(), M_PI * 100, 25);
+}
+
+TEST(OverlayRaster, AnLShapeWithAHoleCoversItsAreaOnly) {
+  Canvas c;
+  ImageView v = c.view();
+  // An L of 20x20 less its 10x10 upper-right quarter, with a 4x4 hole: 300 - 16 pixels.
+  fill_polygon(v,
+               {{Pixel{10, 10}, Pixel{29, 10}, Pixel{29, 19.5}, Pixel{19.5, 19.5}, Pixel{19.5, 29},
+                 Pixel{10, 29}},
+                {Pixel{11.5, 11.5}, Pixel{15.5, 11.5}, Pixel{15.5, 15.5}, Pixel{11.5, 15.5}}},
+               kHalfRed);
+  EXPECT_EQ(c.painted(), 300 - 16);
 }
 
 TEST(Projector, TheLookAtPointIsTheViewportsCentre) {

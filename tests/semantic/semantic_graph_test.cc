@@ -143,5 +143,48 @@ TEST(Endpoint, PointsIdsAndNames) {
   }
 }
 
+
+// An L-shaped room (0..8 x 0..4 and 0..4 x 4..8) with a column, and a room beside its foot.
+map::GlobalMap ell() {
+  const std::string yaml = R"(rooms:
+  - id: 1
+    contour: [[0, 0], [8, 0], [8, 4], [4, 4], [4, 8], [0, 8]]
+    holes: [[[1.8, 1.8], [2.2, 1.8], [2.2, 2.2], [1.8, 2.2]]]
+  - id: 2
+    contour: [[4.2, 4.2], [8, 4.2], [8, 8], [4.2, 8]]
+doorways:
+  - {id: 12, room1_id: 1, room2_id: 2, door_pos_w: {x: 4.1, y: 6.5, z: 0}, width: 0.9}
+  - {id: 21, room1_id: 2, room2_id: 1, door_pos_w: {x: 6.5, y: 4.1, z: 0}, width: 0.9}
+)";
+  return map::GlobalMap::build(sgraph::parse_scene(yaml, "ell.yaml").scene);
+}
+
+TEST(SemanticGraph, CrossingAnLShapedRoomCostsTheWayRoundItsInnerCorner) {
+  const map::GlobalMap m = ell();
+  const SemanticGraph g(m);
+  // Both ends in the L; the straight line cuts through the notch, so the way turns at (4, 4).
+  const Route r = g.search(1, map::Point(2, 7), 1, map::Point(7, 2));
+  ASSERT_TRUE(r.found());
+  const double around = 2 * std::hypot(2.0, 3.0);
+  // Through room 2 instead: in at doorway 12, out at 21; longer than round the corner here.
+  EXPECT_EQ(r.rooms, std::vector<sgraph::Id>({1}));
+  EXPECT_NEAR(r.cost, around, 1e-9);
+  // Seen from (3.9, 7.9) to (7.9, 3.9), the corner costs more than the short cut through
+  // room 2's two doorways.
+  const Route via = g.search(1, map::Point(3.9, 7.5), 1, map::Point(7.5, 3.9));
+  ASSERT_TRUE(via.found());
+  const double corner = 2 * std::hypot(0.1, 3.5);
+  EXPECT_LT(via.cost, corner);
+  EXPECT_EQ(via.rooms, std::vector<sgraph::Id>({1, 2, 1}));
+}
+
+TEST(SemanticGraph, AConvexRoomKeepsTheStraightLine) {
+  const map::GlobalMap m = ring();
+  const SemanticGraph g(m);
+  const Route r = g.search(1, map::Point(0.5, 0.5), 1, map::Point(3.5, 2.5));
+  ASSERT_TRUE(r.found());
+  EXPECT_EQ(r.rooms, std::vector<sgraph::Id>({1}));
+  EXPECT_NEAR(r.cost, std::hypot(3.0, 2.0), 1e-12);
+}
 }  // namespace
 }  // namespace snav::semantic

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/scene_writer.h"
 #include "test_support.h"
 
 namespace snav::sgraph {
@@ -307,5 +308,61 @@ TEST(SceneLoaderRefuses, DoorwayFileKeysToo) {
   }
 }
 
+
+const char* kOutline = R"(rooms:
+  - id: 1
+    name: ell
+    contour: [[0, 0], [6, 0], [6, 3], [3, 3], [3, 6], [0, 6]]
+    holes: [[[1, 1], [1.5, 1], [1.5, 1.5]]]
+  - id: 2
+    contour: [[6.2, 0], [9, 0], [9, 3], [6.2, 3]]
+    room_center: {position: {x: 7, y: 1}}
+)";
+
+TEST(SceneLoader, ReadsRoomsGivenByTheirOutline) {
+  const LoadedScene s = parse_scene(kOutline, "outline.yaml");
+  ASSERT_EQ(s.scene.rooms.size(), 2u);
+  const Room& ell = s.scene.rooms[0];
+  EXPECT_TRUE(ell.has_contour());
+  EXPECT_FALSE(ell.is_corridor());
+  EXPECT_FALSE(ell.center_given);
+  ASSERT_EQ(ell.contour.size(), 6u);
+  EXPECT_DOUBLE_EQ(ell.contour[3].x, 3.0);
+  ASSERT_EQ(ell.holes.size(), 1u);
+  EXPECT_EQ(ell.holes[0].size(), 3u);
+  EXPECT_TRUE(s.scene.rooms[1].center_given);
+  EXPECT_DOUBLE_EQ(s.scene.rooms[1].center.x, 7.0);
+}
+
+TEST(SceneLoader, AnOutlineSceneWritesAndReadsBackTheSame) {
+  const Scene a = parse_scene(kOutline, "outline.yaml").scene;
+  const Scene b = parse_scene(scene_to_yaml(a), "again.yaml").scene;
+  ASSERT_EQ(b.rooms.size(), a.rooms.size());
+  for (std::size_t k = 0; k < a.rooms.size(); ++k) {
+    EXPECT_EQ(b.rooms[k].center_given, a.rooms[k].center_given);
+    ASSERT_EQ(b.rooms[k].contour.size(), a.rooms[k].contour.size());
+    for (std::size_t v = 0; v < a.rooms[k].contour.size(); ++v) {
+      EXPECT_EQ(b.rooms[k].contour[v].x, a.rooms[k].contour[v].x);
+      EXPECT_EQ(b.rooms[k].contour[v].y, a.rooms[k].contour[v].y);
+    }
+    EXPECT_EQ(b.rooms[k].holes.size(), a.rooms[k].holes.size());
+  }
+}
+
+TEST(SceneLoaderRefuses, OutlinesThatAreNotListsOfCorners) {
+  expect_refused("rooms:\n  - id: 1\n    contour: [[0, 0], [1, 0]]\n",
+                 {"bad.yaml:3:", "room 1 contour", "fewer than 3"});
+  expect_refused("rooms:\n  - id: 1\n    contour: [[0, 0], [1, 0, 2], [1, 1]]\n",
+                 {"room 1 contour", "not a pair"});
+  expect_refused("rooms:\n  - id: 1\n    contour: [[0, 0], [1, x], [1, 1]]\n",
+                 {"room 1 contour corner", "not a number"});
+  expect_refused("rooms:\n  - id: 1\n    contour: {x: 1}\n", {"list of [x, y] corners"});
+  expect_refused("rooms:\n  - id: 1\n    holes: [[[0, 0], [1, 0], [1, 1]]]\n"
+                 "    room_center: {position: {x: 1, y: 1}}\n",
+                 {"room 1", "`holes` but no `contour`"});
+  expect_refused("rooms:\n  - id: 1\n    contour: [[0, 0], [1, 0], [1, 1]]\n"
+                 "    x_planes: [{id: 1, nx: 1, ny: 0, nz: 0, d: 0}, {id: 2, nx: 1, ny: 0, nz: 0, d: -1}]\n",
+                 {"both a contour and wall planes"});
+}
 }  // namespace
 }  // namespace snav::sgraph

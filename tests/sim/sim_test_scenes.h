@@ -17,6 +17,13 @@ inline const map::GlobalMap& paper() {
   return m;
 }
 
+/// The bundled flat of rooms given by their outlines (an L with a column, a slanted wall).
+inline const map::GlobalMap& outline_flat() {
+  static const map::GlobalMap m = map::GlobalMap::build(
+      sgraph::load_scene(test::source_dir() + "/scenes/outline_flat.yaml").scene);
+  return m;
+}
+
 /// A bundled robot, by its path under models/.
 inline RobotModel robot(const std::string& file) {
   return import_urdf(test::source_dir() + "/models/" + file);

@@ -1,5 +1,5 @@
-// The part of the map a geometric planner may use: a union of convex pieces (room contours
-// and doorway passages), with exact clearance queries and uniform sampling. For the
+// The part of the map a geometric planner may use: a union of convex pieces (room contours,
+// the convex cells of a room of any other shape, and doorway passages), with exact clearance queries and uniform sampling. For the
 // restricted modes this is F_R (paper Eq. 2); for plain IRRT* the map's bounding box.
 #pragma once
 

@@ -4,6 +4,7 @@
 // only: no map is rebuilt to replan.
 #pragma once
 
+#include <memory>
 #include <set>
 #include <unordered_map>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "snav/semantic/route.h"
 
 namespace snav::semantic {
+
+class RoomGeodesic;
 
 enum class EdgeCost {
   Euclidean,  // ||p_i - d_i|| + p_d: room centre to doorway
@@ -69,6 +72,11 @@ class SemanticGraph {
   std::vector<Node> nodes_;
   std::unordered_map<sgraph::Id, int> room_node_, door_node_;
   std::set<sgraph::Id> blocked_, forbidden_;
+  // The rooms that are not convex, where crossing costs the shortest path inside the room.
+  std::unordered_map<sgraph::Id, std::shared_ptr<const RoomGeodesic>> geodesic_;
+
+  /// Distance from a to b crossing `room`: the straight line in a convex room.
+  double crossing(sgraph::Id room, const map::Point& a, const map::Point& b) const;
 
   bool passable(const Node& n) const;
   /// `room` itself; throws std::invalid_argument when the map has no such room.
