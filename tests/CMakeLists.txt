@@ -51,6 +51,7 @@ snav_add_script_test(cli.determinism cli/determinism_test.sh "e2e;determinism")
 snav_add_script_test(slurm.regress slurm/slurm_regress_test.sh "slurm")
 set_tests_properties(slurm.regress PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900)
 snav_add_script_test(cli.stress_e2e cli/stress_e2e_test.sh "e2e")
+snav_add_script_test(cli.import_e2e cli/import_e2e_test.sh "e2e")
 snav_add_script_test(cli.hostile_input cli/hostile_input_test.sh "e2e")
 snav_add_script_test(sim.robot_suite cli/robot_suite_test.sh "e2e;sim;slow")
 

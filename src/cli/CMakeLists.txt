@@ -13,9 +13,11 @@ add_executable(snav
   stress_command.cc
   demo_command.cc
   grid_command.cc
+  import_command.cc
+  export_command.cc
 )
 target_include_directories(snav PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(snav PRIVATE snav_harness snav_eval snav_nav snav_sim nlohmann_json::nlohmann_json CLI11::CLI11 snav_warnings)
+target_link_libraries(snav PRIVATE snav_building snav_harness snav_eval snav_nav snav_sim nlohmann_json::nlohmann_json CLI11::CLI11 snav_warnings)
 if(TARGET snav_render)
   target_sources(snav PRIVATE gl_info_command.cc)
   target_link_libraries(snav PRIVATE snav_render)

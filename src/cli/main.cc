@@ -11,7 +11,9 @@
 #include "cli/bench_command.h"
 #include "cli/demo_command.h"
 #include "cli/exit_codes.h"
+#include "cli/export_command.h"
 #include "cli/grid_command.h"
+#include "cli/import_command.h"
 #include "cli/map_command.h"
 #include "cli/merge_command.h"
 #include "snav/os/output_file.h"
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
   add_stress_command(app, run);
   add_demo_command(app, run);
   add_grid_command(app, run);
+  add_import_command(app, run);
+  add_export_command(app, run);
 #ifdef SNAV_WITH_RENDER
   add_gl_info_command(app, run);
 #endif

@@ -1,0 +1,117 @@
+#include "snav/building/building_import.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "snav/building/bim_walls.h"
+#include "snav/building/occupancy_import.h"
+#include "snav/building/occupancy_map.h"
+#include "snav/building/wall_pairing.h"
+#include "snav/map/global_map.h"
+#include "snav/sgraph/scene_error.h"
+
+namespace snav::building {
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+ImportOutcome import_walls(const std::string& path, const ImportOptions& o) {
+  bool is_csv = false;
+  std::vector<Element> elements = read_wall_plan(path, &is_csv);
+  const bool has_doors = std::any_of(elements.begin(), elements.end(), [](const Element& e) {
+    return e.type == Element::Type::Door;
+  });
+  if (!has_doors) {
+    // No doors (an iS-Graphs CSV): the walls stop either side of each opening.
+    const PairedWalls paired = pair_faces(elements, o.walls.pairing);
+    elements = paired.walls;
+    const std::vector<Element> gaps = doors_in_gaps(elements, o.openings);
+    elements.insert(elements.end(), gaps.begin(), gaps.end());
+  }
+  ImportOutcome out;
+  out.result = import_wall_plan(elements, o.walls,
+                                is_csv ? SourceKind::IsGraphsCsv : SourceKind::BimJson, path);
+  if (!has_doors)
+    out.result.notes.push_back("the file has no doors: " +
+                               std::to_string(out.result.scene.doorways.size()) +
+                               " doorways are gaps of a door's width in its walls");
+  out.svg = wall_plan_svg(out.result, elements);
+  return out;
+}
+
+ImportOutcome import_map(const std::string& path, const ImportOptions& o) {
+  const OccupancyMap grid = load_occupancy_map(path);
+  const Segmentation seg = segment_rooms(grid, o.rooms);
+  ImportOutcome out;
+  out.result = import_segmentation(grid, seg, o.rooms);
+  out.result.source = path;
+  if (!o.truth.empty())
+    out.score = score_segmentation(seg.labels, load_label_image(o.truth, grid));
+  out.svg = occupancy_import_svg(out.result, grid);
+  return out;
+}
+
+}  // namespace
+
+void ImportOptions::validate() const {
+  walls.validate();
+  openings.validate();
+  rooms.validate();
+}
+
+SourceKind kind_of(const std::string& path) {
+  const std::string ext = lower(std::filesystem::path(path).extension().string());
+  if (ext == ".json") return SourceKind::BimJson;
+  if (ext == ".csv") return SourceKind::IsGraphsCsv;
+  if (ext == ".yaml" || ext == ".yml") return SourceKind::Occupancy;
+  throw sgraph::SceneError({path, 0}, "",
+                           "cannot tell the kind of building source from its name",
+                           "give a BIM walls .json, an iS-Graphs .csv or a map_server .yaml, "
+                           "or say which with --kind");
+}
+
+SourceKind parse_source_kind(const std::string& name) {
+  for (SourceKind k : {SourceKind::BimJson, SourceKind::IsGraphsCsv, SourceKind::Occupancy})
+    if (name == to_string(k)) return k;
+  throw std::invalid_argument("unknown source kind '" + name +
+                              "': use bim-json, is-graphs-csv or occupancy");
+}
+
+ImportOutcome import_building(const std::string& path, const ImportOptions& options) {
+  options.validate();
+  if (!options.truth.empty() && options.kind.value_or(kind_of(path)) != SourceKind::Occupancy)
+    throw std::invalid_argument("a truth (--truth) scores an occupancy map's rooms only");
+  const SourceKind kind = options.kind ? *options.kind : kind_of(path);
+  ImportOutcome out =
+      kind == SourceKind::Occupancy ? import_map(path, options) : import_walls(path, options);
+  if (out.result.scene.rooms.empty())
+    throw sgraph::SceneError({path, 0}, "", "no room was found in it",
+                             "check the source (walls that enclose rooms, free space in the map) "
+                             "and the import settings (the smallest room's area)");
+  out.result.scene.source = path;
+  try {
+    (void)map::GlobalMap::build(out.result.scene);
+  } catch (const sgraph::SceneError& e) {
+    throw sgraph::SceneError({path, 0}, e.element(),
+                             "the imported building does not make a map: " + e.reason(),
+                             "check the source around that element; the import settings "
+                             "(door widths, the smallest room) may need changing");
+  }
+  return out;
+}
+
+nlohmann::json to_json(const ImportOutcome& o) {
+  nlohmann::json j = to_json(o.result);
+  if (o.score)
+    j["score"] = {{"precision", o.score->precision},
+                  {"recall", o.score->recall},
+                  {"mcc", o.score->mcc},
+                  {"truth_rooms", o.score->truth_rooms},
+                  {"segmented_rooms", o.score->segmented_rooms}};
+  return j;
+}
+
+}  // namespace snav::building
