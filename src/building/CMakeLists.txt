@@ -3,6 +3,11 @@
 add_library(snav_building
   import_result.cc
   import_svg.cc
+  bim_walls.cc
+  wall_pairing.cc
+  door_room_ids.cc
+  wall_plan_import.cc
+  sgraphs_echo_export.cc
 )
 snav_library_includes(snav_building)
 target_link_libraries(snav_building

@@ -1,0 +1,301 @@
+#include "snav/building/bim_walls.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "snav/os/input_file.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/text.h"
+
+namespace snav::building {
+namespace {
+
+using sgraph::SceneError;
+using sgraph::SourceLocation;
+
+// Beyond this a coordinate or length is a unit mistake (millimetres), not a building.
+constexpr double kMaxMagnitude = 1e4;
+const char* const kCsvHeader = "TAG,X-min,Y-min,Z-min,X-nor,Y-nor,Length,thickness";
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+void check_number(double v, const std::string& field, const SourceLocation& at,
+                  const std::string& element) {
+  if (!std::isfinite(v))
+    throw SceneError(at, element, "`" + field + "` is not a finite number",
+                     "give `" + field + "` in metres");
+  if (std::abs(v) > kMaxMagnitude)
+    throw SceneError(at, element,
+                     "`" + field + "` = " + fmt(v) + " is beyond " + fmt(kMaxMagnitude) + " m",
+                     "give lengths in metres (not millimetres)");
+}
+
+// The checks that do not depend on the format; `nx`, `ny` as read (not yet normalised).
+void finish_element(Element& e, double nx, double ny, const std::string& element) {
+  const double n = std::hypot(nx, ny);
+  if (n < 1e-9)
+    throw SceneError(e.where, element, "the normal (X-nor, Y-nor) is zero",
+                     "give the 2D normal of the element's face");
+  e.normal = map::Point(nx / n, ny / n);
+  if (!(e.length > 0))
+    throw SceneError(e.where, element, "`Length` = " + fmt(e.length) + " is not positive",
+                     "give the element's length along its face, in metres");
+}
+
+void refuse_duplicate(std::set<long long>& seen, const Element& e, const std::string& element) {
+  if (!seen.insert(e.tag).second)
+    throw SceneError(e.where, element, "duplicate TAG " + std::to_string(e.tag),
+                     "give every element its own TAG");
+}
+
+// --- JSON ---
+
+struct JsonElement {
+  const nlohmann::json& obj;
+  const SourceLocation& at;
+  std::string element;
+
+  const nlohmann::json& field(const char* key) const {
+    const auto it = obj.find(key);
+    if (it == obj.end())
+      throw SceneError(at, element, std::string("missing field `") + key + "`",
+                       std::string("add `") + key + "` to the element");
+    return *it;
+  }
+  double number(const char* key) const {
+    const nlohmann::json& v = field(key);
+    if (!v.is_number())
+      throw SceneError(at, element, std::string("`") + key + "` is not a number",
+                       std::string("write `") + key + "` as a number");
+    const double d = v.get<double>();
+    check_number(d, key, at, element);
+    return d;
+  }
+  long long integer(const char* key) const {
+    const nlohmann::json& v = field(key);
+    if (!v.is_number_integer())
+      throw SceneError(at, element, std::string("`") + key + "` is not an integer",
+                       std::string("write `") + key + "` as a whole number");
+    return v.get<long long>();
+  }
+};
+
+int line_of(const std::string& text, std::size_t byte) {
+  int line = 1;
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i) line += text[i] == '\n';
+  return line;
+}
+
+// --- CSV ---
+
+std::string trim(const std::string& s) {
+  const std::size_t a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return {};
+  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+std::vector<std::string> split_commas(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t c = line.find(',', start);
+    out.push_back(trim(line.substr(start, c == std::string::npos ? std::string::npos : c - start)));
+    if (c == std::string::npos) return out;
+    start = c + 1;
+  }
+}
+
+double csv_number(const std::string& s, const char* field, const SourceLocation& at,
+                  const std::string& element) {
+  char* end = nullptr;
+  const double v = s.empty() ? 0.0 : std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size())
+    throw SceneError(at, element, std::string("`") + field + "` = '" + sgraph::printable(s) +
+                                      "' is not a number",
+                     std::string("write `") + field + "` as a number in metres");
+  check_number(v, field, at, element);
+  return v;
+}
+
+bool looks_binary(const std::string& text) {
+  const std::size_t n = std::min<std::size_t>(text.size(), 512);
+  for (std::size_t i = 0; i < n; ++i)
+    if (text[i] == '\0') return true;
+  return text.rfind("\x89PNG", 0) == 0 || text.rfind("\xff\xd8", 0) == 0;
+}
+
+}  // namespace
+
+std::string Element::label() const {
+  return std::string(type == Type::Door ? "door" : "wall") + " TAG " + std::to_string(tag);
+}
+
+map::Polygon element_box(const Element& e, double face_depth) {
+  const double th = e.is_face() ? face_depth : e.thickness;
+  const map::Point t = e.tangent();
+  const double ax = e.corner.x(), ay = e.corner.y();
+  const double bx = ax - e.normal.x() * th, by = ay - e.normal.y() * th;
+  const double dx = ax + t.x() * e.length, dy = ay + t.y() * e.length;
+  map::Polygon p;
+  p.outer() = {{ax, ay}, {dx, dy}, {dx + bx - ax, dy + by - ay}, {bx, by}, {ax, ay}};
+  map::bg::correct(p);
+  return p;
+}
+
+map::Point element_center(const Element& e) {
+  const map::Point t = e.tangent();
+  return {e.corner.x() + 0.5 * (t.x() * e.length - e.normal.x() * e.thickness),
+          e.corner.y() + 0.5 * (t.y() * e.length - e.normal.y() * e.thickness)};
+}
+
+std::vector<Element> parse_bim_json(const std::string& text, const std::string& name) {
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& ex) {
+    throw SceneError({name, line_of(text, ex.byte)}, "",
+                     std::string("not valid JSON: ") + ex.what(),
+                     "give a BIM walls file: a JSON array of wall and door elements");
+  } catch (const nlohmann::json::exception& ex) {
+    throw SceneError({name, 0}, "", std::string("not readable JSON: ") + ex.what(),
+                     "give a BIM walls file: a JSON array of wall and door elements");
+  }
+  if (!doc.is_array())
+    throw SceneError({name, 1}, "", "the JSON is not an array of elements",
+                     "give a BIM walls file: a JSON array of wall and door elements");
+  if (doc.empty())
+    throw SceneError({name, 1}, "", "the file holds no elements", "give the walls of the plan");
+  std::vector<Element> out;
+  std::set<long long> tags;
+  const SourceLocation at{name, 0};
+  for (std::size_t i = 0; i < doc.size(); ++i) {
+    const std::string index = "element " + std::to_string(i);
+    if (!doc[i].is_object())
+      throw SceneError(at, index, "is not an object", "write each element as {\"type\": ...}");
+    JsonElement j{doc[i], at, index};
+    Element e;
+    e.index = static_cast<int>(i);
+    e.where = at;
+    e.tag = j.integer("TAG");
+    j.element = index + " (TAG " + std::to_string(e.tag) + ")";
+    const nlohmann::json& type = j.field("type");
+    if (type == "wall") {
+      e.type = Element::Type::Wall;
+    } else if (type == "door") {
+      e.type = Element::Type::Door;
+    } else {
+      throw SceneError(at, j.element,
+                       "unknown type " + sgraph::printable(type.dump()),
+                       "use \"wall\" or \"door\"");
+    }
+    e.corner = map::Point(j.number("X-min"), j.number("Y-min"));
+    e.z = j.number("Z-min");
+    const double nx = j.number("X-nor"), ny = j.number("Y-nor");
+    e.length = j.number("Length");
+    // The companion file of faces writes a plane's thickness as "".
+    const nlohmann::json& th = j.field("thickness");
+    if (!(th.is_string() && th.get<std::string>().empty())) e.thickness = j.number("thickness");
+    if (e.type == Element::Type::Door) {
+      e.r1 = j.integer("r1");
+      e.r2 = j.integer("r2");
+    }
+    finish_element(e, nx, ny, j.element);
+    refuse_duplicate(tags, e, j.element);
+    out.push_back(e);
+  }
+  return out;
+}
+
+std::vector<Element> parse_is_graphs_csv(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  int lineno = 0;
+  std::string header;
+  while (header.empty() && std::getline(in, line)) {
+    ++lineno;
+    header = trim(line);
+  }
+  if (header.rfind("\xef\xbb\xbf", 0) == 0) header = header.substr(3);  // a BOM
+  std::string compact;
+  for (char c : header)
+    if (c != ' ' && c != '\t') compact += c;
+  if (compact != kCsvHeader)
+    throw SceneError({name, lineno}, "",
+                     "the header is '" + sgraph::printable(header.substr(0, 80)) + "', not '" +
+                         kCsvHeader + "'",
+                     "give an iS-Graphs BIM CSV (one wall surface a row)");
+  std::vector<Element> out;
+  std::set<long long> tags;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (trim(line).empty()) continue;
+    const SourceLocation at{name, lineno};
+    const std::string row = "row " + std::to_string(out.size() + 1);
+    const std::vector<std::string> f = split_commas(line);
+    if (f.size() != 8)
+      throw SceneError(at, row, "has " + std::to_string(f.size()) + " fields, not 8",
+                       std::string("write the row as ") + kCsvHeader);
+    Element e;
+    e.where = at;
+    e.index = static_cast<int>(out.size());
+    char* end = nullptr;
+    e.tag = std::strtoll(f[0].c_str(), &end, 10);
+    if (f[0].empty() || end != f[0].c_str() + f[0].size())
+      throw SceneError(at, row, "`TAG` = '" + sgraph::printable(f[0]) + "' is not an integer",
+                       "write `TAG` as a whole number");
+    const std::string element = row + " (TAG " + std::to_string(e.tag) + ")";
+    e.corner = map::Point(csv_number(f[1], "X-min", at, element),
+                          csv_number(f[2], "Y-min", at, element));
+    e.z = csv_number(f[3], "Z-min", at, element);
+    const double nx = csv_number(f[4], "X-nor", at, element);
+    const double ny = csv_number(f[5], "Y-nor", at, element);
+    e.length = csv_number(f[6], "Length", at, element);
+    e.thickness = f[7].empty() ? 0.0 : csv_number(f[7], "thickness", at, element);
+    finish_element(e, nx, ny, element);
+    refuse_duplicate(tags, e, element);
+    out.push_back(e);
+  }
+  if (out.empty())
+    throw SceneError({name, lineno}, "", "the file holds a header but no rows",
+                     "give the wall surfaces of the plan");
+  return out;
+}
+
+std::vector<Element> parse_wall_plan(const std::string& text, const std::string& name,
+                                     bool* is_csv) {
+  if (is_csv) *is_csv = false;
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  const std::string fix =
+      "give a BIM walls JSON (an array of wall and door elements) or an iS-Graphs CSV";
+  if (first == std::string::npos) throw SceneError({name, 1}, "", "the file is empty", fix);
+  if (looks_binary(text))
+    throw SceneError({name, 1}, "", "a binary file (an image?), not a wall plan", fix);
+  if (text[first] == '[') return parse_bim_json(text, name);
+  std::string opening = text.substr(first, text.find('\n', first) - first);
+  if (opening.rfind("TAG", 0) == 0) {
+    if (is_csv) *is_csv = true;
+    return parse_is_graphs_csv(text, name);
+  }
+  if (text[first] == '{')
+    throw SceneError({name, line_of(text, first)}, "",
+                     "a JSON object, not the BIM walls array of elements", fix);
+  const bool scene = text.find("rooms:") != std::string::npos ||
+                     text.find("doorways:") != std::string::npos;
+  throw SceneError({name, line_of(text, first)}, "",
+                   scene ? "a scene (YAML with rooms or doorways), not a wall plan"
+                         : "neither a BIM walls JSON nor an iS-Graphs CSV",
+                   scene ? "load a scene with the scene commands; import a wall plan here" : fix);
+}
+
+std::vector<Element> read_wall_plan(const std::string& path, bool* is_csv) {
+  return parse_wall_plan(os::read_input_file(path, "wall plan"), path, is_csv);
+}
+
+}  // namespace snav::building

@@ -1,0 +1,31 @@
+// Which id each room of a wall plan gets from the r1/r2 pairs its doors carry: the file
+// names the two rooms a door joins, in no particular order, with no geometry of their own.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "snav/sgraph/scene.h"
+
+namespace snav::building {
+
+/// A door between regions `a` and `b` (indices) that the file says joins rooms r1 and r2.
+struct DoorLink {
+  std::size_t a = 0, b = 0;
+  sgraph::Id r1 = 0, r2 = 0;
+};
+
+struct RoomIds {
+  std::vector<sgraph::Id> ids;  // per region
+  std::vector<bool> fresh;      // the region got a new id (no door, or the doors disagree)
+};
+
+/// Assigns each of `regions` an id. A region's candidates are the ids most of its doors name;
+/// a region fixed to one id fixes the other end of each of its doors that names it, and so on
+/// (constraint propagation); a choice left open (two rooms joined only to each other) takes
+/// the smallest free candidate. An id two regions claim stays with the one more doors
+/// support. Regions left without an id are numbered from one past the largest id the doors
+/// name, in index order.
+RoomIds assign_room_ids(std::size_t regions, const std::vector<DoorLink>& links);
+
+}  // namespace snav::building
