@@ -26,6 +26,10 @@ snav_add_test(map_tests
   LIBS snav_map LABELS unit)
 snav_add_test(building_tests
   SOURCES building/import_result_test.cc
+          building/bim_walls_test.cc
+          building/wall_pairing_test.cc
+          building/wall_plan_import_test.cc
+          building/sgraphs_echo_export_test.cc
   LIBS snav_building LABELS unit)
 snav_add_test(scenes_tests SOURCES scenes/bundled_scenes_test.cc LIBS snav_map LABELS unit)
 if(TARGET snav_render)

@@ -42,15 +42,13 @@ void propagate(std::vector<std::set<Id>>& cand, const std::vector<DoorLink>& lin
 
 }  // namespace
 
-RoomIds assign_room_ids(std::size_t n, const std::vector<DoorLink>& links) {
+RoomIds assign_room_ids(std::size_t n, const std::vector<DoorLink>& links, Id fresh_from) {
   std::vector<std::map<Id, int>> votes(n);
-  Id largest = 0;
   for (const DoorLink& l : links) {
     for (std::size_t r : {l.a, l.b}) {
       ++votes[r][l.r1];
       if (l.r2 != l.r1) ++votes[r][l.r2];
     }
-    largest = std::max({largest, l.r1, l.r2});
   }
   std::vector<std::set<Id>> cand(n);
   for (std::size_t r = 0; r < n; ++r) {
@@ -92,7 +90,7 @@ RoomIds assign_room_ids(std::size_t n, const std::vector<DoorLink>& links) {
     out.ids[r] = id;
     out.fresh[r] = false;
   }
-  Id next = largest + 1;
+  Id next = fresh_from;
   for (std::size_t r = 0; r < n; ++r)
     if (out.fresh[r]) out.ids[r] = next++;
   return out;

@@ -24,8 +24,9 @@ struct RoomIds {
 /// a region fixed to one id fixes the other end of each of its doors that names it, and so on
 /// (constraint propagation); a choice left open (two rooms joined only to each other) takes
 /// the smallest free candidate. An id two regions claim stays with the one more doors
-/// support. Regions left without an id are numbered from one past the largest id the doors
-/// name, in index order.
-RoomIds assign_room_ids(std::size_t regions, const std::vector<DoorLink>& links);
+/// support. Regions left without an id are numbered from `fresh_from` on, in index order
+/// (one past every id the file names, so that a fresh id is never one of the file's).
+RoomIds assign_room_ids(std::size_t regions, const std::vector<DoorLink>& links,
+                        sgraph::Id fresh_from);
 
 }  // namespace snav::building

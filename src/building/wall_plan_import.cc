@@ -18,6 +18,8 @@ using sgraph::SceneError;
 
 constexpr double kFrameMargin = 1.0;  // metres of outside around the plan
 constexpr double kProbeStep = 0.01;   // metres between a door probe's samples
+constexpr double kHullInset = 0.05;   // metres; the noise of outer walls' faces is thinner
+constexpr double kAxisTolerance = 0.5 * M_PI / 180;  // walls this near one direction share it
 
 std::string fixed(double v, int digits = 2) {
   char buf[32];
@@ -59,6 +61,20 @@ double mouth_length(const map::Polygon& bay, const map::Polygon& hull) {
     if (d < 1e-4) mouth += map::bg::distance(r[i], r[i + 1]);
   }
   return mouth;
+}
+
+// A convex polygon with each edge moved in by `d`.
+map::Polygon inset(const map::Polygon& convex, double d) {
+  map::Polygon out = convex;
+  const auto& r = convex.outer();
+  const double sign = map::bg::area(convex) >= 0 ? 1 : -1;  // clockwise: inside on the right
+  for (std::size_t i = 0; i + 1 < r.size() && !map::bg::is_empty(out); ++i) {
+    const double ex = r[i + 1].x() - r[i].x(), ey = r[i + 1].y() - r[i].y(), l = std::hypot(ex, ey);
+    if (l < 1e-12) continue;
+    const double nx = sign * ey / l, ny = -sign * ex / l;  // inward normal
+    out = map::clip_to_half_plane(out, {nx, ny, -(nx * r[i].x() + ny * r[i].y()) - d});
+  }
+  return out;
 }
 
 // A ring's corners without those within `tol` of the line through their neighbours (and
@@ -159,10 +175,98 @@ class Probe {
 };
 
 struct Door {
-  Element e;  // thickness defaulted for a bare face
-  map::Polygon box;
-  map::Point center;
+  Element e;         // in the plan's frame; thickness defaulted for a bare face
+  map::Point center; // of its box, in the plan's frame
+  map::Point at;     // the same in the map frame
 };
+
+// The plan's own axes: the mean direction of its walls modulo 90 degrees, weighted by length.
+// Boost.Geometry (without rescaling) can lose whole parts of a union where rotated edges
+// almost coincide; in these axes, snapped to a micrometre grid, the edges of the plan's
+// walls that should be parallel to an axis are exactly so.
+class PlanFrame {
+ public:
+  explicit PlanFrame(const std::vector<Element>& walls) {
+    // Each wall's direction folded into [0, 90) degrees, as a point on the circle of 4x.
+    std::vector<double> fold;
+    for (const Element& w : walls) fold.push_back(4 * std::atan2(w.normal.y(), w.normal.x()));
+    auto near = [](double a, double b) { return std::cos(a - b) > std::cos(4 * kAxisTolerance); };
+    // The direction most wall length shares, then the mean of the walls that share it.
+    double best = -1, c4 = 1, s4 = 0;
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+      double length = 0, c = 0, s = 0;
+      for (std::size_t j = 0; j < walls.size(); ++j)
+        if (near(fold[i], fold[j])) {
+          length += walls[j].length;
+          c += walls[j].length * std::cos(fold[j]);
+          s += walls[j].length * std::sin(fold[j]);
+        }
+      if (length > best) best = length, c4 = c, s4 = s;
+    }
+    const double theta = 0.25 * std::atan2(s4, c4);
+    c_ = std::cos(theta);
+    s_ = std::sin(theta);
+  }
+  Element to_local(Element e) const {
+    e.corner = turn(e.corner, -s_);
+    e.normal = turn(e.normal, -s_);
+    return e;
+  }
+  map::Point to_world(const map::Point& p) const { return turn(p, s_); }
+  map::Polygon to_world(const map::Polygon& p) const {
+    map::Polygon out;
+    for (const map::Point& q : p.outer()) out.outer().push_back(to_world(q));
+    for (const auto& h : p.inners()) {
+      out.inners().emplace_back();
+      for (const map::Point& q : h) out.inners().back().push_back(to_world(q));
+    }
+    return out;
+  }
+
+ private:
+  map::Point turn(const map::Point& p, double s) const {
+    return {c_ * p.x() - s * p.y(), s * p.x() + c_ * p.y()};
+  }
+  double c_ = 1, s_ = 0;
+};
+
+// The element's box, `grow` metres longer at each end, its corners on a micrometre grid.
+map::Polygon snapped_box(Element e, double grow) {
+  const map::Point t = e.tangent();
+  e.corner = map::Point(e.corner.x() - t.x() * grow, e.corner.y() - t.y() * grow);
+  e.length += 2 * grow;
+  map::Polygon p = element_box(e);
+  for (map::Point& q : p.outer())
+    q = map::Point(std::round(q.x() * 1e6) / 1e6, std::round(q.y() * 1e6) / 1e6);
+  return p;
+}
+
+// The union of the boxes, each `grow` longer at both ends, checked: every box's centre lies
+// in it and its area is at most their sum. Where Boost lost parts, the union is taken again
+// with the ends grown a millimetre more.
+map::MultiPolygon solid_of(const std::vector<Element>& boxes, double grow,
+                           const sgraph::SourceLocation& file) {
+  for (double g : {grow, grow + 0.001}) {
+    std::vector<map::Polygon> polys;
+    double sum = 0;
+    for (const Element& e : boxes) {
+      polys.push_back(snapped_box(e, g));
+      sum += std::abs(map::bg::area(polys.back()));
+    }
+    std::vector<const map::Polygon*> parts;
+    for (const map::Polygon& b : polys) parts.push_back(&b);
+    try {
+      const map::MultiPolygon solid = map::union_of(parts);
+      bool whole = std::abs(map::bg::area(solid)) <= sum * (1 + 1e-9) + 1e-12;
+      for (std::size_t k = 0; k < boxes.size() && whole; ++k)
+        whole = map::bg::covered_by(element_center(boxes[k]), solid);
+      if (whole) return solid;
+    } catch (const map::bg::exception&) {
+    }
+  }
+  throw SceneError(file, "", "the walls' boxes could not be combined into one plan",
+                   "check the walls' coordinates (a degenerate or far-off element?)");
+}
 
 }  // namespace
 
@@ -175,6 +279,8 @@ void WallPlanSettings::validate() const {
           "door_probe must be in (0.01, 5] m");
   require(std::isfinite(open_mouth_ratio) && open_mouth_ratio >= 0 && open_mouth_ratio < 1,
           "open_mouth_ratio must be in [0, 1)");
+  require(std::isfinite(close_gap) && close_gap >= 0 && close_gap <= 0.2,
+          "close_gap must be in [0, 0.2] m");
   require(std::isfinite(simplify_tolerance) && simplify_tolerance >= 0 && simplify_tolerance <= 0.1,
           "simplify_tolerance must be in [0, 0.1] m");
   pairing.validate();
@@ -196,31 +302,30 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
                         fixed(st.pairing.default_thickness) + " m behind them");
   if (walls.walls.empty())
     throw SceneError(file, "", "the plan has no walls", "give the plan's walls");
+  const PlanFrame frame(walls.walls);
+  std::vector<Element> boxes;  // walls and doors, in the plan's frame
+  for (const Element& w : walls.walls) boxes.push_back(frame.to_local(w));
   std::vector<Door> doors;
   for (const Element& e : elements) {
     if (e.type != Element::Type::Door) continue;
-    Door d{e, {}, {}};
+    Door d{frame.to_local(e), {}, {}};
     if (d.e.is_face()) d.e.thickness = st.pairing.default_thickness;
-    d.box = element_box(d.e);
     d.center = element_center(d.e);
+    d.at = frame.to_world(d.center);
+    boxes.push_back(d.e);
     doors.push_back(d);
   }
 
   // The free space with every door closed: a frame around the plan minus walls and doors.
-  std::vector<map::Polygon> boxes;
-  for (const Element& w : walls.walls) boxes.push_back(element_box(w));
-  for (const Door& d : doors) boxes.push_back(d.box);
-  std::vector<const map::Polygon*> parts;
-  for (const map::Polygon& b : boxes) parts.push_back(&b);
-  map::MultiPolygon solid, free;
+  const map::MultiPolygon solid = solid_of(boxes, st.close_gap, file);
+  map::MultiPolygon free;
   map::Polygon hull;
   try {
-    solid = map::union_of(parts);
     map::Box env = map::bg::return_envelope<map::Box>(solid);
-    const map::Polygon frame = map::rectangle(
+    const map::Polygon around = map::rectangle(
         env.min_corner().x() - kFrameMargin, env.min_corner().y() - kFrameMargin,
         env.max_corner().x() + kFrameMargin, env.max_corner().y() + kFrameMargin);
-    map::bg::difference(frame, solid, free);
+    map::bg::difference(around, solid, free);
     map::bg::convex_hull(solid, hull);
   } catch (const map::bg::exception& ex) {
     throw SceneError(file, "", std::string("the walls' boxes could not be combined: ") + ex.what(),
@@ -246,8 +351,11 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
       add_region(p, Status::Room);
   }
   // A room whose outer wall has a gap is part of the outside: find it as a bay of the
-  // outside within the building's hull whose mouth is a small part of its outline.
+  // outside within the building's hull whose mouth is a small part of its outline. The hull
+  // is taken in a little, so that the thin gaps along the outer walls' faces (their noise)
+  // are not bays.
   map::MultiPolygon bays;
+  hull = inset(hull, kHullInset);
   map::bg::intersection(outside, hull, bays);
   for (const map::Polygon& bay : bays) {
     const double area = std::abs(map::bg::area(bay));
@@ -256,7 +364,7 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
     add_region(bay, st.keep_open ? Status::Room : Status::Open);
     if (st.keep_open)
       res.notes.push_back("the region of " + fixed(area) + " m^2 at " +
-                          at_text(map::interior_point(bay)) +
+                          at_text(frame.to_world(map::interior_point(bay))) +
                           " is open to the outside (a gap in the outer wall); kept as a room");
   }
   if (regions.empty())
@@ -292,7 +400,7 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
     }
     if (why.empty() && side[0] == side[1]) why = "has the same room on both sides";
     if (!why.empty()) {
-      res.dropped_doors.push_back({d.e.label(), why, d.center});
+      res.dropped_doors.push_back({d.e.label(), why, d.at});
       continue;
     }
     links.push_back({static_cast<std::size_t>(side[0]), static_cast<std::size_t>(side[1]),
@@ -324,7 +432,7 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
         break;
     }
     if (!keep) {
-      res.dropped.push_back({why, r.poly, r.area});
+      res.dropped.push_back({why, frame.to_world(r.poly), r.area});
       continue;
     }
     room_of[k] = kept.size();
@@ -335,12 +443,15 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
 
   std::vector<DoorLink> room_links;
   for (const DoorLink& l : links) room_links.push_back({room_of[l.a], room_of[l.b], l.r1, l.r2});
-  const RoomIds ids = assign_room_ids(kept.size(), room_links);
+  sgraph::Id named = 0;
+  for (const Door& d : doors) named = std::max({named, d.e.r1, d.e.r2});
+  const RoomIds ids = assign_room_ids(kept.size(), room_links, named + 1);
 
   std::vector<sgraph::Room> rooms;
   std::vector<map::Polygon> outlines;
   for (std::size_t i = 0; i < kept.size(); ++i) {
-    sgraph::Room room = contour_room(regions[kept[i]].poly, st.simplify_tolerance);
+    sgraph::Room room =
+        contour_room(frame.to_world(regions[kept[i]].poly), st.simplify_tolerance);
     room.id = ids.ids[i];
     room.where = file;
     const bool has_door = std::any_of(room_links.begin(), room_links.end(), [&](const DoorLink& l) {
@@ -348,11 +459,11 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
     });
     if (ids.fresh[i] && has_door)
       res.notes.push_back("room " + std::to_string(room.id) + " at " +
-                          at_text(map::interior_point(regions[kept[i]].poly)) +
+                          at_text(frame.to_world(map::interior_point(regions[kept[i]].poly))) +
                           ": its doors' r1/r2 do not agree on an id; numbered afresh");
     else if (ids.fresh[i] && !doors.empty())
       res.notes.push_back("room " + std::to_string(room.id) + " at " +
-                          at_text(map::interior_point(regions[kept[i]].poly)) +
+                          at_text(frame.to_world(map::interior_point(regions[kept[i]].poly))) +
                           ": no door reaches it; kept and numbered afresh");
     rooms.push_back(room);
   }
@@ -372,9 +483,10 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
     if (!agree)
       res.notes.push_back(d.e.label() + " names rooms " + std::to_string(l.r1) + " and " +
                           std::to_string(l.r2) + "; the geometry joins rooms " +
-                          std::to_string(ia) + " and " + std::to_string(ib));
+                          std::to_string(std::min(ia, ib)) + " and " +
+                          std::to_string(std::max(ia, ib)));
     // The opening must fit along both rooms' walls, as the map requires.
-    const map::Point c = d.center;
+    const map::Point c = d.at;
     const double fit = 2.0 * std::min(half_fit(outlines[l.a], c), half_fit(outlines[l.b], c));
     double width = d.e.length;
     if (fit < width) {

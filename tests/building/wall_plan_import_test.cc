@@ -1,0 +1,284 @@
+#include "snav/building/wall_plan_import.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "bim_plan_generator.h"
+#include "snav/map/global_map.h"
+#include "snav/sgraph/scene_error.h"
+
+namespace snav::building {
+namespace {
+
+using sgraph::Id;
+using testing::Plan;
+
+map::Polygon outline(const sgraph::Room& r) {
+  map::Polygon p;
+  for (const sgraph::Vec2& v : r.contour) p.outer().emplace_back(v.x, v.y);
+  p.outer().push_back(p.outer().front());
+  for (const auto& h : r.holes) {
+    p.inners().emplace_back();
+    for (const sgraph::Vec2& v : h) p.inners().back().emplace_back(v.x, v.y);
+    p.inners().back().push_back(p.inners().back().front());
+  }
+  map::bg::correct(p);
+  return p;
+}
+
+struct Expect {
+  std::set<Id> rooms{1, 2, 3, 4};            // truth rooms recovered
+  std::set<long long> doors{101, 102, 103, 104};  // doorways found
+  bool ids_kept = true;
+};
+
+// Checks the import against the plan's truth; returns truth id -> imported id.
+std::map<Id, Id> check(const ImportResult& r, const Plan& plan, const Expect& ex) {
+  std::map<Id, Id> id_of;
+  EXPECT_EQ(r.scene.rooms.size(), ex.rooms.size()) << import_summary(r);
+  for (const testing::TruthRoom& t : plan.rooms) {
+    if (!ex.rooms.count(t.id)) continue;
+    const map::Point inside = map::interior_point(testing::truth_interior(plan, t));
+    const sgraph::Room* found = nullptr;
+    for (const sgraph::Room& room : r.scene.rooms)
+      if (map::bg::covered_by(inside, outline(room))) found = &room;
+    if (!found) {
+      ADD_FAILURE() << "truth room " << t.id << " not recovered\n" << import_summary(r);
+      continue;
+    }
+    const double area = map::bg::area(outline(*found)), truth = testing::truth_area(plan, t);
+    EXPECT_NEAR(area, truth, 0.03 * truth) << "truth room " << t.id;
+    EXPECT_FALSE(found->center_given);
+    if (ex.ids_kept) {
+      EXPECT_EQ(found->id, t.id);
+    }
+    id_of[t.id] = found->id;
+  }
+  EXPECT_EQ(r.scene.doorways.size(), ex.doors.size()) << import_summary(r);
+  for (const testing::DoorSpec& d : plan.doors) {
+    if (!ex.doors.count(d.tag)) continue;
+    const sgraph::Doorway* dw = r.scene.find_doorway(d.tag);
+    if (!dw) {
+      ADD_FAILURE() << "door " << d.tag << " not found\n" << import_summary(r);
+      continue;
+    }
+    const map::Point truth = testing::door_center(plan, d);
+    EXPECT_LT(std::hypot(dw->pos.x - truth.x(), dw->pos.y - truth.y()), 0.12) << "door " << d.tag;
+    EXPECT_NEAR(dw->width, d.width, 0.1 * d.width) << "door " << d.tag;
+    EXPECT_EQ(std::minmax(dw->room1_id, dw->room2_id), std::minmax(id_of[d.g1], id_of[d.g2]))
+        << "door " << d.tag;
+  }
+  EXPECT_NO_THROW(map::GlobalMap::build(r.scene)) << import_summary(r);
+  return id_of;
+}
+
+ImportResult import_json(const std::string& text, const WallPlanSettings& st = {}) {
+  return import_wall_plan(parse_wall_plan(text, "plan.json"), st, SourceKind::BimJson, "plan.json");
+}
+
+bool has_note(const ImportResult& r, const std::string& part) {
+  for (const std::string& n : r.notes)
+    if (n.find(part) != std::string::npos) return true;
+  return false;
+}
+
+bool dropped_door(const ImportResult& r, long long tag, const std::string& why) {
+  for (const DroppedDoor& d : r.dropped_doors)
+    if (d.element == "door TAG " + std::to_string(tag) && d.why.find(why) != std::string::npos)
+      return true;
+  return false;
+}
+
+bool dropped(const ImportResult& r, DroppedRegion::Why why) {
+  for (const DroppedRegion& d : r.dropped)
+    if (d.why == why) return true;
+  return false;
+}
+
+Plan noisy(Plan p) {
+  p.rotate_deg = 17;
+  p.shift = map::Point(3, -2);
+  p.jitter = 0.003;
+  p.door_inset = 0.03;
+  p.door_skin = 0.03;
+  return p;
+}
+
+TEST(WallPlanImport, RecoversEveryRoomAndDoorwayOfTheBasePlan) {
+  const Plan plan = testing::base_plan();
+  const ImportResult r = import_json(testing::bim_json(plan));
+  check(r, plan, {});
+  EXPECT_TRUE(dropped_door(r, 105, "outside")) << import_summary(r);
+  EXPECT_FALSE(has_note(r, "names rooms")) << import_summary(r);
+  EXPECT_EQ(r.scene.rooms[2].neighbour_ids, (std::vector<Id>{1, 2, 4}));
+}
+
+TEST(WallPlanImport, RotatedJitteredWithWallLeftInTheDoors) {
+  const Plan plan = noisy(testing::base_plan(0.2));
+  check(import_json(testing::bim_json(plan)), plan, {});
+}
+
+TEST(WallPlanImport, ASlantedOuterWall) {
+  Plan plan = testing::base_plan(0.15, 0.0568);
+  plan.jitter = 0.002;
+  check(import_json(testing::bim_json(plan)), plan, {});
+}
+
+TEST(WallPlanImport, TheCompanionsFacesGiveTheSameRooms) {
+  const Plan plan = noisy(testing::base_plan(0.12));
+  const ImportResult r = import_json(testing::bim_faces_json(plan));
+  check(r, plan, {});
+  EXPECT_TRUE(has_note(r, "faces paired into walls, 0 without")) << import_summary(r);
+}
+
+TEST(WallPlanImport, TheIsGraphsCsvGivesTheRoomsWithoutDoorways) {
+  Plan plan = testing::base_plan(0.15);
+  plan.rotate_deg = -8;
+  plan.jitter = 0.002;
+  const std::vector<Element> els = parse_wall_plan(testing::is_graphs_csv(plan), "walls.csv");
+  const ImportResult r = import_wall_plan(els, {}, SourceKind::IsGraphsCsv, "walls.csv");
+  Expect ex;
+  ex.doors = {};
+  ex.ids_kept = false;
+  check(r, plan, ex);
+  EXPECT_TRUE(has_note(r, "no doors")) << import_summary(r);
+}
+
+TEST(WallPlanImport, ADoubleWallsSliverIsDroppedAndItsDoorBridgesIt) {
+  Plan plan = noisy(testing::base_plan(0.1));
+  plan.walls[5].gap = 0.05;
+  const double off = 0.025 + 0.05;  // centre line of each of the two walls
+  plan.rooms[0].centreline = {{0, 0}, {4 - off, 0}, {4 - off, 4}, {0, 4}};
+  plan.rooms[1].centreline = {{4 + off, 0}, {10, 0}, {10, 4}, {4 + off, 4}};
+  const ImportResult r = import_json(testing::bim_json(plan));
+  check(r, plan, {});
+  EXPECT_TRUE(dropped(r, DroppedRegion::Why::Sliver)) << import_summary(r);
+}
+
+TEST(WallPlanImport, ARoomOpenToTheOutsideIsReportedNotUsed) {
+  Plan plan = testing::base_plan();
+  plan.walls[2].q = map::Point(8, 8);  // the north wall leaves a gap over room 4
+  plan.walls.push_back({{9.2, 8}, {10, 8}, 0.15});
+  plan.jitter = 0.002;
+  const ImportResult r = import_json(testing::bim_json(plan));
+  Expect ex;
+  ex.rooms = {1, 2, 3};
+  ex.doors = {101, 102, 103};
+  check(r, plan, ex);
+  EXPECT_TRUE(dropped(r, DroppedRegion::Why::OpenToOutside)) << import_summary(r);
+  EXPECT_TRUE(dropped_door(r, 104, "open to the outside")) << import_summary(r);
+
+  WallPlanSettings keep;
+  keep.keep_open = true;
+  const ImportResult k = import_json(testing::bim_json(plan), keep);
+  EXPECT_EQ(k.scene.rooms.size(), 4u) << import_summary(k);
+  EXPECT_EQ(k.scene.doorways.size(), 4u) << import_summary(k);
+  EXPECT_TRUE(has_note(k, "kept as a room"));
+  EXPECT_NO_THROW(map::GlobalMap::build(k.scene));
+}
+
+TEST(WallPlanImport, APartialPartitionMakesOneRoomOfTwo) {
+  Plan plan = noisy(testing::base_plan());
+  plan.walls[7].p = map::Point(7, 7);  // the partition stops a metre short of the wall at y = 6
+  const double t = 0.15;
+  plan.rooms[2].centreline = {{0, 4}, {10, 4}, {10, 8}, {0, 8}};
+  plan.rooms[2].minus_area = 4.0 * t;  // the two stubs standing in it
+  const ImportResult r = import_json(testing::bim_json(plan));
+  Expect ex;
+  ex.rooms = {1, 2, 3};
+  ex.doors = {101, 102, 103};
+  check(r, plan, ex);
+  EXPECT_TRUE(dropped_door(r, 104, "same room")) << import_summary(r);
+}
+
+TEST(WallPlanImport, IdsThatDisagreeWithTheGeometryAreNoted) {
+  Plan plan = testing::base_plan();
+  plan.doors[2].r2 = 9;  // door 103 joins rooms 2 and 3
+  ImportResult r = import_json(testing::bim_json(plan));
+  check(r, plan, {});
+  EXPECT_TRUE(has_note(r, "door TAG 103 names rooms 2 and 9; the geometry joins rooms 2 and 3"))
+      << import_summary(r);
+
+  plan = testing::base_plan();
+  plan.doors[3].r2 = 1;  // door 104 names rooms 3 and 1: room 4's only door
+  r = import_json(testing::bim_json(plan));
+  Expect ex;
+  ex.ids_kept = false;
+  const auto id_of = check(r, plan, ex);
+  for (Id t : {1, 2, 3}) EXPECT_EQ(id_of.at(t), t);
+  EXPECT_EQ(id_of.at(4), 100);  // past every id the file names (99)
+  EXPECT_TRUE(has_note(r, "room 100")) << import_summary(r);
+  EXPECT_TRUE(has_note(r, "door TAG 104 names rooms 3 and 1")) << import_summary(r);
+}
+
+TEST(WallPlanImport, IdsOfAnotherNumberingAreKeptAndTheOrderOfR1R2MeansNothing) {
+  Plan plan = noisy(testing::base_plan());
+  for (testing::DoorSpec& d : plan.doors) {
+    std::swap(d.r1, d.r2);
+    d.r1 += 10;
+    d.r2 += 10;
+  }
+  const ImportResult r = import_json(testing::bim_json(plan));
+  Expect ex;
+  ex.ids_kept = false;
+  const auto id_of = check(r, plan, ex);
+  for (Id t : {1, 2, 3, 4}) EXPECT_EQ(id_of.at(t), t + 10);
+  EXPECT_FALSE(has_note(r, "names rooms")) << import_summary(r);
+}
+
+TEST(WallPlanImport, ARoomNoDoorReachesIsLeftOutUnlessKept) {
+  Plan plan = testing::base_plan();
+  plan.doors.erase(plan.doors.begin() + 3);  // door 104, room 4's only one
+  ImportResult r = import_json(testing::bim_json(plan));
+  Expect ex;
+  ex.rooms = {1, 2, 3};
+  ex.doors = {101, 102, 103};
+  check(r, plan, ex);
+  EXPECT_TRUE(dropped(r, DroppedRegion::Why::Unreached));
+
+  WallPlanSettings keep;
+  keep.keep_unreached = true;
+  r = import_json(testing::bim_json(plan), keep);
+  ex.rooms = {1, 2, 3, 4};
+  ex.ids_kept = false;
+  const auto id_of = check(r, plan, ex);
+  EXPECT_EQ(id_of.at(4), 100);
+  EXPECT_TRUE(has_note(r, "no door reaches it")) << import_summary(r);
+}
+
+TEST(WallPlanImport, RefusesBadSettingsAndPlansThatEncloseNothing) {
+  WallPlanSettings st;
+  st.min_room_area = -1;
+  try {
+    st.validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("min_room_area"), std::string::npos);
+  }
+  st = {};
+  st.door_probe = 0;
+  EXPECT_THROW(import_wall_plan({}, st), std::invalid_argument);
+  // One lone wall encloses nothing; doors alone are not walls.
+  const std::string wall =
+      R"([{"type": "wall", "TAG": 1, "X-min": 0, "Y-min": 0, "Z-min": 0, "X-nor": 0, "Y-nor": 1, "Length": 4, "thickness": 0.2}])";
+  EXPECT_THROW(import_json(wall), sgraph::SceneError);
+  const std::string door =
+      R"([{"type": "door", "TAG": 1, "X-min": 0, "Y-min": 0, "Z-min": 0, "X-nor": 0, "Y-nor": 1, "Length": 1, "thickness": 0.2, "r1": 1, "r2": 2}])";
+  EXPECT_THROW(import_json(door), sgraph::SceneError);
+}
+
+TEST(WallPlanImport, TheSvgDrawsWallsAndDoorsUnderTheRooms) {
+  const Plan plan = testing::base_plan();
+  const std::vector<Element> els = parse_wall_plan(testing::bim_json(plan), "plan.json");
+  const std::string svg = wall_plan_svg(import_wall_plan(els), els);
+  EXPECT_NE(svg.find("fill=\"#999\""), std::string::npos);
+  EXPECT_NE(svg.find("fill=\"#8b5a2b\""), std::string::npos);
+  EXPECT_LT(svg.find("#8b5a2b"), svg.find(">room 1<"));
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace snav::building
