@@ -1,21 +1,16 @@
 #include "snav/building/sgraphs_echo_export.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "snav/map/geometry.h"
+#include "snav/map/room_contour.h"
+#include "snav/sgraph/scene_writer.h"
 
 namespace snav::building {
 namespace {
 
-// Shortest text that reads back as the same double.
-std::string num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string num(double v) { return sgraph::round_trip_number(v); }
 
 // A rectangle: centre, unit axis u (v = u turned left), half-extents along u and v.
 struct Rect {
@@ -24,17 +19,6 @@ struct Rect {
   double half_u = 0, half_v = 0;
   double area() const { return 4 * half_u * half_v; }
 };
-
-map::Polygon outline_of(const sgraph::Room& r) {
-  map::Polygon p;
-  for (const sgraph::Vec2& v : r.contour) p.outer().emplace_back(v.x, v.y);
-  for (const auto& h : r.holes) {
-    p.inners().emplace_back();
-    for (const sgraph::Vec2& v : h) p.inners().back().emplace_back(v.x, v.y);
-  }
-  map::bg::correct(p);
-  return p;
-}
 
 // The smallest rectangle holding `poly`: one of its sides lies along an edge of the hull.
 Rect min_area_rect(const map::Polygon& poly) {
@@ -129,7 +113,7 @@ SgraphsEcho export_sgraphs_echo(const sgraph::Scene& scene) {
     sgraph::Room room = given;
     named = named || !room.name.empty();
     if (room.has_contour()) {
-      const map::Polygon poly = outline_of(room);
+      const map::Polygon poly = map::build_room_contour(room).polygon;
       const Rect r = min_area_rect(poly);
       const double area = std::abs(map::bg::area(poly));
       rect_room(room, r, next_plane);

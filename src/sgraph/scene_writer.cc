@@ -7,12 +7,7 @@
 namespace snav::sgraph {
 namespace {
 
-// Shortest text that reads back as the same double.
-std::string num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string num(double v) { return round_trip_number(v); }
 
 void write_planes(std::ostringstream& o, const char* key, const std::vector<Plane>& planes) {
   if (planes.empty()) {
@@ -52,6 +47,12 @@ void write_outline(std::ostringstream& o, const std::vector<Vec2>& ring) {
 }
 
 }  // namespace
+
+std::string round_trip_number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 std::string scene_to_yaml(const Scene& s, const std::string& comment) {
   std::ostringstream o;

@@ -249,18 +249,62 @@ TEST(WallPlanImport, ARoomNoDoorReachesIsLeftOutUnlessKept) {
   EXPECT_TRUE(has_note(r, "no door reaches it")) << import_summary(r);
 }
 
+// A grid of cols x rows rooms of 4 m x 3 m, each joined to its east neighbour and the first
+// column's rooms to their north neighbours.
+Plan grid_plan(int cols, int rows) {
+  const double w = 4, h = 3, t = 0.15;
+  Plan p;
+  for (int j = 0; j <= rows; ++j) p.walls.push_back({{0, j * h}, {cols * w, j * h}, t});
+  for (int i = 0; i <= cols; ++i) p.walls.push_back({{i * w, 0}, {i * w, rows * h}, t});
+  auto id = [&](int i, int j) { return static_cast<Id>(1 + i + j * cols); };
+  long long tag = 1000;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i) {
+      p.rooms.push_back({id(i, j),
+                         {{i * w, j * h}, {(i + 1) * w, j * h}, {(i + 1) * w, (j + 1) * h}, {i * w, (j + 1) * h}},
+                         t / 2});
+      const int vertical = rows + 1 + i + 1;  // the wall at x = (i + 1) w
+      if (i + 1 < cols)
+        p.doors.push_back({vertical, j * h + 1.5, 0.9, tag++, id(i, j), id(i + 1, j), id(i, j), id(i + 1, j)});
+      if (i == 0 && j + 1 < rows)
+        p.doors.push_back({j + 1, 2.0, 0.9, tag++, id(0, j + 1), id(0, j), id(0, j), id(0, j + 1)});
+    }
+  return p;
+}
+
+TEST(WallPlanImport, AGridOfRoomsRotatedAndJittered) {
+  Plan plan = noisy(grid_plan(6, 4));
+  plan.rotate_deg = -33;
+  const ImportResult r = import_json(testing::bim_json(plan));
+  Expect ex;
+  ex.rooms.clear();
+  ex.doors.clear();
+  for (const testing::TruthRoom& t : plan.rooms) ex.rooms.insert(t.id);
+  for (const testing::DoorSpec& d : plan.doors) ex.doors.insert(d.tag);
+  check(r, plan, ex);
+  EXPECT_TRUE(r.dropped_doors.empty()) << import_summary(r);
+}
+
 TEST(WallPlanImport, RefusesBadSettingsAndPlansThatEncloseNothing) {
+  auto refusal = [](const WallPlanSettings& st) -> std::string {
+    try {
+      import_wall_plan({}, st);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    } catch (const sgraph::SceneError&) {
+    }
+    return "accepted";
+  };
   WallPlanSettings st;
   st.min_room_area = -1;
-  try {
-    st.validate();
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("min_room_area"), std::string::npos);
-  }
+  EXPECT_NE(refusal(st).find("min_room_area"), std::string::npos);
   st = {};
   st.door_probe = 0;
-  EXPECT_THROW(import_wall_plan({}, st), std::invalid_argument);
+  EXPECT_NE(refusal(st).find("door_probe"), std::string::npos);
+  st = {};
+  st.pairing.max_gap = 0.01;  // the pairing's settings are checked with the plan's
+  EXPECT_NE(refusal(st).find("max_gap"), std::string::npos);
+  EXPECT_EQ(refusal({}), "accepted");
   // One lone wall encloses nothing; doors alone are not walls.
   const std::string wall =
       R"([{"type": "wall", "TAG": 1, "X-min": 0, "Y-min": 0, "Z-min": 0, "X-nor": 0, "Y-nor": 1, "Length": 4, "thickness": 0.2}])";

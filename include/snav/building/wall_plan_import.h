@@ -21,7 +21,8 @@ struct WallPlanSettings {
   double close_gap = 0.02;         // m; wall and door boxes are this much longer at each end,
                                    // so that ends that nearly meet (a door a few mm short of
                                    // its wall, a corner) close the room
-  double simplify_tolerance = 0.005;  // m; corners this close to a straight line are removed
+  double simplify_tolerance = 0.02;  // m; corners this close to a straight line are removed
+                                     // (the steps where a door box or a wall is off by mm)
   bool keep_unreached = false;     // keep rooms no door reaches (numbered afresh)
   bool keep_open = false;          // keep rooms open to the outside as rooms
   PairingSettings pairing;
