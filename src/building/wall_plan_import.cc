@@ -18,6 +18,7 @@ using sgraph::SceneError;
 
 constexpr double kFrameMargin = 1.0;  // metres of outside around the plan
 constexpr double kProbeStep = 0.01;   // metres between a door probe's samples
+constexpr double kNegligibleArea = 0.01;  // m^2; pockets in the walls, not worth reporting
 constexpr double kHullInset = 0.05;   // metres; the noise of outer walls' faces is thinner
 constexpr double kAxisTolerance = 0.5 * M_PI / 180;  // walls this near one direction share it
 
@@ -337,6 +338,7 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
   std::vector<Region> regions;
   map::Polygon outside;
   auto add_region = [&](const map::Polygon& p, Status inside_status) {
+    if (std::abs(map::bg::area(p)) < kNegligibleArea) return;
     Region r{p, map::bg::return_envelope<map::Box>(p), std::abs(map::bg::area(p)), inside_status};
     if (strip_width(p) < st.sliver_thickness)
       r.status = Status::Sliver;
