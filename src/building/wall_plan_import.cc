@@ -328,6 +328,9 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
         env.max_corner().x() + kFrameMargin, env.max_corner().y() + kFrameMargin);
     map::bg::difference(around, solid, free);
     map::bg::convex_hull(solid, hull);
+    const double expected = map::bg::area(around) - std::abs(map::bg::area(solid));
+    if (std::abs(std::abs(map::bg::area(free)) - expected) > 1e-6 * map::bg::area(around))
+      throw map::bg::overlay_invalid_input_exception();
   } catch (const map::bg::exception& ex) {
     throw SceneError(file, "", std::string("the walls' boxes could not be combined: ") + ex.what(),
                      "check the walls' coordinates");

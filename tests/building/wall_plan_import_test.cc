@@ -194,6 +194,17 @@ TEST(WallPlanImport, APartialPartitionMakesOneRoomOfTwo) {
   EXPECT_TRUE(dropped_door(r, 104, "same room")) << import_summary(r);
 }
 
+TEST(WallPlanImport, ADoorRunningIntoACornerIsNarrowedToFitItsWalls) {
+  Plan plan = testing::base_plan();
+  plan.doors[0].at = 0.4;  // door 101, 0.9 m wide, 0.325 m from room 1's south-east corner
+  const ImportResult r = import_json(testing::bim_json(plan));
+  const sgraph::Doorway* d = r.scene.find_doorway(101);
+  ASSERT_NE(d, nullptr) << import_summary(r);
+  EXPECT_NEAR(d->width, 2 * (0.4 - 0.075), 0.01);
+  EXPECT_TRUE(has_note(r, "door TAG 101: opening narrowed from 0.90 to 0.65 m")) << import_summary(r);
+  EXPECT_NO_THROW(map::GlobalMap::build(r.scene));
+}
+
 TEST(WallPlanImport, IdsThatDisagreeWithTheGeometryAreNoted) {
   Plan plan = testing::base_plan();
   plan.doors[2].r2 = 9;  // door 103 joins rooms 2 and 3
