@@ -6,6 +6,7 @@ add_library(snav_building
   bim_walls.cc
   wall_pairing.cc
   door_room_ids.cc
+  plan_solid.cc
   wall_plan_import.cc
   sgraphs_echo_export.cc
 )

@@ -117,9 +117,10 @@ double csv_number(const std::string& s, const char* field, const SourceLocation&
   char* end = nullptr;
   const double v = s.empty() ? 0.0 : std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size())
-    throw SceneError(at, element, std::string("`") + field + "` = '" + sgraph::printable(s) +
-                                      "' is not a number",
-                     std::string("write `") + field + "` as a number in metres");
+    throw SceneError(
+        at, element,
+        std::string("`") + field + "` = '" + sgraph::printable(s) + "' is not a number",
+        std::string("write `") + field + "` as a number in metres");
   check_number(v, field, at, element);
   return v;
 }
@@ -191,8 +192,7 @@ std::vector<Element> parse_bim_json(const std::string& text, const std::string& 
     } else if (type == "door") {
       e.type = Element::Type::Door;
     } else {
-      throw SceneError(at, j.element,
-                       "unknown type " + sgraph::printable(type.dump()),
+      throw SceneError(at, j.element, "unknown type " + sgraph::printable(type.dump()),
                        "use \"wall\" or \"door\"");
     }
     e.corner = map::Point(j.number("X-min"), j.number("Y-min"));
@@ -227,10 +227,10 @@ std::vector<Element> parse_is_graphs_csv(const std::string& text, const std::str
   for (char c : header)
     if (c != ' ' && c != '\t') compact += c;
   if (compact != kCsvHeader)
-    throw SceneError({name, lineno}, "",
-                     "the header is '" + sgraph::printable(header.substr(0, 80)) + "', not '" +
-                         kCsvHeader + "'",
-                     "give an iS-Graphs BIM CSV (one wall surface a row)");
+    throw SceneError(
+        {name, lineno}, "",
+        "the header is '" + sgraph::printable(header.substr(0, 80)) + "', not '" + kCsvHeader + "'",
+        "give an iS-Graphs BIM CSV (one wall surface a row)");
   std::vector<Element> out;
   std::set<long long> tags;
   while (std::getline(in, line)) {
@@ -251,8 +251,8 @@ std::vector<Element> parse_is_graphs_csv(const std::string& text, const std::str
       throw SceneError(at, row, "`TAG` = '" + sgraph::printable(f[0]) + "' is not an integer",
                        "write `TAG` as a whole number");
     const std::string element = row + " (TAG " + std::to_string(e.tag) + ")";
-    e.corner = map::Point(csv_number(f[1], "X-min", at, element),
-                          csv_number(f[2], "Y-min", at, element));
+    e.corner =
+        map::Point(csv_number(f[1], "X-min", at, element), csv_number(f[2], "Y-min", at, element));
     e.z = csv_number(f[3], "Z-min", at, element);
     const double nx = csv_number(f[4], "X-nor", at, element);
     const double ny = csv_number(f[5], "Y-nor", at, element);
@@ -286,8 +286,8 @@ std::vector<Element> parse_wall_plan(const std::string& text, const std::string&
   if (text[first] == '{')
     throw SceneError({name, line_of(text, first)}, "",
                      "a JSON object, not the BIM walls array of elements", fix);
-  const bool scene = text.find("rooms:") != std::string::npos ||
-                     text.find("doorways:") != std::string::npos;
+  const bool scene =
+      text.find("rooms:") != std::string::npos || text.find("doorways:") != std::string::npos;
   throw SceneError({name, line_of(text, first)}, "",
                    scene ? "a scene (YAML with rooms or doorways), not a wall plan"
                          : "neither a BIM walls JSON nor an iS-Graphs CSV",

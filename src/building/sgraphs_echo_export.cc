@@ -85,7 +85,8 @@ std::string pose(const char* key, const sgraph::Vec2& c) {
          ", z: 0.0}\n      orientation: {x: 0.0, y: 0.0, z: 0.0, w: 1.0}\n";
 }
 
-void write_planes(std::ostringstream& o, const char* key, const std::vector<sgraph::Plane>& planes) {
+void write_planes(std::ostringstream& o, const char* key,
+                  const std::vector<sgraph::Plane>& planes) {
   o << "    " << key << ":" << (planes.empty() ? " []" : "") << "\n";
   for (const sgraph::Plane& p : planes)
     o << "      - {id: " << p.id << ", nx: " << num(p.nx) << ", ny: " << num(p.ny)

@@ -96,8 +96,8 @@ PairedWalls pair_faces(const std::vector<Element>& elements, const PairingSettin
     ++out.paired;
     if (partner[j] == i) {
       if (j < i) continue;  // made with its partner
-      out.walls.push_back(wall_from_face(a, std::min(0.0, rel[i].lo),
-                                         std::max(a.length, rel[i].hi), rel[i].gap));
+      out.walls.push_back(
+          wall_from_face(a, std::min(0.0, rel[i].lo), std::max(a.length, rel[i].hi), rel[i].gap));
     } else {
       out.walls.push_back(wall_from_face(a, 0, a.length, rel[i].gap));
     }

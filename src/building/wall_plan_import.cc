@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "building/door_room_ids.h"
+#include "building/plan_solid.h"
 #include "snav/building/import_svg.h"
 #include "snav/sgraph/scene_error.h"
 
@@ -16,11 +17,10 @@ namespace {
 
 using sgraph::SceneError;
 
-constexpr double kFrameMargin = 1.0;  // metres of outside around the plan
-constexpr double kProbeStep = 0.01;   // metres between a door probe's samples
+constexpr double kFrameMargin = 1.0;      // metres of outside around the plan
+constexpr double kProbeStep = 0.01;       // metres between a door probe's samples
 constexpr double kNegligibleArea = 0.01;  // m^2; pockets in the walls, not worth reporting
-constexpr double kHullInset = 0.05;   // metres; the noise of outer walls' faces is thinner
-constexpr double kAxisTolerance = 0.5 * M_PI / 180;  // walls this near one direction share it
+constexpr double kHullInset = 0.05;       // metres; the noise of outer walls' faces is thinner
 
 std::string fixed(double v, int digits = 2) {
   char buf[32];
@@ -116,13 +116,15 @@ map::Polygon polygon_of(const std::vector<map::Point>& outer,
 
 // The region's outline as a room: noise corners removed, unless that breaks the polygon.
 sgraph::Room contour_room(const map::Polygon& poly, double tol) {
-  std::vector<map::Point> outer = without_collinear({poly.outer().begin(), poly.outer().end()}, tol);
+  std::vector<map::Point> outer =
+      without_collinear({poly.outer().begin(), poly.outer().end()}, tol);
   std::vector<std::vector<map::Point>> holes;
   for (const auto& h : poly.inners()) holes.push_back(without_collinear({h.begin(), h.end()}, tol));
   if (!map::bg::is_valid(polygon_of(outer, holes))) {
     outer = without_collinear({poly.outer().begin(), poly.outer().end()}, 1e-9);
     holes.clear();
-    for (const auto& h : poly.inners()) holes.push_back(without_collinear({h.begin(), h.end()}, 1e-9));
+    for (const auto& h : poly.inners())
+      holes.push_back(without_collinear({h.begin(), h.end()}, 1e-9));
   }
   sgraph::Room room;
   room.contour = to_vec2(outer);
@@ -175,99 +177,91 @@ class Probe {
   const map::Polygon& outside_;
 };
 
+// The regions the walls enclose (rooms, slivers, the too small), then the rooms open to the
+// outside, found as bays of it; in a stable order. Throws SceneError when there are none.
+struct Regions {
+  std::vector<Region> list;
+  map::Polygon outside;
+  std::vector<map::Polygon> kept_open;  // bays kept as rooms (keep_open)
+};
+
+Regions enclosed_regions(const map::MultiPolygon& solid, const WallPlanSettings& st,
+                         const sgraph::SourceLocation& file) {
+  map::MultiPolygon free;
+  map::Polygon hull;
+  try {
+    map::Box env = map::bg::return_envelope<map::Box>(solid);
+    const map::Polygon around =
+        map::rectangle(env.min_corner().x() - kFrameMargin, env.min_corner().y() - kFrameMargin,
+                       env.max_corner().x() + kFrameMargin, env.max_corner().y() + kFrameMargin);
+    map::bg::difference(around, solid, free);
+    map::bg::convex_hull(solid, hull);
+    const double expected = map::bg::area(around) - std::abs(map::bg::area(solid));
+    if (std::abs(std::abs(map::bg::area(free)) - expected) > 1e-6 * map::bg::area(around))
+      throw map::bg::overlay_invalid_input_exception();
+  } catch (const map::bg::exception& ex) {
+    throw SceneError(file, "", std::string("the walls' boxes could not be combined: ") + ex.what(),
+                     "check the walls' coordinates");
+  }
+  const double frame_min_x =
+      map::bg::return_envelope<map::Box>(solid).min_corner().x() - kFrameMargin;
+
+  Regions out;
+  std::vector<Region>& regions = out.list;
+  map::Polygon& outside = out.outside;
+  auto add_region = [&](const map::Polygon& p, Status inside_status) {
+    if (std::abs(map::bg::area(p)) < kNegligibleArea) return;
+    Region r{p, map::bg::return_envelope<map::Box>(p), std::abs(map::bg::area(p)), inside_status};
+    if (strip_width(p) < st.sliver_thickness)
+      r.status = Status::Sliver;
+    else if (r.area < st.min_room_area)
+      r.status = Status::TooSmall;
+    regions.push_back(r);
+  };
+  for (const map::Polygon& p : free) {
+    if (map::bg::return_envelope<map::Box>(p).min_corner().x() <= frame_min_x + 1e-9)
+      outside = p;
+    else
+      add_region(p, Status::Room);
+  }
+  // A room whose outer wall has a gap is part of the outside: find it as a bay of the
+  // outside within the building's hull whose mouth is a small part of its outline. The hull
+  // is taken in a little, so that the thin gaps along the outer walls' faces (their noise)
+  // are not bays.
+  map::MultiPolygon bays;
+  hull = inset(hull, kHullInset);
+  try {
+    map::bg::intersection(outside, hull, bays);
+  } catch (const map::bg::exception&) {
+    bays.clear();  // then no room is found open; the doors into one lead outside
+  }
+  for (const map::Polygon& bay : bays) {
+    const bool room_like =
+        std::abs(map::bg::area(bay)) >= st.min_room_area && strip_width(bay) >= st.sliver_thickness;
+    if (!room_like ||
+        mouth_length(bay, hull) > st.open_mouth_ratio * map::bg::perimeter(bay.outer()))
+      continue;
+    add_region(bay, st.keep_open ? Status::Room : Status::Open);
+    if (st.keep_open) out.kept_open.push_back(bay);
+  }
+  if (regions.empty())
+    throw SceneError(file, "", "the walls enclose no region",
+                     "check that the outer walls meet at the corners");
+  // Stable order: by the lower-left of each region.
+  std::stable_sort(regions.begin(), regions.end(), [](const Region& a, const Region& b) {
+    const double ay = std::round(a.box.min_corner().y() * 100),
+                 by = std::round(b.box.min_corner().y() * 100);
+    if (ay != by) return ay < by;
+    return a.box.min_corner().x() < b.box.min_corner().x();
+  });
+  return out;
+}
+
 struct Door {
-  Element e;         // in the plan's frame; thickness defaulted for a bare face
-  map::Point center; // of its box, in the plan's frame
-  map::Point at;     // the same in the map frame
+  Element e;          // in the plan's frame; thickness defaulted for a bare face
+  map::Point center;  // of its box, in the plan's frame
+  map::Point at;      // the same in the map frame
 };
-
-// The plan's own axes: the mean direction of its walls modulo 90 degrees, weighted by length.
-// Boost.Geometry (without rescaling) can lose whole parts of a union where rotated edges
-// almost coincide; in these axes, snapped to a micrometre grid, the edges of the plan's
-// walls that should be parallel to an axis are exactly so.
-class PlanFrame {
- public:
-  explicit PlanFrame(const std::vector<Element>& walls) {
-    // Each wall's direction folded into [0, 90) degrees, as a point on the circle of 4x.
-    std::vector<double> fold;
-    for (const Element& w : walls) fold.push_back(4 * std::atan2(w.normal.y(), w.normal.x()));
-    auto near = [](double a, double b) { return std::cos(a - b) > std::cos(4 * kAxisTolerance); };
-    // The direction most wall length shares, then the mean of the walls that share it.
-    double best = -1, c4 = 1, s4 = 0;
-    for (std::size_t i = 0; i < walls.size(); ++i) {
-      double length = 0, c = 0, s = 0;
-      for (std::size_t j = 0; j < walls.size(); ++j)
-        if (near(fold[i], fold[j])) {
-          length += walls[j].length;
-          c += walls[j].length * std::cos(fold[j]);
-          s += walls[j].length * std::sin(fold[j]);
-        }
-      if (length > best) best = length, c4 = c, s4 = s;
-    }
-    const double theta = 0.25 * std::atan2(s4, c4);
-    c_ = std::cos(theta);
-    s_ = std::sin(theta);
-  }
-  Element to_local(Element e) const {
-    e.corner = turn(e.corner, -s_);
-    e.normal = turn(e.normal, -s_);
-    return e;
-  }
-  map::Point to_world(const map::Point& p) const { return turn(p, s_); }
-  map::Polygon to_world(const map::Polygon& p) const {
-    map::Polygon out;
-    for (const map::Point& q : p.outer()) out.outer().push_back(to_world(q));
-    for (const auto& h : p.inners()) {
-      out.inners().emplace_back();
-      for (const map::Point& q : h) out.inners().back().push_back(to_world(q));
-    }
-    return out;
-  }
-
- private:
-  map::Point turn(const map::Point& p, double s) const {
-    return {c_ * p.x() - s * p.y(), s * p.x() + c_ * p.y()};
-  }
-  double c_ = 1, s_ = 0;
-};
-
-// The element's box, `grow` metres longer at each end, its corners on a micrometre grid.
-map::Polygon snapped_box(Element e, double grow) {
-  const map::Point t = e.tangent();
-  e.corner = map::Point(e.corner.x() - t.x() * grow, e.corner.y() - t.y() * grow);
-  e.length += 2 * grow;
-  map::Polygon p = element_box(e);
-  for (map::Point& q : p.outer())
-    q = map::Point(std::round(q.x() * 1e6) / 1e6, std::round(q.y() * 1e6) / 1e6);
-  return p;
-}
-
-// The union of the boxes, each `grow` longer at both ends, checked: every box's centre lies
-// in it and its area is at most their sum. Where Boost lost parts, the union is taken again
-// with the ends grown a millimetre more.
-map::MultiPolygon solid_of(const std::vector<Element>& boxes, double grow,
-                           const sgraph::SourceLocation& file) {
-  for (double g : {grow, grow + 0.001}) {
-    std::vector<map::Polygon> polys;
-    double sum = 0;
-    for (const Element& e : boxes) {
-      polys.push_back(snapped_box(e, g));
-      sum += std::abs(map::bg::area(polys.back()));
-    }
-    std::vector<const map::Polygon*> parts;
-    for (const map::Polygon& b : polys) parts.push_back(&b);
-    try {
-      const map::MultiPolygon solid = map::union_of(parts);
-      bool whole = std::abs(map::bg::area(solid)) <= sum * (1 + 1e-9) + 1e-12;
-      for (std::size_t k = 0; k < boxes.size() && whole; ++k)
-        whole = map::bg::covered_by(element_center(boxes[k]), solid);
-      if (whole) return solid;
-    } catch (const map::bg::exception&) {
-    }
-  }
-  throw SceneError(file, "", "the walls' boxes could not be combined into one plan",
-                   "check the walls' coordinates (a degenerate or far-off element?)");
-}
 
 }  // namespace
 
@@ -318,72 +312,16 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
   }
 
   // The free space with every door closed: a frame around the plan minus walls and doors.
-  const map::MultiPolygon solid = solid_of(boxes, st.close_gap, file);
-  map::MultiPolygon free;
-  map::Polygon hull;
-  try {
-    map::Box env = map::bg::return_envelope<map::Box>(solid);
-    const map::Polygon around = map::rectangle(
-        env.min_corner().x() - kFrameMargin, env.min_corner().y() - kFrameMargin,
-        env.max_corner().x() + kFrameMargin, env.max_corner().y() + kFrameMargin);
-    map::bg::difference(around, solid, free);
-    map::bg::convex_hull(solid, hull);
-    const double expected = map::bg::area(around) - std::abs(map::bg::area(solid));
-    if (std::abs(std::abs(map::bg::area(free)) - expected) > 1e-6 * map::bg::area(around))
-      throw map::bg::overlay_invalid_input_exception();
-  } catch (const map::bg::exception& ex) {
-    throw SceneError(file, "", std::string("the walls' boxes could not be combined: ") + ex.what(),
-                     "check the walls' coordinates");
-  }
-  const double frame_min_x = map::bg::return_envelope<map::Box>(solid).min_corner().x() -
-                             kFrameMargin;
-
-  std::vector<Region> regions;
-  map::Polygon outside;
-  auto add_region = [&](const map::Polygon& p, Status inside_status) {
-    if (std::abs(map::bg::area(p)) < kNegligibleArea) return;
-    Region r{p, map::bg::return_envelope<map::Box>(p), std::abs(map::bg::area(p)), inside_status};
-    if (strip_width(p) < st.sliver_thickness)
-      r.status = Status::Sliver;
-    else if (r.area < st.min_room_area)
-      r.status = Status::TooSmall;
-    regions.push_back(r);
-  };
-  for (const map::Polygon& p : free) {
-    if (map::bg::return_envelope<map::Box>(p).min_corner().x() <= frame_min_x + 1e-9)
-      outside = p;
-    else
-      add_region(p, Status::Room);
-  }
-  // A room whose outer wall has a gap is part of the outside: find it as a bay of the
-  // outside within the building's hull whose mouth is a small part of its outline. The hull
-  // is taken in a little, so that the thin gaps along the outer walls' faces (their noise)
-  // are not bays.
-  map::MultiPolygon bays;
-  hull = inset(hull, kHullInset);
-  map::bg::intersection(outside, hull, bays);
-  for (const map::Polygon& bay : bays) {
-    const double area = std::abs(map::bg::area(bay));
-    if (area < st.min_room_area || strip_width(bay) < st.sliver_thickness) continue;
-    if (mouth_length(bay, hull) > st.open_mouth_ratio * map::bg::perimeter(bay.outer())) continue;
-    add_region(bay, st.keep_open ? Status::Room : Status::Open);
-    if (st.keep_open)
-      res.notes.push_back("the region of " + fixed(area) + " m^2 at " +
-                          at_text(frame.to_world(map::interior_point(bay))) +
-                          " is open to the outside (a gap in the outer wall); kept as a room");
-  }
-  if (regions.empty())
-    throw SceneError(file, "", "the walls enclose no region",
-                     "check that the outer walls meet at the corners");
-  // Stable order: by the lower-left of each region.
-  std::stable_sort(regions.begin(), regions.end(), [](const Region& a, const Region& b) {
-    const double ay = std::round(a.box.min_corner().y() * 100), by = std::round(b.box.min_corner().y() * 100);
-    if (ay != by) return ay < by;
-    return a.box.min_corner().x() < b.box.min_corner().x();
-  });
+  const map::MultiPolygon solid = plan_solid(boxes, st.close_gap, file);
+  const Regions found = enclosed_regions(solid, st, file);
+  const std::vector<Region>& regions = found.list;
+  for (const map::Polygon& bay : found.kept_open)
+    res.notes.push_back("the region of " + fixed(std::abs(map::bg::area(bay))) + " m^2 at " +
+                        at_text(frame.to_world(map::interior_point(bay))) +
+                        " is open to the outside (a gap in the outer wall); kept as a room");
 
   // Each door joins the regions its probes reach on its two sides.
-  const Probe probe(regions, outside);
+  const Probe probe(regions, found.outside);
   std::vector<DoorLink> links;
   std::vector<const Door*> linked;
   for (const Door& d : doors) {
@@ -408,15 +346,15 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
       res.dropped_doors.push_back({d.e.label(), why, d.at});
       continue;
     }
-    links.push_back({static_cast<std::size_t>(side[0]), static_cast<std::size_t>(side[1]),
-                     d.e.r1, d.e.r2});
+    links.push_back(
+        {static_cast<std::size_t>(side[0]), static_cast<std::size_t>(side[1]), d.e.r1, d.e.r2});
     linked.push_back(&d);
   }
 
   // The rooms: reached by a door, or all of them when the plan has no doors.
   std::set<std::size_t> reached;
   for (const DoorLink& l : links) reached.insert({l.a, l.b});
-  std::vector<std::size_t> kept;  // region indices that become rooms
+  std::vector<std::size_t> kept;               // region indices that become rooms
   std::map<std::size_t, std::size_t> room_of;  // region -> index in kept
   for (std::size_t k = 0; k < regions.size(); ++k) {
     const Region& r = regions[k];
@@ -455,13 +393,11 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
   std::vector<sgraph::Room> rooms;
   std::vector<map::Polygon> outlines;
   for (std::size_t i = 0; i < kept.size(); ++i) {
-    sgraph::Room room =
-        contour_room(frame.to_world(regions[kept[i]].poly), st.simplify_tolerance);
+    sgraph::Room room = contour_room(frame.to_world(regions[kept[i]].poly), st.simplify_tolerance);
     room.id = ids.ids[i];
     room.where = file;
-    const bool has_door = std::any_of(room_links.begin(), room_links.end(), [&](const DoorLink& l) {
-      return l.a == i || l.b == i;
-    });
+    const bool has_door = std::any_of(room_links.begin(), room_links.end(),
+                                      [&](const DoorLink& l) { return l.a == i || l.b == i; });
     if (ids.fresh[i] && has_door)
       res.notes.push_back("room " + std::to_string(room.id) + " at " +
                           at_text(frame.to_world(map::interior_point(regions[kept[i]].poly))) +
@@ -516,7 +452,8 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
     neighbours[ia].insert(ib);
     neighbours[ib].insert(ia);
   }
-  for (sgraph::Room& r : rooms) r.neighbour_ids.assign(neighbours[r.id].begin(), neighbours[r.id].end());
+  for (sgraph::Room& r : rooms)
+    r.neighbour_ids.assign(neighbours[r.id].begin(), neighbours[r.id].end());
   std::sort(rooms.begin(), rooms.end(),
             [](const sgraph::Room& a, const sgraph::Room& b) { return a.id < b.id; });
   std::sort(res.scene.doorways.begin(), res.scene.doorways.end(),

@@ -16,14 +16,14 @@
 namespace snav::building::testing {
 
 struct WallLine {
-  map::Point p, q;   // centre line
-  double t = 0.15;   // thickness
-  double gap = 0;    // > 0: a double wall, two walls of `t` this far apart about the line
+  map::Point p, q;  // centre line
+  double t = 0.15;  // thickness
+  double gap = 0;   // > 0: a double wall, two walls of `t` this far apart about the line
 };
 
 struct DoorSpec {
-  int wall = 0;          // index into Plan::walls
-  double at = 0;         // centre, metres from the wall's p
+  int wall = 0;   // index into Plan::walls
+  double at = 0;  // centre, metres from the wall's p
   double width = 0.9;
   long long tag = 0;
   sgraph::Id r1 = 0, r2 = 0;  // what the file says
@@ -129,7 +129,8 @@ inline std::vector<GenElement> elements(const Plan& plan, bool cut_doors = true)
       if (d.wall == static_cast<int>(wi)) doors.push_back(&d);
     if (cut_doors) {
       for (const DoorSpec* d : doors) {
-        const double a = d->at - d->width / 2 + plan.door_inset, b = d->at + d->width / 2 - plan.door_inset;
+        const double a = d->at - d->width / 2 + plan.door_inset,
+                     b = d->at + d->width / 2 - plan.door_inset;
         std::vector<std::pair<double, double>> next;
         for (auto [lo, hi] : pieces) {
           if (b <= lo || a >= hi) {
@@ -143,11 +144,10 @@ inline std::vector<GenElement> elements(const Plan& plan, bool cut_doors = true)
       }
     }
     // A double wall: two walls of thickness t, `gap` apart about the line.
-    std::vector<double> faces = w.gap > 0 ? std::vector<double>{w.gap / 2 + w.t, -w.gap / 2}
-                                          : std::vector<double>{w.t / 2};
+    std::vector<double> faces =
+        w.gap > 0 ? std::vector<double>{w.gap / 2 + w.t, -w.gap / 2} : std::vector<double>{w.t / 2};
     for (double top : faces)
-      for (auto [lo, hi] : pieces)
-        emit({false, next_tag++, point(lo, top), n, hi - lo, w.t, 0, 0});
+      for (auto [lo, hi] : pieces) emit({false, next_tag++, point(lo, top), n, hi - lo, w.t, 0, 0});
     const double depth = w.gap > 0 ? 2 * w.t + w.gap : w.t;
     for (const DoorSpec* d : doors) {
       const double top = depth / 2;

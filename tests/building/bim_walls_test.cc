@@ -43,14 +43,16 @@ TEST(BimWalls, ReadsTheGeneratedPlansElements) {
     }
   }
   EXPECT_EQ(doors, 5);
-  const Element& d = *std::find_if(els.begin(), els.end(), [](const Element& e) { return e.tag == 103; });
+  const Element& d =
+      *std::find_if(els.begin(), els.end(), [](const Element& e) { return e.tag == 103; });
   EXPECT_EQ(d.r1, 2);
   EXPECT_EQ(d.r2, 3);
   EXPECT_EQ(d.label(), "door TAG 103");
 }
 
 TEST(BimWalls, NormalisesASlantedNormalAndBuildsTheBox) {
-  const auto els = parse_bim_json(json_with("\"X-nor\": 0, \"Y-nor\": 1", "\"X-nor\": -1, \"Y-nor\": -0.0568"), "p");
+  const auto els = parse_bim_json(
+      json_with("\"X-nor\": 0, \"Y-nor\": 1", "\"X-nor\": -1, \"Y-nor\": -0.0568"), "p");
   EXPECT_NEAR(els[0].normal.x(), -1 / std::hypot(1, 0.0568), 1e-12);
   const auto box = parse_bim_json("[" + std::string(kWall) + "]", "p");
   const map::Polygon p = element_box(box[0]);
@@ -93,19 +95,25 @@ TEST(BimWalls, RefusesBadJsonNamingTheElementAndField) {
     EXPECT_EQ(e.where().line, 4);  // where the value is missing
     EXPECT_NE(e.reason().find("not valid JSON"), std::string::npos);
   }
-  EXPECT_EQ(refusal(json_with(", \"Length\": 2", "")), "element 0 (TAG 5) | missing field `Length`");
-  EXPECT_NE(refusal(json_with("\"Length\": 2", "\"Length\": \"2\"")).find("`Length` is not a number"),
+  EXPECT_EQ(refusal(json_with(", \"Length\": 2", "")),
+            "element 0 (TAG 5) | missing field `Length`");
+  EXPECT_NE(
+      refusal(json_with("\"Length\": 2", "\"Length\": \"2\"")).find("`Length` is not a number"),
+      std::string::npos);
+  EXPECT_NE(
+      refusal(json_with("\"X-nor\": 0, \"Y-nor\": 1", "\"X-nor\": 0, \"Y-nor\": 0")).find("zero"),
+      std::string::npos);
+  EXPECT_NE(refusal(json_with("\"Length\": 2", "\"Length\": -2")).find("not positive"),
             std::string::npos);
-  EXPECT_NE(refusal(json_with("\"X-nor\": 0, \"Y-nor\": 1", "\"X-nor\": 0, \"Y-nor\": 0")).find("zero"),
+  EXPECT_NE(refusal(json_with("\"X-min\": 0", "\"X-min\": 20000")).find("beyond"),
             std::string::npos);
-  EXPECT_NE(refusal(json_with("\"Length\": 2", "\"Length\": -2")).find("not positive"), std::string::npos);
-  EXPECT_NE(refusal(json_with("\"X-min\": 0", "\"X-min\": 20000")).find("beyond"), std::string::npos);
   EXPECT_NE(refusal(json_with("\"TAG\": 5", "\"TAG\": 5.5")).find("`TAG` is not an integer"),
             std::string::npos);
   EXPECT_NE(refusal(json_with("\"type\": \"wall\"", "\"type\": \"window\"")).find("unknown type"),
             std::string::npos);
-  EXPECT_NE(refusal(json_with("\"type\": \"wall\"", "\"type\": \"door\"")).find("missing field `r1`"),
-            std::string::npos);
+  EXPECT_NE(
+      refusal(json_with("\"type\": \"wall\"", "\"type\": \"door\"")).find("missing field `r1`"),
+      std::string::npos);
   EXPECT_NE(refusal("[" + std::string(kWall) + "," + kWall + "]").find("duplicate TAG 5"),
             std::string::npos);
   EXPECT_NE(refusal("[1]").find("element 0 | is not an object"), std::string::npos);
@@ -128,8 +136,10 @@ TEST(BimWalls, RefusesBadCsvRowsWithTheirLine) {
   EXPECT_NE(csv_refusal("\n2,0,abc,0,1,0,3,0\n", line).find("`Y-min` = 'abc' is not a number"),
             std::string::npos);
   EXPECT_EQ(line, 4);
-  EXPECT_NE(csv_refusal("2,0,0,0,1,0,nan,0\n", line).find("not a finite number"), std::string::npos);
-  EXPECT_NE(csv_refusal("2,0,0,0,1,0,inf,0\n", line).find("not a finite number"), std::string::npos);
+  EXPECT_NE(csv_refusal("2,0,0,0,1,0,nan,0\n", line).find("not a finite number"),
+            std::string::npos);
+  EXPECT_NE(csv_refusal("2,0,0,0,1,0,inf,0\n", line).find("not a finite number"),
+            std::string::npos);
   EXPECT_NE(csv_refusal("2,0,0,0,0,0,3,0\n", line).find("zero"), std::string::npos);
   EXPECT_NE(csv_refusal("2,0,0,0,1,0,0,0\n", line).find("not positive"), std::string::npos);
   EXPECT_NE(csv_refusal("x2,0,0,0,1,0,3,0\n", line).find("`TAG`"), std::string::npos);

@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "bim_plan_generator.h"
-#include "test_support.h"
 #include "snav/building/wall_plan_import.h"
 #include "snav/map/global_map.h"
 #include "snav/sgraph/scene_loader.h"
+#include "test_support.h"
 
 namespace snav::building {
 namespace {
@@ -67,7 +67,8 @@ TEST(SgraphsEchoExport, RectanglesOfAnyTurnBecomeTheirFourPlanesAndLoadBack) {
   s.rooms[0].neighbour_ids = {2};
   const SgraphsEcho e = export_sgraphs_echo(s);
   EXPECT_TRUE(e.notes.empty()) << e.notes.front();
-  EXPECT_NE(e.rooms_yaml.find("x_planes:\n      - {id: 1, nx: "), std::string::npos) << e.rooms_yaml;
+  EXPECT_NE(e.rooms_yaml.find("x_planes:\n      - {id: 1, nx: "), std::string::npos)
+      << e.rooms_yaml;
   EXPECT_NE(e.rooms_yaml.find("neighbour_ids: [2]"), std::string::npos);
   EXPECT_NE(e.rooms_yaml.find("data_source: 'bim'"), std::string::npos);
   const sgraph::Scene back = round_trip(e, "rects");
@@ -83,8 +84,11 @@ TEST(SgraphsEchoExport, RectanglesOfAnyTurnBecomeTheirFourPlanesAndLoadBack) {
 TEST(SgraphsEchoExport, AnImportedPlanOfRectanglesRoundTrips) {
   testing::Plan plan;
   const double t = 0.15;
-  plan.walls = {{{0, 0}, {8, 0}, t}, {{8, 0}, {8, 4}, t}, {{0, 4}, {8, 4}, t},
-                {{0, 0}, {0, 4}, t}, {{4, 0}, {4, 4}, t}};
+  plan.walls = {{{0, 0}, {8, 0}, t},
+                {{8, 0}, {8, 4}, t},
+                {{0, 4}, {8, 4}, t},
+                {{0, 0}, {0, 4}, t},
+                {{4, 0}, {4, 4}, t}};
   plan.doors = {{4, 2.0, 0.9, 50, 1, 2, 1, 2}};
   plan.rotate_deg = 17;
   const std::vector<Element> els = parse_wall_plan(testing::bim_json(plan), "two.json");

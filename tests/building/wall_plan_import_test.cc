@@ -30,7 +30,7 @@ map::Polygon outline(const sgraph::Room& r) {
 }
 
 struct Expect {
-  std::set<Id> rooms{1, 2, 3, 4};            // truth rooms recovered
+  std::set<Id> rooms{1, 2, 3, 4};                 // truth rooms recovered
   std::set<long long> doors{101, 102, 103, 104};  // doorways found
   bool ids_kept = true;
 };
@@ -201,7 +201,8 @@ TEST(WallPlanImport, ADoorRunningIntoACornerIsNarrowedToFitItsWalls) {
   const sgraph::Doorway* d = r.scene.find_doorway(101);
   ASSERT_NE(d, nullptr) << import_summary(r);
   EXPECT_NEAR(d->width, 2 * (0.4 - 0.075), 0.01);
-  EXPECT_TRUE(has_note(r, "door TAG 101: opening narrowed from 0.90 to 0.65 m")) << import_summary(r);
+  EXPECT_TRUE(has_note(r, "door TAG 101: opening narrowed from 0.90 to 0.65 m"))
+      << import_summary(r);
   EXPECT_NO_THROW(map::GlobalMap::build(r.scene));
 }
 
@@ -271,12 +272,14 @@ Plan grid_plan(int cols, int rows) {
   long long tag = 1000;
   for (int j = 0; j < rows; ++j)
     for (int i = 0; i < cols; ++i) {
-      p.rooms.push_back({id(i, j),
-                         {{i * w, j * h}, {(i + 1) * w, j * h}, {(i + 1) * w, (j + 1) * h}, {i * w, (j + 1) * h}},
-                         t / 2});
+      p.rooms.push_back(
+          {id(i, j),
+           {{i * w, j * h}, {(i + 1) * w, j * h}, {(i + 1) * w, (j + 1) * h}, {i * w, (j + 1) * h}},
+           t / 2});
       const int vertical = rows + 1 + i + 1;  // the wall at x = (i + 1) w
       if (i + 1 < cols)
-        p.doors.push_back({vertical, j * h + 1.5, 0.9, tag++, id(i, j), id(i + 1, j), id(i, j), id(i + 1, j)});
+        p.doors.push_back(
+            {vertical, j * h + 1.5, 0.9, tag++, id(i, j), id(i + 1, j), id(i, j), id(i + 1, j)});
       if (i == 0 && j + 1 < rows)
         p.doors.push_back({j + 1, 2.0, 0.9, tag++, id(0, j + 1), id(0, j), id(0, j), id(0, j + 1)});
     }

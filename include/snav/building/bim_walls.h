@@ -18,14 +18,14 @@ struct Element {
   enum class Type { Wall, Door };
   Type type = Type::Wall;
   long long tag = 0;
-  map::Point corner;              // X-min, Y-min
-  double z = 0;                   // Z-min (not the floor height)
-  map::Point normal{1, 0};        // unit
-  double length = 0;              // metres
-  double thickness = 0;           // signed, metres
-  sgraph::Id r1 = 0, r2 = 0;      // doors: the two rooms the file says the door joins
-  sgraph::SourceLocation where;   // file and line (CSV; 0 for JSON)
-  int index = 0;                  // 0-based position in the file's array or rows
+  map::Point corner;             // X-min, Y-min
+  double z = 0;                  // Z-min (not the floor height)
+  map::Point normal{1, 0};       // unit
+  double length = 0;             // metres
+  double thickness = 0;          // signed, metres
+  sgraph::Id r1 = 0, r2 = 0;     // doors: the two rooms the file says the door joins
+  sgraph::SourceLocation where;  // file and line (CSV; 0 for JSON)
+  int index = 0;                 // 0-based position in the file's array or rows
 
   bool is_face() const { return thickness == 0; }
   map::Point tangent() const { return {normal.y(), -normal.x()}; }

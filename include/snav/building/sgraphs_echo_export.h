@@ -11,8 +11,8 @@
 namespace snav::building {
 
 struct SgraphsEcho {
-  std::string rooms_yaml;     // one RoomsData message, as `ros2 topic echo` prints it
-  std::string doorways_yaml;  // a `doorways:` list
+  std::string rooms_yaml;          // one RoomsData message, as `ros2 topic echo` prints it
+  std::string doorways_yaml;       // a `doorways:` list
   std::vector<std::string> notes;  // one per room the message cannot hold exactly
 };
 

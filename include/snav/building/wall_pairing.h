@@ -10,11 +10,11 @@
 namespace snav::building {
 
 struct PairingSettings {
-  double max_angle_deg = 5.0;     // the two faces' normals are opposite within this
-  double min_gap = 0.02;          // metres between the faces of one wall, at least
-  double max_gap = 0.6;           // and at most
-  double min_overlap = 0.05;      // metres the faces overlap along the wall, at least
-  double default_thickness = 0.1; // metres, behind a face with no partner
+  double max_angle_deg = 5.0;      // the two faces' normals are opposite within this
+  double min_gap = 0.02;           // metres between the faces of one wall, at least
+  double max_gap = 0.6;            // and at most
+  double min_overlap = 0.05;       // metres the faces overlap along the wall, at least
+  double default_thickness = 0.1;  // metres, behind a face with no partner
 
   /// Throws std::invalid_argument naming the setting and its allowed range.
   void validate() const;

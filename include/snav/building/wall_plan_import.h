@@ -13,19 +13,19 @@
 namespace snav::building {
 
 struct WallPlanSettings {
-  double min_room_area = 1.0;      // m^2; smaller regions are dropped (TooSmall)
-  double sliver_thickness = 0.25;  // m; regions thinner (2 area / perimeter) are slivers
-  double door_probe = 0.5;         // m searched past a door's faces for the rooms it joins
-  double open_mouth_ratio = 0.15;  // a bay of the outside whose mouth is at most this share
-                                   // of its outline is a room open to the outside
-  double close_gap = 0.01;         // m; wall and door boxes are this much longer at each end,
-                                   // so that ends that nearly meet (a door a few mm short of
-                                   // its wall, a corner) close the room; kept below
-                                   // simplify_tolerance, which smooths the steps it leaves
+  double min_room_area = 1.0;        // m^2; smaller regions are dropped (TooSmall)
+  double sliver_thickness = 0.25;    // m; regions thinner (2 area / perimeter) are slivers
+  double door_probe = 0.5;           // m searched past a door's faces for the rooms it joins
+  double open_mouth_ratio = 0.15;    // a bay of the outside whose mouth is at most this share
+                                     // of its outline is a room open to the outside
+  double close_gap = 0.01;           // m; wall and door boxes are this much longer at each end,
+                                     // so that ends that nearly meet (a door a few mm short of
+                                     // its wall, a corner) close the room; kept below
+                                     // simplify_tolerance, which smooths the steps it leaves
   double simplify_tolerance = 0.02;  // m; corners this close to a straight line are removed
                                      // (the steps where a door box or a wall is off by mm)
-  bool keep_unreached = false;     // keep rooms no door reaches (numbered afresh)
-  bool keep_open = false;          // keep rooms open to the outside as rooms
+  bool keep_unreached = false;       // keep rooms no door reaches (numbered afresh)
+  bool keep_open = false;            // keep rooms open to the outside as rooms
   PairingSettings pairing;
 
   /// Throws std::invalid_argument naming the setting and its allowed range.
