@@ -1,5 +1,6 @@
 #include "snav/building/bim_walls.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
@@ -93,6 +94,38 @@ int line_of(const std::string& text, std::size_t byte) {
   return line;
 }
 
+// The line each element of the top-level array starts on (nlohmann keeps no positions).
+std::vector<int> element_lines(const std::string& text) {
+  std::vector<int> lines;
+  int line = 1, depth = 0;
+  bool in_string = false, next_starts = false;  // the next value begins an element
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+      continue;
+    }
+    if (std::isspace(static_cast<unsigned char>(c))) continue;
+    if (next_starts && c != ']') lines.push_back(line);
+    next_starts = false;
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      next_starts = depth == 0 && c == '[';
+      ++depth;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    } else if (c == ',' && depth == 1) {
+      next_starts = true;
+    }
+  }
+  return lines;
+}
+
 // --- CSV ---
 
 std::string trim(const std::string& s) {
@@ -175,8 +208,9 @@ std::vector<Element> parse_bim_json(const std::string& text, const std::string& 
     throw SceneError({name, 1}, "", "the file holds no elements", "give the walls of the plan");
   std::vector<Element> out;
   std::set<long long> tags;
-  const SourceLocation at{name, 0};
+  const std::vector<int> lines = element_lines(text);
   for (std::size_t i = 0; i < doc.size(); ++i) {
+    const SourceLocation at{name, i < lines.size() ? lines[i] : 0};
     const std::string index = "element " + std::to_string(i);
     if (!doc[i].is_object())
       throw SceneError(at, index, "is not an object", "write each element as {\"type\": ...}");

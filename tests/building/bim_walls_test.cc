@@ -97,6 +97,15 @@ TEST(BimWalls, RefusesBadJsonNamingTheElementAndField) {
   }
   EXPECT_EQ(refusal(json_with(", \"Length\": 2", "")),
             "element 0 (TAG 5) | missing field `Length`");
+  try {
+    parse_bim_json("[\n" + std::string(kWall) + ",\n\n  {\"type\": \"wall\", \"TAG\": 6}]",
+                   "p.json");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.where().line, 4);  // the line the element starts on
+    EXPECT_EQ(e.element(), "element 1 (TAG 6)");
+  }
+  EXPECT_NE(refusal(json_with("\"X-min\": 0", "\"X-min\": 1e400")), "accepted");
   EXPECT_NE(
       refusal(json_with("\"Length\": 2", "\"Length\": \"2\"")).find("`Length` is not a number"),
       std::string::npos);

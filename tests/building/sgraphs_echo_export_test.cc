@@ -59,8 +59,8 @@ TEST(SgraphsEchoExport, RectanglesOfAnyTurnBecomeTheirFourPlanesAndLoadBack) {
   sgraph::Scene s;
   s.rooms.push_back(contour_room(1, turned({{0, 0}, {4, 0}, {4, 3}, {0, 3}}, 17)));
   s.rooms.push_back(contour_room(2, turned({{4.1, 0}, {4.1, 3}, {7, 3}, {7, 1.5}, {7, 0}}, 17)));
-  s.rooms.push_back(contour_room(3, turned({{0, 3.1}, {7, 3.1}, {7, 5}, {0, 5}}, 45)));
-  s.rooms.pop_back();  // 45 degrees: |nx| = |ny|, a tie the export must still split 2 + 2
+  // Room 2 lists a corner on a side; room 3 is turned 45 degrees: |nx| = |ny|, a tie the
+  // export must still split into two x-planes and two y-planes.
   s.rooms.push_back(contour_room(3, turned({{-5, -5}, {-2, -5}, {-2, -2}, {-5, -2}}, 45)));
   const auto d = turned({{4.05, 1.5}}, 17)[0];
   s.doorways.push_back({10, 1, 2, d, 0.9, sgraph::DoorState::Open, {}});
