@@ -41,10 +41,18 @@ std::map<Id, Id> check(const ImportResult& r, const Plan& plan, const Expect& ex
   EXPECT_EQ(r.scene.rooms.size(), ex.rooms.size()) << import_summary(r);
   for (const testing::TruthRoom& t : plan.rooms) {
     if (!ex.rooms.count(t.id)) continue;
-    const map::Point inside = map::interior_point(testing::truth_interior(plan, t));
+    // The imported room that covers most of the true one.
+    const map::Polygon truth_poly = testing::truth_interior(plan, t);
     const sgraph::Room* found = nullptr;
-    for (const sgraph::Room& room : r.scene.rooms)
-      if (map::bg::covered_by(inside, outline(room))) found = &room;
+    double most = 0.5 * map::bg::area(truth_poly);
+    for (const sgraph::Room& room : r.scene.rooms) {
+      map::MultiPolygon common;
+      map::bg::intersection(truth_poly, outline(room), common);
+      if (map::bg::area(common) > most) {
+        most = map::bg::area(common);
+        found = &room;
+      }
+    }
     if (!found) {
       ADD_FAILURE() << "truth room " << t.id << " not recovered\n" << import_summary(r);
       continue;
@@ -192,6 +200,18 @@ TEST(WallPlanImport, APartialPartitionMakesOneRoomOfTwo) {
   ex.doors = {101, 102, 103};
   check(r, plan, ex);
   EXPECT_TRUE(dropped_door(r, 104, "same room")) << import_summary(r);
+}
+
+TEST(WallPlanImport, AColumnStandingInARoomIsAHoleInIt) {
+  Plan plan = noisy(testing::base_plan());
+  plan.walls.push_back({{7, 1.8}, {7, 2.2}, 0.3});  // a 0.3 m x 0.7 m column in room 2
+  plan.rooms[1].minus_area = 0.3 * 0.7;
+  const ImportResult r = import_json(testing::bim_json(plan));
+  check(r, plan, {});
+  const sgraph::Room* room = r.scene.find_room(2);
+  ASSERT_NE(room, nullptr);
+  ASSERT_EQ(room->holes.size(), 1u);
+  EXPECT_EQ(room->holes[0].size(), 4u);
 }
 
 TEST(WallPlanImport, ADoorRunningIntoACornerIsNarrowedToFitItsWalls) {
