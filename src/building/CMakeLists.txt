@@ -9,6 +9,7 @@ add_library(snav_building
   plan_solid.cc
   wall_plan_import.cc
   sgraphs_echo_export.cc
+  wall_openings.cc
 )
 snav_library_includes(snav_building)
 target_link_libraries(snav_building

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -384,11 +385,14 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
   if (doors.empty())
     res.notes.push_back("the plan has no doors: every enclosed room is kept, without doorways");
 
-  std::vector<DoorLink> room_links;
+  // Doors that name no rooms (found as gaps in a plan without doors) take no part in the ids.
+  auto names_rooms = [](const DoorLink& l) { return l.r1 != 0 || l.r2 != 0; };
+  std::vector<DoorLink> room_links, named_links;
   for (const DoorLink& l : links) room_links.push_back({room_of[l.a], room_of[l.b], l.r1, l.r2});
+  std::copy_if(room_links.begin(), room_links.end(), std::back_inserter(named_links), names_rooms);
   sgraph::Id named = 0;
   for (const Door& d : doors) named = std::max({named, d.e.r1, d.e.r2});
-  const RoomIds ids = assign_room_ids(kept.size(), room_links, named + 1);
+  const RoomIds ids = assign_room_ids(kept.size(), named_links, named + 1);
 
   std::vector<sgraph::Room> rooms;
   std::vector<map::Polygon> outlines;
@@ -396,13 +400,15 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
     sgraph::Room room = contour_room(frame.to_world(regions[kept[i]].poly), st.simplify_tolerance);
     room.id = ids.ids[i];
     room.where = file;
-    const bool has_door = std::any_of(room_links.begin(), room_links.end(),
+    const bool has_door = std::any_of(named_links.begin(), named_links.end(),
+                                      [&](const DoorLink& l) { return l.a == i || l.b == i; });
+    const bool any_door = std::any_of(room_links.begin(), room_links.end(),
                                       [&](const DoorLink& l) { return l.a == i || l.b == i; });
     if (ids.fresh[i] && has_door)
       res.notes.push_back("room " + std::to_string(room.id) + " at " +
                           at_text(frame.to_world(map::interior_point(regions[kept[i]].poly))) +
                           ": its doors' r1/r2 do not agree on an id; numbered afresh");
-    else if (ids.fresh[i] && !doors.empty())
+    else if (ids.fresh[i] && !any_door && !doors.empty())
       res.notes.push_back("room " + std::to_string(room.id) + " at " +
                           at_text(frame.to_world(map::interior_point(regions[kept[i]].poly))) +
                           ": no door reaches it; kept and numbered afresh");
@@ -421,7 +427,7 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
     const Door& d = *linked[k];
     const sgraph::Id ia = ids.ids[l.a], ib = ids.ids[l.b];
     const bool agree = std::minmax(ia, ib) == std::minmax(l.r1, l.r2);
-    if (!agree)
+    if (!agree && names_rooms(l))
       res.notes.push_back(d.e.label() + " names rooms " + std::to_string(l.r1) + " and " +
                           std::to_string(l.r2) + "; the geometry joins rooms " +
                           std::to_string(std::min(ia, ib)) + " and " +

@@ -215,12 +215,13 @@ inline std::string bim_faces_json(const Plan& plan) {
   return a.dump(1);
 }
 
-/// The iS-Graphs CSV: wall surfaces only (walls not cut at the doors), faces TAG and 100+TAG.
-inline std::string is_graphs_csv(const Plan& plan) {
+/// The iS-Graphs CSV: wall surfaces only, faces TAG and 100+TAG; the walls run through the
+/// doors unless `cut_doors` (then they stop either side of each opening).
+inline std::string is_graphs_csv(const Plan& plan, bool cut_doors = false) {
   std::ostringstream o;
   o.precision(10);
   o << "TAG,X-min,Y-min,Z-min,X-nor,Y-nor,Length,thickness\n";
-  for (const GenElement& e : elements(plan, false)) {
+  for (const GenElement& e : elements(plan, cut_doors)) {
     if (e.door) continue;
     auto [f1, f2] = faces_of(e);
     f2.tag = e.tag + 100;

@@ -1,5 +1,8 @@
 #include "snav/building/wall_plan_import.h"
 
+#include "snav/building/wall_openings.h"
+#include "snav/building/wall_pairing.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
@@ -153,6 +156,70 @@ TEST(WallPlanImport, TheIsGraphsCsvGivesTheRoomsWithoutDoorways) {
   ex.ids_kept = false;
   check(r, plan, ex);
   EXPECT_TRUE(has_note(r, "no doors")) << import_summary(r);
+}
+
+// The CSV has no doors; where its walls stop either side of an opening, the gap is the door.
+TEST(WallPlanImport, AnIsGraphsCsvCutAtItsDoorsGetsADoorwayInEachGap) {
+  Plan plan = testing::base_plan(0.15);
+  plan.rotate_deg = 23;
+  plan.jitter = 0.002;
+  const PairedWalls walls =
+      pair_faces(parse_wall_plan(testing::is_graphs_csv(plan, true), "walls.csv"));
+  const std::vector<Element> gaps = doors_in_gaps(walls.walls);
+  EXPECT_EQ(gaps.size(), plan.doors.size());  // 105, in the outer wall, too
+  std::vector<Element> all = walls.walls;
+  all.insert(all.end(), gaps.begin(), gaps.end());
+  const ImportResult r = import_wall_plan(all, {}, SourceKind::IsGraphsCsv, "walls.csv");
+  EXPECT_EQ(r.scene.rooms.size(), 4u) << import_summary(r);
+  ASSERT_EQ(r.scene.doorways.size(), 4u) << import_summary(r);
+  EXPECT_FALSE(has_note(r, "names rooms")) << import_summary(r);  // the gaps name none
+  for (const testing::DoorSpec& d : plan.doors) {
+    if (d.g1 == 0) continue;  // 105 leads outside
+    const map::Point truth = testing::door_center(plan, d);
+    const sgraph::Doorway* near = nullptr;
+    for (const sgraph::Doorway& dw : r.scene.doorways)
+      if (std::hypot(dw.pos.x - truth.x(), dw.pos.y - truth.y()) < 0.12) near = &dw;
+    ASSERT_TRUE(near) << "door " << d.tag << "\n" << import_summary(r);
+    EXPECT_NEAR(near->width, d.width, 0.1 * d.width) << "door " << d.tag;
+  }
+  EXPECT_NO_THROW(map::GlobalMap::build(r.scene));
+  // Walls that run through their doors leave no gap: no door is invented.
+  EXPECT_TRUE(doors_in_gaps(pair_faces(parse_wall_plan(testing::is_graphs_csv(plan), "w.csv")).walls)
+                  .empty());
+}
+
+TEST(WallOpenings, OnlyGapsOfADoorsWidthInOneWallAreDoors) {
+  // Pieces of one wall over y in [0, 0.2], each from its left end (normal (0, 1), so its
+  // tangent is (1, 0)): gaps of 0.3 m (a joint), 0.9 m (a door) and 3 m (open).
+  auto piece = [](double x0, double x1, long long tag) {
+    Element e;
+    e.tag = tag;
+    e.corner = map::Point(x0, 0.2);
+    e.normal = map::Point(0, 1);
+    e.length = x1 - x0;
+    e.thickness = 0.2;
+    return e;
+  };
+  const std::vector<Element> pieces = {piece(0, 2, 1), piece(2.3, 4, 2), piece(4.9, 6, 3),
+                                       piece(9, 10, 4)};
+  const std::vector<Element> doors = doors_in_gaps(pieces);
+  ASSERT_EQ(doors.size(), 1u);
+  EXPECT_NEAR(element_center(doors[0]).x(), 4.45, 1e-9);
+  EXPECT_NEAR(doors[0].length, 0.9, 1e-9);
+  EXPECT_EQ(doors[0].r1, 0);
+  // A wall across the gap (a T-junction) fills it.
+  Element across;
+  across.tag = 9;
+  across.corner = map::Point(4.3, -3);
+  across.normal = map::Point(-1, 0);  // tangent (0, 1): up from the corner
+  across.length = 6;
+  across.thickness = -0.4;  // the box reaches +x, over the gap
+  std::vector<Element> with = pieces;
+  with.push_back(across);
+  EXPECT_TRUE(doors_in_gaps(with).empty());
+  OpeningSettings bad;
+  bad.max_width = 0.1;
+  EXPECT_THROW(doors_in_gaps(pieces, bad), std::invalid_argument);
 }
 
 TEST(WallPlanImport, ADoubleWallsSliverIsDroppedAndItsDoorBridgesIt) {
