@@ -26,6 +26,9 @@ snav_add_test(map_tests
   LIBS snav_map LABELS unit)
 snav_add_test(building_tests
   SOURCES building/import_result_test.cc
+          building/occupancy_map_test.cc
+          building/occupancy_score_test.cc
+          building/occupancy_import_test.cc
   LIBS snav_building LABELS unit)
 snav_add_test(scenes_tests SOURCES scenes/bundled_scenes_test.cc LIBS snav_map LABELS unit)
 if(TARGET snav_render)

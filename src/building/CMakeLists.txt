@@ -3,6 +3,13 @@
 add_library(snav_building
   import_result.cc
   import_svg.cc
+  occupancy_map.cc
+  room_segmentation.cc
+  occupancy_import.cc
+  segmentation_score.cc
+  polygon_raster.cc
+  grid_components.cc
+  cell_outline.cc
 )
 snav_library_includes(snav_building)
 target_link_libraries(snav_building

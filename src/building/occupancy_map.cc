@@ -1,0 +1,330 @@
+#include "snav/building/occupancy_map.h"
+
+#include <stb_image.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "building/polygon_raster.h"
+#include "snav/os/input_file.h"
+#include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/yaml_document.h"
+
+namespace snav::building {
+namespace {
+
+using sgraph::SceneError;
+using sgraph::YamlDocument;
+
+// The keys map_server (ROS 1 and nav2) reads; `mode` alone is optional.
+const std::vector<std::string> kMapKeys = {"image",           "resolution", "origin", "negate",
+                                           "occupied_thresh", "free_thresh", "mode"};
+
+// Beyond this many cells an image is a mistake, not a floor (a 1 km square at 5 cm).
+constexpr long long kMaxCells = 400'000'000LL;
+
+enum class Mode { Trinary, Scale, Raw };
+
+// An image decoded to a mean grey value and an alpha per pixel, rows top-down.
+struct Grey {
+  int width = 0, height = 0;
+  std::vector<unsigned char> value, alpha;
+};
+
+std::string shortest(double v) {
+  char buf[40];
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof buf, "%.*g", prec, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+std::string directory_of(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+// ASCII PGM (P2), which stb_image does not read. Returns false on malformed text.
+bool parse_ascii_pgm(const std::string& bytes, Grey& out, std::string& why) {
+  std::size_t i = 2;  // past "P2"
+  auto next_number = [&](long long& v) {
+    while (i < bytes.size()) {
+      if (bytes[i] == '#') {
+        while (i < bytes.size() && bytes[i] != '\n') ++i;
+      } else if (std::isspace(static_cast<unsigned char>(bytes[i]))) {
+        ++i;
+      } else {
+        break;
+      }
+    }
+    if (i >= bytes.size() || !std::isdigit(static_cast<unsigned char>(bytes[i]))) return false;
+    v = 0;
+    while (i < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[i]))) {
+      v = v * 10 + (bytes[i++] - '0');
+      if (v > kMaxCells) return false;
+    }
+    return true;
+  };
+  long long w = 0, h = 0, maxval = 0;
+  if (!next_number(w) || !next_number(h) || !next_number(maxval) || w <= 0 || h <= 0 ||
+      maxval <= 0 || maxval > 65535 || w * h > kMaxCells) {
+    why = "its P2 header (width, height, maximum grey value) is malformed";
+    return false;
+  }
+  out.width = static_cast<int>(w);
+  out.height = static_cast<int>(h);
+  out.value.resize(static_cast<std::size_t>(w * h));
+  out.alpha.assign(out.value.size(), 255);
+  for (std::size_t k = 0; k < out.value.size(); ++k) {
+    long long v = 0;
+    if (!next_number(v) || v > maxval) {
+      why = "it holds fewer than width x height grey values in 0.." + std::to_string(maxval);
+      return false;
+    }
+    out.value[k] = static_cast<unsigned char>(std::lround(v * 255.0 / maxval));
+  }
+  return true;
+}
+
+bool decode_image(const std::string& bytes, Grey& out, std::string& why) {
+  if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] == '2') return parse_ascii_pgm(bytes, out, why);
+  int w = 0, h = 0, n = 0;
+  std::unique_ptr<unsigned char, void (*)(void*)> px(
+      stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
+                            static_cast<int>(bytes.size()), &w, &h, &n, 0),
+      stbi_image_free);
+  if (!px) {
+    why = std::string("it does not decode as an image (") + stbi_failure_reason() + ")";
+    return false;
+  }
+  if (static_cast<long long>(w) * h > kMaxCells) {
+    why = "it has more than " + std::to_string(kMaxCells) + " pixels";
+    return false;
+  }
+  out.width = w;
+  out.height = h;
+  const std::size_t cells = static_cast<std::size_t>(w) * h;
+  out.value.resize(cells);
+  out.alpha.assign(cells, 255);
+  // Grey, grey+alpha, RGB, RGBA: the mean of the colour channels; alpha apart.
+  const int colours = (n == 2 || n == 4) ? n - 1 : n;
+  for (std::size_t k = 0; k < cells; ++k) {
+    const unsigned char* p = px.get() + k * n;
+    int sum = 0;
+    for (int c = 0; c < colours; ++c) sum += p[c];
+    out.value[k] = static_cast<unsigned char>((sum + colours / 2) / colours);
+    if (colours != n) out.alpha[k] = p[n - 1];
+  }
+  return true;
+}
+
+double read_threshold(const YamlDocument& doc, const YAML::Node& root, const std::string& key) {
+  const double v = sgraph::read_number(doc, root, key, "occupancy map");
+  if (v < 0 || v > 1)
+    throw SceneError(doc.where(root[key]), "occupancy map",
+                     "`" + key + "` = " + root[key].Scalar() + " is outside [0, 1]",
+                     "give `" + key + "` as a probability, e.g. 0.65 (occupied) or 0.196 (free)");
+  return v;
+}
+
+}  // namespace
+
+map::Point OccupancyMap::to_world(double gx, double gy) const {
+  const double c = std::cos(origin_yaw), s = std::sin(origin_yaw);
+  const double lx = gx * resolution, ly = gy * resolution;
+  return {origin_x + c * lx - s * ly, origin_y + s * lx + c * ly};
+}
+
+map::Point OccupancyMap::to_grid(const map::Point& p) const {
+  const double c = std::cos(origin_yaw), s = std::sin(origin_yaw);
+  const double dx = p.x() - origin_x, dy = p.y() - origin_y;
+  return {(c * dx + s * dy) / resolution, (-s * dx + c * dy) / resolution};
+}
+
+OccupancyMap load_occupancy_map(const std::string& yaml_path) {
+  const YamlDocument doc = sgraph::read_last_document(yaml_path);
+  const YAML::Node& root = doc.root;
+  if (!root.IsMap())
+    throw SceneError(doc.where(root), "occupancy map",
+                     "this is not a map_server map YAML (expected a map of keys)",
+                     "give the map's YAML: `image`, `resolution`, `origin`, `negate`, "
+                     "`occupied_thresh`, `free_thresh` and optionally `mode`");
+  sgraph::check_keys(doc, root, "occupancy map", kMapKeys);
+  for (const std::string& key : kMapKeys)
+    if (key != "mode" && !root[key])
+      throw SceneError(doc.where(root), "occupancy map", "missing key `" + key + "`",
+                       "add `" + key + ":` (map_server requires it)");
+
+  OccupancyMap m;
+  m.source = yaml_path;
+  m.resolution = sgraph::read_number(doc, root, "resolution", "occupancy map");
+  if (!(m.resolution > 0))
+    throw SceneError(doc.where(root["resolution"]), "occupancy map",
+                     "`resolution` = " + root["resolution"].Scalar() + " is not positive",
+                     "give the size of one pixel in metres, e.g. 0.05");
+  const YAML::Node origin = root["origin"];
+  if (!origin.IsSequence() || origin.size() != 3)
+    throw SceneError(doc.where(origin), "occupancy map", "`origin` is not a list [x, y, yaw]",
+                     "write `origin: [x, y, yaw]` (metres, metres, radians) of the lower-left pixel");
+  double o[3];
+  for (int k = 0; k < 3; ++k) {
+    YAML::Node pair(YAML::NodeType::Map);
+    pair["v"] = origin[k];
+    o[k] = sgraph::read_number(doc, pair, "v", "occupancy map `origin`");
+  }
+  m.origin_x = o[0];
+  m.origin_y = o[1];
+  m.origin_yaw = o[2];
+
+  const double negate = sgraph::read_number(doc, root, "negate", "occupancy map");
+  if (negate != 0 && negate != 1)
+    throw SceneError(doc.where(root["negate"]), "occupancy map",
+                     "`negate` = " + root["negate"].Scalar() + " is neither 0 nor 1",
+                     "write `negate: 0` (white is free) or `negate: 1` (white is occupied)");
+  const double occ = read_threshold(doc, root, "occupied_thresh");
+  const double fre = read_threshold(doc, root, "free_thresh");
+  if (fre >= occ)
+    throw SceneError(doc.where(root["free_thresh"]), "occupancy map",
+                     "`free_thresh` (" + shortest(fre) + ") is not below `occupied_thresh` (" +
+                         shortest(occ) + ")",
+                     "make free_thresh < occupied_thresh, e.g. 0.196 and 0.65");
+  Mode mode = Mode::Trinary;
+  const std::string mode_name = sgraph::read_string_or(doc, root, "mode", "occupancy map", "trinary");
+  if (mode_name == "scale") {
+    mode = Mode::Scale;
+  } else if (mode_name == "raw") {
+    mode = Mode::Raw;
+  } else if (mode_name != "trinary") {
+    throw SceneError(doc.where(root["mode"]), "occupancy map", "unknown `mode` `" + mode_name + "`",
+                     "write `mode: trinary`, `mode: scale` or `mode: raw`");
+  }
+
+  const std::string image_name = sgraph::read_string_or(doc, root, "image", "occupancy map", "");
+  const sgraph::SourceLocation image_at = doc.where(root["image"]);
+  if (image_name.empty())
+    throw SceneError(image_at, "occupancy map", "`image` is empty",
+                     "name the map's image file, relative to this YAML");
+  const std::string image_path =
+      image_name[0] == '/' ? image_name : directory_of(yaml_path) + image_name;
+  std::string bytes;
+  try {
+    bytes = os::read_input_file(image_path, "map image", std::max<std::size_t>(os::input_limit(), 256u << 20));
+  } catch (const os::InputFileError& e) {
+    throw SceneError(image_at, "occupancy map `image`", e.what(),
+                     "put the image next to the YAML or correct the `image` path (relative to "
+                     "the YAML's folder)");
+  }
+  Grey img;
+  std::string why;
+  if (!decode_image(bytes, img, why))
+    throw SceneError(image_at, "occupancy map `image`", image_path + ": " + why,
+                     "give a PGM (P5 or P2), PNG or BMP image, as map_saver writes");
+
+  m.width = img.width;
+  m.height = img.height;
+  m.cells.assign(static_cast<std::size_t>(m.width) * m.height, kUnknown);
+  bool any_free = false;
+  for (int row = 0; row < img.height; ++row) {
+    for (int x = 0; x < img.width; ++x) {
+      const std::size_t k = static_cast<std::size_t>(row) * img.width + x;
+      const int v = negate != 0 ? 255 - img.value[k] : img.value[k];
+      std::int8_t cell = kUnknown;
+      if (mode == Mode::Raw) {
+        if (v <= 100) cell = static_cast<std::int8_t>(v);
+      } else {
+        const double p = (255.0 - v) / 255.0;
+        if (mode == Mode::Scale && img.alpha[k] < 255) {
+          cell = kUnknown;
+        } else if (p > occ) {
+          cell = kOccupied;
+        } else if (p < fre) {
+          cell = kFree;
+        } else if (mode == Mode::Scale) {
+          cell = static_cast<std::int8_t>(
+              std::clamp(std::lround(99.0 * (p - fre) / (occ - fre)), 1L, 99L));
+        }
+      }
+      any_free = any_free || cell == kFree;
+      // Row 0 of the image is the top; ours is the bottom.
+      m.cells[static_cast<std::size_t>(img.height - 1 - row) * m.width + x] = cell;
+    }
+  }
+  if (!any_free)
+    throw SceneError(image_at, "occupancy map", "the map has no free cell (" + image_path + ")",
+                     "check `negate` (0: white is free) and `free_thresh`, or give the map "
+                     "the robot explored");
+  return m;
+}
+
+void write_occupancy_map(const OccupancyMap& m, const std::string& yaml_path) {
+  const std::size_t dot = yaml_path.find_last_of('.');
+  const std::size_t slash = yaml_path.find_last_of('/');
+  const std::string stem =
+      (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ? yaml_path.substr(0, dot)
+                                                                                : yaml_path;
+  const std::string image_path = stem + ".pgm";
+  const std::string image_name = image_path.substr(slash == std::string::npos ? 0 : slash + 1);
+
+  std::string pgm = "P5\n" + std::to_string(m.width) + " " + std::to_string(m.height) + "\n255\n";
+  pgm.reserve(pgm.size() + m.cells.size());
+  for (int row = 0; row < m.height; ++row) {
+    for (int x = 0; x < m.width; ++x) {
+      const int v = m.at(x, m.height - 1 - row);
+      unsigned char g = 205;
+      if (v == kFree) {
+        g = 254;
+      } else if (v == kOccupied) {
+        g = 0;
+      } else if (v > 0 && v < kOccupied) {
+        g = static_cast<unsigned char>(std::lround(255.0 * (1.0 - v / 100.0)));
+      }
+      pgm.push_back(static_cast<char>(g));
+    }
+  }
+  std::ofstream img(image_path, std::ios::binary);
+  img.write(pgm.data(), static_cast<std::streamsize>(pgm.size()));
+  if (!img) throw std::runtime_error(image_path + ": cannot write the map image");
+
+  std::ostringstream y;
+  y << "image: " << image_name << "\n"
+    << "mode: trinary\n"
+    << "resolution: " << shortest(m.resolution) << "\n"
+    << "origin: [" << shortest(m.origin_x) << ", " << shortest(m.origin_y) << ", "
+    << shortest(m.origin_yaw) << "]\n"
+    << "negate: 0\n"
+    << "occupied_thresh: 0.65\n"
+    << "free_thresh: 0.196\n";
+  std::ofstream yf(yaml_path);
+  yf << y.str();
+  if (!yf) throw std::runtime_error(yaml_path + ": cannot write the map YAML");
+}
+
+OccupancyMap rasterize_map(const map::GlobalMap& gm, double resolution, double padding) {
+  if (!(resolution > 0))
+    throw std::invalid_argument("rasterize_map: resolution must be positive, metres per cell");
+  if (!(padding >= 0)) throw std::invalid_argument("rasterize_map: padding must be >= 0 metres");
+  const map::Box& b = gm.bounds();
+  OccupancyMap m;
+  m.resolution = resolution;
+  m.origin_x = b.min_corner().x() - padding;
+  m.origin_y = b.min_corner().y() - padding;
+  m.width = static_cast<int>(std::ceil((b.max_corner().x() - b.min_corner().x() + 2 * padding) / resolution));
+  m.height = static_cast<int>(std::ceil((b.max_corner().y() - b.min_corner().y() + 2 * padding) / resolution));
+  if (static_cast<long long>(m.width) * m.height > kMaxCells)
+    throw std::invalid_argument("rasterize_map: the grid would exceed " + std::to_string(kMaxCells) +
+                                " cells; give a coarser resolution");
+  m.cells.assign(static_cast<std::size_t>(m.width) * m.height, kOccupied);
+  fill_rings(grid_rings(gm.free_space(), [&](const map::Point& p) { return m.to_grid(p); }), m.width,
+             m.height, [&](int x, int y) { m.cells[static_cast<std::size_t>(y) * m.width + x] = kFree; });
+  return m;
+}
+
+}  // namespace snav::building

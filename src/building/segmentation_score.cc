@@ -1,0 +1,160 @@
+#include "snav/building/segmentation_score.h"
+
+#include <stb_image.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "building/grid_components.h"
+#include "building/polygon_raster.h"
+#include "snav/os/input_file.h"
+#include "snav/sgraph/scene_error.h"
+
+namespace snav::building {
+namespace {
+
+// Per label of one grid, the label of the other grid it overlaps most (lowest on a tie) and
+// by how many cells.
+using Overlaps = std::map<std::pair<int, int>, std::size_t>;
+std::map<int, std::pair<int, std::size_t>> best_matches(const Overlaps& overlap, bool by_first) {
+  std::map<int, std::pair<int, std::size_t>> best;
+  for (const auto& [pair, n] : overlap) {
+    const int self = by_first ? pair.first : pair.second;
+    const int other = by_first ? pair.second : pair.first;
+    auto it = best.find(self);
+    if (it == best.end() || n > it->second.second) best[self] = {other, n};
+  }
+  return best;
+}
+
+double mean_cover(const std::map<int, std::size_t>& area,
+                  const std::map<int, std::pair<int, std::size_t>>& best) {
+  if (area.empty()) return 0;
+  double sum = 0;
+  for (const auto& [label, n] : area) {
+    const auto it = best.find(label);
+    if (it != best.end()) sum += static_cast<double>(it->second.second) / n;
+  }
+  return sum / area.size();
+}
+
+}  // namespace
+
+SegmentationScore score_segmentation(const LabelGrid& ours, const LabelGrid& truth) {
+  if (ours.width != truth.width || ours.height != truth.height)
+    throw std::invalid_argument("score_segmentation: the segmentation is " + std::to_string(ours.width) +
+                                "x" + std::to_string(ours.height) + " cells, the truth " +
+                                std::to_string(truth.width) + "x" + std::to_string(truth.height));
+  std::map<int, std::size_t> area_ours, area_truth;
+  Overlaps overlap;
+  for (std::size_t k = 0; k < ours.cells.size(); ++k) {
+    const int a = ours.cells[k], b = truth.cells[k];
+    if (a > 0) ++area_ours[a];
+    if (b > 0) ++area_truth[b];
+    if (a > 0 && b > 0) ++overlap[{a, b}];
+  }
+  SegmentationScore s;
+  s.segmented_rooms = static_cast<int>(area_ours.size());
+  s.truth_rooms = static_cast<int>(area_truth.size());
+  if (area_ours.empty() && area_truth.empty()) {
+    s.recall = s.precision = s.mcc = 1;
+    return s;
+  }
+  const auto truth_of = best_matches(overlap, true);
+  s.recall = mean_cover(area_truth, best_matches(overlap, false));
+  s.precision = mean_cover(area_ours, truth_of);
+
+  // Classes: truth labels, 0 for no room, and -a for a segmented room a matching none.
+  std::map<int, double> t_k, p_k;
+  double cells = 0, right = 0;
+  for (std::size_t k = 0; k < ours.cells.size(); ++k) {
+    const int a = ours.cells[k], b = truth.cells[k];
+    if (a <= 0 && b <= 0) continue;
+    int predicted = 0;
+    if (a > 0) {
+      const auto it = truth_of.find(a);
+      predicted = it == truth_of.end() ? -a : it->second.first;
+    }
+    cells += 1;
+    right += predicted == b ? 1 : 0;
+    t_k[b] += 1;
+    p_k[predicted] += 1;
+  }
+  double pt = 0, pp = 0, tt = 0;
+  for (const auto& [c, n] : t_k) {
+    tt += n * n;
+    const auto it = p_k.find(c);
+    if (it != p_k.end()) pt += n * it->second;
+  }
+  for (const auto& [c, n] : p_k) pp += n * n;
+  const double denominator = (cells * cells - pp) * (cells * cells - tt);
+  if (denominator <= 0) {
+    s.mcc = right == cells ? 1 : 0;
+  } else {
+    s.mcc = (right * cells - pt) / std::sqrt(denominator);
+  }
+  return s;
+}
+
+LabelGrid load_label_image(const std::string& path, const OccupancyMap& geometry) {
+  std::string bytes;
+  try {
+    bytes = os::read_input_file(path, "label image", std::max<std::size_t>(os::input_limit(), 256u << 20));
+  } catch (const os::InputFileError& e) {
+    throw sgraph::SceneError({path, 0}, "label image", e.reason(), "give the ground truth's label image");
+  }
+  int w = 0, h = 0, n = 0;
+  std::unique_ptr<unsigned char, void (*)(void*)> px(
+      stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
+                            static_cast<int>(bytes.size()), &w, &h, &n, 0),
+      stbi_image_free);
+  if (!px)
+    throw sgraph::SceneError({path, 0}, "label image",
+                             std::string("it does not decode as an image (") + stbi_failure_reason() + ")",
+                             "give a PGM (P5), PNG or BMP image");
+  if (w != geometry.width || h != geometry.height)
+    throw sgraph::SceneError({path, 0}, "label image",
+                             "it is " + std::to_string(w) + "x" + std::to_string(h) + " pixels, the map " +
+                                 std::to_string(geometry.width) + "x" + std::to_string(geometry.height),
+                             "give the label image of this map, pixel for pixel");
+  // A colour key per pixel (alpha left out), image rows top-down.
+  const std::size_t cells = static_cast<std::size_t>(w) * h;
+  std::vector<long> key(cells);
+  std::map<long, int> label_of_key;
+  for (std::size_t k = 0; k < cells; ++k) {
+    const unsigned char* p = px.get() + k * n;
+    key[k] = n >= 3 ? (long{p[0]} << 16) | (long{p[1]} << 8) | p[2] : long{p[0]};
+    if (key[k] != 0 && !label_of_key.count(key[k]))
+      label_of_key.emplace(key[k], static_cast<int>(label_of_key.size()) + 1);
+  }
+  std::vector<int> image_labels(cells, 0);
+  if (label_of_key.size() == 1) {
+    std::vector<char> mask(cells);
+    for (std::size_t k = 0; k < cells; ++k) mask[k] = key[k] != 0;
+    const Components parts = connected_components(mask, w, h, false);
+    for (std::size_t k = 0; k < cells; ++k) image_labels[k] = parts.id[k] + 1;
+  } else {
+    for (std::size_t k = 0; k < cells; ++k)
+      if (key[k] != 0) image_labels[k] = label_of_key[key[k]];
+  }
+  LabelGrid out(w, h);
+  for (int row = 0; row < h; ++row)
+    for (int x = 0; x < w; ++x)
+      out.at(x, h - 1 - row) = image_labels[static_cast<std::size_t>(row) * w + x];
+  return out;
+}
+
+LabelGrid rasterize_rooms(const map::GlobalMap& gm, const OccupancyMap& geometry) {
+  LabelGrid out(geometry.width, geometry.height);
+  for (const map::RoomContour& room : gm.rooms()) {
+    const int id = static_cast<int>(room.id);
+    fill_rings(grid_rings(map::MultiPolygon{room.polygon},
+                          [&](const map::Point& p) { return geometry.to_grid(p); }),
+               out.width, out.height, [&](int x, int y) { out.at(x, y) = id; });
+  }
+  return out;
+}
+
+}  // namespace snav::building
