@@ -218,7 +218,7 @@ ImportResult import_segmentation(const OccupancyMap& m, const Segmentation& seg,
     r.dropped.push_back(std::move(region));
   }
 
-  r.notes.push_back("rooms seeded at a distance of " + fmt(seg.level) + " m from the walls: " +
+  r.notes.push_back("rooms parted up to " + fmt(seg.level) + " m from the walls: " +
                     std::to_string(seg.seeds) + " seeds, " + std::to_string(seg.merged) +
                     " joined across openings wider than " + fmt(settings.max_door_width) + " m");
   if (seg.large_rooms > 0)

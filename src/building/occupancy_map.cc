@@ -30,6 +30,10 @@ const std::vector<std::string> kMapKeys = {"image",           "resolution", "ori
 // Beyond this many cells an image is a mistake, not a floor (a 1 km square at 5 cm).
 constexpr long long kMaxCells = 400'000'000LL;
 
+constexpr const char* kWhatAMapIs =
+    "give a map_server map YAML: a map of `image`, `resolution`, `origin`, `negate`, "
+    "`occupied_thresh`, `free_thresh` and optionally `mode`";
+
 enum class Mode { Trinary, Scale, Raw };
 
 // An image decoded to a mean grey value and an alpha per pixel, rows top-down.
@@ -150,13 +154,16 @@ map::Point OccupancyMap::to_grid(const map::Point& p) const {
 }
 
 OccupancyMap load_occupancy_map(const std::string& yaml_path) {
-  const YamlDocument doc = sgraph::read_last_document(yaml_path);
+  YamlDocument doc;
+  try {
+    doc = sgraph::read_last_document(yaml_path);
+  } catch (const SceneError& e) {
+    throw SceneError(e.where(), "occupancy map", e.reason(), kWhatAMapIs);
+  }
   const YAML::Node& root = doc.root;
   if (!root.IsMap())
     throw SceneError(doc.where(root), "occupancy map",
-                     "this is not a map_server map YAML (expected a map of keys)",
-                     "give the map's YAML: `image`, `resolution`, `origin`, `negate`, "
-                     "`occupied_thresh`, `free_thresh` and optionally `mode`");
+                     "this is not a map_server map YAML (expected a map of keys)", kWhatAMapIs);
   sgraph::check_keys(doc, root, "occupancy map", kMapKeys);
   for (const std::string& key : kMapKeys)
     if (key != "mode" && !root[key])

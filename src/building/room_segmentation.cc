@@ -1,10 +1,13 @@
 #include "snav/building/room_segmentation.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
 #include <queue>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -97,74 +100,110 @@ std::vector<char> open_cells(const OccupancyMap& m, double min_obstacle_cells) {
   return open;
 }
 
-struct Seeds {
-  double level = 0;
-  std::vector<int> label;  // per cell: seed 1..n, 0 none
-  int count = 0;
-};
+// Seeds by the distance transform, part by part. Bormann et al. take the one level that
+// gives the most room-sized parts over the whole map; here each part of the free space goes
+// up the levels on its own until it splits into two or more room-sized parts (each then goes
+// on alone) or stops being room-sized (it is then one room's seed). One level for the whole
+// map cannot serve both a 1.5 m corridor next to a 1.2 m doorway (parted above 0.6 m, gone
+// above 0.75 m) and a room that its column splits above 0.65 m; a level per part can.
+class SeedFinder {
+ public:
+  SeedFinder(const std::vector<double>& dist, const OccupancyMap& m, const SegmentationSettings& s)
+      : label(dist.size(), 0), dist_(dist), m_(m), s_(s), member_(dist.size(), 0) {
+    step_ = s.level_step > 0 ? s.level_step : 0.5 * m.resolution;
+  }
 
-// The lowest distance level with the most parts of a room's size. A part at level t stands
-// for the room it will grow back into: its area is estimated as the part widened by t
-// (Steiner's formula, area + perimeter t + pi t^2), so that a small room whose core is
-// tiny at the level still counts.
-Seeds choose_seeds(const std::vector<double>& dist, const OccupancyMap& m,
-                   const SegmentationSettings& s) {
-  const double r = m.resolution;
-  const double step = s.level_step > 0 ? s.level_step : 0.5 * r;
-  const double top = *std::max_element(dist.begin(), dist.end()) * r;
-  Seeds best;
-  int best_count = -1;
-  std::vector<char> mask(dist.size());
-  for (double t = step; t < top; t += step) {
-    for (std::size_t k = 0; k < dist.size(); ++k) mask[k] = dist[k] * r > t;
-    const Components c = connected_components(mask, m.width, m.height, false);
-    std::vector<double> perimeter(c.count(), 0.0);
-    for (int y = 0; y < m.height; ++y) {
-      for (int x = 0; x < m.width; ++x) {
-        const std::size_t k = static_cast<std::size_t>(y) * m.width + x;
-        if (!mask[k]) continue;
-        const bool sides[4] = {x == 0 || !mask[k - 1], x + 1 == m.width || !mask[k + 1],
-                               y == 0 || !mask[k - m.width], y + 1 == m.height || !mask[k + m.width]};
-        for (bool side : sides) perimeter[c.id[k]] += side ? r : 0.0;
+  // `cells`: a 4-connected part of the cells farther than `t` from the obstacles.
+  void from(const std::vector<std::size_t>& cells, double t) {
+    std::vector<std::size_t> search = cells;
+    for (double u = t + step_;; u += step_) {
+      std::vector<std::vector<std::size_t>> sized;
+      for (std::vector<std::size_t>& p : parts_above(search, u))
+        if (room_sized(p, u)) sized.push_back(std::move(p));
+      if (sized.size() >= 2) {
+        highest_split = std::max(highest_split, u);
+        for (const auto& p : sized) from(p, u);
+        return;
+      }
+      if (sized.empty()) break;
+      search = std::move(sized[0]);
+    }
+    ++count;
+    for (std::size_t k : cells) label[k] = count;
+  }
+
+  std::vector<int> label;  // per cell: seed 1..count, 0 none
+  int count = 0;
+  double highest_split = 0;
+
+ private:
+  // The 4-connected parts of the cells of `cells` farther than `t` from the obstacles.
+  std::vector<std::vector<std::size_t>> parts_above(const std::vector<std::size_t>& cells, double t) {
+    const unsigned in = ++epoch_, done = ++epoch_;
+    for (std::size_t k : cells)
+      if (dist_[k] * m_.resolution > t) member_[k] = in;
+    std::vector<std::vector<std::size_t>> parts;
+    for (std::size_t start : cells) {
+      if (member_[start] != in) continue;
+      parts.emplace_back();
+      std::vector<std::size_t> stack = {start};
+      member_[start] = done;
+      while (!stack.empty()) {
+        const std::size_t k = stack.back();
+        stack.pop_back();
+        parts.back().push_back(k);
+        for (std::size_t n : neighbours(k))
+          if (member_[n] == in) {
+            member_[n] = done;
+            stack.push_back(n);
+          }
       }
     }
-    std::vector<int> seed_of(c.count(), 0);
-    int rooms = 0, seeds = 0;
-    for (std::size_t p = 0; p < c.count(); ++p) {
-      const double area = c.size[p] * r * r + perimeter[p] * t + M_PI * t * t;
-      if (area >= s.min_room_area) seed_of[p] = ++seeds;
-      if (area >= s.min_room_area && area <= s.max_room_area) ++rooms;
-    }
-    if (rooms > best_count) {
-      best_count = rooms;
-      best.level = t;
-      best.count = seeds;
-      best.label.assign(dist.size(), 0);
-      for (std::size_t k = 0; k < dist.size(); ++k)
-        if (c.id[k] >= 0) best.label[k] = seed_of[c.id[k]];
-    }
+    return parts;
   }
-  if (best.label.empty()) best.label.assign(dist.size(), 0);
-  return best;
-}
 
-// Grows the labels over the open cells as wavefronts of equal speed (Dijkstra over the
-// 8-neighbourhood; a diagonal step only between two open cells, so no front slips through
-// a wall drawn as a diagonal staircase).
-void grow(std::vector<int>& label, const std::vector<char>& open, int w, int h) {
-  using Item = std::pair<double, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  std::vector<double> cost(label.size(), kFar);
-  for (std::size_t k = 0; k < label.size(); ++k) {
-    if (label[k] > 0) {
-      cost[k] = 0;
-      queue.emplace(0.0, k);
-    }
+  // Whether a part at level t stands for a room: its area widened by t (Steiner's formula,
+  // area + perimeter t + pi t^2, the room it grows back into) reaches min_room_area, and
+  // it is more than a sliver (a twentieth of that) by itself.
+  bool room_sized(const std::vector<std::size_t>& part, double t) {
+    const double r = m_.resolution, area = part.size() * r * r;
+    if (area < kCoreShare * s_.min_room_area) return false;
+    const unsigned mark = ++epoch_;
+    for (std::size_t k : part) member_[k] = mark;
+    double perimeter = 0;
+    for (std::size_t k : part)
+      for (std::size_t n : neighbours(k)) perimeter += member_[n] == mark && n != k ? 0.0 : r;
+    return area + perimeter * t + M_PI * t * t >= s_.min_room_area;
   }
-  while (!queue.empty()) {
-    const auto [c, k] = queue.top();
-    queue.pop();
-    if (c > cost[k]) continue;
+
+  // The 4-neighbours of cell k inside the grid (k itself standing in for those outside).
+  std::array<std::size_t, 4> neighbours(std::size_t k) const {
+    const int w = m_.width, x = static_cast<int>(k % w), y = static_cast<int>(k / w);
+    return {x > 0 ? k - 1 : k, x + 1 < w ? k + 1 : k, y > 0 ? k - w : k, y + 1 < m_.height ? k + w : k};
+  }
+
+  static constexpr double kCoreShare = 0.05;
+  const std::vector<double>& dist_;
+  const OccupancyMap& m_;
+  const SegmentationSettings& s_;
+  double step_ = 0;
+  std::vector<unsigned> member_;
+  unsigned epoch_ = 0;
+};
+
+// Grows the labels over the open cells by flooding from the seeds downhill in the distance
+// transform (a marker watershed: the cell farthest from the obstacles first, ties in the
+// order reached), so that two rooms meet where the free space is narrowest between them, at
+// a doorway's jambs, even when one seed sits at a higher level than the other. Steps go to
+// the 8 neighbours, a diagonal one only between two open cells, so that no flood slips
+// through a wall drawn as a diagonal staircase.
+void grow(std::vector<int>& label, const std::vector<char>& open, const std::vector<double>& dist,
+          int w, int h) {
+  using Item = std::tuple<double, std::int64_t, std::size_t, int>;  // distance, -order, cell, label
+  std::priority_queue<Item> queue;
+  std::vector<char> queued(label.size(), 0);
+  std::int64_t order = 0;
+  auto push_neighbours = [&](std::size_t k, int l) {
     const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
@@ -172,18 +211,22 @@ void grow(std::vector<int>& label, const std::vector<char>& open, int w, int h) 
         const int nx = x + dx, ny = y + dy;
         if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
         const std::size_t n = static_cast<std::size_t>(ny) * w + nx;
-        if (!open[n]) continue;
+        if (!open[n] || queued[n] || label[n] > 0) continue;
         if (dx != 0 && dy != 0 &&
             (!open[static_cast<std::size_t>(y) * w + nx] || !open[static_cast<std::size_t>(ny) * w + x]))
           continue;
-        const double nc = c + ((dx != 0 && dy != 0) ? M_SQRT2 : 1.0);
-        if (nc < cost[n]) {
-          cost[n] = nc;
-          label[n] = label[k];
-          queue.emplace(nc, n);
-        }
+        queued[n] = 1;
+        queue.emplace(dist[n], -(order++), n, l);
       }
     }
+  };
+  for (std::size_t k = 0; k < label.size(); ++k)
+    if (label[k] > 0) push_neighbours(k, label[k]);
+  while (!queue.empty()) {
+    const auto [d, o, k, l] = queue.top();
+    queue.pop();
+    label[k] = l;
+    push_neighbours(k, l);
   }
 }
 
@@ -193,10 +236,51 @@ struct Contact {
   std::vector<std::size_t> cells;
   double width = 0;  // m
   double gx = 0, gy = 0;
+  std::set<int> islands;  // free-standing obstacles its ends meet
 };
 
+// Obstacles standing free in the free space (a column, a table, or a piece of wall between
+// doorways), unlike the walls that reach the grid's edge: per cell, its island or -1.
+struct Islands {
+  std::vector<int> id;
+  int count = 0;
+};
+
+Islands islands(const std::vector<char>& open, int w, int h) {
+  std::vector<char> closed(open.size());
+  for (std::size_t k = 0; k < open.size(); ++k) closed[k] = !open[k];
+  const Components parts = connected_components(closed, w, h, true);
+  const std::vector<char> walls = touching_edge(parts, w, h);
+  std::vector<int> number(parts.count(), -1);
+  Islands out;
+  for (std::size_t p = 0; p < parts.count(); ++p)
+    if (!walls[p]) number[p] = out.count++;
+  out.id.assign(open.size(), -1);
+  for (std::size_t k = 0; k < open.size(); ++k)
+    if (parts.id[k] >= 0) out.id[k] = number[parts.id[k]];
+  return out;
+}
+
+// Per island, the labels of the cells around it.
+std::vector<std::set<int>> labels_around(const Islands& isl, const std::vector<int>& label, int w, int h) {
+  std::vector<std::set<int>> out(isl.count);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int i = isl.id[static_cast<std::size_t>(y) * w + x];
+      if (i < 0) continue;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          const int l = label[static_cast<std::size_t>(ny) * w + nx];
+          if (l > 0) out[i].insert(l);
+        }
+    }
+  return out;
+}
+
 std::vector<Contact> contacts(const std::vector<int>& label, const std::vector<double>& dist,
-                              int w, int h, double r) {
+                              const Islands& isl, int w, int h, double r) {
   std::map<std::pair<int, int>, std::vector<std::size_t>> by_pair;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -240,6 +324,7 @@ std::vector<Contact> contacts(const std::vector<int>& label, const std::vector<d
             const int nx = x + dx, ny = y + dy;
             if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
             const std::size_t n = static_cast<std::size_t>(ny) * w + nx;
+            if (isl.id[n] >= 0) c.islands.insert(isl.id[n]);
             if (mark[n] == 1) {
               mark[n] = 2;
               stack.push_back(n);
@@ -273,6 +358,8 @@ void SegmentationSettings::validate() const {
           "min_door_width must be > 0 m (got " + std::to_string(min_door_width) + ")");
   require(std::isfinite(max_door_width) && max_door_width > min_door_width,
           "max_door_width must be finite and > min_door_width (got " + std::to_string(max_door_width) + ")");
+  require(std::isfinite(min_narrowing) && min_narrowing >= 0,
+          "min_narrowing must be >= 0 m (got " + std::to_string(min_narrowing) + ")");
   require(std::isfinite(min_obstacle_area) && min_obstacle_area >= 0,
           "min_obstacle_area must be >= 0 m^2 (got " + std::to_string(min_obstacle_area) + ")");
   require(std::isfinite(level_step) && level_step >= 0,
@@ -287,54 +374,55 @@ Segmentation segment_rooms(const OccupancyMap& m, const SegmentationSettings& s)
   const std::vector<double> dist = distance_to_obstacles(open, w, h);
 
   Segmentation out;
-  Seeds seeds = choose_seeds(dist, m, s);
-  out.level = seeds.level;
-  out.seeds = seeds.count;
-  std::vector<int>& label = seeds.label;
-  int next = seeds.count;
-
-  // Free parts without a seed: a room by itself when big enough (too narrow for the level,
-  // but walled off), else dropped.
+  // Every free part of a room's size has at least one seed; smaller ones are dropped.
+  SeedFinder seeds(dist, m, s);
   const Components parts = connected_components(open, w, h, false);
-  std::vector<char> seeded(parts.count(), 0);
-  for (std::size_t k = 0; k < label.size(); ++k)
-    if (label[k] > 0) seeded[parts.id[k]] = 1;
-  std::vector<int> own_label(parts.count(), 0);
-  std::vector<DroppedCells> too_small(parts.count());
-  for (std::size_t p = 0; p < parts.count(); ++p) {
-    if (seeded[p]) continue;
-    if (parts.size[p] * cell_area >= s.min_room_area) own_label[p] = ++next;
-  }
-  for (std::size_t k = 0; k < label.size(); ++k) {
-    const int p = parts.id[k];
-    if (p < 0 || seeded[p]) continue;
-    if (own_label[p] > 0) {
-      label[k] = own_label[p];
-    } else {
-      too_small[p].cells.push_back(k);
-    }
-  }
-  for (DroppedCells& d : too_small) {
-    if (d.cells.empty()) continue;
-    if (d.cells.size() * cell_area >= s.min_obstacle_area) {
-      out.dropped.push_back(std::move(d));
+  std::vector<std::vector<std::size_t>> cells_of(parts.count());
+  for (std::size_t k = 0; k < open.size(); ++k)
+    if (parts.id[k] >= 0) cells_of[parts.id[k]].push_back(k);
+  for (std::vector<std::size_t>& cells : cells_of) {
+    const double area = cells.size() * cell_area;
+    if (area >= s.min_room_area) {
+      seeds.from(cells, 0.0);
+    } else if (area >= s.min_obstacle_area) {
+      out.dropped.push_back({DroppedRegion::Why::TooSmall, std::move(cells)});
     } else {
       ++out.specks;
-      out.speck_area += d.cells.size() * cell_area;
+      out.speck_area += area;
     }
   }
-  grow(label, open, w, h);
+  out.level = seeds.highest_split;
+  out.seeds = seeds.count;
+  std::vector<int>& label = seeds.label;
+  const int next = seeds.count;
+  grow(label, open, dist, w, h);
 
-  // Seeds that met along an opening wider than a door are one room; repeat until no stretch
-  // between two rooms is that wide.
+  // Seeds that met along an opening wider than a door are one room, and so are seeds that
+  // met beside a free-standing obstacle: a doorway is a gap between two walls, and a level
+  // high enough to part a room around its column would otherwise invent two doorways.
+  // Repeat until no stretch between two rooms is either.
+  const Islands isl = islands(open, w, h);
   std::vector<Contact> stretches;
   while (true) {
-    stretches = contacts(label, dist, w, h, r);
+    stretches = contacts(label, dist, isl, w, h, r);
+    const std::vector<std::set<int>> around = labels_around(isl, label, w, h);
+    std::vector<double> peak(next + 1, 0.0);  // per room, its farthest cell from the obstacles
+    for (std::size_t k = 0; k < label.size(); ++k)
+      if (label[k] > 0) peak[label[k]] = std::max(peak[label[k]], dist[k]);
     std::vector<int> parent(next + 1);
     std::iota(parent.begin(), parent.end(), 0);
     bool joined = false;
     for (const Contact& c : stretches) {
-      if (c.width <= s.max_door_width) continue;
+      // Beside an obstacle only these two rooms surround: one room around a column.
+      bool around_pair = false;
+      for (int i : c.islands) {
+        const std::set<int>& ls = around[i];
+        around_pair = around_pair || std::all_of(ls.begin(), ls.end(), [&](int l) { return l == c.a || l == c.b; });
+      }
+      // Not narrower than the rooms on both sides: a cut across one room (a corridor parted
+      // between two doorways), not a doorway.
+      const bool neck = c.width + s.min_narrowing <= 2 * r * std::min(peak[c.a], peak[c.b]);
+      if (c.width <= s.max_door_width && neck && !around_pair) continue;
       const int a = find(parent, c.a), b = find(parent, c.b);
       if (a == b) continue;
       parent[std::max(a, b)] = std::min(a, b);

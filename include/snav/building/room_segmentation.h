@@ -1,12 +1,16 @@
 // Room segmentation of an occupancy map by the distance transform (Bormann et al., ICRA
 // 2016, "Room segmentation: survey, implementation, and analysis"): the free space's
-// distance to the nearest obstacle is thresholded at increasing levels; the level that
-// splits the free space into the most room-sized parts gives one seed per room, and the
-// seeds grow back over the free space as wavefronts until they meet. Where two rooms meet
-// through an opening of a door's width there is a doorway; along a wider one they are one
-// room. Chosen over the morphological method (same idea, but erosion is anisotropic on a
-// grid) and over Voronoi segmentation (needs a pruned skeleton, fragile on noisy walls):
-// of the methods Bormann et al. compare, it is the simplest one that scores near the best.
+// distance to the nearest obstacle is thresholded at increasing levels, and where a part of
+// the free space splits into room-sized parts, each of them seeds a room; the seeds grow
+// back over the free space as wavefronts until they meet. Where two rooms meet through an
+// opening of a door's width there is a doorway; along a wider one, or around an obstacle
+// only they surround (a column), they are one room.
+// Bormann et al. pick one level for the whole map (the one giving the most room-sized
+// parts); here each part climbs the levels on its own, so that a narrow corridor keeps its
+// seed while a wide room beside it is still being split off (see SeedFinder).
+// Chosen over the morphological method (the same idea, but erosion is anisotropic on a
+// grid) and over Voronoi segmentation (needs a pruned skeleton, fragile on noisy walls): of
+// the methods Bormann et al. compare it is the simplest that scores near the best.
 #pragma once
 
 #include <cstddef>
@@ -19,9 +23,11 @@ namespace snav::building {
 
 struct SegmentationSettings {
   double min_room_area = 1.0;      // m^2: a smaller free region is no room (dropped)
-  double max_room_area = 250.0;    // m^2: the level is chosen counting parts up to this size
+  double max_room_area = 250.0;    // m^2: a larger room is kept, with a note (the outside?)
   double min_door_width = 0.5;     // m: a narrower opening is no doorway (the rooms stay apart)
   double max_door_width = 2.0;     // m: rooms meeting along a wider opening are one room
+  double min_narrowing = 0.2;      // m: a doorway is this much narrower than both its rooms'
+                                   // widest inscribed discs, else the rooms are one
   double min_obstacle_area = 0.02;  // m^2: smaller obstacles in the free space are noise, cleared
   double level_step = 0;           // m between distance levels; 0: half a cell
   bool keep_unreached = false;     // keep rooms no doorway joins to the largest group of rooms
@@ -49,8 +55,8 @@ struct Segmentation {
   int rooms = 0;
   std::vector<SegmentedDoorway> doorways;  // sorted by (room1, room2, position)
   std::vector<DroppedCells> dropped;
-  double level = 0;  // m: the distance level whose parts seeded the rooms
-  int seeds = 0;     // rooms seeded at that level, before merging across wide openings
+  double level = 0;  // m: the highest distance level at which a part split into rooms
+  int seeds = 0;     // rooms seeded, before merging across wide openings
   int merged = 0;    // pairs of seeds joined because they met along a wide opening
   int large_rooms = 0;  // rooms above max_room_area, kept
   int specks = 0;       // free parts smaller than min_obstacle_area, left out unlisted

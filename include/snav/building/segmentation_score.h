@@ -15,7 +15,9 @@
 //   R_K = (c s - sum_k p_k t_k) / sqrt((s^2 - sum_k p_k^2) (s^2 - sum_k t_k^2))
 // with s the number of cells, c the cells classed right, t_k the cells of truth class k and
 // p_k the cells predicted as k. With two classes it is the binary MCC. When a factor under the
-// root is zero (a single class on one side) R_K is 1 if every cell is right, else 0.
+// root is zero (a single class on one side) R_K is 1 if every cell is right, else 0. Since
+// every segmented room maps to one truth room, an over-segmentation (a truth room in two
+// halves) keeps R_K at 1: recall is what shows it.
 #pragma once
 
 #include <string>
