@@ -19,6 +19,10 @@ namespace {
 // Douglas-Peucker tolerances tried in turn, in cells: the first whose outline is valid wins.
 constexpr double kTolerances[] = {0.75, 0.4, 0.2, 0.0};
 constexpr sgraph::Id kFirstDoorwayId = 1001;
+// Cells: how far from a doorway's line its rooms are cut straight (past the cell or two they
+// were pulled back by, and the simplification's tolerance), and how far past the opening's
+// ends the cut reaches.
+constexpr double kDoorSetback = 2.5, kDoorMargin = 1.0;
 
 std::string fmt(double v) {
   char buf[32];
@@ -130,6 +134,38 @@ std::vector<int> parted_labels(const LabelGrid& labels) {
   return out;
 }
 
+// Room `l` cut back to a straight edge across its doorway `d`, `kDoorSetback` cells from the
+// opening's line, so that the wall the map cuts the doorway into is one edge as wide as the
+// opening, not a staircase of short ones (the raster turned, the walls ragged).
+void square_off(map::Polygon& poly, int l, const SegmentedDoorway& d, const LabelGrid& labels,
+                const OccupancyMap& m) {
+  const double nx = -d.uy, ny = d.ux;
+  auto label_at = [&](double gx, double gy) {
+    const int x = static_cast<int>(std::floor(gx)), y = static_cast<int>(std::floor(gy));
+    return x >= 0 && y >= 0 && x < labels.width && y < labels.height ? labels.at(x, y) : 0;
+  };
+  double side = 0;
+  for (double probe : {2.0, 3.0, 4.0}) {
+    if (label_at(d.gx + probe * nx, d.gy + probe * ny) == l) side = 1;
+    if (label_at(d.gx - probe * nx, d.gy - probe * ny) == l) side = -1;
+    if (side != 0) break;
+  }
+  if (side == 0) return;
+  const double half = 0.5 * d.width / m.resolution + kDoorMargin;
+  map::Polygon cut;
+  for (const auto& [a, b] : {std::pair{-half, -kDoorMargin}, {half, -kDoorMargin}, {half, kDoorSetback},
+                             {-half, kDoorSetback}, {-half, -kDoorMargin}})
+    cut.outer().push_back(m.to_world(d.gx + a * d.ux + side * b * nx, d.gy + a * d.uy + side * b * ny));
+  map::bg::correct(cut);
+  map::MultiPolygon rest;
+  map::bg::difference(poly, cut, rest);
+  if (rest.empty()) return;
+  const auto largest = std::max_element(rest.begin(), rest.end(), [](const map::Polygon& p, const map::Polygon& q) {
+    return map::bg::area(p) < map::bg::area(q);
+  });
+  if (map::bg::is_valid(*largest) && map::bg::area(*largest) > 0.9 * map::bg::area(poly)) poly = *largest;
+}
+
 }  // namespace
 
 ImportResult import_segmentation(const OccupancyMap& m, const Segmentation& seg,
@@ -158,6 +194,10 @@ ImportResult import_segmentation(const OccupancyMap& m, const Segmentation& seg,
         polys[a] = valid_outline(rings[a], m, 0.0);
         polys[b] = valid_outline(rings[b], m, 0.0);
       }
+
+  for (const SegmentedDoorway& d : seg.doorways)
+    for (int l : {d.room1, d.room2})
+      if (!rings[l].empty()) square_off(polys[l], l, d, seg.labels, m);
 
   std::vector<sgraph::Id> id_of(seg.rooms + 1, 0);
   std::vector<map::RoomContour> contours(seg.rooms + 1);

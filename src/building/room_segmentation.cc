@@ -163,11 +163,15 @@ class SeedFinder {
   }
 
   // Whether a part at level t stands for a room: its area widened by t (Steiner's formula,
-  // area + perimeter t + pi t^2, the room it grows back into) reaches min_room_area, and
-  // it is more than a sliver (a twentieth of that) by itself.
+  // area + perimeter t + pi t^2, the room it grows back into) reaches min_room_area, it is
+  // more than a sliver (a twentieth of that) by itself, and it outlasts the level by two
+  // cells: the ridge of a corridor, about to vanish, breaks into bumps at its doorways.
   bool room_sized(const std::vector<std::size_t>& part, double t) {
     const double r = m_.resolution, area = part.size() * r * r;
     if (area < kCoreShare * s_.min_room_area) return false;
+    double top = 0;
+    for (std::size_t k : part) top = std::max(top, dist_[k] * r);
+    if (top - t < kPersistence * r) return false;
     const unsigned mark = ++epoch_;
     for (std::size_t k : part) member_[k] = mark;
     double perimeter = 0;
@@ -183,6 +187,7 @@ class SeedFinder {
   }
 
   static constexpr double kCoreShare = 0.05;
+  static constexpr double kPersistence = 2.0;  // cells
   const std::vector<double>& dist_;
   const OccupancyMap& m_;
   const SegmentationSettings& s_;
@@ -236,6 +241,7 @@ struct Contact {
   std::vector<std::size_t> cells;
   double width = 0;  // m
   double gx = 0, gy = 0;
+  double ux = 1, uy = 0;  // along the stretch
   std::set<int> islands;  // free-standing obstacles its ends meet
 };
 
@@ -334,6 +340,17 @@ std::vector<Contact> contacts(const std::vector<int>& label, const std::vector<d
       }
       c.gx /= c.cells.size();
       c.gy /= c.cells.size();
+      // Its direction: the principal axis of its cells.
+      double sxx = 0, syy = 0, sxy = 0;
+      for (std::size_t k : c.cells) {
+        const double dx = static_cast<double>(k % w) + 0.5 - c.gx, dy = static_cast<double>(k / w) + 0.5 - c.gy;
+        sxx += dx * dx;
+        syy += dy * dy;
+        sxy += dx * dy;
+      }
+      const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+      c.ux = std::cos(angle);
+      c.uy = std::sin(angle);
       c.width = 2.0 * peak * r;
       out.push_back(std::move(c));
     }
@@ -482,7 +499,7 @@ Segmentation segment_rooms(const OccupancyMap& m, const SegmentationSettings& s)
   for (const Contact* d : doors) {
     const int a = renumber[d->a], b = renumber[d->b];
     if (a == 0 || b == 0) continue;
-    out.doorways.push_back({std::min(a, b), std::max(a, b), d->gx, d->gy, d->width});
+    out.doorways.push_back({std::min(a, b), std::max(a, b), d->gx, d->gy, d->ux, d->uy, d->width});
   }
   std::sort(out.doorways.begin(), out.doorways.end(), [](const SegmentedDoorway& p, const SegmentedDoorway& q) {
     return std::tie(p.room1, p.room2, p.gy, p.gx) < std::tie(q.room1, q.room2, q.gy, q.gx);
