@@ -21,8 +21,8 @@ constexpr double kTolerances[] = {0.75, 0.4, 0.2, 0.0};
 constexpr sgraph::Id kFirstDoorwayId = 1001;
 // Cells: how far from a doorway's line its rooms are cut straight (past the cell or two they
 // were pulled back by, and the simplification's tolerance), and how far past the opening's
-// ends the cut reaches.
-constexpr double kDoorSetback = 2.5, kDoorMargin = 1.0;
+// ends the cut reaches, and how deep the sill behind the cut is filled.
+constexpr double kDoorSetback = 2.5, kDoorMargin = 1.0, kDoorSill = 2.0;
 
 std::string fmt(double v) {
   char buf[32];
@@ -151,19 +151,29 @@ void square_off(map::Polygon& poly, int l, const SegmentedDoorway& d, const Labe
     if (side != 0) break;
   }
   if (side == 0) return;
-  const double half = 0.5 * d.width / m.resolution + kDoorMargin;
-  map::Polygon cut;
-  for (const auto& [a, b] : {std::pair{-half, -kDoorMargin}, {half, -kDoorMargin}, {half, kDoorSetback},
-                             {-half, kDoorSetback}, {-half, -kDoorMargin}})
-    cut.outer().push_back(m.to_world(d.gx + a * d.ux + side * b * nx, d.gy + a * d.uy + side * b * ny));
-  map::bg::correct(cut);
-  map::MultiPolygon rest;
-  map::bg::difference(poly, cut, rest);
-  if (rest.empty()) return;
-  const auto largest = std::max_element(rest.begin(), rest.end(), [](const map::Polygon& p, const map::Polygon& q) {
-    return map::bg::area(p) < map::bg::area(q);
-  });
-  if (map::bg::is_valid(*largest) && map::bg::area(*largest) > 0.9 * map::bg::area(poly)) poly = *largest;
+  auto box = [&](double a0, double a1, double b0, double b1) {
+    map::Polygon p;
+    for (const auto& [a, b] : {std::pair{a0, b0}, {a1, b0}, {a1, b1}, {a0, b1}, {a0, b0}})
+      p.outer().push_back(m.to_world(d.gx + a * d.ux + side * b * nx, d.gy + a * d.uy + side * b * ny));
+    map::bg::correct(p);
+    return p;
+  };
+  auto largest = [](const map::MultiPolygon& mp) {
+    return *std::max_element(mp.begin(), mp.end(), [](const map::Polygon& p, const map::Polygon& q) {
+      return map::bg::area(p) < map::bg::area(q);
+    });
+  };
+  // Fill a sill as wide as the opening (a speck of noise at a jamb would break the edge),
+  // then cut away what lies nearer the opening's line than the setback.
+  const double half = 0.5 * d.width / m.resolution;
+  map::MultiPolygon filled, cut;
+  map::bg::union_(poly, box(-half, half, kDoorSetback - 1.0, kDoorSetback + kDoorSill), filled);
+  if (filled.empty()) return;
+  map::bg::difference(largest(filled), box(-half - kDoorMargin, half + kDoorMargin, -kDoorMargin, kDoorSetback), cut);
+  if (cut.empty()) return;
+  const map::Polygon result = largest(cut);
+  if (map::bg::is_valid(result) && std::abs(map::bg::area(result) - map::bg::area(poly)) < 0.1 * map::bg::area(poly))
+    poly = result;
 }
 
 }  // namespace

@@ -164,14 +164,15 @@ class SeedFinder {
 
   // Whether a part at level t stands for a room: its area widened by t (Steiner's formula,
   // area + perimeter t + pi t^2, the room it grows back into) reaches min_room_area, it is
-  // more than a sliver (a twentieth of that) by itself, and it outlasts the level by two
-  // cells: the ridge of a corridor, about to vanish, breaks into bumps at its doorways.
+  // more than a sliver (a twentieth of that) by itself, and it outlasts the level by half
+  // of min_narrowing (its widest disc that much wider than the opening it was parted at):
+  // the ridge of a corridor, about to vanish, breaks into bumps at its doorways.
   bool room_sized(const std::vector<std::size_t>& part, double t) {
     const double r = m_.resolution, area = part.size() * r * r;
     if (area < kCoreShare * s_.min_room_area) return false;
     double top = 0;
     for (std::size_t k : part) top = std::max(top, dist_[k] * r);
-    if (top - t < kPersistence * r) return false;
+    if (top - t < std::max(0.5 * s_.min_narrowing, r)) return false;
     const unsigned mark = ++epoch_;
     for (std::size_t k : part) member_[k] = mark;
     double perimeter = 0;
@@ -187,7 +188,6 @@ class SeedFinder {
   }
 
   static constexpr double kCoreShare = 0.05;
-  static constexpr double kPersistence = 2.0;  // cells
   const std::vector<double>& dist_;
   const OccupancyMap& m_;
   const SegmentationSettings& s_;

@@ -26,7 +26,7 @@ struct SegmentationSettings {
   double max_room_area = 250.0;    // m^2: a larger room is kept, with a note (the outside?)
   double min_door_width = 0.5;     // m: a narrower opening is no doorway (the rooms stay apart)
   double max_door_width = 2.0;     // m: rooms meeting along a wider opening are one room
-  double min_narrowing = 0.15;     // m: a doorway is this much narrower than both its rooms'
+  double min_narrowing = 0.3;      // m: a doorway is this much narrower than both its rooms'
                                    // widest inscribed discs, else the rooms are one
   double min_obstacle_area = 0.02;  // m^2: smaller obstacles in the free space are noise, cleared
   double level_step = 0;           // m between distance levels; 0: half a cell
