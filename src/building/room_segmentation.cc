@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "building/grid_components.h"
+#include "snav/map/signed_distance_field.h"
 
 namespace snav::building {
 namespace {
@@ -23,34 +24,6 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("segmentation setting " + what);
 }
 
-// Squared distance transform of a sampled function in 1D (Felzenszwalb and Huttenlocher).
-void edt_1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
-            std::vector<double>& z) {
-  const int n = static_cast<int>(f.size());
-  int k = 0;
-  v[0] = 0;
-  z[0] = -kFar;
-  z[1] = kFar;
-  for (int q = 1; q < n; ++q) {
-    // z[0] = -kFar bounds the search: s is always above it.
-    double s = 0;
-    while (true) {
-      s = ((f[q] + q * q) - (f[v[k]] + v[k] * v[k])) / (2.0 * (q - v[k]));
-      if (s > z[k]) break;
-      --k;
-    }
-    ++k;
-    v[k] = q;
-    z[k] = s;
-    z[k + 1] = kFar;
-  }
-  k = 0;
-  for (int q = 0; q < n; ++q) {
-    while (z[k + 1] < q) ++k;
-    d[q] = (q - v[k]) * (q - v[k]) + f[v[k]];
-  }
-}
-
 // Euclidean distance, in cells, from each open cell's centre to the nearest closed cell's
 // centre; beyond the grid's edge counts as closed.
 std::vector<double> distance_to_obstacles(const std::vector<char>& open, int w, int h) {
@@ -59,23 +32,19 @@ std::vector<double> distance_to_obstacles(const std::vector<char>& open, int w, 
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       if (open[static_cast<std::size_t>(y) * w + x]) g[static_cast<std::size_t>(y + 1) * W + x + 1] = kFar;
-  const int n = std::max(W, H);
-  std::vector<double> f(n), d(n), z(n + 1);
-  std::vector<int> v(n);
-  for (int y = 0; y < H; ++y) {
-    f.resize(W);
-    d.resize(W);
-    for (int x = 0; x < W; ++x) f[x] = g[static_cast<std::size_t>(y) * W + x];
-    edt_1d(f, d, v, z);
-    for (int x = 0; x < W; ++x) g[static_cast<std::size_t>(y) * W + x] = d[x];
-  }
-  for (int x = 0; x < W; ++x) {
-    f.resize(H);
-    d.resize(H);
-    for (int y = 0; y < H; ++y) f[y] = g[static_cast<std::size_t>(y) * W + x];
-    edt_1d(f, d, v, z);
-    for (int y = 0; y < H; ++y) g[static_cast<std::size_t>(y) * W + x] = d[y];
-  }
+  // Rows, then columns: the 1D transform along `lines` lines of `count` cells, `stride` apart.
+  std::vector<double> f, z, d;
+  std::vector<int> v;
+  auto pass = [&](int lines, int count, std::size_t line_step, std::size_t stride) {
+    f.resize(count);
+    for (int l = 0; l < lines; ++l) {
+      for (int i = 0; i < count; ++i) f[i] = g[l * line_step + i * stride];
+      map::distance_transform_1d(f, z, v, d);
+      for (int i = 0; i < count; ++i) g[l * line_step + i * stride] = d[i];
+    }
+  };
+  pass(H, W, W, 1);
+  pass(W, H, 1, W);
   std::vector<double> out(open.size(), 0.0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)

@@ -320,12 +320,7 @@ TEST(OccupancyImport, OtherSeedsAnglesAndShapes) {
 
 TEST(OccupancyImport, WideOpeningsJoinRoomsNarrowOnesPartThem) {
   // Rooms 1-2 meet along 3 m (one room); 3-4 through 0.3 m (apart, no doorway).
-  sgraph::GridBuildingSpec spec;
-  spec.rows = 2;
-  spec.cols = 2;
-  spec.extra_doorways = 0;
-  spec.centred_doors = true;
-  sgraph::Scene s = sgraph::make_grid_building(spec);
+  sgraph::Scene s = grid_building(2, 2, 1);
   s.doorways.clear();
   auto between = [&](sgraph::Id a, sgraph::Id b, double width) {
     const sgraph::Room& ra = *s.find_room(a);
@@ -345,7 +340,13 @@ TEST(OccupancyImport, WideOpeningsJoinRoomsNarrowOnesPartThem) {
   const ImportResult r = import_segmentation(occ, seg, settings);
   EXPECT_EQ(r.scene.rooms.size(), 3u) << import_summary(r);
   EXPECT_EQ(r.scene.doorways.size(), 2u) << import_summary(r);
-  EXPECT_GE(seg.merged, 1);
+  // One room holds both sides of the wide opening.
+  auto label_of = [&](const sgraph::Room& room) {
+    const Point g = occ.to_grid(Point(room.center.x, room.center.y));
+    return seg.labels.at(static_cast<int>(g.x()), static_cast<int>(g.y()));
+  };
+  EXPECT_EQ(label_of(s.rooms[0]), label_of(s.rooms[1]));
+  EXPECT_NE(label_of(s.rooms[2]), label_of(s.rooms[3]));
   EXPECT_NO_THROW(map::GlobalMap::build(r.scene));
 }
 

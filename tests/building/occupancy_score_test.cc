@@ -22,15 +22,19 @@ LabelGrid grid(const std::vector<std::string>& rows) {
   return g;
 }
 
+void expect_score(const SegmentationScore& s, double precision, double recall, double mcc) {
+  EXPECT_DOUBLE_EQ(s.precision, precision);
+  EXPECT_DOUBLE_EQ(s.recall, recall);
+  EXPECT_DOUBLE_EQ(s.mcc, mcc);
+}
+
 TEST(SegmentationScore, PerfectMatchScoresOne) {
   const LabelGrid truth = grid({"1110222", "1110222", "0000000"});
   LabelGrid ours = truth;
   for (int& c : ours.cells)
     if (c > 0) c += 4;  // other label numbers, same rooms
   const SegmentationScore s = score_segmentation(ours, truth);
-  EXPECT_DOUBLE_EQ(s.precision, 1);
-  EXPECT_DOUBLE_EQ(s.recall, 1);
-  EXPECT_DOUBLE_EQ(s.mcc, 1);
+  expect_score(s, 1, 1, 1);
   EXPECT_EQ(s.truth_rooms, 2);
   EXPECT_EQ(s.segmented_rooms, 2);
 }
@@ -38,11 +42,8 @@ TEST(SegmentationScore, PerfectMatchScoresOne) {
 TEST(SegmentationScore, ATruthRoomSplitInHalvesHasFullPrecisionAndHalfRecall) {
   const LabelGrid truth = grid({"1111", "1111"});
   const LabelGrid ours = grid({"2233", "2233"});
-  const SegmentationScore s = score_segmentation(ours, truth);
-  EXPECT_DOUBLE_EQ(s.precision, 1);
-  EXPECT_DOUBLE_EQ(s.recall, 0.5);
   // Both halves map to the one truth room: the MCC does not see an over-segmentation.
-  EXPECT_DOUBLE_EQ(s.mcc, 1);
+  expect_score(score_segmentation(ours, truth), 1, 0.5, 1);
 }
 
 TEST(SegmentationScore, TwoClassesGiveTheBinaryMcc) {
@@ -64,11 +65,9 @@ TEST(SegmentationScore, AnInventedRoomCostsPrecisionAndMcc) {
   const LabelGrid truth = grid({"111100"});
   const LabelGrid ours = grid({"111103"});
   const SegmentationScore s = score_segmentation(ours, truth);
-  EXPECT_DOUBLE_EQ(s.recall, 1);
-  EXPECT_DOUBLE_EQ(s.precision, 0.5);
   // Cells: four right (class 1), one wrong (truth no room, ours a class of its own).
   // s = 5, c = 4, sum p t = 16, sum p^2 = sum t^2 = 17: (20 - 16) / sqrt(8 * 8).
-  EXPECT_DOUBLE_EQ(s.mcc, 0.5);
+  expect_score(s, 0.5, 1, 0.5);
   EXPECT_EQ(s.segmented_rooms, 2);
 }
 
