@@ -6,13 +6,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <random>
 
 #include "snav/building/segmentation_score.h"
 #include "snav/sgraph/grid_building.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sgraph/scene_writer.h"
 #include "snav/sgraph/scene_error.h"
 
 namespace snav::building {
@@ -370,6 +374,34 @@ TEST(OccupancyImport, DropsSpecksAndRegionsNoDoorwayReaches) {
   const std::string svg = occupancy_import_svg(r, occ);
   EXPECT_NE(svg.find("data:image/png;base64,"), std::string::npos);
   EXPECT_NE(svg.find(">room 2<"), std::string::npos);
+}
+
+TEST(OccupancyImport, FromFilesToASceneFileAndBack) {
+  // The export and the import as the CLI chains them: a scene rasterised and written as a
+  // map_server map, read back, imported, written as a scene and loaded.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("snav_occ_import_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  std::filesystem::create_directories(dir);
+  const map::GlobalMap truth = map::GlobalMap::build(hand_built());
+  const std::string yaml = (dir / "floor.yaml").string();
+  write_occupancy_map(rasterize_map(truth, 0.05, 0.5), yaml);
+  const ImportResult r = import_occupancy(yaml, SegmentationSettings{});
+  EXPECT_EQ(r.source, yaml);
+  ASSERT_EQ(r.scene.rooms.size(), 4u) << import_summary(r);
+  EXPECT_EQ(r.scene.doorways.size(), 4u) << import_summary(r);
+  std::size_t holes = 0;
+  for (const sgraph::Room& room : r.scene.rooms) holes += room.holes.size();
+  EXPECT_EQ(holes, 1u);  // the column
+  const std::string scene_path = (dir / "floor_scene.yaml").string();
+  std::ofstream(scene_path) << sgraph::scene_to_yaml(r.scene, "imported from floor.yaml");
+  const sgraph::LoadedScene back = sgraph::load_scene(scene_path);
+  EXPECT_EQ(back.scene.rooms.size(), 4u);
+  EXPECT_NO_THROW(map::GlobalMap::build(back.scene));
+  // A refused map reaches the caller as the SceneError the CLI prints.
+  std::ofstream((dir / "bad.yaml").string()) << "image: none.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"
+                                                "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  EXPECT_THROW(import_occupancy((dir / "bad.yaml").string(), SegmentationSettings{}), sgraph::SceneError);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SegmentationSettings, ValidateNamesTheSetting) {
