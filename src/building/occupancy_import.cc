@@ -51,6 +51,34 @@ std::vector<char> clean_region(std::vector<char> mask, int w, int h, double max_
   return mask;
 }
 
+// A set of cells on the part of the grid around them (one cell of margin), so that tracing
+// one room costs its own size, not the map's.
+struct Patch {
+  int x0 = 0, y0 = 0, w = 0, h = 0;
+  std::vector<char> mask;
+
+  Patch(const std::vector<std::size_t>& cells, int grid_width) {
+    int x1 = 0, y1 = 0;
+    x0 = y0 = std::numeric_limits<int>::max();
+    for (std::size_t k : cells) {
+      const int x = static_cast<int>(k % grid_width), y = static_cast<int>(k / grid_width);
+      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    }
+    x0 -= 1, y0 -= 1;
+    w = x1 - x0 + 2, h = y1 - y0 + 2;
+    mask.assign(static_cast<std::size_t>(w) * h, 0);
+    for (std::size_t k : cells)
+      mask[static_cast<std::size_t>(k / grid_width - y0) * w + (k % grid_width - x0)] = 1;
+  }
+  // The patch's rings in the grid's lattice coordinates.
+  std::vector<std::vector<map::Point>> rings() const {
+    std::vector<std::vector<map::Point>> out = trace_rings(mask, w, h);
+    for (auto& ring : out)
+      for (map::Point& p : ring) p = map::Point(p.x() + x0, p.y() + y0);
+    return out;
+  }
+};
+
 map::Polygon outline(const std::vector<std::vector<map::Point>>& rings, const OccupancyMap& m,
                      double tolerance, bool with_holes) {
   auto world = [&](const std::vector<map::Point>& ring) {
@@ -184,17 +212,21 @@ ImportResult import_segmentation(const OccupancyMap& m, const Segmentation& seg,
   r.kind = SourceKind::Occupancy;
   r.source = m.source;
   r.scene.source = m.source;
-  const int w = m.width, h = m.height;
+  const int w = m.width;
   const double cell_area = m.resolution * m.resolution;
   const double max_hole_cells = settings.min_obstacle_area / cell_area;
 
   const std::vector<int> parted = parted_labels(seg.labels);
   std::vector<std::vector<std::vector<map::Point>>> rings(seg.rooms + 1);
   std::vector<map::Polygon> polys(seg.rooms + 1);
-  std::vector<char> mask(parted.size());
+  std::vector<std::vector<std::size_t>> cells_of(seg.rooms + 1);
+  for (std::size_t k = 0; k < parted.size(); ++k)
+    if (parted[k] > 0) cells_of[parted[k]].push_back(k);
   for (int l = 1; l <= seg.rooms; ++l) {
-    for (std::size_t k = 0; k < parted.size(); ++k) mask[k] = parted[k] == l;
-    rings[l] = trace_rings(clean_region(mask, w, h, max_hole_cells), w, h);
+    if (cells_of[l].empty()) continue;
+    Patch patch(cells_of[l], w);
+    patch.mask = clean_region(patch.mask, patch.w, patch.h, max_hole_cells);
+    rings[l] = patch.rings();
     if (!rings[l].empty()) polys[l] = valid_outline(rings[l], m, kTolerances[0]);
   }
   // Simplification may close the gap between two neighbours: keep theirs exact.
@@ -258,12 +290,11 @@ ImportResult import_segmentation(const OccupancyMap& m, const Segmentation& seg,
   }
 
   for (const DroppedCells& d : seg.dropped) {
-    std::fill(mask.begin(), mask.end(), 0);
-    for (std::size_t k : d.cells) mask[k] = 1;
-    separate_corners(mask, w, h);
+    Patch patch(d.cells, w);
+    separate_corners(patch.mask, patch.w, patch.h);
     DroppedRegion region;
     region.why = d.why;
-    region.outline = outline(trace_rings(mask, w, h), m, kTolerances[0], false);
+    region.outline = outline(patch.rings(), m, kTolerances[0], false);
     region.area = d.cells.size() * cell_area;
     r.dropped.push_back(std::move(region));
   }

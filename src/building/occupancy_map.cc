@@ -27,6 +27,10 @@ using sgraph::YamlDocument;
 const std::vector<std::string> kMapKeys = {"image",           "resolution", "origin", "negate",
                                            "occupied_thresh", "free_thresh", "mode"};
 
+// Images are dense (a byte a pixel), unlike YAML whose parse costs ~80 bytes a byte: they
+// may be this many times the input limit.
+constexpr std::size_t kImageLimitFactor = 16;
+
 // Beyond this many cells an image is a mistake, not a floor (a 1 km square at 5 cm).
 constexpr long long kMaxCells = 400'000'000LL;
 
@@ -223,7 +227,7 @@ OccupancyMap load_occupancy_map(const std::string& yaml_path) {
       image_name[0] == '/' ? image_name : directory_of(yaml_path) + image_name;
   std::string bytes;
   try {
-    bytes = os::read_input_file(image_path, "map image", std::max<std::size_t>(os::input_limit(), 256u << 20));
+    bytes = os::read_input_file(image_path, "map image", kImageLimitFactor * os::input_limit());
   } catch (const os::InputFileError& e) {
     throw SceneError(image_at, "occupancy map `image`", e.what(),
                      "put the image next to the YAML or correct the `image` path (relative to "

@@ -15,6 +15,9 @@
 namespace snav::building {
 namespace {
 
+// A label image may be this many times the input limit, as a map's image (dense bytes).
+constexpr std::size_t kImageLimitFactor = 16;
+
 // Per label of one grid, the label of the other grid it overlaps most (lowest on a tie) and
 // by how many cells.
 using Overlaps = std::map<std::pair<int, int>, std::size_t>;
@@ -101,7 +104,7 @@ SegmentationScore score_segmentation(const LabelGrid& ours, const LabelGrid& tru
 LabelGrid load_label_image(const std::string& path, const OccupancyMap& geometry) {
   std::string bytes;
   try {
-    bytes = os::read_input_file(path, "label image", std::max<std::size_t>(os::input_limit(), 256u << 20));
+    bytes = os::read_input_file(path, "label image", kImageLimitFactor * os::input_limit());
   } catch (const os::InputFileError& e) {
     throw sgraph::SceneError({path, 0}, "label image", e.reason(), "give the ground truth's label image");
   }

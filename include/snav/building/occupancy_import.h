@@ -12,10 +12,13 @@
 namespace snav::building {
 
 /// The scene of a segmentation of `map`. Rooms (ids 1..n, in the segmentation's reading
-/// order; contours, centre left to the map) are pulled back from each other by a cell or two
-/// where they touch, so that neighbours are parted by a thin gap as by a wall, and each
-/// doorway (ids 1001, 1002, ...) sits in that gap, as wide as its opening where that fits
-/// both rooms' walls. The scene builds into a map::GlobalMap.
+/// order; contours traced along the cells and simplified by Douglas-Peucker at 0.75 cell as
+/// far as they stay valid polygons, obstacles inside as holes, centre left to the map) are
+/// pulled back from each other by a cell where they touch, so that neighbours are parted by
+/// a thin gap as by a wall, and cut straight across each doorway 2.5 cells from its line.
+/// Each doorway (ids 1001, 1002, ...) sits in that gap, as wide as its opening where that fits
+/// both rooms' cut edges (else narrowed, with a note; left out, as a dropped door, when the
+/// map would refuse it). The scene builds into a map::GlobalMap.
 ImportResult import_segmentation(const OccupancyMap& map, const Segmentation& seg,
                                  const SegmentationSettings& settings);
 

@@ -36,7 +36,7 @@ struct SegmentationScore {
 /// room on either side) score 1, 1, 1; no room on one side only, 0.
 SegmentationScore score_segmentation(const LabelGrid& ours, const LabelGrid& truth);
 
-/// A ground-truth label image (PGM, PNG, BMP...; image row 0 is the top) on the cells of
+/// A ground-truth label image (PGM P5, PPM, PNG, BMP; image row 0 is the top) on the cells of
 /// `geometry`. Pixels of value 0 (black) are no room. When a single non-zero value occurs,
 /// the rooms are its 4-connected parts (Bormann et al.'s style: white rooms parted by black
 /// lines); otherwise each distinct value or RGB colour is one room. Labels 1..n in reading
