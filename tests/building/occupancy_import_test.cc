@@ -115,6 +115,7 @@ struct Noise {
   double pepper = 0;  // share of occupied cells made free
   int clutter = 0;    // furniture blobs inside rooms, 0.12 to 0.2 m in radius
   bool outside = false;  // a free patch with clutter beyond the walls, and free specks
+  bool unknown_beyond = false;  // unknown, not occupied, beyond 0.3 m of wall (never seen)
   std::uint32_t seed = 7;
 };
 
@@ -152,6 +153,12 @@ void roughen(OccupancyMap& m, const map::GlobalMap& truth, const Noise& n) {
       m.cells[static_cast<std::size_t>(g.y()) * m.width + static_cast<int>(g.x())] = kFree;
     }
   }
+  if (n.unknown_beyond)
+    for (int y = 0; y < m.height; ++y)
+      for (int x = 0; x < m.width; ++x) {
+        std::int8_t& c = m.cells[static_cast<std::size_t>(y) * m.width + x];
+        if (c == kOccupied && truth.wall_distance(m.to_world(x + 0.5, y + 0.5)) < -0.3) c = kUnknown;
+      }
   for (auto& c : m.cells) {
     if (c == kFree && u(rng) < n.salt) {
       c = kOccupied;
@@ -314,6 +321,7 @@ TEST(OccupancyImport, OtherSeedsAnglesAndShapes) {
     n.salt = 0.01;
     n.pepper = 0.01;
     n.clutter = 4;
+    n.unknown_beyond = v.seed % 2 == 1;
     n.seed = v.seed;
     check_case({"grid " + std::to_string(v.rows) + "x" + std::to_string(v.cols) + " seed " +
                     std::to_string(v.seed) + ", turned " + std::to_string(v.degrees) + " deg, yaw " +

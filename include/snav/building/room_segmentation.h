@@ -7,7 +7,7 @@
 // only they surround (a column), they are one room.
 // Bormann et al. pick one level for the whole map (the one giving the most room-sized
 // parts); here each part climbs the levels on its own, so that a narrow corridor keeps its
-// seed while a wide room beside it is still being split off (see SeedFinder).
+// seed while a wide room beside it is still being split off (room_segmentation.cc).
 // Chosen over the morphological method (the same idea, but erosion is anisotropic on a
 // grid) and over Voronoi segmentation (needs a pruned skeleton, fragile on noisy walls): of
 // the methods Bormann et al. compare it is the simplest that scores near the best.
@@ -58,13 +58,15 @@ struct Segmentation {
   std::vector<DroppedCells> dropped;
   double level = 0;  // m: the highest distance level at which a part split into rooms
   int seeds = 0;     // rooms seeded, before merging across wide openings
-  int merged = 0;    // pairs of seeds joined because they met along a wide opening
+  int merged = 0;    // pairs of seeds joined: met along a wide opening, around an obstacle
+                     // only they surround, or across a cut no narrower than the rooms
   int large_rooms = 0;  // rooms above max_room_area, kept
   int specks = 0;       // free parts smaller than min_obstacle_area, left out unlisted
   double speck_area = 0;  // m^2, all of them
 };
 
-/// Segments the free cells (value 0) of `map`; unknown and occupied cells are obstacles.
+/// Segments the free cells (value 0) of `map`; every other cell (occupied, unknown, scaled)
+/// is an obstacle.
 /// Throws std::invalid_argument for invalid settings.
 Segmentation segment_rooms(const OccupancyMap& map, const SegmentationSettings& settings);
 
