@@ -30,6 +30,9 @@ snav_add_test(building_tests
           building/wall_pairing_test.cc
           building/wall_plan_import_test.cc
           building/sgraphs_echo_export_test.cc
+          building/occupancy_map_test.cc
+          building/occupancy_score_test.cc
+          building/occupancy_import_test.cc
   LIBS snav_building LABELS unit)
 snav_add_test(scenes_tests SOURCES scenes/bundled_scenes_test.cc LIBS snav_map LABELS unit)
 if(TARGET snav_render)

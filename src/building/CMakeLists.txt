@@ -10,6 +10,15 @@ add_library(snav_building
   wall_plan_import.cc
   sgraphs_echo_export.cc
   wall_openings.cc
+  occupancy_map.cc
+  room_segmentation.cc
+  occupancy_import.cc
+  segmentation_score.cc
+  polygon_raster.cc
+  grid_components.cc
+  cell_outline.cc
+  building_import.cc
+  building_export.cc
 )
 snav_library_includes(snav_building)
 target_link_libraries(snav_building
