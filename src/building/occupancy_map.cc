@@ -1,5 +1,7 @@
 #include "snav/building/occupancy_map.h"
 
+#include "snav/os/output_file.h"
+
 #include <stb_image.h>
 
 #include <algorithm>
@@ -300,9 +302,7 @@ void write_occupancy_map(const OccupancyMap& m, const std::string& yaml_path) {
       pgm.push_back(static_cast<char>(g));
     }
   }
-  std::ofstream img(image_path, std::ios::binary);
-  img.write(pgm.data(), static_cast<std::streamsize>(pgm.size()));
-  if (!img) throw std::runtime_error(image_path + ": cannot write the map image");
+  os::write_file_atomic(image_path, pgm);
 
   std::ostringstream y;
   y << "image: " << image_name << "\n"
@@ -313,9 +313,7 @@ void write_occupancy_map(const OccupancyMap& m, const std::string& yaml_path) {
     << "negate: 0\n"
     << "occupied_thresh: 0.65\n"
     << "free_thresh: 0.196\n";
-  std::ofstream yf(yaml_path);
-  yf << y.str();
-  if (!yf) throw std::runtime_error(yaml_path + ": cannot write the map YAML");
+  os::write_file_atomic(yaml_path, y.str());
 }
 
 OccupancyMap rasterize_map(const map::GlobalMap& gm, double resolution, double padding) {

@@ -122,25 +122,33 @@ LabelGrid load_label_image(const std::string& path, const OccupancyMap& geometry
                              "it is " + std::to_string(w) + "x" + std::to_string(h) + " pixels, the map " +
                                  std::to_string(geometry.width) + "x" + std::to_string(geometry.height),
                              "give the label image of this map, pixel for pixel");
-  // A colour key per pixel (alpha left out), image rows top-down.
+  // Image rows top-down, alpha left out. A colour image: each colour but the greys is a
+  // room. A grey one: the 4-connected parts of its brightest value (Bormann et al.'s white
+  // rooms parted by black lines, with the outside and anti-aliased lines in greys between).
   const std::size_t cells = static_cast<std::size_t>(w) * h;
-  std::vector<long> key(cells);
-  std::map<long, int> label_of_key;
-  for (std::size_t k = 0; k < cells; ++k) {
+  auto grey = [&](std::size_t k) {
     const unsigned char* p = px.get() + k * n;
-    key[k] = n >= 3 ? (long{p[0]} << 16) | (long{p[1]} << 8) | p[2] : long{p[0]};
-    if (key[k] != 0 && !label_of_key.count(key[k]))
-      label_of_key.emplace(key[k], static_cast<int>(label_of_key.size()) + 1);
-  }
+    return n < 3 || (p[0] == p[1] && p[1] == p[2]);
+  };
+  bool colour = false;
+  for (std::size_t k = 0; k < cells && !colour; ++k) colour = !grey(k);
   std::vector<int> image_labels(cells, 0);
-  if (label_of_key.size() == 1) {
-    std::vector<char> mask(cells);
-    for (std::size_t k = 0; k < cells; ++k) mask[k] = key[k] != 0;
-    const Components parts = connected_components(mask, w, h, false);
-    for (std::size_t k = 0; k < cells; ++k) image_labels[k] = parts.id[k] + 1;
+  if (colour) {
+    std::map<long, int> label_of_key;
+    for (std::size_t k = 0; k < cells; ++k) {
+      if (grey(k)) continue;
+      const unsigned char* p = px.get() + k * n;
+      const long key = (long{p[0]} << 16) | (long{p[1]} << 8) | p[2];
+      image_labels[k] = label_of_key.emplace(key, static_cast<int>(label_of_key.size()) + 1).first->second;
+    }
   } else {
+    unsigned char brightest = 0;
+    for (std::size_t k = 0; k < cells; ++k) brightest = std::max(brightest, px.get()[k * n]);
+    std::vector<char> mask(cells, 0);
+    for (std::size_t k = 0; k < cells; ++k) mask[k] = brightest > 0 && px.get()[k * n] == brightest;
+    const Components parts = connected_components(mask, w, h, false);
     for (std::size_t k = 0; k < cells; ++k)
-      if (key[k] != 0) image_labels[k] = label_of_key[key[k]];
+      if (mask[k]) image_labels[k] = parts.id[k] + 1;
   }
   LabelGrid out(w, h);
   for (int row = 0; row < h; ++row)

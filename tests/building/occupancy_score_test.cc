@@ -117,6 +117,21 @@ TEST_F(LabelImage, OneValueGivesItsConnectedParts) {
   EXPECT_EQ(g.at(0, 0), 0);
 }
 
+TEST_F(LabelImage, GreysAroundWhiteRoomsAreNoRoom) {
+  // Bormann et al.'s ground truth as published: white rooms, black and anti-aliased grey
+  // lines, the outside (and areas that are no room) grey.
+  const unsigned char px[] = {255, 255, 108, 255, 180,  //
+                              255, 255, 0,   255, 180,  //
+                              170, 170, 170, 180, 180};
+  const std::string path = write("truth.pgm", "P5\n5 3\n255\n" + std::string(px, px + sizeof px));
+  const LabelGrid g = load_label_image(path, geometry_);
+  EXPECT_EQ(g.at(0, 2), 1);
+  EXPECT_EQ(g.at(1, 1), 1);
+  EXPECT_EQ(g.at(3, 2), 2);
+  for (int x : {0, 1, 2, 3, 4}) EXPECT_EQ(g.at(x, 0), 0) << x;  // the greys
+  EXPECT_EQ(g.at(4, 2), 0);
+}
+
 TEST_F(LabelImage, EachColourIsARoom) {
   std::string px;
   for (int k = 0; k < 15; ++k) {

@@ -55,8 +55,8 @@ struct LabelGrid {
 OccupancyMap load_occupancy_map(const std::string& yaml_path);
 
 /// Writes `map` as `yaml_path` and an image next to it (same stem, .pgm, P5): trinary, free
-/// 254, occupied 0, unknown 205; a scaled cell as its grey level. Throws std::runtime_error
-/// when a file cannot be written.
+/// 254, occupied 0, unknown 205; a scaled cell as its grey level. Each file is written
+/// atomically; throws os::OutputError when one cannot be.
 void write_occupancy_map(const OccupancyMap& map, const std::string& yaml_path);
 
 /// The map's free space as a grid (yaw 0): a cell whose centre is in the free space is free

@@ -36,12 +36,12 @@ struct SegmentationScore {
 /// room on either side) score 1, 1, 1; no room on one side only, 0.
 SegmentationScore score_segmentation(const LabelGrid& ours, const LabelGrid& truth);
 
-/// A ground-truth label image (PGM P5, PPM, PNG, BMP; image row 0 is the top) on the cells of
-/// `geometry`. Pixels of value 0 (black) are no room. When a single non-zero value occurs,
-/// the rooms are its 4-connected parts (Bormann et al.'s style: white rooms parted by black
-/// lines); otherwise each distinct value or RGB colour is one room. Labels 1..n in reading
-/// order. Throws sgraph::SceneError naming the file for an image that is missing, does not
-/// decode, or differs from the map in size.
+/// A ground-truth label image (PGM, PNG, BMP...; image row 0 is the top) on the cells of
+/// `geometry`. A grey image (every pixel R = G = B): the rooms are the 4-connected parts of
+/// its brightest value (Bormann et al.'s ground truth: white rooms parted by black lines, the
+/// outside grey); every other pixel is no room. A colour image: each colour that is not a
+/// grey is one room. Labels 1..n in reading order. Throws sgraph::SceneError naming the file
+/// for an image that is missing, does not decode, or differs from the map in size.
 LabelGrid load_label_image(const std::string& path, const OccupancyMap& geometry);
 
 /// The rooms of `map` on the cells of `geometry` (a cell takes the id of the room holding its
