@@ -102,6 +102,8 @@ SegmentationScore score_segmentation(const LabelGrid& ours, const LabelGrid& tru
 }
 
 LabelGrid load_label_image(const std::string& path, const OccupancyMap& geometry) {
+  // m^2: a part of a grey truth smaller than this is a speck of the drawing, not a room.
+  constexpr double kMinTruthRoomArea = 0.25;
   std::string bytes;
   try {
     bytes = os::read_input_file(path, "label image", kImageLimitFactor * os::input_limit());
@@ -142,13 +144,27 @@ LabelGrid load_label_image(const std::string& path, const OccupancyMap& geometry
       image_labels[k] = label_of_key.emplace(key, static_cast<int>(label_of_key.size()) + 1).first->second;
     }
   } else {
+    // White is 250 and up (the published truths use 254 and 255); an image with no white
+    // (a mask of 0 and 1) has its brightest value for rooms.
     unsigned char brightest = 0;
     for (std::size_t k = 0; k < cells; ++k) brightest = std::max(brightest, px.get()[k * n]);
+    const unsigned char white = std::min<unsigned char>(brightest, 250);
     std::vector<char> mask(cells, 0);
-    for (std::size_t k = 0; k < cells; ++k) mask[k] = brightest > 0 && px.get()[k * n] == brightest;
+    for (std::size_t k = 0; k < cells; ++k) mask[k] = brightest > 0 && px.get()[k * n] >= white;
     const Components parts = connected_components(mask, w, h, false);
+    // Specks (stray pixels of the drawing) are no room: parts under kMinTruthRoomArea.
+    std::vector<std::size_t> size(cells, 0);
     for (std::size_t k = 0; k < cells; ++k)
-      if (mask[k]) image_labels[k] = parts.id[k] + 1;
+      if (mask[k]) ++size[parts.id[k]];
+    const double cell_area = geometry.resolution * geometry.resolution;
+    std::vector<int> number(cells, 0);
+    int rooms = 0;
+    for (std::size_t k = 0; k < cells; ++k) {
+      if (!mask[k] || size[parts.id[k]] * cell_area < kMinTruthRoomArea) continue;
+      int& label = number[parts.id[k]];
+      if (label == 0) label = ++rooms;  // reading order: the first pixel of each part
+      image_labels[k] = label;
+    }
   }
   LabelGrid out(w, h);
   for (int row = 0; row < h; ++row)

@@ -93,6 +93,7 @@ class LabelImage : public ::testing::Test {
     std::filesystem::create_directories(dir_);
     geometry_.width = 5;
     geometry_.height = 3;
+    geometry_.resolution = 1.0;  // metre cells: a pixel is a room's worth of area
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string write(const std::string& name, const std::string& bytes) {
@@ -130,6 +131,11 @@ TEST_F(LabelImage, GreysAroundWhiteRoomsAreNoRoom) {
   EXPECT_EQ(g.at(3, 2), 2);
   for (int x : {0, 1, 2, 3, 4}) EXPECT_EQ(g.at(x, 0), 0) << x;  // the greys
   EXPECT_EQ(g.at(4, 2), 0);
+  // At 10 cm cells, the one-pixel room on the right is a speck of the drawing (0.01 m^2).
+  geometry_.resolution = 0.1;
+  const LabelGrid fine = load_label_image(path, geometry_);
+  EXPECT_EQ(fine.at(3, 2), 0);
+  EXPECT_EQ(fine.at(0, 2), 0);  // four pixels, 0.04 m^2: a speck too
 }
 
 TEST_F(LabelImage, EachColourIsARoom) {

@@ -38,8 +38,9 @@ SegmentationScore score_segmentation(const LabelGrid& ours, const LabelGrid& tru
 
 /// A ground-truth label image (PGM, PNG, BMP...; image row 0 is the top) on the cells of
 /// `geometry`. A grey image (every pixel R = G = B): the rooms are the 4-connected parts of
-/// its brightest value (Bormann et al.'s ground truth: white rooms parted by black lines, the
-/// outside grey); every other pixel is no room. A colour image: each colour that is not a
+/// its white (250 and up; the brightest value where none is that white), as in Bormann et
+/// al.'s ground truth (white rooms parted by black lines, the outside grey); parts under
+/// 0.25 m^2 are specks of the drawing, and every other pixel is no room. A colour image: each colour that is not a
 /// grey is one room. Labels 1..n in reading order. Throws sgraph::SceneError naming the file
 /// for an image that is missing, does not decode, or differs from the map in size.
 LabelGrid load_label_image(const std::string& path, const OccupancyMap& geometry);
