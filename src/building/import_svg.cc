@@ -8,11 +8,7 @@
 namespace snav::building {
 namespace {
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
+std::string fmt(double v) { return map::svg_number(v); }
 
 // Distinct, light fills for neighbouring rooms (golden-angle hues).
 std::string room_fill(std::size_t k) {

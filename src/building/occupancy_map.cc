@@ -170,6 +170,11 @@ OccupancyMap load_occupancy_map(const std::string& yaml_path) {
   if (!root.IsMap())
     throw SceneError(doc.where(root), "occupancy map",
                      "this is not a map_server map YAML (expected a map of keys)", kWhatAMapIs);
+  if ((root["rooms"] || root["nodes"]) && !root["image"])
+    throw SceneError(doc.where(root), "occupancy map",
+                     "this is a scene (rooms or a scene graph), not a map_server map YAML",
+                     "load a scene with the scene commands (map, plan, run); import a map_server "
+                     "map here");
   sgraph::check_keys(doc, root, "occupancy map", kMapKeys);
   for (const std::string& key : kMapKeys)
     if (key != "mode" && !root[key])
@@ -231,7 +236,7 @@ OccupancyMap load_occupancy_map(const std::string& yaml_path) {
   try {
     bytes = os::read_input_file(image_path, "map image", kImageLimitFactor * os::input_limit());
   } catch (const os::InputFileError& e) {
-    throw SceneError(image_at, "occupancy map `image`", e.what(),
+    throw SceneError(image_at, "occupancy map `image`", image_path + ": " + e.reason(),
                      "put the image next to the YAML or correct the `image` path (relative to "
                      "the YAML's folder)");
   }

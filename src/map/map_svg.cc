@@ -9,13 +9,16 @@
 #include "snav/sgraph/text.h"
 
 namespace snav::map {
-namespace {
 
-std::string fmt(double v) {
+std::string svg_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", v);
   return buf;
 }
+
+namespace {
+
+std::string fmt(double v) { return svg_number(v); }
 
 std::string base64(const std::vector<unsigned char>& in) {
   static const char* tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

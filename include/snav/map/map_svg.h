@@ -12,6 +12,9 @@ namespace snav::map {
 /// `s` with XML's five special characters escaped, for SVG text and XML attributes.
 std::string xml_escape(const std::string& s);
 
+/// A coordinate or length for SVG: two decimals (a hundredth of a pixel).
+std::string svg_number(double v);
+
 /// `pixels` (rows top-down, `channels` bytes each: 1 grey, 3 RGB, 4 RGBA) as a PNG data URI
 /// for an SVG <image>.
 std::string png_data_uri(const unsigned char* pixels, int width, int height, int channels);
