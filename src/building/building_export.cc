@@ -25,6 +25,8 @@ OccupancyMap occupancy_of(const map::GlobalMap& map, const OccupancyExport& sett
 std::string label_png(const map::GlobalMap& map, const OccupancyMap& grid) {
   const LabelGrid labels = rasterize_rooms(map, grid);
   // rasterize_rooms labels a cell with its room's id; the image numbers rooms 1..n.
+  if (map.rooms().size() >= 65536)
+    throw std::invalid_argument("a label image holds at most 65535 rooms");
   std::unordered_map<int, int> number;
   for (const map::RoomContour& r : map.rooms())
     number.emplace(static_cast<int>(r.id), static_cast<int>(number.size()) + 1);
@@ -36,7 +38,8 @@ std::string label_png(const map::GlobalMap& map, const OccupancyMap& grid) {
       const auto it = number.find(id);
       const int k = it == number.end() ? 0 : it->second;
       unsigned char* px = &rgb[(static_cast<std::size_t>(grid.height - 1 - y) * grid.width + x) * 3];
-      px[0] = static_cast<unsigned char>((k >> 16) & 255);
+      // (0, k / 256, k % 256): never a grey (those are no room) for 0 < k < 65536.
+      px[0] = 0;
       px[1] = static_cast<unsigned char>((k >> 8) & 255);
       px[2] = static_cast<unsigned char>(k & 255);
     }

@@ -56,10 +56,13 @@ ImportOutcome import_map(const std::string& path, const ImportOptions& o) {
 
 }  // namespace
 
-void ImportOptions::validate() const {
-  walls.validate();
-  openings.validate();
-  rooms.validate();
+void ImportOptions::validate(SourceKind k) const {
+  if (k == SourceKind::Occupancy) {
+    rooms.validate();
+  } else {
+    walls.validate();
+    openings.validate();
+  }
 }
 
 SourceKind kind_of(const std::string& path) {
@@ -81,10 +84,10 @@ SourceKind parse_source_kind(const std::string& name) {
 }
 
 ImportOutcome import_building(const std::string& path, const ImportOptions& options) {
-  options.validate();
-  if (!options.truth.empty() && options.kind.value_or(kind_of(path)) != SourceKind::Occupancy)
-    throw std::invalid_argument("a truth (--truth) scores an occupancy map's rooms only");
   const SourceKind kind = options.kind ? *options.kind : kind_of(path);
+  options.validate(kind);
+  if (!options.truth.empty() && kind != SourceKind::Occupancy)
+    throw std::invalid_argument("a truth (--truth) scores an occupancy map's rooms only");
   ImportOutcome out =
       kind == SourceKind::Occupancy ? import_map(path, options) : import_walls(path, options);
   if (out.result.scene.rooms.empty())

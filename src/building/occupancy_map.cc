@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -107,16 +108,22 @@ bool parse_ascii_pgm(const std::string& bytes, Grey& out, std::string& why) {
 bool decode_image(const std::string& bytes, Grey& out, std::string& why) {
   if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] == '2') return parse_ascii_pgm(bytes, out, why);
   int w = 0, h = 0, n = 0;
-  std::unique_ptr<unsigned char, void (*)(void*)> px(
-      stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
-                            static_cast<int>(bytes.size()), &w, &h, &n, 0),
-      stbi_image_free);
-  if (!px) {
-    why = std::string("it does not decode as an image (") + stbi_failure_reason() + ")";
+  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    why = "it is larger than 2 GiB";
     return false;
   }
-  if (static_cast<long long>(w) * h > kMaxCells) {
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const int size = static_cast<int>(bytes.size());
+  // The size from the header first: a small file can claim a huge image.
+  if (stbi_info_from_memory(data, size, &w, &h, &n) &&
+      static_cast<long long>(w) * h > kMaxCells) {
     why = "it has more than " + std::to_string(kMaxCells) + " pixels";
+    return false;
+  }
+  std::unique_ptr<unsigned char, void (*)(void*)> px(stbi_load_from_memory(data, size, &w, &h, &n, 0),
+                                                     stbi_image_free);
+  if (!px) {
+    why = std::string("it does not decode as an image (") + stbi_failure_reason() + ")";
     return false;
   }
   out.width = w;
@@ -330,11 +337,13 @@ OccupancyMap rasterize_map(const map::GlobalMap& gm, double resolution, double p
   m.resolution = resolution;
   m.origin_x = b.min_corner().x() - padding;
   m.origin_y = b.min_corner().y() - padding;
-  m.width = static_cast<int>(std::ceil((b.max_corner().x() - b.min_corner().x() + 2 * padding) / resolution));
-  m.height = static_cast<int>(std::ceil((b.max_corner().y() - b.min_corner().y() + 2 * padding) / resolution));
-  if (static_cast<long long>(m.width) * m.height > kMaxCells)
+  const double w = std::ceil((b.max_corner().x() - b.min_corner().x() + 2 * padding) / resolution),
+               h = std::ceil((b.max_corner().y() - b.min_corner().y() + 2 * padding) / resolution);
+  if (!(w * h <= static_cast<double>(kMaxCells)))  // before the casts: no overflow
     throw std::invalid_argument("rasterize_map: the grid would exceed " + std::to_string(kMaxCells) +
                                 " cells; give a coarser resolution");
+  m.width = static_cast<int>(w);
+  m.height = static_cast<int>(h);
   m.cells.assign(static_cast<std::size_t>(m.width) * m.height, kOccupied);
   fill_rings(grid_rings(gm.free_space(), [&](const map::Point& p) { return m.to_grid(p); }), m.width,
              m.height, [&](int x, int y) { m.cells[static_cast<std::size_t>(y) * m.width + x] = kFree; });

@@ -3,6 +3,7 @@
 #include <stb_image.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -111,11 +112,10 @@ LabelGrid load_label_image(const std::string& path, const OccupancyMap& geometry
     throw sgraph::SceneError({path, 0}, "label image", e.reason(), "give the ground truth's label image");
   }
   int w = 0, h = 0, n = 0;
-  std::unique_ptr<unsigned char, void (*)(void*)> px(
-      stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
-                            static_cast<int>(bytes.size()), &w, &h, &n, 0),
-      stbi_image_free);
-  if (!px)
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const int size = static_cast<int>(std::min<std::size_t>(bytes.size(), std::numeric_limits<int>::max()));
+  // The size from the header before decoding: a label image must match its map.
+  if (!stbi_info_from_memory(data, size, &w, &h, &n))
     throw sgraph::SceneError({path, 0}, "label image",
                              std::string("it does not decode as an image (") + stbi_failure_reason() + ")",
                              "give a PGM (P5), PNG or BMP image");
@@ -124,6 +124,12 @@ LabelGrid load_label_image(const std::string& path, const OccupancyMap& geometry
                              "it is " + std::to_string(w) + "x" + std::to_string(h) + " pixels, the map " +
                                  std::to_string(geometry.width) + "x" + std::to_string(geometry.height),
                              "give the label image of this map, pixel for pixel");
+  std::unique_ptr<unsigned char, void (*)(void*)> px(stbi_load_from_memory(data, size, &w, &h, &n, 0),
+                                                     stbi_image_free);
+  if (!px)
+    throw sgraph::SceneError({path, 0}, "label image",
+                             std::string("it does not decode as an image (") + stbi_failure_reason() + ")",
+                             "give a PGM (P5), PNG or BMP image");
   // Image rows top-down, alpha left out. A colour image: each colour but the greys is a
   // room. A grey one: the 4-connected parts of its brightest value (Bormann et al.'s white
   // rooms parted by black lines, with the outside and anti-aliased lines in greys between).

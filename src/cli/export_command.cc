@@ -17,6 +17,7 @@ struct ExportArgs {
   SceneOptions scene;
   std::string format, out, doorways_out, labels;
   building::OccupancyExport occupancy;
+  bool resolution_given = false, padding_given = false;
   bool json = false;
 };
 
@@ -28,15 +29,22 @@ std::string sibling(const std::string& path, const std::string& suffix) {
 int run_export(const ExportArgs& a) {
   if (a.format != "sgraphs-echo" && a.format != "occupancy")
     throw std::invalid_argument("--format " + a.format + ": use sgraphs-echo or occupancy");
-  if (a.format == "occupancy") a.occupancy.validate();
-  // Every output checked before the scene is read: a refused run writes nothing.
   const bool echo = a.format == "sgraphs-echo";
+  if (echo && (!a.labels.empty() || a.resolution_given || a.padding_given))
+    throw std::invalid_argument("--labels, --resolution and --padding are for --format occupancy");
+  if (!echo && !a.doorways_out.empty())
+    throw std::invalid_argument("--doorways-out is for --format sgraphs-echo");
+  if (!echo) a.occupancy.validate();
+  // Every output checked before the scene is read: a refused run writes nothing.
   const std::string second = echo ? (a.doorways_out.empty() ? sibling(a.out, "_doorways.yaml")
                                                             : a.doorways_out)
                                   : sibling(a.out, ".pgm");
-  os::check_output_file(a.out);
-  os::check_output_file(second);
-  if (!a.labels.empty()) os::check_output_file(a.labels);
+  std::vector<std::string> outputs = {a.out, second};
+  if (!a.labels.empty()) outputs.push_back(a.labels);
+  for (const std::string& o : outputs) os::check_output_file(o);
+  std::vector<std::string> inputs = {a.scene.scene};
+  if (!a.scene.doorways.empty()) inputs.push_back(a.scene.doorways);
+  os::check_distinct_outputs(outputs, inputs);
   const LoadedMap lm = load_scene_map(a.scene);
   std::vector<std::string> written = {a.out, second}, notes;
   if (echo) {
@@ -77,15 +85,20 @@ void add_export_command(CLI::App& app, std::function<int()>& run) {
       ->required();
   cmd->add_option("--doorways-out", args->doorways_out,
                   "sgraphs-echo: the doorways file (default: OUT's name + _doorways.yaml)");
-  cmd->add_option("--resolution", args->occupancy.resolution, "occupancy: metres per cell")
-      ->capture_default_str();
-  cmd->add_option("--padding", args->occupancy.padding,
-                  "occupancy: metres of occupied cells around the building")
-      ->capture_default_str();
+  CLI::Option* res =
+      cmd->add_option("--resolution", args->occupancy.resolution, "occupancy: metres per cell")
+          ->capture_default_str();
+  CLI::Option* pad = cmd->add_option("--padding", args->occupancy.padding,
+                                     "occupancy: metres of occupied cells around the building")
+                         ->capture_default_str();
   cmd->add_option("--labels", args->labels,
                   "occupancy: also write the rooms as a label image (PNG), the truth for --truth");
   cmd->add_flag("--json", args->json, "Print what was written as one JSON document on stdout");
-  cmd->callback([args, &run] { run = [args] { return run_export(*args); }; });
+  cmd->callback([args, res, pad, &run] {
+    args->resolution_given = res->count() > 0;
+    args->padding_given = pad->count() > 0;
+    run = [args] { return run_export(*args); };
+  });
 }
 
 }  // namespace snav::cli

@@ -1,5 +1,6 @@
 #include "cli/import_command.h"
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -16,6 +17,9 @@ namespace {
 struct ImportArgs {
   std::string source, out, svg, kind, truth;
   building::ImportOptions options;
+  // Settings both kinds share, bound once and copied into each kind's settings (unset: NaN).
+  double min_room_area = std::nan(""), door_min = std::nan(""), door_max = std::nan("");
+  bool keep_unreached = false;
   bool json = false;
 };
 
@@ -28,12 +32,21 @@ std::string fixed(double v) {
 int run_import(ImportArgs a) {
   if (!a.kind.empty()) a.options.kind = building::parse_source_kind(a.kind);
   a.options.truth = a.truth;
-  // Both outputs are checked before anything is read: a refused run writes nothing.
+  building::ImportOptions& opt = a.options;
+  if (!std::isnan(a.min_room_area))
+    opt.walls.min_room_area = opt.rooms.min_room_area = a.min_room_area;
+  if (!std::isnan(a.door_min)) opt.openings.min_width = opt.rooms.min_door_width = a.door_min;
+  if (!std::isnan(a.door_max)) opt.openings.max_width = opt.rooms.max_door_width = a.door_max;
+  opt.rooms.keep_unreached = opt.walls.keep_unreached = a.keep_unreached;
+  // Every output is checked before anything is read: a refused run writes nothing.
   const std::string svg = a.svg.empty()
                               ? std::filesystem::path(a.out).replace_extension(".svg").string()
                               : a.svg;
   os::check_output_file(a.out);
   os::check_output_file(svg);
+  std::vector<std::string> inputs = {a.source};
+  if (!a.truth.empty()) inputs.push_back(a.truth);
+  os::check_distinct_outputs({a.out, svg}, inputs);
   const building::ImportOutcome o = building::import_building(a.source, a.options);
   const std::string comment = "Imported from " + a.source + " (" +
                               building::to_string(o.result.kind) + ") by snav import " + kVersion;
@@ -73,33 +86,20 @@ void add_import_command(CLI::App& app, std::function<int()>& run) {
                   "Occupancy maps: a label image of the true rooms, to score the segmentation");
   cmd->add_flag("--json", args->json, "Print what was found as one JSON document on stdout");
   building::ImportOptions& o = args->options;
-  cmd->add_option("--min-room-area", o.rooms.min_room_area,
-                  "Smaller regions are no room, m^2 (both kinds)")
-      ->capture_default_str()
-      ->each([args](const std::string&) {
-        args->options.walls.min_room_area = args->options.rooms.min_room_area;
-      });
+  cmd->add_option("--min-room-area", args->min_room_area,
+                  "Smaller regions are no room, m^2 (both kinds; default 1)");
   cmd->add_option("--max-room-area", o.rooms.max_room_area,
                   "Occupancy maps: rooms above this are kept with a note, m^2")
       ->capture_default_str();
-  cmd->add_option("--door-min", o.rooms.min_door_width,
-                  "Narrower openings are no doorway, m")
-      ->capture_default_str()
-      ->each([args](const std::string&) {
-        args->options.openings.min_width = args->options.rooms.min_door_width;
-      });
-  cmd->add_option("--door-max", o.rooms.max_door_width,
-                  "Wider openings join rooms into one (occupancy) or stay open (walls), m")
-      ->capture_default_str()
-      ->each([args](const std::string&) {
-        args->options.openings.max_width = args->options.rooms.max_door_width;
-      });
+  cmd->add_option("--door-min", args->door_min,
+                  "Narrower openings are no doorway, m (default 0.5 maps, 0.6 walls)");
+  cmd->add_option("--door-max", args->door_max,
+                  "Wider openings join rooms into one (maps) or stay open (walls), m (default 2)");
   cmd->add_option("--wall-thickness", o.walls.pairing.default_thickness,
                   "Walls: the thickness behind a face with no other face, m")
       ->capture_default_str();
-  cmd->add_flag("--keep-unreached", o.walls.keep_unreached,
-                "Keep rooms no doorway reaches (both kinds)")
-      ->each([args](const std::string&) { args->options.rooms.keep_unreached = true; });
+  cmd->add_flag("--keep-unreached", args->keep_unreached,
+                "Keep rooms no doorway reaches (both kinds)");
   cmd->add_flag("--keep-open", o.walls.keep_open, "Walls: keep regions open to the outside");
   cmd->callback([args, &run] { run = [args] { return run_import(*args); }; });
 }

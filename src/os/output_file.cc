@@ -1,5 +1,7 @@
 #include "snav/os/output_file.h"
 
+#include <vector>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -16,6 +18,38 @@ void check_output_file(const std::string& path) {
     throw OutputError(path + ": is " +
                       (fs::is_directory(st) ? std::string("a folder") : "a device or FIFO") +
                       ", not a file (fix: give a file name for the output)");
+  // The nearest folder on its path that exists must be a folder: a file there means the
+  // output can never be made.
+  for (fs::path p = fs::path(path).parent_path(); !p.empty(); p = p.parent_path()) {
+    const fs::file_status ps = fs::status(p, ec);
+    if (!fs::exists(ps)) {
+      if (p == p.parent_path()) break;
+      continue;
+    }
+    if (!fs::is_directory(ps))
+      throw OutputError(path + ": " + p.string() +
+                        " is a file, not a folder (fix: give a path in a folder you can write)");
+    break;
+  }
+}
+
+void check_distinct_outputs(const std::vector<std::string>& outputs,
+                            const std::vector<std::string>& inputs) {
+  auto same = [](const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+    return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+  };
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    for (std::size_t j = i + 1; j < outputs.size(); ++j)
+      if (same(outputs[i], outputs[j]))
+        throw OutputError(outputs[i] + ": two outputs would be written to this one file (" +
+                          outputs[j] + ") (fix: give each output a file of its own)");
+    for (const std::string& in : inputs)
+      if (same(outputs[i], in))
+        throw OutputError(outputs[i] + ": is an input of this command too (" + in +
+                          "); it would be overwritten (fix: write the output elsewhere)");
+  }
 }
 
 void check_output_folder(const std::string& dir) {

@@ -76,7 +76,27 @@ grep -q "room 1" "$tmp/err" || fail "echo-outline: no note on the L-shaped room"
 check wrong-kind 2 "$snav" import "$root/scenes/snav_paper.yaml" -o "$tmp/no/scene.yaml"
 said "occupancy map" "wrong-kind names what it expected"
 [[ ! -e "$tmp/no" ]] || fail "a refused import wrote something"
-check unknown-extension 2 "$snav" import "$data/flat_bim.json" -o "$tmp/no/scene.yaml" --kind paper
+check unknown-kind 2 "$snav" import "$data/flat_bim.json" -o "$tmp/no/scene.yaml" --kind paper
+said "unknown source kind 'paper'" "unknown-kind names the kind"
+check unknown-extension 2 "$snav" import "$root/README.md" -o "$tmp/no/scene.yaml"
+said "cannot tell the kind" "unknown-extension says why"
+check scene-over-svg 2 "$snav" import "$data/flat_bim.json" -o "$tmp/no/scene.svg"
+said "two outputs" "an output that the drawing would overwrite"
+check over-its-input 2 "$snav" export "$root/scenes/outline_flat.yaml" --format sgraphs-echo \
+  -o "$root/scenes/outline_flat.yaml"
+said "is an input of this command too" "an export over its own scene"
+check svg-in-a-file 2 "$snav" import "$data/flat_bim.json" -o "$tmp/no/scene.yaml" \
+  --svg "$data/flat_bim.json/x.svg"
+[[ ! -e "$tmp/no" ]] || fail "a refused import wrote something"
+
+# The settings both kinds share reach the wall plans too.
+check min-room-area 2 "$snav" import "$data/flat_bim.json" -o "$tmp/no/big.yaml" --min-room-area 20
+said "no room was found" "min-room-area: the living room alone is reached by no door"
+check keep-unreached 0 "$snav" import "$data/flat_bim.json" -o "$tmp/big.yaml" --min-room-area 20 \
+  --keep-unreached --json
+rooms_doorways keep-unreached 1 0   # only the living room is that large
+check door-min 0 "$snav" import "$data/flat_is_graphs.csv" -o "$tmp/wide.yaml" --door-min 1.5 --json
+rooms_doorways door-min 1 0        # no gap is a door: the flat is one region
 check no-image 2 "$snav" import "$root/tests/cli/bad_input/map_no_image.yaml" -o "$tmp/no/scene.yaml"
 said "image" "no-image names the image"
 [[ ! -e "$tmp/no" ]] || fail "a refused import wrote something"

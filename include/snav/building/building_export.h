@@ -20,7 +20,8 @@ struct OccupancyExport {
 OccupancyMap occupancy_of(const map::GlobalMap& map, const OccupancyExport& settings);
 
 /// The rooms on the cells of `grid` as an RGB PNG: black no room, room k of the scene (in its
-/// order, from 1) the colour whose 24 bits are k; load_label_image reads it back.
+/// order, from 1; at most 65535) the colour (0, k / 256, k % 256), never a grey;
+/// load_label_image reads it back.
 std::string label_png(const map::GlobalMap& map, const OccupancyMap& grid);
 
 }  // namespace snav::building

@@ -16,13 +16,14 @@
 namespace snav::building {
 
 struct ImportOptions {
-  std::optional<SourceKind> kind;  // nullopt: by the file's extension
+  std::optional<SourceKind> kind;  // nullopt: by the file's extension (for a wall plan, JSON
+                                   // or CSV is then told by its content)
   WallPlanSettings walls;          // BIM walls JSON and iS-Graphs CSV
   OpeningSettings openings;        // doorways a plan without doors shows as gaps
   SegmentationSettings rooms;      // occupancy maps
   std::string truth;               // occupancy maps: a label image to score the rooms against
-  /// Throws std::invalid_argument naming the setting.
-  void validate() const;
+  /// The settings a source of kind `k` uses; throws std::invalid_argument naming the setting.
+  void validate(SourceKind k) const;
 };
 
 struct ImportOutcome {

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace snav::os {
 
@@ -16,8 +17,12 @@ class OutputError : public std::runtime_error {
 };
 
 /// Throws OutputError when `path` exists and is not a regular file (a folder, a device, a
-/// FIFO): an output there would replace it or fail.
+/// FIFO), or a file stands where one of its folders should be: an output there would replace
+/// it or fail.
 void check_output_file(const std::string& path);
+/// Throws OutputError when two of `outputs` name one file, or an output is one of `inputs`.
+void check_distinct_outputs(const std::vector<std::string>& outputs,
+                            const std::vector<std::string>& inputs);
 /// Throws OutputError when `dir` exists and is not a folder.
 void check_output_folder(const std::string& dir);
 
