@@ -1,10 +1,10 @@
 #include "semantic/room_geodesic.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
 
-#include <boost/geometry/geometries/linestring.hpp>
 
 namespace snav::semantic {
 namespace {
@@ -34,6 +34,13 @@ void add_reflex(const Ring& ring, std::vector<map::Point>& out) {
 }  // namespace
 
 RoomGeodesic::RoomGeodesic(const map::RoomContour& room) : polygon_(room.polygon) {
+  std::vector<map::Segment> edges;
+  auto add_edges = [&](const auto& ring) {
+    for (std::size_t k = 0; k + 1 < ring.size(); ++k) edges.emplace_back(ring[k], ring[k + 1]);
+  };
+  add_edges(polygon_.outer());
+  for (const auto& inner : polygon_.inners()) add_edges(inner);
+  walls_ = EdgeTree(edges.begin(), edges.end());
   add_reflex(polygon_.outer(), corners_);
   for (const auto& inner : polygon_.inners()) add_reflex(inner, corners_);
   const std::size_t n = corners_.size();
@@ -44,8 +51,37 @@ RoomGeodesic::RoomGeodesic(const map::RoomContour& room) : polygon_(room.polygon
 }
 
 bool RoomGeodesic::visible(const map::Point& a, const map::Point& b) const {
-  const bg::model::linestring<map::Point> seg{a, b};
-  return bg::covered_by(seg, polygon_);
+  // Inside the room (boundary included) when no wall crosses the segment and each piece of
+  // it between the ring corners it touches is inside: the piece's midpoint tells. Walls
+  // near the segment come from the R-tree, so a test reads a few edges, not the outline.
+  const double dx = b.x() - a.x(), dy = b.y() - a.y();
+  const double len2 = dx * dx + dy * dy;
+  auto orient = [](const map::Point& p, const map::Point& q, const map::Point& r) {
+    return (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+  };
+  const double eps = 1e-9 * std::max(1.0, len2);
+  std::vector<double> cuts = {0.0, 1.0};
+  namespace bgi = boost::geometry::index;
+  for (auto it = walls_.qbegin(bgi::intersects(map::Segment(a, b))); it != walls_.qend(); ++it) {
+    const map::Point &p = it->first, &q = it->second;
+    const double o1 = orient(a, b, p), o2 = orient(a, b, q);
+    const double o3 = orient(p, q, a), o4 = orient(p, q, b);
+    if (((o1 > eps && o2 < -eps) || (o1 < -eps && o2 > eps)) &&
+        ((o3 > eps && o4 < -eps) || (o3 < -eps && o4 > eps)))
+      return false;  // a wall crosses it
+    for (const map::Point* v : {&p, &q})
+      if (len2 > 0 && std::abs(orient(a, b, *v)) <= eps) {
+        const double t = ((v->x() - a.x()) * dx + (v->y() - a.y()) * dy) / len2;
+        if (t > 0 && t < 1) cuts.push_back(t);
+      }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    if (cuts[k + 1] - cuts[k] < 1e-12) continue;
+    const double t = 0.5 * (cuts[k] + cuts[k + 1]);
+    if (!bg::covered_by(map::Point(a.x() + t * dx, a.y() + t * dy), polygon_)) return false;
+  }
+  return true;
 }
 
 map::Point RoomGeodesic::into_room(const map::Point& p, double& step) const {

@@ -3,6 +3,7 @@
 // shortest path in a polygon turns only at its reflex vertices).
 #pragma once
 
+#include <boost/geometry/index/rtree.hpp>
 #include <vector>
 
 #include "snav/map/room_contour.h"
@@ -22,7 +23,9 @@ class RoomGeodesic {
   bool visible(const map::Point& a, const map::Point& b) const;
   map::Point into_room(const map::Point& p, double& step) const;
 
+  using EdgeTree = boost::geometry::index::rtree<map::Segment, boost::geometry::index::rstar<16>>;
   map::Polygon polygon_;
+  EdgeTree walls_;                          // every ring edge, for the segment test
   std::vector<map::Point> corners_;         // the reflex corners
   std::vector<std::vector<double>> edges_;  // corner to corner: length, or infinity if hidden
 };
