@@ -67,7 +67,8 @@ snav_add_test(geometric_tests
           geometric/region_samplers_test.cc geometric/path_tightening_test.cc
           geometric/exact_optimum_test.cc geometric/polyanya_test.cc
   LIBS snav_geometric snav_eval LABELS unit)
-snav_add_test(semantic_tests SOURCES semantic/semantic_graph_test.cc LIBS snav_semantic LABELS unit)
+snav_add_test(semantic_tests SOURCES semantic/semantic_graph_test.cc semantic/room_geodesic_test.cc
+  LIBS snav_semantic snav_geometric LABELS unit)
 snav_add_test(snav_tests SOURCES planner/snav_planner_test.cc LIBS snav_planner snav_eval LABELS unit)
 snav_add_test(sim_tests
   SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/rollout_test.cc
