@@ -243,7 +243,9 @@ OccupancyMap load_occupancy_map(const std::string& yaml_path) {
   try {
     bytes = os::read_input_file(image_path, "map image", kImageLimitFactor * os::input_limit());
   } catch (const os::InputFileError& e) {
-    throw SceneError(image_at, "occupancy map `image`", image_path + ": " + e.reason(),
+    // The reader's own fix is about any file; this one says where the image should be.
+    const std::string reason = e.reason().substr(0, e.reason().find(" (fix:"));
+    throw SceneError(image_at, "occupancy map `image`", image_path + ": " + reason,
                      "put the image next to the YAML or correct the `image` path (relative to "
                      "the YAML's folder)");
   }
