@@ -22,12 +22,13 @@ namespace {
 std::string from_data_uri(const std::string& uri) {
   const std::string b64 = uri.substr(uri.find(',') + 1);
   std::string out;
-  int bits = 0, value = 0;
+  int bits = 0;
+  unsigned value = 0;  // the last few bits only: an int would overflow on a long payload
   for (char ch : b64) {
     const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     const char* at = std::strchr(table, ch);
     if (ch == '=' || at == nullptr) break;
-    value = (value << 6) | static_cast<int>(at - table);
+    value = ((value << 6) | static_cast<unsigned>(at - table)) & 0xFFFFFFu;
     bits += 6;
     if (bits >= 8) {
       bits -= 8;

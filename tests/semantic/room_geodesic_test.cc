@@ -1,5 +1,7 @@
 // The shortest path inside one room against an independent yardstick: the exact optimum
-// (Polyanya on a mesh of the free space) of the room alone, for a disc of zero radius.
+// (Polyanya on a mesh of the free space) of the room alone, for a disc of 1 mm. (At a radius
+// of 1e-7 m the optimum's shrunk corners are arcs of points 1e-8 m apart, and it missed a
+// way round a column's corner: a yardstick is only as good as the radii it is used at.)
 #include "semantic/room_geodesic.h"
 
 #include <gtest/gtest.h>
@@ -39,17 +41,30 @@ TEST(RoomGeodesic, EqualsTheExactOptimumInsideAJaggedLWithColumns) {
   const map::RoomContour room = jagged_room();
   ASSERT_TRUE(bg::is_valid(room.polygon));
   const RoomGeodesic g(room);
-  const geometric::ExactOptimum opt(map::MultiPolygon{room.polygon}, 1e-7);
+  constexpr double kRadius = 1e-3;
+  const geometric::ExactOptimum opt(map::MultiPolygon{room.polygon}, kRadius);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> x(0, 12), y(0, 10);
   int checked = 0;
   while (checked < 300) {
-    const map::Point a(x(rng), y(rng)), b(x(rng), y(rng));
+    // Drawn in sequence: the order of a call's arguments is the compiler's choice.
+    const double ax = x(rng), ay = y(rng), bx = x(rng), by = y(rng);
+    const map::Point a(ax, ay), b(bx, by);
     if (!bg::within(a, room.polygon) || !bg::within(b, room.polygon)) continue;
-    const auto best = opt.shortest(a, b);
-    if (!best) continue;  // a point within 1e-7 m of a wall
-    EXPECT_NEAR(g.distance(a, b), *best, 1e-4) << "(" << a.x() << ", " << a.y() << ") -> (" << b.x()
-                                              << ", " << b.y() << ")";
+    std::vector<map::Point> path;
+    const auto best = opt.shortest(a, b, &path);
+    if (!best) continue;  // a point within 1 mm of a wall
+    // A point path is never longer than a disc's; the disc's detour round each corner it
+    // turns at is about a millimetre: 2 mm allowed (the defect above was 48 mm).
+    const double d = g.distance(a, b);
+    EXPECT_LE(d, *best + 1e-9);
+    EXPECT_NEAR(d, *best, 2e-3) << "(" << a.x() << ", " << a.y() << ") -> (" << b.x()
+                                              << ", " << b.y() << ")" << [&] {
+                                                   std::string s;
+                                                   for (const map::Point& p : path)
+                                                     s += " (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+                                                   return s;
+                                                 }();
     ++checked;
   }
 }
