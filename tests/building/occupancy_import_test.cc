@@ -130,8 +130,10 @@ void roughen(OccupancyMap& m, const map::GlobalMap& truth, const Noise& n) {
   };
   const map::Box& b = truth.bounds();
   for (int k = 0; k < n.clutter;) {
-    const Point p(b.min_corner().x() + u(rng) * (b.max_corner().x() - b.min_corner().x()),
-                  b.min_corner().y() + u(rng) * (b.max_corner().y() - b.min_corner().y()));
+    // Drawn in sequence: the order of a call's arguments is the compiler's choice.
+    const double uy = u(rng), ux = u(rng);  // y first, as GCC drew them
+    const Point p(b.min_corner().x() + ux * (b.max_corner().x() - b.min_corner().x()),
+                  b.min_corner().y() + uy * (b.max_corner().y() - b.min_corner().y()));
     if (truth.wall_distance(p) < 0.9) continue;  // furniture clear of walls and doorways
     disc(p, 0.12 + 0.08 * u(rng), kOccupied);
     ++k;
@@ -148,7 +150,8 @@ void roughen(OccupancyMap& m, const map::GlobalMap& truth, const Noise& n) {
     disc(Point(x0 + 0.7, y0 + 1), 0.2, kOccupied);
     disc(Point(x0 + 1.3, y0 + 2.2), 0.15, kOccupied);
     for (int k = 0; k < 20; ++k) {
-      const Point p(b.min_corner().x() - 0.3 * u(rng), b.min_corner().y() + u(rng) * 3);
+      const double uy = u(rng), ux = u(rng);  // y first, as GCC drew them
+      const Point p(b.min_corner().x() - 0.3 * ux, b.min_corner().y() + uy * 3);
       const Point g = m.to_grid(p);
       m.cells[static_cast<std::size_t>(g.y()) * m.width + static_cast<int>(g.x())] = kFree;
     }
