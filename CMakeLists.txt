@@ -11,9 +11,17 @@ endif()
 
 option(SNAV_BUILD_RENDER "Build the EGL render library" ON)
 option(SNAV_BUILD_TESTS "Build the tests" ON)
+option(SNAV_BUILD_EXAMPLES "Build the examples of the planner and controller plug points" ON)
 option(SNAV_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(SNAV_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SNAV_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+# A Python extension in an instrumented build would need the sanitizer runtimes preloaded.
+if(SNAV_SANITIZE OR SNAV_FUZZ)
+  set(snav_python_default OFF)
+else()
+  set(snav_python_default ON)
+endif()
+option(SNAV_BUILD_PYTHON "Build the Python module (pybind11) into build/python" ${snav_python_default})
 
 # Sanitizers apply to every target of ours, so a sanitizer build runs the whole test suite
 # instrumented. UBSan findings abort (no recovery): a report is a failure, never a log line.
@@ -34,6 +42,8 @@ endif()
 # Warnings on everywhere, for our own targets only.
 add_library(snav_warnings INTERFACE)
 target_compile_options(snav_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# How the libraries link it: build-only, so the installed package never names it.
+set(SNAV_WARNINGS $<BUILD_INTERFACE:snav_warnings>)
 
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -52,6 +62,13 @@ if(SNAV_BUILD_RENDER)
 endif()
 add_subdirectory(src/harness)
 add_subdirectory(src/cli)
+if(SNAV_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+include(cmake/snav_install.cmake)
+if(SNAV_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(SNAV_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -8,10 +8,11 @@ add_library(snav_os os/input_file.cc os/child_process.cc os/output_file.cc)
 function(snav_library_includes target)
   target_include_directories(${target}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+           $<INSTALL_INTERFACE:include>
     PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endfunction()
 snav_library_includes(snav_os)
-target_link_libraries(snav_os PRIVATE snav_warnings)
+target_link_libraries(snav_os PRIVATE ${SNAV_WARNINGS})
 
 add_library(snav_sgraph
   sgraph/scene.cc
@@ -24,7 +25,7 @@ add_library(snav_sgraph
   sgraph/grid_building.cc
 )
 snav_library_includes(snav_sgraph)
-target_link_libraries(snav_sgraph PUBLIC yaml-cpp snav_os PRIVATE snav_warnings)
+target_link_libraries(snav_sgraph PUBLIC yaml-cpp snav_os PRIVATE ${SNAV_WARNINGS})
 
 add_library(snav_map
   map/geometry.cc
@@ -36,7 +37,7 @@ add_library(snav_map
   map/map_svg.cc
 )
 snav_library_includes(snav_map)
-target_link_libraries(snav_map PUBLIC snav_sgraph Boost::headers PRIVATE PkgConfig::STB snav_warnings)
+target_link_libraries(snav_map PUBLIC snav_sgraph Boost::headers PRIVATE PkgConfig::STB ${SNAV_WARNINGS})
 # Boost.Geometry 1.74 rescale_policy trips GCC 12 -Wmaybe-uninitialized (a false positive in its headers).
 target_compile_options(snav_map PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 # Floating-point set operations without integer rescaling: rescaling cost micrometres of
@@ -49,7 +50,7 @@ add_library(snav_semantic
   semantic/room_geodesic.cc
 )
 snav_library_includes(snav_semantic)
-target_link_libraries(snav_semantic PUBLIC snav_map PRIVATE snav_warnings)
+target_link_libraries(snav_semantic PUBLIC snav_map PRIVATE ${SNAV_WARNINGS})
 
 find_package(ompl REQUIRED)
 # CGAL (header-only): the constrained Delaunay triangulation of the optimum's mesh.
@@ -72,23 +73,25 @@ add_library(snav_geometric
 )
 target_include_directories(snav_geometric SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 snav_library_includes(snav_geometric)
-target_link_libraries(snav_geometric PUBLIC snav_map ${OMPL_LIBRARIES} PRIVATE CGAL::CGAL snav_warnings)
+target_link_libraries(snav_geometric PUBLIC snav_map ${OMPL_LIBRARIES} PRIVATE CGAL::CGAL ${SNAV_WARNINGS})
 target_compile_options(snav_geometric PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 
 add_library(snav_planner
   planner/planner_settings.cc
   planner/subproblem_solver.cc
   planner/snav_planner.cc
+  planner/path_file.cc
+  planner/path_planner.cc
 )
 snav_library_includes(snav_planner)
-target_link_libraries(snav_planner PUBLIC snav_semantic snav_geometric Threads::Threads PRIVATE snav_warnings)
+target_link_libraries(snav_planner PUBLIC snav_semantic snav_geometric Threads::Threads PRIVATE nlohmann_json::nlohmann_json ${SNAV_WARNINGS})
 
 add_library(snav_nav
   nav/door_detector.cc
   nav/replanning_navigator.cc
 )
 snav_library_includes(snav_nav)
-target_link_libraries(snav_nav PUBLIC snav_planner snav_sim PRIVATE snav_warnings)
+target_link_libraries(snav_nav PUBLIC snav_planner snav_sim PRIVATE ${SNAV_WARNINGS})
 
 add_library(snav_eval
   eval/statistics.cc
@@ -105,9 +108,12 @@ add_library(snav_eval
   eval/html_report.cc
   eval/progress.cc
   eval/stress_summary.cc
+  eval/run_metrics.cc
+  eval/trajectory_file.cc
+  eval/timeline_plot.cc
 )
 snav_library_includes(snav_eval)
-target_link_libraries(snav_eval PUBLIC snav_planner snav_sim nlohmann_json::nlohmann_json PRIVATE snav_warnings)
+target_link_libraries(snav_eval PUBLIC snav_planner snav_sim nlohmann_json::nlohmann_json PRIVATE ${SNAV_WARNINGS})
 
 find_package(mujoco REQUIRED)
 find_package(tinyxml2 REQUIRED)
@@ -127,7 +133,8 @@ add_library(snav_sim
   sim/path_tracker.cc
   sim/lidar.cc
   sim/rollout.cc
+  sim/regulated_pure_pursuit.cc
 )
 target_include_directories(snav_sim SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 snav_library_includes(snav_sim)
-target_link_libraries(snav_sim PUBLIC snav_geometric mujoco::mujoco ${urdfdom_LIBRARIES} PRIVATE tinyxml2::tinyxml2 Eigen3::Eigen snav_warnings)
+target_link_libraries(snav_sim PUBLIC snav_geometric mujoco::mujoco ${urdfdom_LIBRARIES} PRIVATE tinyxml2::tinyxml2 Eigen3::Eigen ${SNAV_WARNINGS})

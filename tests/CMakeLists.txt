@@ -58,9 +58,20 @@ snav_add_script_test(cli.determinism cli/determinism_test.sh "e2e;determinism")
 snav_add_script_test(slurm.regress slurm/slurm_regress_test.sh "slurm")
 set_tests_properties(slurm.regress PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900)
 snav_add_script_test(cli.stress_e2e cli/stress_e2e_test.sh "e2e")
+snav_add_script_test(cli.results_e2e cli/results_e2e_test.sh "e2e")
 snav_add_script_test(cli.import_e2e cli/import_e2e_test.sh "e2e")
 snav_add_script_test(cli.hostile_input cli/hostile_input_test.sh "e2e")
+snav_add_script_test(cli.bench_arena cli/bench_arena_test.sh "e2e")
+set_tests_properties(cli.bench_arena PROPERTIES SKIP_RETURN_CODE 77)
 snav_add_script_test(sim.robot_suite cli/robot_suite_test.sh "e2e;sim;slow")
+# The installed package used from outside the tree (find_package and pkg-config). Not in
+# the sanitizer build: a consumer would need the sanitizer flags as well.
+if(NOT SNAV_SANITIZE)
+  add_test(NAME package.consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh
+                                         ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.consumer PROPERTIES LABELS "package;e2e" TIMEOUT 300
+    ENVIRONMENT "CMAKE=${CMAKE_COMMAND};CXX=${CMAKE_CXX_COMPILER}")
+endif()
 
 snav_add_test(geometric_tests
   SOURCES geometric/planning_region_test.cc geometric/geometric_planner_test.cc geometric/visibility_graph_test.cc
@@ -80,7 +91,9 @@ snav_add_test(nav_tests
   SOURCES nav/door_detector_test.cc nav/replanning_navigator_test.cc
   LIBS snav_nav LABELS sim)
 # Campaign logic called as a library: one test drives a real two-room case (hence `sim`).
-snav_add_test(harness_tests SOURCES harness/campaign_test.cc LIBS snav_harness LABELS sim)
+snav_add_test(harness_tests SOURCES harness/campaign_test.cc harness/plug_points_test.cc
+  LIBS snav_harness LABELS sim)
+target_include_directories(harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 snav_add_test(eval_tests
   SOURCES eval/suite_test.cc eval/baseline_test.cc eval/result_store_test.cc eval/campaign_reports_test.cc eval/stress_summary_test.cc
   LIBS snav_eval LABELS unit)

@@ -23,5 +23,5 @@ add_library(snav_building
 snav_library_includes(snav_building)
 target_link_libraries(snav_building
   PUBLIC snav_map nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::STB snav_warnings)
+  PRIVATE PkgConfig::STB ${SNAV_WARNINGS})
 target_compile_options(snav_building PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)

@@ -6,6 +6,7 @@
 
 #include "snav/build_info.h"
 #include "cli/exit_codes.h"
+#include "cli/json_output.h"
 #include "snav/harness/map_summary.h"
 #include "snav/harness/case_runner.h"
 #include "snav/os/output_file.h"
@@ -31,9 +32,10 @@ struct DemoArgs {
   std::string from = "kitchen", to = "lounge";
   double time = 0.1;
   long iterations = 0;
+  bool json = false;
 };
 
-int run_demo(const DemoArgs& a) {
+int demo(const DemoArgs& a, JsonOutput& json) {
   SceneOptions so;
   so.scene = a.scene;
   harness::CaseRunner runner;
@@ -78,7 +80,16 @@ int run_demo(const DemoArgs& a) {
   os::write_file_atomic(plan_path, harness::plan_svg(lm.map, plan, o.optimum_path));
   std::cout << "plan drawn to " << plan_path
             << " (F_R tinted, subproblem goals, path in blue, optimum in green)\n";
-  if (plan.status != planner::PlanStatus::Success) return kExitFailure;
+  nlohmann::json doc = {{"files", {{"map", map_path}, {"plan", plan_path}}}};
+  eval::CaseResult result = o.result;
+  result.case_id = "demo";
+  result.pass = o.run.status == sim::RunStatus::Success;
+  result.provenance = harness::provenance_json();
+  if (plan.status != planner::PlanStatus::Success) {
+    doc["result"] = result.to_json();
+    json.print(doc);
+    return kExitFailure;
+  }
 
   const sim::RunResult& run = o.run;
   std::printf(
@@ -90,7 +101,19 @@ int run_demo(const DemoArgs& a) {
   std::printf("video of the run: %s (%d frames, top-down); summary image: %s\n",
               video.video.c_str(), renderer ? renderer->frames() : 0, video.summary.c_str());
 #endif
+#ifdef SNAV_WITH_RENDER
+  doc["files"]["video"] = video.video;
+  doc["files"]["summary"] = video.summary;
+#endif
+  doc["result"] = result.to_json();
+  json.print(doc);
   return run.status == sim::RunStatus::Success ? kExitDone : kExitFailure;
+}
+
+/// With --json, what the demo prints goes to stderr and the document to stdout.
+int run_demo(const DemoArgs& a) {
+  JsonOutput json(a.json);
+  return demo(a, json);
 }
 
 }  // namespace
@@ -106,6 +129,8 @@ void add_demo_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--iterations", args->iterations,
                   "Iteration bound instead of a time (reproducible)")
       ->capture_default_str();
+  cmd->add_flag("--json", args->json,
+                "Print the files made and the run's result as one JSON document on stdout");
   cmd->callback([args, &run] { run = [args] { return run_demo(*args); }; });
 }
 

@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/exit_codes.h"
 #include "snav/os/output_file.h"
@@ -15,6 +16,7 @@ namespace {
 struct GridArgs {
   sgraph::GridBuildingSpec spec;
   std::string out;
+  bool json = false;
 };
 
 int run_grid(const GridArgs& a) {
@@ -32,6 +34,15 @@ int run_grid(const GridArgs& a) {
   os::write_file_atomic(a.out, sgraph::scene_to_yaml(scene, comment));
   std::cerr << "wrote " << a.out << " (" << m.rooms().size() << " rooms, " << m.doorways().size()
             << " doorways)\n";
+  if (a.json)
+    std::cout << nlohmann::json{{"out", a.out},
+                                {"rooms", m.rooms().size()},
+                                {"doorways", m.doorways().size()},
+                                {"rows", g.rows},
+                                {"cols", g.cols},
+                                {"seed", g.seed}}
+                     .dump(2)
+              << "\n";
   return kExitDone;
 }
 
@@ -56,6 +67,7 @@ void add_grid_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_flag("--centred-doors", g.centred_doors, "Doorways at the middle of their walls");
   cmd->add_option("-o,--out", a->out, "Scene file to write")->required();
+  cmd->add_flag("--json", a->json, "Print what was written as one JSON document on stdout");
   cmd->callback([a, &run] { run = [a] { return run_grid(*a); }; });
 }
 

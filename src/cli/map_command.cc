@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/exit_codes.h"
+#include "snav/harness/jobs.h"
 #include "snav/harness/map_summary.h"
 #include "snav/os/output_file.h"
 #include "cli/scene_options.h"
@@ -29,10 +30,7 @@ int run_map(const MapArgs& a) {
     std::cerr << "wrote " << a.svg << "\n";
   }
   if (a.json) {
-    nlohmann::json j = harness::map_summary_json(lm.loaded.scene, lm.map);
-    j["warnings"] = lm.loaded.warnings;
-    j["timing"] = {{"load_s", lm.load_seconds}, {"reconstruct_s", lm.build_seconds}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << harness::map_document(lm).dump(2) << "\n";
   } else {
     std::cout << harness::map_summary_text(lm.loaded.scene, lm.map);
   }

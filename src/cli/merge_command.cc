@@ -3,12 +3,15 @@
 #include <memory>
 
 #include "cli/exit_codes.h"
+#include "cli/json_output.h"
+#include "snav/harness/campaign_report.h"
 #include "snav/harness/campaign_merge.h"
 
 namespace snav::cli {
 
 void add_merge_command(CLI::App& app, std::function<int()>& run) {
   auto a = std::make_shared<harness::MergeSpec>();
+  auto json = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "merge", "Join shard folders of `snav regress --shard` into one campaign folder");
   cmd->add_option("suite", a->suite, "The suite the shards ran")->required();
@@ -17,8 +20,14 @@ void add_merge_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_option("--baseline", a->baseline, "Baseline file named in the report");
   cmd->add_flag("--update-baseline", a->update_baseline, "Rewrite --baseline from the merge");
-  cmd->callback([a, &run] {
-    run = [a] { return exit_status(harness::merge_shards(*a)); };
+  cmd->add_flag("--json", *json, "Print the merged campaign as one JSON document on stdout");
+  cmd->callback([a, json, &run] {
+    run = [a, json] {
+      JsonOutput out(*json);
+      const harness::CampaignTally tally = harness::merge_shards(*a);
+      out.print(harness::campaign_document(a->out, tally));
+      return exit_status(tally);
+    };
   });
 }
 

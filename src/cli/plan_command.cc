@@ -1,19 +1,14 @@
 #include "cli/plan_command.h"
 
-#include <algorithm>
 #include <iostream>
 #include <memory>
 
 #include "cli/exit_codes.h"
-#include "snav/harness/map_summary.h"
-#include "snav/os/output_file.h"
-#include "snav/harness/plan_report.h"
 #include "cli/planner_options.h"
 #include "cli/scene_options.h"
-#include "snav/geometric/exact_optimum.h"
-#include "snav/geometric/path_shortener.h"
-#include "snav/semantic/endpoint.h"
-#include "snav/planner/snav_planner.h"
+#include "snav/harness/jobs.h"
+#include "snav/harness/plan_report.h"
+#include "snav/os/output_file.h"
 
 namespace snav::cli {
 namespace {
@@ -27,53 +22,27 @@ struct PlanArgs {
 };
 
 int run_plan(const PlanArgs& a) {
-  const planner::PlannerSettings settings = a.planner.resolve();
+  harness::PlanJob job;
+  job.from = a.from;
+  job.to = a.to;
+  job.settings = a.planner.resolve();
+  job.block = a.block;
+  job.avoid = a.avoid;
+  job.optimum = !a.no_optimum;
   LoadedMap lm = load_scene_map(a.scene);
-  const semantic::Endpoint from = semantic::resolve_endpoint(a.from, lm.map);
-  const semantic::Endpoint to = semantic::resolve_endpoint(a.to, lm.map);
-  // A forbidden room may not be entered, so a query that starts or ends in one is a
-  // contradiction in the input, not a NoRoute.
-  for (const semantic::Endpoint* e : {&from, &to})
-    if (std::find(a.avoid.begin(), a.avoid.end(), e->room) != a.avoid.end())
-      throw std::invalid_argument(std::string(e == &from ? "--from" : "--to") + " '" + e->text +
-                                  "' lies in room " + std::to_string(e->room) +
-                                  ", which --avoid-room forbids (fix: drop --avoid-room " +
-                                  std::to_string(e->room) + " or move the endpoint)");
-  planner::SnavPlanner planner(lm.map, settings);
-  for (sgraph::Id d : a.block) planner.block_doorway(d);
-  for (sgraph::Id r : a.avoid) planner.forbid_room(r);
-  if (settings.mode == planner::Mode::Irrt && (!a.block.empty() || !a.avoid.empty()))
+  if (job.settings.mode == planner::Mode::Irrt && (!a.block.empty() || !a.avoid.empty()))
     std::cerr
         << "warning: irrt has no semantic layer: --block-door and --avoid-room do not reach it\n";
-  const planner::Plan plan = planner.plan(from, to);
-
-  std::optional<double> optimum;
-  std::vector<map::Point> optimum_path;
-  if (!a.no_optimum) {
-    const std::set<sgraph::Id> blocked(a.block.begin(), a.block.end()),
-        avoided(a.avoid.begin(), a.avoid.end());
-    const bool semantic_edits = settings.mode != planner::Mode::Irrt;
-    const geometric::ExactOptimum exact(
-        semantic_edits ? lm.map.free_space_excluding(blocked, avoided) : lm.map.free_space(),
-        settings.robot_radius);
-    optimum = exact.shortest(from.point, to.point, &optimum_path);
-  }
-  nlohmann::json j = harness::plan_json(lm.map, plan, optimum, optimum_path);
-  if (plan.status == planner::PlanStatus::Success)
-    j["valid_exact"] = geometric::path_is_valid(lm.map, plan.path, settings.robot_radius - 1e-3);
+  const harness::PlanJobResult r = harness::run_plan_job(lm.map, job);
   if (!a.svg.empty()) {
-    os::write_file_atomic(a.svg, harness::plan_svg(lm.map, plan, optimum_path));
+    os::write_file_atomic(a.svg, harness::plan_svg(lm.map, r.plan, r.optimum_path));
     std::cerr << "wrote " << a.svg << "\n";
   }
-  if (a.json) {
-    j["settings"] = harness::settings_json(settings);
-    j["scene"] = a.scene.scene;
-    j["provenance"] = harness::provenance_json();
-    std::cout << j.dump(2) << "\n";
-  } else {
-    std::cout << harness::plan_text(lm.map, plan, optimum);
-  }
-  return plan.status == planner::PlanStatus::Success ? kExitDone : kExitFailure;
+  if (a.json)
+    std::cout << harness::plan_document(lm.map, job, r, a.scene.scene).dump(2) << "\n";
+  else
+    std::cout << harness::plan_text(lm.map, r.plan, r.optimum);
+  return r.plan.status == planner::PlanStatus::Success ? kExitDone : kExitFailure;
 }
 
 }  // namespace

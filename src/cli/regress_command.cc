@@ -10,6 +10,7 @@
 #include "snav/harness/campaign_runner.h"
 #include "snav/harness/case_runner.h"
 #include "cli/exit_codes.h"
+#include "cli/json_output.h"
 #include "cli/slurm_options.h"
 #include "snav/eval/baseline.h"
 #include "snav/eval/suite.h"
@@ -22,12 +23,16 @@ struct RegressArgs {
   std::string suite, out = "out/regress", shard, baseline, render = "failures";
   int jobs = 0;
   bool resume = false, update_baseline = false;
-  bool slurm = false;
+  bool slurm = false, json = false;
   harness::SlurmOptions slurm_options;
   std::string status_dir, finish_dir;
 };
 
 int run_regress(const RegressArgs& a) {
+  if (a.json && (a.slurm || !a.status_dir.empty() || !a.finish_dir.empty()))
+    throw std::invalid_argument(
+        "--json is for a campaign run here (fix: drop --json; a Slurm campaign's results are in "
+        "DIR/results.jsonl once its finish job has run)");
   if (!a.status_dir.empty()) return harness::print_slurm_status(a.status_dir, std::cout);
   if (!a.finish_dir.empty()) return harness::finish_slurm_campaign(a.finish_dir);
   if (a.suite.empty()) throw std::invalid_argument("regress: give a SUITE (or --status DIR)");
@@ -63,12 +68,15 @@ int run_regress(const RegressArgs& a) {
     return harness::submit_slurm_campaign(spec, a.slurm_options);
   }
 
+  JsonOutput json(a.json);
   const harness::Judge judge = harness::regress_judge(baseline, a.update_baseline);
   harness::CampaignRun campaign{a.out, a.jobs, a.resume, render, {}};
   campaign.fingerprints = harness::fingerprint_cases(mine, harness::regress_settings());
   const std::map<std::string, eval::CaseResult> done = harness::run_campaign(mine, runner, campaign, judge);
-  return exit_status(
-      harness::finish_campaign(suite, mine, done, {a.out, a.baseline, a.update_baseline, {}}));
+  const harness::CampaignTally tally =
+      harness::finish_campaign(suite, mine, done, {a.out, a.baseline, a.update_baseline, {}});
+  json.print(harness::campaign_document(a.out, tally));
+  return exit_status(tally);
 }
 
 }  // namespace
@@ -87,6 +95,9 @@ void add_regress_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--render", a->render, "Media for the report: failures, all or none")
       ->capture_default_str();
   cmd->add_flag("--resume", a->resume, "Run only the cases missing from --out");
+  cmd->add_flag("--json", a->json,
+                "Print the campaign (tally, files, medians by mode, every result) as one JSON "
+                "document on stdout; progress goes to stderr");
   cmd->add_option("--shard", a->shard, "Run the slice I/N (cases whose index mod N is I)");
   cmd->add_flag("--slurm", a->slurm,
                 "Submit the suite to Slurm as a job array of --shards tasks and a finish job "

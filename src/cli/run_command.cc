@@ -22,6 +22,8 @@
 #include "snav/sim/drive_limits.h"
 #include "snav/sim/tracking_bound.h"
 #include "snav/sim/urdf_importer.h"
+#include "snav/eval/trajectory_file.h"
+#include "snav/planner/path_file.h"
 #include "snav/planner/snav_planner.h"
 #ifdef SNAV_WITH_RENDER
 #include "snav/harness/plan_overlays.h"
@@ -39,6 +41,7 @@ struct RunArgs {
   std::vector<std::string> doors;
   double margin = sim::kDefaultMargin;
   bool json = false, no_replan = false;
+  std::string trajectory, trajectory_format = "csv", path;
   std::string render_dir, video, camera = "top", size = "640x480";
   double fps = 10;
   int png_every = 1;
@@ -104,6 +107,21 @@ int run_run(const RunArgs& a) {
   spec.run.validate();
   spec.block = a.block;
   spec.replan = !a.no_replan;
+  if (a.path.empty() && (a.from.empty() || a.to.empty()))
+    throw std::invalid_argument("run: give --from and --to, or --path FILE");
+  if (!a.path.empty()) {
+    const planner::PathFile file = planner::load_path_file(a.path);
+    if (file.duplicates)
+      std::cerr << "warning: " << a.path << ": " << file.duplicates
+                << " repeated waypoint(s) dropped\n";
+    if (!file.frame_id.empty() && file.frame_id != "map")
+      std::cerr << "warning: " << a.path << ": the path is in frame '" << file.frame_id
+                << "'; it is driven as if in the scene's frame\n";
+    spec.path = file.points;
+  }
+  const eval::TrajectoryFormat trajectory_format =
+      eval::parse_trajectory_format(a.trajectory_format);
+  if (!a.trajectory.empty()) os::check_output_file(a.trajectory);
   harness::ObserverFactory observe;
   std::shared_ptr<sim::RunObserver> renderer;
 #ifdef SNAV_WITH_RENDER
@@ -148,6 +166,11 @@ int run_run(const RunArgs& a) {
                                        : " in " + a.render_dir + " (frames/, summary.png, run.mp4)")
               << (a.video.empty() ? "" : ", video " + a.video) << "\n";
 #endif
+  if (!a.trajectory.empty()) {
+    os::write_file_atomic(a.trajectory, eval::trajectory_text(result, trajectory_format));
+    std::cerr << "trajectory: " << result.trajectory.size() << " poses in " << a.trajectory
+              << "\n";
+  }
   eval::CaseResult r = o.result;
   r.case_id = "run";
   r.pass = result.status == sim::RunStatus::Success;
@@ -167,6 +190,20 @@ int run_run(const RunArgs& a) {
         "s (%.1fx real time)\n",
         result.min_clearance, result.footprint_radius, result.contacts, o.plan.total_seconds,
         result.wall_seconds, result.real_time_factor());
+    if (r.metrics) {
+      const eval::RunMetrics& m = *r.metrics;
+      const auto num = [](const std::optional<double>& v) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.3f", v.value_or(0));
+        return v ? std::string(b) : std::string("-");
+      };
+      std::printf(
+          "BARN score %s (2 OT; %s at 4 OT), optimal time %s s; RMS jerk %.3f m/s^3, %.3f "
+          "rad/s^3; curvature mean %.3f, max %.3f 1/m; closest approach %.3f m at t = %.2f s\n",
+          num(m.barn_score).c_str(), num(m.barn_score_4ot).c_str(), num(m.optimal_time_s).c_str(),
+          m.linear_jerk_rms, m.angular_jerk_rms, m.curvature_mean, m.curvature_max,
+          m.closest_approach_m, m.closest_approach_time_s);
+    }
     for (const nav::Detection& d : o.detections)
       std::printf("t = %.2f s: doorway %ld seen closed from %.2f m (%d of %d rays hit)\n", d.time,
                   static_cast<long>(d.doorway), d.distance, d.hits, d.considered);
@@ -187,8 +224,15 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd =
       app.add_subcommand("run", "Plan with S-Nav, then drive the plan in MuJoCo with a URDF robot");
   add_scene_options(*cmd, a->scene);
-  cmd->add_option("--from", a->from, "Start: x,y, a room id or a room name")->required();
-  cmd->add_option("--to", a->to, "Goal: x,y, a room id or a room name")->required();
+  cmd->add_option("--from", a->from, "Start: x,y, a room id or a room name (default with --path: its first waypoint)");
+  cmd->add_option("--to", a->to, "Goal: x,y, a room id or a room name (default with --path: its last waypoint)");
+  cmd->add_option("--path", a->path,
+                  "Drive this path instead of planning: waypoints as CSV (x,y) or JSON, or a Nav2 "
+                  "Path echo (`ros2 topic echo --once /plan`)");
+  cmd->add_option("--trajectory", a->trajectory,
+                  "Write the run's trajectory: CSV t,x,y,yaw,v,omega,clearance (or TUM)");
+  cmd->add_option("--trajectory-format", a->trajectory_format, "csv, or tum (for evo)")
+      ->capture_default_str();
   cmd->add_option("--robot", a->robot, "URDF of a differential-drive robot")->capture_default_str();
   add_planner_options(*cmd, a->planner);
   cmd->add_option("--block-door", a->block, "Doorway ids cut from the semantic graph");

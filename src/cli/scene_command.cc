@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/exit_codes.h"
 #include "snav/os/output_file.h"
@@ -17,6 +18,7 @@ namespace {
 struct SceneArgs {
   SceneOptions scene;
   std::string robot, out, at;
+  bool json = false;
 };
 
 int run_scene(const SceneArgs& a) {
@@ -44,6 +46,15 @@ int run_scene(const SceneArgs& a) {
   os::write_file_atomic(a.out, xml);
   std::cerr << "wrote " << a.out << " (" << model->ngeom << " geoms, " << model->nbody
             << " bodies, " << model->nmocap << " doors)\n";
+  if (a.json)
+    std::cout << nlohmann::json{{"out", a.out},
+                                {"scene", a.scene.scene},
+                                {"geoms", model->ngeom},
+                                {"bodies", model->nbody},
+                                {"doors", model->nmocap},
+                                {"robot", a.robot.empty() ? nlohmann::json() : nlohmann::json(a.robot)}}
+                     .dump(2)
+              << "\n";
   return kExitDone;
 }
 
@@ -58,6 +69,7 @@ void add_scene_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--at", a->at,
                   "Where the robot stands: x,y, a room id or name (default: the first room)");
   cmd->add_option("-o,--out", a->out, "MJCF file to write")->required();
+  cmd->add_flag("--json", a->json, "Print what was written as one JSON document on stdout");
   cmd->callback([a, &run] { run = [a] { return run_scene(*a); }; });
 }
 

@@ -3,6 +3,8 @@
 #include <memory>
 
 #include "cli/exit_codes.h"
+#include "cli/json_output.h"
+#include "snav/harness/campaign_report.h"
 #include "snav/build_info.h"
 #include "cli/slurm_options.h"
 #include "snav/harness/stress_campaign.h"
@@ -13,14 +15,24 @@ namespace {
 struct StressArgs {
   StressArgs() { spec.robot = std::string(kSourceDir) + "/models/diffbot.urdf"; }
   harness::StressSpec spec;
-  bool slurm = false;
+  bool slurm = false, json = false;
   harness::SlurmOptions slurm_options;
 };
 
 int run_stress(const StressArgs& a) {
   harness::StressCampaign campaign(a.spec);  // refuses bad settings before anything runs
-  if (a.slurm) return campaign.submit(a.slurm_options);
-  return exit_status(campaign.run().tally);
+  if (a.slurm) {
+    if (a.json)
+      throw std::invalid_argument("--json is for a campaign run here (fix: drop --json with --slurm)");
+    return campaign.submit(a.slurm_options);
+  }
+  JsonOutput json(a.json);
+  const harness::StressReport report = campaign.run();
+  nlohmann::json doc = harness::campaign_document(a.spec.out, report.tally);
+  doc["summary"] = nlohmann::json::object();
+  for (const auto& [k, v] : report.rows) doc["summary"][k] = v;
+  json.print(doc);
+  return exit_status(report.tally);
 }
 
 }  // namespace
@@ -57,6 +69,8 @@ void add_stress_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_option("--render-worst", a->worst, "Videos of the K worst runs")->capture_default_str();
   cmd->add_flag("--resume", a->resume, "Run only the runs missing from --out");
+  cmd->add_flag("--json", args->json,
+                "Print the campaign (tally, summary, every result) as one JSON document on stdout");
   cmd->add_option("--shard", a->shard, "Run the slice I/N");
   cmd->add_flag("--slurm", args->slurm,
                 "Submit to Slurm as a job array of --shards tasks and a finish job (as "

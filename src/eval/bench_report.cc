@@ -3,11 +3,16 @@
 #include <ompl/base/PlannerStatus.h>
 #include <ompl/config.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
 #include <map>
 #include <sstream>
+#include <thread>
 
 #include "eval/box_plot.h"
 #include "eval/statistics.h"
@@ -47,23 +52,58 @@ ompl::base::PlannerStatus::StatusType ompl_status(planner::PlanStatus s) {
   return ompl::base::PlannerStatus::UNKNOWN;
 }
 
+// A number as the statistics script reads it: "inf" (no path yet) becomes NULL.
+std::string real(double v) { return std::isfinite(v) ? num(v, "%.9g") : "inf"; }
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("model name", 0) == 0) {
+      const std::size_t colon = line.find(':');
+      if (colon != std::string::npos && colon + 2 <= line.size()) return line.substr(colon + 2);
+    }
+  return "unknown";
+}
+
 }  // namespace
 
+BenchMachine this_machine() {
+  BenchMachine m;
+  char host[256] = {0};
+  if (gethostname(host, sizeof host - 1) == 0 && host[0]) m.host = host;
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  char date[64] = {0};
+  if (localtime_r(&now, &local) && std::strftime(date, sizeof date, "%F %T", &local)) m.start = date;
+  m.cpu_model = cpu_model();
+  m.cpu_cores = std::thread::hardware_concurrency();
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && page > 0) m.memory_mb = static_cast<long long>(pages) * page / (1024 * 1024);
+  return m;
+}
+
 std::string ompl_benchmark_log(const std::vector<BenchRow>& rows, const BenchSettings& s,
-                               const std::string& experiment, const std::string& host,
+                               const std::string& experiment, const BenchMachine& machine,
                                double total) {
   std::ostringstream out;
   // Debian's OMPL 1.5.2 defines OMPL_VERSION as "": the numeric parts are right.
   out << "OMPL version " << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "."
       << OMPL_PATCH_VERSION << "\n";
   out << "Experiment " << experiment << "\n";
-  out << "Running on " << host << "\n";
-  out << "Starting at 1970-01-01T00:00:00\n";  // no wall date: logs of one seed are byte-identical
+  out << "0 experiment properties\n";
+  out << "Running on " << machine.host << "\n";
+  out << "Starting at " << machine.start << "\n";
   out << "<<<|\nS-Nav benchmark: " << s.queries << " random queries, planner " << s.planner.planner
-      << ", radius " << s.planner.robot_radius << " m\n|>>>\n";
+      << ", radius " << s.planner.robot_radius << " m";
+  if (s.planner.iterations > 0) out << ", " << s.planner.iterations << " iterations per problem";
+  out << "\n|>>>\n";
+  // OMPL puts lscpu's output here; these are the lines of it that matter.
+  out << "<<<|\nModel name: " << machine.cpu_model << "\nCPU(s): " << machine.cpu_cores
+      << "\nMemory: " << machine.memory_mb << " MB\n|>>>\n";
   out << s.seed << " is the random seed\n";
   out << s.planner.time_budget << " seconds per run\n";
-  out << "4096 MB per run\n";
+  // No run has a memory limit of its own: the machine's memory is the one bound.
+  out << machine.memory_mb << " MB per run\n";
   out << s.queries << " runs per planner\n";
   out << total << " seconds spent to collect the data\n";
   out << "1 enum type\nstatus";
@@ -91,6 +131,15 @@ std::string ompl_benchmark_log(const std::vector<BenchRow>& rows, const BenchSet
           << (r.success() ? num(r.raw_length, "%.9g") : "") << "; " << r.samples << "; "
           << (r.success() ? num(r.length, "%.9g") : "") << "; " << (r.success() ? 1 : 0) << "; "
           << static_cast<int>(ompl_status(r.status)) << "; " << num(r.seconds, "%.9g") << "; \n";
+    }
+    // As OMPL: the names sorted, each sample's values in that order, a line per run.
+    out << "3 progress properties for each run\nbest cost REAL\niterations INTEGER\ntime REAL\n";
+    out << n << " runs\n";
+    for (const BenchRow& r : rows) {
+      if (r.mode != m) continue;
+      for (const geometric::ProgressSample& p : r.progress)
+        out << real(p.best_cost) << "," << p.iterations << "," << real(p.seconds) << ",;";
+      out << "\n";
     }
     out << ".\n";
   }

@@ -60,6 +60,9 @@ std::string CaseFingerprinter::operator()(const SuiteCase& c) {
                         {"scene", file_digest(c.scene)},
                         {"robot", file_digest(c.robot)},
                         {"context", context_}};
+  // Only when set, so that the fingerprints of cases without them stay as they were.
+  if (!c.path.empty()) all["path"] = file_digest(c.path);
+  if (!c.trajectory.empty()) all["trajectory"] = c.trajectory;
   if (companions_ && !c.robot.empty())
     for (const std::string& f : companions_(c.robot)) {
       std::error_code ec;

@@ -97,6 +97,7 @@ json CaseResult::to_json() const {
     if (wall->replan_from_scratch_s) w["replan_from_scratch_s"] = *wall->replan_from_scratch_s;
     j["wall"] = w;
   }
+  if (metrics) j["metrics"] = metrics->to_json();
   j["pass"] = pass;
   j["failure"] = failure;
   if (baseline) {
@@ -186,6 +187,7 @@ CaseResult CaseResult::parse(const json& doc) {
       t.replan_from_scratch_s = w["replan_from_scratch_s"].get<std::vector<double>>();
     r.wall = t;
   }
+  if (json m = take(j, "metrics"); !m.is_null()) r.metrics = RunMetrics::from_json(m);
   r.pass = take(j, "pass").get<bool>();
   if (const json v = take(j, "failure"); v.is_string()) r.failure = v.get<std::string>();
   if (json b = take(j, "baseline"); b.is_array()) {

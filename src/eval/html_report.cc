@@ -48,7 +48,10 @@ struct Plotted {
 const Plotted kPlots[] = {{"path length / optimum", "ratio_to_optimum", "%.3f"},
                           {"time to goal, s", "time_to_goal_s", "%.1f"},
                           {"max cross-track error, m", "cross_track_error_m.max", "%.3f"},
-                          {"planning time, s", "wall.planning_s", "%.3f"}};
+                          {"planning time, s", "wall.planning_s", "%.3f"},
+                          {"BARN score (2 OT)", "metrics.barn_score", "%.3f"},
+                          {"RMS jerk, m/s^3", "metrics.linear_jerk_rms", "%.2f"},
+                          {"closest approach, m", "metrics.closest_approach_m", "%.3f"}};
 
 const char* kStyle = R"(<style>
 body{font-family:sans-serif;margin:24px;color:#222}
@@ -132,7 +135,7 @@ std::string html_report(const std::vector<CaseResult>& results, const ReportInfo
         // metrics only for runs that were driven.
         const std::string status = r->status_name(), metric = kPlots[k].metric;
         if (metric == "time_to_goal_s" && status != "Success") continue;
-        if (metric == "cross_track_error_m.max" &&
+        if ((metric == "cross_track_error_m.max" || metric.rfind("metrics.", 0) == 0) &&
             (status == "NoRoute" || status == "PlanFailed" || status == "Error"))
           continue;
         const double x = number_or_nan(*r, kPlots[k].metric);
@@ -164,6 +167,11 @@ std::string html_report(const std::vector<CaseResult>& results, const ReportInfo
     if (media.count("plan"))
       h += "<img alt=\"plan of " + xml_escape(id) + "\" src=\"" + xml_escape(media.at("plan")) +
            "\">";
+    if (media.count("timeline"))
+      h += "<img alt=\"speed and clearance of " + xml_escape(id) + "\" src=\"" +
+           xml_escape(media.at("timeline")) + "\">";
+    if (media.count("trajectory"))
+      h += "<p><a href=\"" + xml_escape(media.at("trajectory")) + "\">trajectory</a></p>";
     if (media.count("video"))
       h += "<video controls preload=\"metadata\" src=\"" + xml_escape(media.at("video")) +
            "\"></video>";
@@ -174,7 +182,8 @@ std::string html_report(const std::vector<CaseResult>& results, const ReportInfo
   // Every case.
   h += "<h2>All cases</h2>\n<table id=\"cases\"><tr><th class=\"l\">case</th><th class=\"l\">"
        "mode</th><th class=\"l\">status</th><th class=\"l\">verdict</th><th>planned m</th>"
-       "<th>/ optimum</th><th>time to goal s</th><th>max xte m</th><th>contacts</th>"
+       "<th>/ optimum</th><th>time to goal s</th><th>BARN</th><th>RMS jerk</th>"
+       "<th>closest m</th><th>max xte m</th><th>contacts</th>"
        "<th>planning s</th><th class=\"l\">against baseline</th></tr>\n";
   for (const CaseResult& r : results) {
     const bool ok = r.pass;
@@ -196,6 +205,9 @@ std::string html_report(const std::vector<CaseResult>& results, const ReportInfo
          fmt(metric_at(r, "planned_length_m")) + "</td><td>" +
          fmt(metric_at(r, "ratio_to_optimum"), "%.4f") + "</td><td>" +
          fmt(metric_at(r, "time_to_goal_s"), "%.2f") + "</td><td>" +
+         fmt(metric_at(r, "metrics.barn_score"), "%.3f") + "</td><td>" +
+         fmt(metric_at(r, "metrics.linear_jerk_rms"), "%.2f") + "</td><td>" +
+         fmt(metric_at(r, "metrics.closest_approach_m"), "%.3f") + "</td><td>" +
          fmt(metric_at(r, "cross_track_error_m.max")) + "</td><td>" +
          fmt(metric_at(r, "contacts"), "%.0f") + "</td><td>" +
          fmt(metric_at(r, "wall.planning_s")) + "</td><td class=\"l\">" + base + "</td></tr>\n";

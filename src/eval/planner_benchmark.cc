@@ -95,6 +95,7 @@ std::vector<BenchRow> run_benchmark(
       row.optimum = q.optimum;
       row.route_rooms = p.route.rooms.size();
       if (p.status == planner::PlanStatus::Success) row.path = p.path;
+      row.progress = p.progress;
       rows.push_back(row);
       if (on_row) on_row(q, row);
     }

@@ -53,7 +53,8 @@ const std::vector<std::string> kSuiteKeys = {"name", "defaults", "cases"};
 const std::vector<std::string> kCaseKeys = {
     "id",      "scene",        "robot",  "from",   "to",         "mode",   "modes",
     "planner", "iterations",   "time",   "seed",   "max_time",   "expect", "block",
-    "doors",   "random_doors", "replan", "bounds", "tolerances", "random"};
+    "doors",   "random_doors", "replan", "bounds", "tolerances", "random",
+    "path",    "trajectory"};
 const std::vector<std::string> kDoorEventKeys = {"id", "close_at", "open_at", "close_within",
                                                  "open_within"};
 const std::vector<std::string> kRandomKeys = {"count", "seed", "clearance"};
@@ -172,6 +173,12 @@ class CaseReader {
     if (replan != "true" && replan != "false")
       throw SceneError(doc_.where(c), tag, "`replan` must be true or false", "");
     k.replan = replan == "true";
+    if (const std::string p = field(c, "path", "", tag); !p.empty()) k.path = resolve(base_, p);
+    const std::string trajectory = field(c, "trajectory", "false", tag);
+    if (trajectory != "true" && trajectory != "false" && trajectory != "csv" && trajectory != "tum")
+      throw SceneError(doc_.where(c), tag, "`trajectory` must be true, false, csv or tum",
+                       "write `trajectory: true` (CSV) or `trajectory: tum` (for evo)");
+    k.trajectory = trajectory == "false" ? "" : trajectory == "true" ? "csv" : trajectory;
     k.bounds = bounds(defaults_, "defaults");
     for (const auto& [metric, bound] : bounds(c, tag)) k.bounds[metric] = bound;
     k.tolerances = default_tolerances();
@@ -385,8 +392,10 @@ Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& p
     if (const YAML::Node r = (c["random"] || fixed_ends) ? c["random"] : defaults["random"]) {
       expanded = expand_random(doc, r, k, tag);
     } else {
-      if (k.from.empty() || k.to.empty())
-        throw SceneError(doc.where(c), tag, "needs `from` and `to`, or `random`", "give both");
+      // A given path brings its own ends.
+      if (k.path.empty() && (k.from.empty() || k.to.empty()))
+        throw SceneError(doc.where(c), tag, "needs `from` and `to`, or `random`, or `path`",
+                         "give both");
       expanded = {k};
     }
     const YAML::Node& modes_from = (c["modes"] || c["mode"]) ? c : defaults;

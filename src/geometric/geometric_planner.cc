@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
 #include "geometric/opening_goal.h"
@@ -47,6 +48,19 @@ struct GeometricSolver::Impl {
   map::Point nearest;      // the goal's point nearest the start
   double lower_bound = 0;  // the straight line's length: no path is shorter
   GeometricResult out;
+  // Condition evaluations over all runs; atomic and locked: PRM* evaluates the condition
+  // from its roadmap thread too.
+  std::atomic<long> iterations{0};
+  std::mutex progress_mutex;
+
+  void sample(double cost) {
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    out.progress.push_back({since(out.made), cost, iterations.load()});
+  }
+  // Once per planner iteration: reads the planner's best cost, changes nothing.
+  void tick() {
+    if (++iterations % kProgressEvery == 0) sample(best_cost());
+  }
 
   void collect() {
     out.validity_checks = setup.validity_checks();
@@ -121,6 +135,7 @@ GeometricSolver::GeometricSolver(const map::GlobalMap& map, const GeometricProbl
   const auto t0 = Clock::now();
   init_ompl();
   Impl& m = *impl_;
+  m.out.made = t0;
   m.pb = pb;
   m.setup = make_space(map, pb.space());
   const ob::SpaceInformationPtr& si = m.setup.si;
@@ -167,6 +182,7 @@ GeometricSolver::GeometricSolver(const map::GlobalMap& map, const GeometricProbl
   }
   m.collect();
   out.seconds = since(t0);
+  if (out.solved) m.sample(out.length);  // the straight line
 }
 
 GeometricSolver::~GeometricSolver() = default;
@@ -196,6 +212,7 @@ const GeometricResult& GeometricSolver::run(double seconds, bool until_solved) {
       return out;
     }
     status = m.planner->solve(ob::PlannerTerminationCondition([&] {
+      m.tick();
       if (left-- <= 0 || stop_early()) return true;
       // The clock is read once per 256 iterations: cheap, and still within a millisecond.
       if ((left & 255) == 0 && Clock::now() >= wall_deadline) over_wall = true;
@@ -210,6 +227,7 @@ const GeometricResult& GeometricSolver::run(double seconds, bool until_solved) {
     std::atomic<unsigned> calls{0};
     std::atomic<bool> over{false};
     status = m.planner->solve(ob::PlannerTerminationCondition([&] {
+      m.tick();
       if (!over && (calls++ & 3u) == 0 && Clock::now() >= deadline) over = true;
       return over || stop_early();
     }));
@@ -236,6 +254,7 @@ const GeometricResult& GeometricSolver::run(double seconds, bool until_solved) {
   }
   m.collect();
   out.seconds += since(t0);
+  m.sample(out.solved ? out.length : std::numeric_limits<double>::infinity());
   return out;
 }
 

@@ -5,6 +5,7 @@ add_library(snav_harness
   run_report.cc
   plan_report.cc
   map_summary.cc
+  jobs.cc
   campaign_runner.cc
   campaign_report.cc
   campaign_merge.cc
@@ -13,7 +14,7 @@ add_library(snav_harness
 )
 snav_library_includes(snav_harness)
 target_link_libraries(snav_harness PUBLIC snav_eval snav_nav snav_sim nlohmann_json::nlohmann_json
-                      PRIVATE snav_warnings)
+                      PRIVATE ${SNAV_WARNINGS})
 if(TARGET snav_render)
   target_sources(snav_harness PRIVATE plan_overlays.cc)
   target_link_libraries(snav_harness PUBLIC snav_render)

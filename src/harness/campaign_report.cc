@@ -2,12 +2,15 @@
 
 #include <cstdio>
 #include <ctime>
+#include <fstream>
+#include <algorithm>
 #include <filesystem>
 
 #include "snav/harness/map_summary.h"
 #include "snav/os/output_file.h"
 #include "snav/eval/baseline.h"
 #include "snav/eval/html_report.h"
+#include "snav/eval/result_store.h"
 #include "snav/eval/junit_report.h"
 
 namespace snav::harness {
@@ -17,6 +20,59 @@ std::string media_folder(const std::string& case_id) {
   for (char& ch : s)
     if (ch == '/' || ch == '\\' || ch == ' ') ch = '_';
   return "media/" + s;
+}
+
+nlohmann::json campaign_document(const std::string& out, const CampaignTally& tally) {
+  nlohmann::json cases = nlohmann::json::array();
+  // results.jsonl is in suite order once the campaign is finished; read it as lines to keep it.
+  std::map<std::string, std::vector<double>> barn, ttg, jerk, closest;
+  std::map<std::string, std::size_t> runs;
+  const std::map<std::string, eval::CaseResult> by_id = eval::read_results(out + "/results.jsonl");
+  std::vector<const eval::CaseResult*> ordered;
+  {
+    std::ifstream in(out + "/results.jsonl");
+    std::string line;
+    while (std::getline(in, line)) {
+      const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+      if (!j.is_object() || !j.contains("case") || !j["case"].is_string()) continue;
+      if (const auto it = by_id.find(j["case"].get<std::string>()); it != by_id.end())
+        ordered.push_back(&it->second);
+    }
+  }
+  for (const eval::CaseResult* r : ordered) {
+    cases.push_back(r->to_json());
+    ++runs[r->mode];
+    if (!r->metrics) continue;
+    const eval::RunMetrics& m = *r->metrics;
+    if (m.barn_score) barn[r->mode].push_back(*m.barn_score);
+    if (m.time_to_goal_s) ttg[r->mode].push_back(*m.time_to_goal_s);
+    jerk[r->mode].push_back(m.linear_jerk_rms);
+    closest[r->mode].push_back(m.closest_approach_m);
+  }
+  const auto median = [](std::vector<double> v) -> nlohmann::json {
+    if (v.empty()) return nullptr;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+  };
+  nlohmann::json modes = nlohmann::json::object();
+  for (const auto& [mode, n] : runs)
+    modes[mode] = {{"cases", n},
+                   {"median_barn_score", median(barn[mode])},
+                   {"median_time_to_goal_s", median(ttg[mode])},
+                   {"median_linear_jerk_rms", median(jerk[mode])},
+                   {"median_closest_approach_m", median(closest[mode])}};
+  return {{"out", out},
+          {"passed", tally.passed},
+          {"failed", tally.failed},
+          {"missing", tally.missing},
+          {"clean", tally.clean()},
+          {"files",
+           {{"results", out + "/results.jsonl"},
+            {"junit", out + "/junit.xml"},
+            {"report", out + "/report/index.html"}}},
+          {"modes", modes},
+          {"cases", cases}};
 }
 
 CampaignTally finish_campaign(const eval::Suite& suite, const std::vector<const eval::SuiteCase*>& cases,

@@ -16,6 +16,7 @@
 #include "snav/eval/case_fingerprint.h"
 #include "snav/eval/progress.h"
 #include "snav/eval/result_store.h"
+#include "snav/eval/trajectory_file.h"
 #include "snav/sim/robot_profile.h"
 
 namespace snav::harness {
@@ -78,6 +79,21 @@ void attach_media(CaseRunner& runner, const eval::SuiteCase& c, const CaseRunner
     r.media = media;
   } catch (const std::exception& e) {
     r.media_error = e.what();  // the verdict stands; the report says why there is no video
+  }
+}
+
+/// The run's trajectory beside the case's media, as the case asks (csv or tum).
+void attach_trajectory(const eval::SuiteCase& c, const CaseRunner::Outcome& o,
+                       const std::string& out, eval::CaseResult& r) {
+  const eval::TrajectoryFormat format = eval::parse_trajectory_format(c.trajectory);
+  const std::string file = format == eval::TrajectoryFormat::Csv ? "trajectory.csv" : "trajectory.tum";
+  const std::string folder = media_folder(c.id);
+  try {
+    os::make_folder(out + "/report/" + folder);
+    os::write_file_atomic(out + "/report/" + folder + "/" + file, eval::trajectory_text(o.run, format));
+    r.media["trajectory"] = folder + "/" + file;
+  } catch (const std::exception& e) {
+    r.media_error = e.what();
   }
 }
 
@@ -178,6 +194,7 @@ std::map<std::string, eval::CaseResult> run_campaign(const std::vector<const eva
       j.provenance = provenance;
       if (ran && (a.render == RenderPolicy::All || (a.render == RenderPolicy::Failures && !pass)))
         attach_media(runner, c, o, a.out, j);
+      if (ran && !c.trajectory.empty()) attach_trajectory(c, o, a.out, j);
       std::lock_guard<std::mutex> lock(mu);
       try {
         appender.append(j);  // durable before the case counts as done

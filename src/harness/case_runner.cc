@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
+#include "snav/eval/run_metrics.h"
+#include "snav/eval/timeline_plot.h"
 #include "snav/harness/plan_report.h"
 #include "snav/harness/run_report.h"
 #include "snav/os/output_file.h"
+#include "snav/planner/path_file.h"
 #include "snav/planner/snav_planner.h"
 #include "snav/semantic/endpoint.h"
 #include "snav/sgraph/scene_error.h"
@@ -117,11 +121,49 @@ CaseRunner::Settings CaseRunner::settings(const CaseSpec& s) {
   return out;
 }
 
-void CaseRunner::check(const CaseSpec& s) {
+namespace {
+
+std::string point_text(const map::Point& p) {
+  char b[96];
+  std::snprintf(b, sizeof b, "%.6f,%.6f", p.x(), p.y());
+  return b;
+}
+
+}  // namespace
+
+std::pair<semantic::Endpoint, semantic::Endpoint> CaseRunner::endpoints(const CaseSpec& s) {
   const map::GlobalMap& m = scene(s.scene).map;
+  if (s.path.empty()) return {semantic::resolve_endpoint(s.from, m), semantic::resolve_endpoint(s.to, m)};
+  std::pair<semantic::Endpoint, semantic::Endpoint> out;
+  for (const bool start : {true, false}) {
+    const std::string& text = start ? s.from : s.to;
+    const map::Point& end = start ? s.path.front() : s.path.back();
+    const char* which = start ? "first" : "last";
+    semantic::Endpoint e = [&] {
+      try {
+        return semantic::resolve_endpoint(text.empty() ? point_text(end) : text, m);
+      } catch (const std::invalid_argument& err) {
+        throw std::invalid_argument(std::string("the path's ") + which + " waypoint: " + err.what());
+      }
+    }();
+    const double off = std::hypot(e.point.x() - end.x(), e.point.y() - end.y());
+    if (!text.empty() && off > kPathEndTolerance)
+      throw std::invalid_argument(
+          std::string("the path's ") + which + " waypoint (" + point_text(end) + ") lies " +
+          std::to_string(off) + " m from " + (start ? "--from '" : "--to '") +
+          text + "' (fix: give the path's own ends, or drop --from/--to to take them)");
+    (start ? out.first : out.second) = e;
+  }
+  return out;
+}
+
+void CaseRunner::check(const CaseSpec& s) {
   const sim::RobotModel& bot = robot(s.robot);
-  semantic::resolve_endpoint(s.from, m);
-  semantic::resolve_endpoint(s.to, m);
+  endpoints(s);
+  if ((!s.path.empty() || planner_) && !s.block.empty())
+    throw std::invalid_argument(
+        "a given path or another planner has no semantic layer to block doorways in (fix: drop "
+        "the blocked doorways, or plan with S-Nav)");
   const sim::RunSettings rs = settings(s).run;
   rs.validate();
   sim::fit_tracker(bot, sim::drive_limits(bot, rs.scene), rs.tracker);
@@ -136,22 +178,40 @@ CaseRunner::Outcome CaseRunner::run(const CaseSpec& s, const ObserverFactory& ob
   const sim::RunSettings& rs = resolved.run;
   planner::SnavPlanner planner(m, ps);
   for (sgraph::Id d : s.block) planner.block_doorway(d);
-  const semantic::Endpoint from = semantic::resolve_endpoint(s.from, m);
-  const semantic::Endpoint to = semantic::resolve_endpoint(s.to, m);
+  const auto [from, to] = endpoints(s);
   Outcome o;
   o.radius = ps.robot_radius;
-  o.plan = planner.plan(from, to);
+  // Another planner's path (a file's, or a plugged-in planner's) is driven as it is.
+  std::unique_ptr<planner::PathPlanner> other;
+  if (!s.path.empty())
+    other = std::make_unique<planner::GivenPath>(s.path);
+  else if (planner_)
+    other = planner_(m);
+  std::string mode = planner::to_string(ps.mode);
+  if (other) {
+    planner::PathRequest req{&m, from, to, ps.robot_radius, ps.time_budget, ps.iterations, ps.seed};
+    const auto t0 = std::chrono::steady_clock::now();
+    const planner::PlannedPath answer = other->plan(req);
+    o.plan = planner::plan_of(
+        req, answer, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    o.run.message = answer.message;
+    mode = other->name();
+  } else {
+    o.plan = planner.plan(from, to);
+  }
   if (const auto status = undrivable(o.plan)) {
     o.run.status = *status;
   } else {
     const std::shared_ptr<sim::RunObserver> observer = observe ? observe(m, o.plan) : nullptr;
-    if (s.replan) {
+    const std::unique_ptr<sim::Controller> controller = controller_ ? controller_() : nullptr;
+    if (s.replan && !other) {
       nav::ReplanningNavigator navigator(m, planner, o.plan, nav_);
-      o.run = sim::drive_path(m, bot, o.plan.path, rs, observer.get(), &navigator);
+      o.run = sim::drive_path(m, bot, o.plan.path, rs, observer.get(), &navigator,
+                              controller.get());
       o.detections = navigator.detections();
       o.replans = navigator.replans();
     } else {
-      o.run = sim::drive_path(m, bot, o.plan.path, rs, observer.get());
+      o.run = sim::drive_path(m, bot, o.plan.path, rs, observer.get(), nullptr, controller.get());
     }
   }
   // The optimum of the query with the closures the planner knows of is not the free map's;
@@ -163,7 +223,7 @@ CaseRunner::Outcome CaseRunner::run(const CaseSpec& s, const ObserverFactory& ob
   eval::CaseResult& r = o.result;
   r.status = o.run.status;
   r.message = o.run.message;
-  r.mode = planner::to_string(ps.mode);
+  r.mode = mode;
   r.contacts = o.run.contacts;
   nlohmann::json& j = r.figures;
   j = run_figures(o.plan, o.run, bot);
@@ -174,14 +234,16 @@ CaseRunner::Outcome CaseRunner::run(const CaseSpec& s, const ObserverFactory& ob
                  o.run);
   j["scene"] = s.scene.scene;
   j["planner"] = ps.planner;
-  j["from"] = s.from;
-  j["to"] = s.to;
+  j["from"] = s.from.empty() ? from.text : s.from;
+  j["to"] = s.to.empty() ? to.text : s.to;
   j["iterations"] = ps.iterations;
   // A time budget is written where it bounds the query: no iteration bound, or a wall limit.
   if (ps.iterations == 0 || ps.wall_limit > 0) j["time_budget_s"] = ps.time_budget;
   j["seed"] = ps.seed;
   j["settings"] = settings_json(ps);
   j["settings"]["max_time_s"] = rs.max_time;
+  if (!undrivable(o.plan)) r.metrics = eval::run_metrics(o.run, o.optimum);
+  if (!s.path.empty()) j["path_waypoints"] = s.path.size();
   if (o.optimum) {
     j["optimum_m"] = *o.optimum;
     if (o.plan.status == planner::PlanStatus::Success && *o.optimum > 0)
@@ -209,6 +271,7 @@ CaseSpec CaseRunner::spec(const eval::SuiteCase& c) {
   s.run.door_events = c.doors;
   s.block = c.block;
   s.replan = c.replan;
+  if (!c.path.empty()) s.path = planner::load_path_file(c.path).points;
   return s;
 }
 
@@ -219,15 +282,19 @@ void CaseRunner::prepare(const eval::Suite& suite,
     const sgraph::SourceLocation at{suite.file, c->line};
     if (c->robot.empty())
       throw sgraph::SceneError(at, tag, "has no `robot`", "name a URDF, e.g. models/diffbot.urdf");
-    const CaseSpec s = spec(*c);
+    const CaseSpec s = [&] {
+      try {
+        return spec(*c);
+      } catch (const std::invalid_argument& e) {
+        throw sgraph::SceneError(at, tag, e.what(), "give a path file of waypoints");
+      }
+    }();
     const map::GlobalMap& m = scene(s.scene).map;
     robot(c->robot);
-    for (const std::string* end : {&c->from, &c->to}) {
-      try {
-        semantic::resolve_endpoint(*end, m);
-      } catch (const std::exception& e) {
-        throw sgraph::SceneError(at, tag, e.what(), "give x,y inside a room, a room id or name");
-      }
+    try {
+      endpoints(s);
+    } catch (const std::exception& e) {
+      throw sgraph::SceneError(at, tag, e.what(), "give x,y inside a room, a room id or name");
     }
     for (long d : c->block)
       if (!m.doorway(d))
@@ -262,6 +329,11 @@ std::map<std::string, std::string> CaseRunner::render(const eval::SuiteCase& c, 
   std::map<std::string, std::string> out;
   os::write_file_atomic(dir + "/plan.svg", plan_svg(m, o.plan, o.optimum_path));
   out["plan"] = "plan.svg";
+  if (!undrivable(o.plan)) {
+    os::write_file_atomic(dir + "/timeline.svg",
+                          eval::timeline_svg(o.run, c.id + ": speed and clearance over time"));
+    out["timeline"] = "timeline.svg";
+  }
 #ifdef SNAV_WITH_RENDER
   if (!undrivable(o.plan)) {
     std::lock_guard<std::mutex> lock(render_mu_);

@@ -1,6 +1,8 @@
 #include "snav/planner/snav_planner.h"
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -31,6 +33,43 @@ const char* to_string(PlanStatus s) {
       return "PlanFailed";
   }
   return "?";
+}
+
+std::vector<geometric::ProgressSample> plan_progress(const std::vector<SubproblemResult>& subs,
+                                                     Clock::time_point start) {
+  struct Event {
+    double seconds;
+    std::size_t k;
+    geometric::ProgressSample sample;
+  };
+  std::vector<Event> events;
+  for (std::size_t k = 0; k < subs.size(); ++k) {
+    const SubproblemResult& s = subs[k];
+    if (s.reused) {
+      events.push_back({0.0, k, {0.0, s.result.length, 0}});
+      continue;
+    }
+    const double offset = std::chrono::duration<double>(s.result.made - start).count();
+    for (const geometric::ProgressSample& p : s.result.progress)
+      events.push_back({offset + p.seconds, k, p});
+  }
+  std::stable_sort(events.begin(), events.end(),
+                   [](const Event& a, const Event& b) { return a.seconds < b.seconds; });
+  std::vector<double> cost(subs.size(), std::numeric_limits<double>::infinity());
+  std::vector<long> iterations(subs.size(), 0);
+  std::vector<geometric::ProgressSample> out;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    cost[events[i].k] = events[i].sample.best_cost;
+    iterations[events[i].k] = events[i].sample.iterations;
+    if (i + 1 < events.size() && events[i + 1].seconds == events[i].seconds) continue;
+    geometric::ProgressSample total{std::max(0.0, events[i].seconds), 0.0, 0};
+    for (std::size_t k = 0; k < subs.size(); ++k) {
+      total.best_cost += cost[k];
+      total.iterations += iterations[k];
+    }
+    out.push_back(total);
+  }
+  return out;
 }
 
 double SnavPlanner::planning_budget(double effort) const {
@@ -132,6 +171,7 @@ Plan SnavPlanner::plan(const semantic::Endpoint& start, const semantic::Endpoint
     plan.subproblems.push_back(one);
   }
   plan.geometric_seconds = since(t1);
+  plan.progress = plan_progress(plan.subproblems, t0);
 
   bool all = true;
   for (const SubproblemResult& s : plan.subproblems) {

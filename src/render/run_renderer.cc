@@ -121,7 +121,8 @@ void RunRenderer::draw_overlays(const mjvGLCamera& camera, int v, const sim::Run
   const Projector project(camera, W, H);
   static const Rgba path_rgba{0.10f, 0.40f, 1.00f, 0.9f}, trail_rgba{1.00f, 0.55f, 0.05f, 0.9f},
       goal_rgba{1.00f, 0.50f, 0.00f, 1.0f}, room_rgba{0.20f, 0.80f, 0.30f, 0.30f},
-      contact_rgba{1.00f, 0.05f, 0.05f, 1.0f}, mended_rgba{0.85f, 0.10f, 0.85f, 0.9f};
+      contact_rgba{1.00f, 0.05f, 0.05f, 1.0f}, mended_rgba{0.85f, 0.10f, 0.85f, 0.9f},
+      robot_rgba{0.00f, 0.90f, 0.80f, 1.0f}, robot_edge_rgba{0.05f, 0.05f, 0.05f, 1.0f};
   auto polyline = [&](const std::vector<map::Point>& p, double z, double width, const Rgba& c) {
     for (std::size_t k = 1; k < p.size(); ++k) {
       const auto a = project(p[k - 1].x(), p[k - 1].y(), z), b = project(p[k].x(), p[k].y(), z);
@@ -166,6 +167,24 @@ void RunRenderer::draw_overlays(const mjvGLCamera& camera, int v, const sim::Run
   }
   if (f.contacts)
     for (const sim::ContactEvent& c : *f.contacts) disc(c.x, c.y, 0.2, 0.07, contact_rgba);
+  // The robot last, over the path and trail that would hide it, in a colour no overlay
+  // uses, its footprint with a dark rim and a dark line to the front for its heading.
+  if (above) {
+    const double r = f.footprint_radius > 0 ? f.footprint_radius : 0.15;
+    const auto c = project(f.pose.x, f.pose.y, 0.3), rim = project(f.pose.x + r, f.pose.y, 0.3);
+    if (c && rim) {
+      // At least 7 pixels across, so that a small frame of a big building still shows it.
+      const double px = std::max(7.0, std::hypot(rim->x - c->x, rim->y - c->y));
+      draw_disc(img, *c, px, robot_edge_rgba);
+      draw_disc(img, *c, px - 2, robot_rgba);
+      const double dx = std::cos(f.pose.yaw), dy = std::sin(f.pose.yaw);
+      const auto ahead = project(f.pose.x + r * dx, f.pose.y + r * dy, 0.3);
+      if (ahead) {
+        const double ax = ahead->x - c->x, ay = ahead->y - c->y, n = std::hypot(ax, ay);
+        if (n > 0) draw_line(img, *c, Pixel{c->x + 1.3 * px * ax / n, c->y + 1.3 * px * ay / n}, 3, robot_edge_rgba);
+      }
+    }
+  }
 }
 
 void RunRenderer::render(const mjModel* m, mjData* d, const sim::RunFrame& f) {
@@ -222,10 +241,14 @@ void RunRenderer::on_step(const mjModel* m, mjData* d, const sim::RunFrame& f) {
 void RunRenderer::on_end(const mjModel* m, mjData* d, const sim::RunFrame& f) {
   if (!s_.summary.empty()) {
     const CameraMode mode = s_.camera;
-    s_.camera = CameraMode::Top;  // the summary is the top-down view with the whole trail
+    // The summary is the top-down view with the whole trail; the last frame of the run
+    // stays what last_frame() holds (the summary is narrower when both views are drawn).
+    std::vector<unsigned char> last = frame_;
+    s_.camera = CameraMode::Top;
     render(m, d, f);
     write_png(s_.summary, frame_, frame_width(), s_.height);
     s_.camera = mode;
+    frame_ = std::move(last);
   }
   if (encoder_) encoder_->finish();
 }

@@ -100,8 +100,15 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 class Rollout {
  public:
   Rollout(const map::GlobalMap& map, const RobotModel& robot, const std::vector<map::Point>& path,
-          const RunSettings& s, RunObserver* observer, Navigator* navigator)
-      : map_(map), robot_(robot), path_(path), s_(s), observer_(observer), navigator_(navigator) {}
+          const RunSettings& s, RunObserver* observer, Navigator* navigator,
+          Controller* controller)
+      : map_(map),
+        robot_(robot),
+        path_(path),
+        s_(s),
+        observer_(observer),
+        navigator_(navigator),
+        ctl_(controller ? controller : &own_controller_) {}
 
   RunResult run();
 
@@ -119,24 +126,24 @@ class Rollout {
   void scan(const Pose2& pose);
   void follow(NavDecision nd);
   void end_backoff(const Pose2& pose);
-  VelocityCommand command(const Pose2& pose);
-  void drive_wheels(const VelocityCommand& cmd);
+  WheelCommand command(const Pose2& pose);
+  void drive_wheels(const WheelCommand& cmd);
   bool simulate();  // false: numerical trouble (SimUnstable)
   void check_contacts();
-  MotionFault measure(const VelocityCommand& cmd, const Pose2& now);
+  MotionFault measure(const WheelCommand& cmd, const Pose2& now);
   void record(const Pose2& now);
   void check_clearance(const Pose2& now);
 
   // Stop tests: true ends the run with its status.
   bool navigator_stop_due();
-  bool reached_goal(const VelocityCommand& cmd);
+  bool reached_goal(const WheelCommand& cmd);
   bool motion_fault(MotionFault fault);
   bool stuck(const Pose2& now);
   bool over_wall_clock();
 
   // The observer's frames.
   RunFrame frame(const Pose2& pose, double speed, const char* status) const;
-  void observe(const Pose2& now, const VelocityCommand& cmd);
+  void observe(const Pose2& now, const WheelCommand& cmd);
 
   RunResult finish();
 
@@ -146,6 +153,8 @@ class Rollout {
   const RunSettings& s_;
   RunObserver* const observer_;
   Navigator* const navigator_;
+  RegulatedPurePursuit own_controller_;  // used unless the caller gave one
+  Controller* const ctl_;
   RunResult out_;
 
   std::optional<MujocoWorld> world_;
@@ -157,10 +166,8 @@ class Rollout {
   std::vector<DoorEvent> doors_;
   std::vector<bool> fired_;
 
-  std::optional<PathTracker> tracker_;
   std::optional<MotionMonitor> motion_;
-  std::optional<TurnRateLoop> turn_loop_;
-  double measured_w_ = 0;  // over the last control step
+  double measured_v_ = 0, measured_w_ = 0;  // over the last control step
   int substeps_ = 1;
   double dt_ = 0;
   std::chrono::steady_clock::time_point wall0_;
@@ -247,13 +254,18 @@ void Rollout::schedule_doors() {
 }
 
 void Rollout::start_tracking() {
-  const DriveLimits limits = drive_limits(robot_, s_.scene);
-  tracker_.emplace(path_, fit_tracker(robot_, limits, s_.tracker));
-  motion_.emplace(s_.motion, robot_.drive.turning_separation);
-  turn_loop_.emplace(s_.turn_loop);
   substeps_ =
       std::max(1, static_cast<int>(std::lround(1.0 / (s_.control_rate * m_->opt.timestep))));
   dt_ = substeps_ * m_->opt.timestep;
+  ControllerSetup setup;
+  setup.robot = &robot_;
+  setup.limits = drive_limits(robot_, s_.scene);
+  setup.tracker = fit_tracker(robot_, setup.limits, s_.tracker);
+  setup.turn_loop = s_.turn_loop;
+  setup.dt = dt_;
+  ctl_->start(path_, setup);
+  out_.top_speed = setup.tracker.max_speed;
+  motion_.emplace(s_.motion, robot_.drive.turning_separation);
   wall0_ = std::chrono::steady_clock::now();
   last_ = axle_pose(d_, ids_, robot_);
   stuck_ref_ = last_;
@@ -274,7 +286,7 @@ bool Rollout::control_step() {
   scan(pose);
   if (navigator_stop_due()) return false;
   end_backoff(pose);
-  const VelocityCommand cmd = command(pose);
+  const WheelCommand cmd = command(pose);
   if (reached_goal(cmd)) return false;
   drive_wheels(cmd);
   if (!simulate()) return false;
@@ -316,7 +328,7 @@ void Rollout::scan(const Pose2& pose) {
 // A navigator's decision: a new path for the tracker, or a stop with its status.
 void Rollout::follow(NavDecision nd) {
   if (nd.kind == NavDecision::Kind::NewPath) {
-    tracker_->replace_path(std::move(nd.path));
+    ctl_->replace_path(std::move(nd.path));
   } else if (nd.kind == NavDecision::Kind::Stop) {
     stopping_ = true;
     stop_until_ = d_->time + s_.stop_time;
@@ -340,32 +352,38 @@ void Rollout::end_backoff(const Pose2& pose) {
   backing_off_ = false;
   // At rest and facing the path first: the tracker's speed from before it got stuck would
   // otherwise drive it back to where it was.
-  tracker_->realign(pose);
+  ctl_->realign(pose);
   follow(navigator_ ? navigator_->on_stuck(pose, d_->time) : NavDecision{});
 }
 
-VelocityCommand Rollout::command(const Pose2& pose) {
-  VelocityCommand cmd =
-      backing_off_ ? VelocityCommand{-kBackoffSpeed, 0, false}
-                   : tracker_->update(
-                         pose, dt_, map_.sdf().distance(pose.x, pose.y) - robot_.footprint_radius);
-  if (stopping_) cmd = VelocityCommand{};  // stop in place, still simulated for contacts
+WheelCommand Rollout::command(const Pose2& pose) {
+  if (stopping_) return WheelCommand{};  // stop in place, still simulated for contacts
+  if (backing_off_) return wheel_command(robot_, -kBackoffSpeed, 0);
+  ControllerState st;
+  st.time = d_->time;
+  st.dt = dt_;
+  st.pose = pose;
+  st.v = measured_v_;
+  st.w = measured_w_;
+  st.clearance = map_.sdf().distance(pose.x, pose.y) - robot_.footprint_radius;
+  const WheelCommand cmd = ctl_->update(st);
+  if (!std::isfinite(cmd.left) || !std::isfinite(cmd.right) || !std::isfinite(cmd.v) ||
+      !std::isfinite(cmd.w))
+    throw SimError("the controller commanded a wheel speed that is not a number at t = " +
+                   std::to_string(d_->time) + " s");
   return cmd;
 }
 
-bool Rollout::reached_goal(const VelocityCommand& cmd) {
+bool Rollout::reached_goal(const WheelCommand& cmd) {
   if (!(cmd.at_goal && std::abs(cmd.v) < 1e-3 && std::abs(cmd.w) < 1e-3)) return false;
   out_.status = RunStatus::Success;
   out_.time_to_goal = d_->time;
   return true;
 }
 
-void Rollout::drive_wheels(const VelocityCommand& cmd) {
-  const double wheel_w = turn_loop_->update(cmd.w, measured_w_, dt_);
-  const auto [wl, wr] =
-      wheel_speeds(cmd.v, wheel_w, robot_.drive.turning_separation, robot_.drive.wheel_radius);
-  for (int a : ids_.left) d_->ctrl[a] = wl;
-  for (int a : ids_.right) d_->ctrl[a] = wr;
+void Rollout::drive_wheels(const WheelCommand& cmd) {
+  for (int a : ids_.left) d_->ctrl[a] = cmd.left;
+  for (int a : ids_.right) d_->ctrl[a] = cmd.right;
 }
 
 bool Rollout::simulate() {
@@ -411,7 +429,7 @@ void Rollout::check_contacts() {
 }
 
 // Measured over the control step, at the axle centre, against what was commanded.
-MotionFault Rollout::measure(const VelocityCommand& cmd, const Pose2& now) {
+MotionFault Rollout::measure(const WheelCommand& cmd, const Pose2& now) {
   const double c = std::cos(last_.yaw), sn = std::sin(last_.yaw);
   MotionSample ms;
   ms.dt = dt_;
@@ -422,6 +440,7 @@ MotionFault Rollout::measure(const VelocityCommand& cmd, const Pose2& now) {
   ms.rim_left = rim_speed(d_, ids_.left_dof, robot_.drive.wheel_radius);
   ms.rim_right = rim_speed(d_, ids_.right_dof, robot_.drive.wheel_radius);
   const MotionFault fault = motion_->add(ms);
+  measured_v_ = ms.v;
   measured_w_ = ms.w;
   return fault;
 }
@@ -431,8 +450,10 @@ void Rollout::record(const Pose2& now) {
   out_.driven_length += std::hypot(now.x - last_.x, now.y - last_.y);
   last_ = now;
   out_.trajectory.push_back(now);
+  out_.states.push_back({d_->time, measured_v_, measured_w_,
+                         map_.sdf().distance(now.x, now.y) - robot_.footprint_radius});
   // Against the path being tracked now (a replan replaces it).
-  const double e = cross_track_error(tracker_->path(), map::Point(now.x, now.y));
+  const double e = cross_track_error(ctl_->path(), map::Point(now.x, now.y));
   xte2_ += e * e;
   ++samples_;
   out_.xte_max = std::max(out_.xte_max, e);
@@ -494,10 +515,11 @@ RunFrame Rollout::frame(const Pose2& pose, double speed, const char* status) con
                   status,
                   &out_.trajectory,
                   &out_.contact_events,
-                  &tracker_->path()};
+                  &ctl_->path(),
+                  robot_.footprint_radius};
 }
 
-void Rollout::observe(const Pose2& now, const VelocityCommand& cmd) {
+void Rollout::observe(const Pose2& now, const WheelCommand& cmd) {
   if (!observer_) return;
   // The observer's time is not the simulation's: it neither counts towards the wall-clock
   // limit nor the real-time factor, so rendering never changes a run's result.
@@ -536,13 +558,17 @@ SceneSettings run_scene(const RunSettings& s) {
 
 RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
                      const std::vector<map::Point>& path, const RunSettings& s,
-                     RunObserver* observer, Navigator* navigator) {
+                     RunObserver* observer, Navigator* navigator, Controller* controller) {
   s.validate();
   if (path.empty()) throw std::invalid_argument("drive_path: the path is empty");
   // A start at its goal plans a path of one point: the robot is there already, and the
   // tracker's goal test ends the run at once (Success, 0 m driven).
-  if (path.size() == 1) return drive_path(map, robot, {path[0], path[0]}, s, observer, navigator);
-  return Rollout(map, robot, path, s, observer, navigator).run();
+  if (path.size() == 1)
+    return drive_path(map, robot, {path[0], path[0]}, s, observer, navigator, controller);
+  for (const map::Point& p : path)
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+      throw std::invalid_argument("drive_path: the path has a point that is not a number");
+  return Rollout(map, robot, path, s, observer, navigator, controller).run();
 }
 
 }  // namespace snav::sim

@@ -1,6 +1,11 @@
-// JUnit, HTML report and progress line of a regression campaign.
+// JUnit, HTML report and progress line of a regression campaign, and the benchmark's OMPL
+// log.
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <regex>
+
+#include "snav/eval/bench_report.h"
 #include "snav/eval/html_report.h"
 #include "snav/eval/junit_report.h"
 #include "snav/eval/progress.h"
@@ -70,6 +75,78 @@ TEST(Progress, BarCountsAndTimeLeft) {
   EXPECT_EQ(Progress::bar(3, 12, 1, 30, 8),
             "[##......] 3/12  2 pass  1 FAIL  0:30 elapsed  ~1:30 left");
   EXPECT_EQ(Progress::bar(12, 12, 0, 3725, 4), "[####] 12/12  12 pass  0 FAIL  1:02:05 elapsed");
+}
+
+TEST(OmplBenchmarkLog, OmplsFormatWithTheMachineAndProgress) {
+  BenchSettings s;
+  s.queries = 2;
+  s.seed = 7;
+  s.modes = {planner::Mode::Sps};
+  s.planner.iterations = 300;
+  BenchRow ok;
+  ok.query = 0;
+  ok.status = planner::PlanStatus::Success;
+  ok.samples = 120;
+  ok.raw_length = 10.5;
+  ok.length = 10.25;
+  ok.seconds = 0.0125;
+  ok.optimum = 10.0;
+  ok.progress = {{0.001, std::numeric_limits<double>::infinity(), 64}, {0.0025, 10.5, 128}};
+  BenchRow no_route;
+  no_route.query = 1;
+  no_route.status = planner::PlanStatus::NoRoute;
+  no_route.seconds = 0.0005;
+  const BenchMachine machine{"bench-host", "2024-05-01 14:03:59", "Some CPU @ 3.0GHz", 16, 64000};
+  EXPECT_EQ(ompl_benchmark_log({ok, no_route}, s, "paper", machine, 1.5),
+            "OMPL version 1.5.2\n"
+            "Experiment paper\n"
+            "0 experiment properties\n"
+            "Running on bench-host\n"
+            "Starting at 2024-05-01 14:03:59\n"
+            "<<<|\n"
+            "S-Nav benchmark: 2 random queries, planner informedrrtstar, radius 0.2 m, 300 "
+            "iterations per problem\n"
+            "|>>>\n"
+            "<<<|\n"
+            "Model name: Some CPU @ 3.0GHz\n"
+            "CPU(s): 16\n"
+            "Memory: 64000 MB\n"
+            "|>>>\n"
+            "7 is the random seed\n"
+            "0.1 seconds per run\n"
+            "64000 MB per run\n"
+            "2 runs per planner\n"
+            "1.5 seconds spent to collect the data\n"
+            "1 enum type\n"
+            "status|Unknown status|Invalid start|Invalid goal|Unrecognized goal type|Timeout|"
+            "Approximate solution|Exact solution|Crash|Unknown status\n"
+            "1 planners\n"
+            "geometric_sps\n"
+            "2 common properties\n"
+            "planner = informedrrtstar\n"
+            "schedule = sequential\n"
+            "8 properties for each run\n"
+            "optimum REAL\nratio to optimum REAL\nraw length REAL\nsamples INTEGER\n"
+            "solution length REAL\nsolved BOOLEAN\nstatus ENUM\ntime REAL\n"
+            "2 runs\n"
+            "10; 1.025; 10.5; 120; 10.25; 1; 6; 0.0125; \n"
+            "; ; ; 0; ; 0; 8; 0.0005; \n"  // ABORT: OMPL 1.5 has no INFEASIBLE
+            "3 progress properties for each run\n"
+            "best cost REAL\niterations INTEGER\ntime REAL\n"
+            "2 runs\n"
+            "inf,64,0.001,;10.5,128,0.0025,;\n"
+            "\n"
+            ".\n");
+}
+
+TEST(OmplBenchmarkLog, ThisMachinesFacts) {
+  const BenchMachine m = this_machine();
+  EXPECT_FALSE(m.host.empty());
+  EXPECT_TRUE(std::regex_match(m.start, std::regex(R"(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d)")))
+      << m.start;
+  EXPECT_FALSE(m.cpu_model.empty());
+  EXPECT_GT(m.cpu_cores, 0u);
+  EXPECT_GT(m.memory_mb, 0);
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <limits>
+
 #include "snav/eval/planner_benchmark.h"
 #include "snav/geometric/exact_optimum.h"
 #include "snav/geometric/path_shortener.h"
@@ -133,6 +136,53 @@ TEST_P(EveryMode, SameSeedSamePath) {
   for (std::size_t k = 0; k < a.path.size(); ++k)
     EXPECT_TRUE(boost::geometry::equals(a.path[k], b.path[k]));
   EXPECT_EQ(a.samples, b.samples);
+  // Progress is sampled by iteration: the same samples but for their times.
+  ASSERT_EQ(a.progress.size(), b.progress.size());
+  for (std::size_t k = 0; k < a.progress.size(); ++k) {
+    EXPECT_EQ(a.progress[k].iterations, b.progress[k].iterations);
+    EXPECT_EQ(a.progress[k].best_cost, b.progress[k].best_cost);
+  }
+}
+
+TEST_P(EveryMode, ProgressFallsToTheRawPathsLength) {
+  const map::GlobalMap& m = paper();
+  const auto from = semantic::resolve_endpoint("lab", m),
+             to = semantic::resolve_endpoint("office", m);
+  const Plan p = SnavPlanner(m, reproducible(GetParam())).plan(from, to);
+  ASSERT_EQ(p.status, PlanStatus::Success);
+  ASSERT_GE(p.progress.size(), 2u);
+  for (std::size_t k = 1; k < p.progress.size(); ++k) {
+    EXPECT_GT(p.progress[k].seconds, p.progress[k - 1].seconds);
+    EXPECT_GE(p.progress[k].iterations, p.progress[k - 1].iterations);
+    EXPECT_LE(p.progress[k].best_cost, p.progress[k - 1].best_cost + 1e-9);
+  }
+  EXPECT_LE(p.progress.back().seconds, p.total_seconds);
+  EXPECT_NEAR(p.progress.back().best_cost, p.raw_length, 1e-6);
+  EXPECT_GT(p.progress.back().iterations, 0);
+}
+
+TEST(PlanProgress, SumsTheSubproblemsBestCostsOnTheQuerysClock) {
+  using std::chrono::milliseconds;
+  const auto t0 = std::chrono::steady_clock::now();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<SubproblemResult> subs(3);
+  subs[0].result.made = t0 + milliseconds(1000);
+  subs[0].result.progress = {{0.0, inf, 64}, {0.5, 3.0, 128}};
+  subs[1].result.made = t0 + milliseconds(2000);
+  subs[1].result.progress = {{0.25, 5.0, 64}};
+  subs[2].reused = true;  // its length counts from the start; its old samples do not
+  subs[2].result.length = 1.0;
+  subs[2].result.progress = {{9.0, 7.0, 999}};
+  const std::vector<geometric::ProgressSample> p = plan_progress(subs, t0);
+  ASSERT_EQ(p.size(), 4u);
+  const double at[] = {0.0, 1.0, 1.5, 2.25};
+  const long iterations[] = {0, 64, 128, 192};
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_NEAR(p[k].seconds, at[k], 1e-9);
+    EXPECT_EQ(p[k].iterations, iterations[k]);
+  }
+  EXPECT_EQ(p[2].best_cost, inf);  // until every subproblem has a path
+  EXPECT_DOUBLE_EQ(p[3].best_cost, 9.0);
 }
 
 // Rooms of any shape: round the inner corner of an L, past a column, along a slanted wall.

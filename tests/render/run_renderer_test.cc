@@ -38,6 +38,7 @@ struct Fixture {
 };
 
 bool is_robot_blue(const unsigned char* p) { return p[2] > 120 && p[0] < 90 && p[2] > p[1] + 40; }
+bool is_marker(const unsigned char* p) { return p[0] < 40 && p[1] > 200 && p[2] > 170 && p[2] < 230; }
 bool is_wall_grey(const unsigned char* p) {
   return std::abs(p[0] - p[1]) < 18 && std::abs(p[1] - p[2]) < 25 && p[0] > 60 && p[0] < 200;
 }
@@ -118,6 +119,13 @@ TEST(RunRenderer, TopAndFollowFramesVideoAndSummary) {
   ASSERT_GT(robot_top.n, 0);
   EXPECT_LT(robot_top.cx, 160);
   EXPECT_GT(robot_top.cy, H / 2.0);
+  // Over the path's blue, the robot's own marker: at the path's far end (x = 4 of 1..4),
+  // so right of the blue's centre, and in a colour nothing else in the frame has.
+  const PixelCount marker = count(left, 320, H, is_marker);
+  ASSERT_GT(marker.n, 15) << "the top view draws the robot on top";
+  EXPECT_GT(marker.cx, robot_top.cx);
+  EXPECT_NEAR(marker.cy, robot_top.cy, 10);
+  EXPECT_EQ(count(right, 320, H, is_marker).n, 0) << "the follow view shows the robot itself";
 
   EXPECT_TRUE(std::filesystem::exists(s.summary));
   EXPECT_TRUE(std::filesystem::exists(dir / "frames" / "frame_000000.png"));

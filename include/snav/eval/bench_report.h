@@ -10,11 +10,27 @@
 
 namespace snav::eval {
 
-/// The log in OMPL's benchmark format: one "planner" per mode (geometric_<mode>), one run
-/// per query, properties time, solved, status, samples, solution length, raw length,
-/// optimum, ratio to optimum.
+/// The machine a benchmark ran on and when it began, as OMPL's log records them; given to
+/// the log rather than read by it, so that a test can fix them.
+struct BenchMachine {
+  std::string host = "UNKNOWN";
+  std::string start;  // local time, "%F %T" as OMPL writes it (e.g. 2024-05-01 14:03:59)
+  std::string cpu_model = "unknown";
+  unsigned cpu_cores = 0;
+  long long memory_mb = 0;  // total physical memory
+};
+
+/// This machine now: its host name, the local time, /proc/cpuinfo's model name, the
+/// hardware threads and the total memory.
+BenchMachine this_machine();
+
+/// The log in OMPL 1.5's benchmark format (Benchmark::saveResultsToStream), read by
+/// ompl_benchmark_statistics and Planner Arena: the machine, one "planner" per mode
+/// (geometric_<mode>), one run per query with properties time, solved, status, samples,
+/// solution length, raw length, optimum, ratio to optimum, and per run the progress
+/// properties best cost, iterations and time (the plan's progress samples).
 std::string ompl_benchmark_log(const std::vector<BenchRow>& rows, const BenchSettings& settings,
-                               const std::string& experiment, const std::string& host,
+                               const std::string& experiment, const BenchMachine& machine,
                                double total_seconds);
 
 /// Quartiles, 95th percentile and maximum of a column.

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "snav/eval/run_metrics.h"
 #include "snav/sim/run_status.h"
 
 namespace snav::eval {
@@ -89,6 +90,7 @@ struct CaseResult {
   std::optional<Perception> perception;
   std::optional<Detour> detour;
   std::optional<WallTimes> wall;
+  std::optional<RunMetrics> metrics;  // of a driven run (none when nothing was driven)
   // The verdict.
   bool pass = false;
   std::string failure;

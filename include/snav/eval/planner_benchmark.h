@@ -31,6 +31,7 @@ struct BenchRow {
   std::optional<double> optimum;
   std::size_t route_rooms = 0;
   std::vector<map::Point> path;  // the planned path (empty unless Success)
+  std::vector<geometric::ProgressSample> progress;  // the plan's best cost over time
   double ratio() const { return optimum && *optimum > 0 ? length / *optimum : 0.0; }
   bool success() const { return status == planner::PlanStatus::Success; }
 };

@@ -41,6 +41,11 @@ struct SuiteCase {
   /// robot comes within a distance of the doorway.
   std::vector<sim::DoorEvent> doors;
   bool replan = true;                   // the robot watches doorways with its lidar and replans
+  /// A path file (CSV, JSON or a Nav2 Path echo) driven instead of an S-Nav plan; its
+  /// ends are the query's when `from`/`to` are not given. Resolved like `scene`.
+  std::string path;
+  /// Writes the run's trajectory beside the case's media: "" (none), "csv" or "tum".
+  std::string trajectory;
   std::map<std::string, Bound> bounds;  // metric (a dotted path into the run JSON) -> bounds
   std::map<std::string, Tolerance> tolerances;  // metric -> tolerance against the baseline
   int line = 0;

@@ -1,7 +1,9 @@
 // One geometric planning problem for a disc robot in the plane, solved with OMPL.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -65,6 +67,13 @@ struct GeometricProblem {
   }
 };
 
+/// The planner's state at one moment: for best cost over time (OMPL's progress properties).
+struct ProgressSample {
+  double seconds = 0;  // since the solver was made (in a Plan: since the query began)
+  double best_cost = std::numeric_limits<double>::infinity();  // path length; inf: none yet
+  long iterations = 0;                                          // planner iterations so far
+};
+
 struct GeometricResult {
   bool solved = false;  // an exact solution reaches the goal
   std::vector<map::Point> path;
@@ -79,7 +88,14 @@ struct GeometricResult {
   bool approached = false;
   bool converged = false;     // nothing left to improve: straight, or at the lower bound
   bool wall_limited = false;  // an iteration-bounded solve stopped at a wall-clock bound instead
+  /// Every kProgressEvery iterations and at the end of each run; read-only sampling, so an
+  /// iteration-bounded solve plans the same path with it.
+  std::vector<ProgressSample> progress;
+  std::chrono::steady_clock::time_point made;  // when the solver was made: progress's zero
 };
+
+/// Planner iterations between two progress samples.
+inline constexpr long kProgressEvery = 64;
 
 /// One problem's planner, kept between runs so that a later run improves on an earlier
 /// one (the RRT* family and BIT* grow the same tree on). The straight line is tried when it

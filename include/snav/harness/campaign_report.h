@@ -32,6 +32,11 @@ CampaignTally finish_campaign(const eval::Suite& suite, const std::vector<const 
                     const std::map<std::string, eval::CaseResult>& results,
                     const CampaignOutput& output);
 
+/// What `snav regress|merge|stress --json` prints for the campaign in `out`: the tally, its
+/// files, the medians by mode of the field's metrics (BARN score, time to goal, jerk,
+/// closest approach) and every case's result as results.jsonl holds it (suite order).
+nlohmann::json campaign_document(const std::string& out, const CampaignTally& tally);
+
 /// The folder of a case's media under report/ (case ids may hold '/').
 std::string media_folder(const std::string& case_id);
 

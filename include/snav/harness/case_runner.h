@@ -19,9 +19,11 @@
 #include "snav/map/global_map.h"
 #include "snav/map/map_settings.h"
 #include "snav/nav/replanning_navigator.h"
+#include "snav/planner/path_planner.h"
 #include "snav/planner/plan.h"
 #include "snav/planner/planner_settings.h"
 #include "snav/sgraph/scene_loader.h"
+#include "snav/sim/controller.h"
 #include "snav/sim/robot_model.h"
 #include "snav/sim/rollout.h"
 #include "snav/sim/run_observer.h"
@@ -60,7 +62,20 @@ struct CaseSpec {
   sim::RunSettings run;  // its wall height is the scene's
   std::vector<sgraph::Id> block;  // doorways cut from the semantic graph before planning
   bool replan = true;  // the robot watches doorways ahead with its lidar and replans
+  /// A path to drive instead of an S-Nav plan (another planner's); its ends are the query's
+  /// where `from` / `to` are empty, and must lie within kPathEndTolerance of them where not.
+  /// Nothing replans it.
+  std::vector<map::Point> path;
 };
+
+/// How far a given path's ends may lie from the query's start and goal, m.
+inline constexpr double kPathEndTolerance = 0.25;
+
+/// Makes the planner every case of a runner plans with instead of S-Nav, once per case.
+using PlannerFactory =
+    std::function<std::unique_ptr<planner::PathPlanner>(const map::GlobalMap& map)>;
+/// Makes the controller every run of a runner drives with instead of RegulatedPurePursuit.
+using ControllerFactory = std::function<std::unique_ptr<sim::Controller>()>;
 
 /// The radius a robot's plans keep: its footprint plus the larger of `margin` and the
 /// margin its measured tracking bound asks for, and at least `floor`.
@@ -84,6 +99,13 @@ class CaseRunner {
  public:
   /// `navigation` configures the robot's door detection and replanning.
   explicit CaseRunner(const nav::NavigatorSettings& navigation = {}) : nav_(navigation) {}
+
+  /// Every case plans with `make`'s planner instead of S-Nav (a case with a given path
+  /// drives that). Another planner has no semantic layer: nothing replans, `block` is
+  /// refused. An empty factory restores S-Nav.
+  void set_planner(PlannerFactory make) { planner_ = std::move(make); }
+  /// Every run drives with `make`'s controller; an empty factory restores the default.
+  void set_controller(ControllerFactory make) { controller_ = std::move(make); }
 
   struct Outcome {
     planner::Plan plan;
@@ -138,7 +160,12 @@ class CaseRunner {
   Settings settings(const CaseSpec& spec);
   const geometric::ExactOptimum& exact_optimum(const SceneSource& scene, double radius);
 
+  /// The query's ends: `from`/`to`, or the given path's ends.
+  std::pair<semantic::Endpoint, semantic::Endpoint> endpoints(const CaseSpec& spec);
+
   nav::NavigatorSettings nav_;
+  PlannerFactory planner_;
+  ControllerFactory controller_;
   std::mutex mu_, render_mu_;
   std::map<std::string, std::unique_ptr<LoadedMap>> scenes_;
   struct Robot {

@@ -1,6 +1,7 @@
 // What S-Nav hands on: the semantic route, the subproblems and the joined path.
 #pragma once
 
+#include <chrono>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,16 @@ struct Plan {
   // Of the subproblems: planned by this call, taken over from an earlier plan unchanged, and
   // solved (a path, planned or taken over): solved == subproblems.size() on Success.
   int planned_subproblems = 0, reused_subproblems = 0, solved_subproblems = 0;
+  std::vector<geometric::ProgressSample> progress;  // plan_progress of the subproblems
 };
+
+/// Best total cost over time, `seconds` since `start` (the query's start): at each moment
+/// a subproblem's best cost changed, the sum of every subproblem's best length then,
+/// infinite until each has a path; the iterations are summed too. A subproblem taken over
+/// from an earlier plan counts with its length from time 0. The solvers' samples carry
+/// their own clock, so this holds for subproblems solved one after another and in
+/// parallel alike. It is the joined raw path's cost: shortening comes after.
+std::vector<geometric::ProgressSample> plan_progress(const std::vector<SubproblemResult>& subs,
+                                                     std::chrono::steady_clock::time_point start);
 
 }  // namespace snav::planner

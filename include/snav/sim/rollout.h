@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "snav/map/global_map.h"
+#include "snav/sim/controller.h"
 #include "snav/sim/lidar.h"
 #include "snav/sim/mjcf_builder.h"
 #include "snav/sim/motion_monitor.h"
@@ -65,6 +66,13 @@ struct ContactEvent {
   std::string robot_geom, other_geom;
 };
 
+/// The robot's state at a control step, beside its pose in RunResult::trajectory.
+struct StateSample {
+  double t = 0;          // simulated s
+  double v = 0, w = 0;   // measured forward speed (m/s) and turn rate (rad/s) over the step
+  double clearance = 0;  // from the footprint to the nearest wall or door, m (< 0: inside)
+};
+
 struct RunResult {
   RunStatus status = RunStatus::PlanFailed;
   std::string message;
@@ -80,6 +88,8 @@ struct RunResult {
   int recoveries = 0;                        // recoveries from no progress begun
   std::vector<ContactEvent> contact_events;  // the first few
   std::vector<Pose2> trajectory;             // at the control rate
+  std::vector<StateSample> states;           // one per trajectory pose
+  double top_speed = 0;                      // the tracking speed limit the run had, m/s
   std::vector<DoorChangeLog> door_log;       // every door that moved, when
   long scans = 0;                            // lidar scans handed to the navigator
   double wall_seconds = 0;                   // real time of the simulation loop
@@ -95,9 +105,11 @@ SceneSettings run_scene(const RunSettings& settings);
 /// and drives it along `path`. `observer`, when given, sees every control step (it must not
 /// change the world: a run with and without one gives the same result). `navigator`, when
 /// given, gets a lidar scan at the lidar's rate and may replace the path or stop the robot.
-/// A path of one point (a start at its goal) ends Success at once.
+/// A path of one point (a start at its goal) ends Success at once. `controller`, when given,
+/// turns the path into wheel speeds instead of RegulatedPurePursuit (it is started here).
 RunResult drive_path(const map::GlobalMap& map, const RobotModel& robot,
                      const std::vector<map::Point>& path, const RunSettings& settings,
-                     RunObserver* observer = nullptr, Navigator* navigator = nullptr);
+                     RunObserver* observer = nullptr, Navigator* navigator = nullptr,
+                     Controller* controller = nullptr);
 
 }  // namespace snav::sim

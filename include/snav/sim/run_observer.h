@@ -23,6 +23,7 @@ struct RunFrame {
   const std::vector<Pose2>* trajectory = nullptr;
   const std::vector<ContactEvent>* contacts = nullptr;
   const std::vector<map::Point>* path = nullptr;  // tracked now (a replan replaces the first)
+  double footprint_radius = 0;                    // the robot's, m (the top view's marker)
 };
 
 class RunObserver {
