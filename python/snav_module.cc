@@ -16,6 +16,7 @@
 #include "snav/harness/campaign_report.h"
 #include "snav/harness/campaign_runner.h"
 #include "snav/harness/case_runner.h"
+#include "snav/planner/path_file.h"
 #include "snav/harness/jobs.h"
 #include "snav/harness/map_summary.h"
 #include "snav/sgraph/scene_error.h"
@@ -133,7 +134,7 @@ py::dict run(const std::string& scene, const std::string& start, const std::stri
              double radius, std::optional<double> time, const std::string& planner, double margin,
              double max_time, const std::vector<long>& block,
              const std::vector<std::map<std::string, double>>& doors, bool replan,
-             const std::string& doorways) {
+             const std::string& doorways, const std::string& path) {
   snav::harness::CaseSpec spec;
   spec.scene = scene_source(scene, doorways, std::nullopt);
   spec.robot = robot.empty() ? std::string(snav::kSourceDir) + "/models/diffbot.urdf" : robot;
@@ -146,22 +147,15 @@ py::dict run(const std::string& scene, const std::string& start, const std::stri
   spec.run.validate();
   spec.block.assign(block.begin(), block.end());
   spec.replan = replan;
+  // Another planner's path, driven and judged as `snav run --path` does.
+  if (!path.empty()) spec.path = snav::planner::load_path_file(path).points;
+  if (spec.path.empty() && (start.empty() || goal.empty()))
+    throw std::invalid_argument("run: give start and goal, or path");
   json j;
   {
     py::gil_scoped_release release;
     snav::harness::CaseRunner runner;
-    const snav::harness::LoadedMap& lm = runner.scene(spec.scene);
-    for (const snav::sim::DoorEvent& e : spec.run.door_events)
-      if (!lm.map.doorway(e.door))
-        throw std::invalid_argument("door event: " + scene + " has no doorway " +
-                                    std::to_string(e.door));
-    runner.check(spec);
-    const snav::harness::CaseRunner::Outcome o = runner.run(spec);
-    snav::eval::CaseResult r = o.result;
-    r.case_id = "run";
-    r.pass = o.run.status == snav::sim::RunStatus::Success;
-    r.provenance = snav::harness::provenance_json();
-    j = r.to_json();
+    j = snav::harness::run_case_job(runner, spec).result.to_json();
   }
   return to_python(j);
 }
@@ -187,36 +181,20 @@ py::dict bench(const std::string& scene, int queries, long iterations, std::uint
   return to_python(j);
 }
 
-// `snav regress SUITE --out OUT`, run locally: the tally and every case's result.
+// `snav regress SUITE --out OUT`, run locally: what `snav regress --json` prints.
 py::dict regress(const std::string& suite_path, const std::string& out, int jobs, bool resume,
                  const std::string& render, const std::string& baseline_path) {
+  snav::harness::RegressJob job;
+  job.suite = suite_path;
+  job.out = out;
+  job.jobs = jobs;
+  job.resume = resume;
+  job.render = render;
+  job.baseline = baseline_path;
   json j;
   {
     py::gil_scoped_release release;
-    const snav::eval::Suite suite = snav::eval::load_suite(suite_path);
-    const std::vector<const snav::eval::SuiteCase*> cases = snav::harness::shard_cases(suite, "");
-    const snav::harness::RenderPolicy policy = snav::harness::parse_render_policy(render);
-    snav::eval::Baseline baseline;
-    if (!baseline_path.empty()) baseline = snav::eval::read_baseline(baseline_path);
-    snav::harness::CaseRunner runner;
-    runner.prepare(suite, cases);
-    const snav::harness::Judge judge = snav::harness::regress_judge(baseline, false);
-    snav::harness::CampaignRun campaign{out, jobs, resume, policy, {}};
-    campaign.fingerprints =
-        snav::harness::fingerprint_cases(cases, snav::harness::regress_settings());
-    const std::map<std::string, snav::eval::CaseResult> done =
-        snav::harness::run_campaign(cases, runner, campaign, judge);
-    const snav::harness::CampaignTally tally =
-        snav::harness::finish_campaign(suite, cases, done, {out, baseline_path, false, {}});
-    json results = json::array();
-    for (const snav::eval::SuiteCase* c : cases) {
-      const auto it = done.find(c->id);
-      if (it != done.end()) results.push_back(it->second.to_json());
-    }
-    j = {{"suite", suite.name},      {"out", out},
-         {"passed", tally.passed},   {"failed", tally.failed},
-         {"missing", tally.missing}, {"clean", tally.clean()},
-         {"cases", results}};
+    j = snav::harness::run_regress_job(job).document;
   }
   return to_python(j);
 }
@@ -246,11 +224,11 @@ PYBIND11_MODULE(snav, m) {
         "block"_a = std::vector<long>{}, "avoid"_a = std::vector<long>{}, "optimum"_a = true,
         "doorways"_a = "");
   m.def("run", &run, "Plan and drive one case in MuJoCo: the `snav run --json` document", "scene"_a,
-        "start"_a, "goal"_a, "robot"_a = "", "mode"_a = "sps", "iterations"_a = 0, "seed"_a = 1,
+        "start"_a = "", "goal"_a = "", "robot"_a = "", "mode"_a = "sps", "iterations"_a = 0, "seed"_a = 1,
         "radius"_a = 0.2, "time"_a = py::none(), "planner"_a = "informedrrtstar",
         "margin"_a = snav::sim::kDefaultMargin, "max_time"_a = snav::sim::RunSettings{}.max_time,
         "block"_a = std::vector<long>{}, "doors"_a = std::vector<std::map<std::string, double>>{},
-        "replan"_a = true, "doorways"_a = "");
+        "replan"_a = true, "doorways"_a = "", "path"_a = "");
   m.def("bench", &bench, "Every mode on the same random queries: the `snav bench --json` summary",
         "scene"_a, "queries"_a = 10, "iterations"_a = 0, "seed"_a = 1,
         "modes"_a = std::vector<std::string>{"irrt", "sgraphs", "sps"}, "time"_a = py::none(),

@@ -12,6 +12,7 @@
 #include "cli/exit_codes.h"
 #include "cli/json_output.h"
 #include "cli/slurm_options.h"
+#include "snav/harness/jobs.h"
 #include "snav/eval/baseline.h"
 #include "snav/eval/suite.h"
 #include "snav/eval/suite_check.h"
@@ -20,9 +21,7 @@ namespace snav::cli {
 namespace {
 
 struct RegressArgs {
-  std::string suite, out = "out/regress", shard, baseline, render = "failures";
-  int jobs = 0;
-  bool resume = false, update_baseline = false;
+  harness::RegressJob job;
   bool slurm = false, json = false;
   harness::SlurmOptions slurm_options;
   std::string status_dir, finish_dir;
@@ -35,54 +34,41 @@ int run_regress(const RegressArgs& a) {
         "DIR/results.jsonl once its finish job has run)");
   if (!a.status_dir.empty()) return harness::print_slurm_status(a.status_dir, std::cout);
   if (!a.finish_dir.empty()) return harness::finish_slurm_campaign(a.finish_dir);
-  if (a.suite.empty()) throw std::invalid_argument("regress: give a SUITE (or --status DIR)");
-  // Everything that can refuse the input does so before DIR is touched.
-  const eval::Suite suite = eval::load_suite(a.suite);
-  const std::vector<const eval::SuiteCase*> mine = harness::shard_cases(suite, a.shard);
-  const harness::RenderPolicy render = harness::parse_render_policy(a.render);
-  if (a.update_baseline && a.baseline.empty())
-    throw std::invalid_argument("--update-baseline needs --baseline FILE");
-  eval::Baseline baseline;
-  if (!a.baseline.empty() && (!a.update_baseline || std::filesystem::exists(a.baseline)))
-    baseline = eval::read_baseline(a.baseline);
-  harness::CaseRunner runner;
-  runner.prepare(suite, mine);
+  const harness::RegressJob& job = a.job;
+  if (job.suite.empty()) throw std::invalid_argument("regress: give a SUITE (or --status DIR)");
   if (a.slurm) {
-    if (!a.shard.empty() || a.resume)
+    const eval::Suite suite = harness::check_regress_job(job);  // before anything is sent
+    if (!job.shard.empty() || job.resume)
       throw std::invalid_argument(
           "--slurm makes its own shards and resumes them: drop --shard "
           "and --resume");
     harness::CampaignSpec spec;
     spec.kind = "regress";
     spec.name = suite.name;
-    spec.out = a.out;
-    spec.suite = std::filesystem::absolute(a.suite).lexically_normal().string();
-    spec.baseline =
-        a.baseline.empty() ? "" : std::filesystem::absolute(a.baseline).lexically_normal().string();
-    spec.update_baseline = a.update_baseline;
-    spec.jobs = a.jobs;
-    spec.task_args = {"regress", spec.suite, "--render", a.render};
+    spec.out = job.out;
+    spec.suite = std::filesystem::absolute(job.suite).lexically_normal().string();
+    spec.baseline = job.baseline.empty()
+                        ? ""
+                        : std::filesystem::absolute(job.baseline).lexically_normal().string();
+    spec.update_baseline = job.update_baseline;
+    spec.jobs = job.jobs;
+    spec.task_args = {"regress", spec.suite, "--render", job.render};
     // While the baseline is rewritten the shards do not judge by it; the merge rewrites it.
-    if (!spec.baseline.empty() && !a.update_baseline)
+    if (!spec.baseline.empty() && !job.update_baseline)
       spec.task_args.insert(spec.task_args.end(), {"--baseline", spec.baseline});
     return harness::submit_slurm_campaign(spec, a.slurm_options);
   }
-
   JsonOutput json(a.json);
-  const harness::Judge judge = harness::regress_judge(baseline, a.update_baseline);
-  harness::CampaignRun campaign{a.out, a.jobs, a.resume, render, {}};
-  campaign.fingerprints = harness::fingerprint_cases(mine, harness::regress_settings());
-  const std::map<std::string, eval::CaseResult> done = harness::run_campaign(mine, runner, campaign, judge);
-  const harness::CampaignTally tally =
-      harness::finish_campaign(suite, mine, done, {a.out, a.baseline, a.update_baseline, {}});
-  json.print(harness::campaign_document(a.out, tally));
-  return exit_status(tally);
+  const harness::RegressJobResult r = harness::run_regress_job(job);
+  json.print(r.document);
+  return exit_status(r.tally);
 }
 
 }  // namespace
 
 void add_regress_command(CLI::App& app, std::function<int()>& run) {
-  auto a = std::make_shared<RegressArgs>();
+  auto args = std::make_shared<RegressArgs>();
+  harness::RegressJob* a = &args->job;
   CLI::App* cmd = app.add_subcommand(
       "regress", "Run a regression suite into --out: results.jsonl, junit.xml, report/");
   cmd->add_option("suite", a->suite, "Suite file (YAML)");
@@ -95,19 +81,19 @@ void add_regress_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--render", a->render, "Media for the report: failures, all or none")
       ->capture_default_str();
   cmd->add_flag("--resume", a->resume, "Run only the cases missing from --out");
-  cmd->add_flag("--json", a->json,
+  cmd->add_flag("--json", args->json,
                 "Print the campaign (tally, files, medians by mode, every result) as one JSON "
                 "document on stdout; progress goes to stderr");
   cmd->add_option("--shard", a->shard, "Run the slice I/N (cases whose index mod N is I)");
-  cmd->add_flag("--slurm", a->slurm,
+  cmd->add_flag("--slurm", args->slurm,
                 "Submit the suite to Slurm as a job array of --shards tasks and a finish job "
                 "(which resubmits incomplete shards, then merges into --out); returns at once");
-  add_slurm_options(*cmd, a->slurm_options);
-  cmd->add_option("--status", a->status_dir,
+  add_slurm_options(*cmd, args->slurm_options);
+  cmd->add_option("--status", args->status_dir,
                   "How far the Slurm campaign in DIR is (from Slurm and the shard results)");
-  cmd->add_option("--slurm-finish", a->finish_dir, "Internal: run by the campaign's finish job")
+  cmd->add_option("--slurm-finish", args->finish_dir, "Internal: run by the campaign's finish job")
       ->group("");
-  cmd->callback([a, &run] { run = [a] { return run_regress(*a); }; });
+  cmd->callback([args, &run] { run = [args] { return run_regress(*args); }; });
 }
 
 }  // namespace snav::cli

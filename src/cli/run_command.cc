@@ -11,6 +11,7 @@
 #include "cli/exit_codes.h"
 #include "snav/harness/map_summary.h"
 #include "snav/harness/case_runner.h"
+#include "snav/harness/jobs.h"
 #include "snav/os/output_file.h"
 #include "snav/harness/plan_report.h"
 #include "cli/planner_options.h"
@@ -152,12 +153,8 @@ int run_run(const RunArgs& a) {
   print_warnings(lm);
   const sim::RobotModel& robot = runner.robot(spec.robot);
   for (const std::string& w : robot.warnings) std::cerr << "warning: " << w << "\n";
-  for (const sim::DoorEvent& e : spec.run.door_events)
-    if (!lm.map.doorway(e.door))
-      throw std::invalid_argument("--door: " + a.scene.scene + " has no doorway " +
-                                  std::to_string(e.door));
-  runner.check(spec);  // a speed the robot cannot reach, an endpoint outside the rooms
-  const harness::CaseRunner::Outcome o = runner.run(spec, observe);
+  const harness::RunJobResult job = harness::run_case_job(runner, spec, observe);
+  const harness::CaseRunner::Outcome& o = job.outcome;
   const sim::RunResult& result = o.run;
 #ifdef SNAV_WITH_RENDER
   if (renderer)
@@ -171,10 +168,7 @@ int run_run(const RunArgs& a) {
     std::cerr << "trajectory: " << result.trajectory.size() << " poses in " << a.trajectory
               << "\n";
   }
-  eval::CaseResult r = o.result;
-  r.case_id = "run";
-  r.pass = result.status == sim::RunStatus::Success;
-  r.provenance = harness::provenance_json();
+  const eval::CaseResult& r = job.result;
   const nlohmann::json j = r.to_json();
   if (a.json) {
     std::cout << j.dump(2) << "\n";

@@ -12,6 +12,10 @@
 #include "snav/eval/case_result.h"
 #include "snav/geometric/exact_optimum.h"
 #include "snav/geometric/path_shortener.h"
+#include "snav/eval/baseline.h"
+#include "snav/eval/suite.h"
+#include "snav/harness/campaign_report.h"
+#include "snav/harness/campaign_runner.h"
 #include "snav/harness/map_summary.h"
 #include "snav/harness/plan_report.h"
 #include "snav/os/output_file.h"
@@ -159,6 +163,72 @@ BenchJobResult run_bench_job(const SceneSource& source, const LoadedMap& lm, con
                     {"provenance", provenance_json()}};
   if (files) os::write_file_atomic(job.out + "/summary.json", result.summary.dump(2) + "\n");
   return result;
+}
+
+RunJobResult run_case_job(CaseRunner& runner, const CaseSpec& spec, const ObserverFactory& observe) {
+  const LoadedMap& lm = runner.scene(spec.scene);
+  for (const sim::DoorEvent& e : spec.run.door_events)
+    if (!lm.map.doorway(e.door))
+      throw std::invalid_argument("--door: " + spec.scene.scene + " has no doorway " +
+                                  std::to_string(e.door));
+  runner.check(spec);  // a speed the robot cannot reach, an endpoint outside the rooms
+  RunJobResult out{runner.run(spec, observe), {}};
+  out.result = out.outcome.result;
+  out.result.case_id = "run";
+  out.result.pass = out.outcome.run.status == sim::RunStatus::Success;
+  out.result.provenance = provenance_json();
+  return out;
+}
+
+namespace {
+
+/// A regression job checked: its suite, this shard's cases (pointing into `suite`), the
+/// render policy and the baseline it is judged by.
+struct CheckedRegress {
+  eval::Suite suite;
+  std::vector<const eval::SuiteCase*> mine;
+  RenderPolicy render = RenderPolicy::Failures;
+  eval::Baseline baseline;
+};
+
+void check_regress(const RegressJob& job, CaseRunner& runner, CheckedRegress& c) {
+  c.suite = eval::load_suite(job.suite);
+  c.mine = shard_cases(c.suite, job.shard);
+  c.render = parse_render_policy(job.render);
+  if (job.update_baseline && job.baseline.empty())
+    throw std::invalid_argument("--update-baseline needs --baseline FILE");
+  if (!job.baseline.empty() && (!job.update_baseline || std::filesystem::exists(job.baseline)))
+    c.baseline = eval::read_baseline(job.baseline);
+  runner.prepare(c.suite, c.mine);
+}
+
+}  // namespace
+
+eval::Suite check_regress_job(const RegressJob& job) {
+  CaseRunner runner;
+  CheckedRegress c;
+  check_regress(job, runner, c);
+  return c.suite;
+}
+
+RegressJobResult run_regress_job(const RegressJob& job) {
+  // Everything that can refuse the input does so before DIR is touched.
+  CaseRunner runner;
+  CheckedRegress c;
+  check_regress(job, runner, c);
+  const eval::Suite& suite = c.suite;
+  const std::vector<const eval::SuiteCase*>& mine = c.mine;
+  const eval::Baseline& baseline = c.baseline;
+  const RenderPolicy render = c.render;
+  const Judge judge = regress_judge(baseline, job.update_baseline);
+  CampaignRun campaign{job.out, job.jobs, job.resume, render, {}};
+  campaign.fingerprints = fingerprint_cases(mine, regress_settings());
+  const std::map<std::string, eval::CaseResult> done = run_campaign(mine, runner, campaign, judge);
+  RegressJobResult out;
+  out.tally = finish_campaign(suite, mine, done, {job.out, job.baseline, job.update_baseline, {}});
+  out.document = campaign_document(job.out, out.tally);
+  out.document["suite"] = suite.name;
+  return out;
 }
 
 }  // namespace snav::harness

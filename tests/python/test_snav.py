@@ -71,6 +71,21 @@ def test_run_drives_without_contacts():
     assert doc["status"] == "Success", doc.get("message")
     assert doc["contacts"] == 0
     assert doc["pass"] is True
+    assert 0 < doc["metrics"]["barn_score"] <= 0.5
+    cli = subprocess.run([SNAV_BIN, "run", SCENE, "--from", "kitchen", "--to", "lounge",
+                          "--iterations", "1000", "--radius", "0.2", "--json"],
+                         check=True, capture_output=True, text=True)
+    assert stable(json.loads(cli.stdout)) == stable(doc)
+
+
+def test_run_a_path_written_by_hand(tmp_path):
+    path = tmp_path / "hand.csv"
+    path.write_text("x,y\n1.0,3.0\n2.5,3.2\n4.0,3.0\n")
+    doc = snav.run(SCENE, path=str(path))
+    assert (doc["mode"], doc["status"], doc["contacts"]) == ("path", "Success", 0)
+    assert doc["optimum_m"] <= doc["planned_length_m"]
+    with pytest.raises(ValueError, match="start and goal"):
+        snav.run(SCENE)
 
 
 def test_missing_scene_is_a_value_error(tmp_path):

@@ -11,6 +11,7 @@
 
 #include "snav/eval/bench_report.h"
 #include "snav/eval/planner_benchmark.h"
+#include "snav/harness/campaign_report.h"
 #include "snav/harness/case_runner.h"
 #include "snav/planner/plan.h"
 #include "snav/planner/planner_settings.h"
@@ -62,5 +63,36 @@ using BenchProgress =
 /// Throws std::invalid_argument for bad settings, os::OutputError when `out` cannot be written.
 BenchJobResult run_bench_job(const SceneSource& source, const LoadedMap& lm, const BenchJob& job,
                              const BenchProgress& on_progress = {});
+
+/// One case of `snav run`: its outcome, and its result as `snav run --json` prints it (case
+/// "run", passed when it reached the goal, with provenance).
+struct RunJobResult {
+  CaseRunner::Outcome outcome;
+  eval::CaseResult result;
+};
+
+/// Checks `spec` against its scene (door events naming doorways it has, endpoints, settings),
+/// then plans and drives it. Throws std::invalid_argument or sgraph::SceneError on refusal.
+RunJobResult run_case_job(CaseRunner& runner, const CaseSpec& spec,
+                          const ObserverFactory& observe = {});
+
+/// A suite run here, as `snav regress SUITE` runs it without Slurm.
+struct RegressJob {
+  std::string suite, out = "out/regress", shard, baseline;
+  std::string render = "failures";  // failures, all or none
+  int jobs = 0;                     // 0: all cores
+  bool resume = false, update_baseline = false;
+};
+
+struct RegressJobResult {
+  CampaignTally tally;
+  nlohmann::json document;  // what `snav regress --json` prints (campaign_document)
+};
+
+/// Refuses bad input before `job.out` is touched, runs the cases, writes the campaign's files.
+RegressJobResult run_regress_job(const RegressJob& job);
+/// Only the refusals of run_regress_job (a campaign sent elsewhere checks here first); the
+/// suite loaded.
+eval::Suite check_regress_job(const RegressJob& job);
 
 }  // namespace snav::harness
