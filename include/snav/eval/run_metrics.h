@@ -19,8 +19,8 @@ struct RunMetrics {
   std::optional<double> time_to_goal_s;  // Success only
   /// OT: the optimum's length over the run's top speed (none without an optimum).
   std::optional<double> optimal_time_s;
-  /// BARN's score, success x OT / clip(AT, 2 OT, 8 OT) as the challenge's paper writes it,
-  /// and with 4 OT as the challenge's report_test.py clips. 0 for a failed run.
+  /// BARN's score, success x OT / clip(AT, 2 OT, 8 OT), and clipped at 4 OT as the
+  /// challenge's report_test.py does. 0 for a failed run.
   std::optional<double> barn_score, barn_score_4ot;
   double mean_speed_mps = 0;         // driven length / simulated time
   double linear_jerk_rms = 0;   // m/s^3, of the measured forward speed (rms_jerk)
@@ -35,7 +35,7 @@ struct RunMetrics {
 };
 
 /// BARN's score of a run: 0 unless `success`, else OT / clip(AT, low * OT, 8 OT) with OT
-/// `optimal_time` and AT `actual_time` (s). BARN's paper clips at 2 OT, report_test.py at 4.
+/// `optimal_time` and AT `actual_time` (s). report_test.py clips at 4 OT.
 double barn_score(bool success, double optimal_time, double actual_time, double low = 2.0);
 
 /// RMS of the second derivative of `values` sampled every `dt` s: central differences of
