@@ -22,3 +22,6 @@ endif()
 add_executable(snav_bench_growth growth_benchmark.cc)
 target_link_libraries(snav_bench_growth PRIVATE snav_eval snav_sim snav_planner snav_warnings)
 target_compile_definitions(snav_bench_growth PRIVATE SNAV_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(snav_bench_results results_benchmark.cc)
+target_link_libraries(snav_bench_results PRIVATE snav_eval benchmark::benchmark snav_warnings)

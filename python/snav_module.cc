@@ -148,7 +148,10 @@ py::dict run(const std::string& scene, const std::string& start, const std::stri
   spec.block.assign(block.begin(), block.end());
   spec.replan = replan;
   // Another planner's path, driven and judged as `snav run --path` does.
-  if (!path.empty()) spec.path = snav::planner::load_path_file(path).points;
+  if (!path.empty()) {
+    spec.path = snav::planner::load_path_file(path).points;
+    spec.path_source = path;
+  }
   if (spec.path.empty() && (start.empty() || goal.empty()))
     throw std::invalid_argument("run: give start and goal, or path");
   json j;

@@ -119,6 +119,7 @@ int run_run(const RunArgs& a) {
       std::cerr << "warning: " << a.path << ": the path is in frame '" << file.frame_id
                 << "'; it is driven as if in the scene's frame\n";
     spec.path = file.points;
+    spec.path_source = a.path;
   }
   const eval::TrajectoryFormat trajectory_format =
       eval::parse_trajectory_format(a.trajectory_format);

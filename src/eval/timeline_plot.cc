@@ -79,7 +79,7 @@ std::string timeline_svg(const sim::RunResult& run, const std::string& title) {
              run.top_speed, "speed, m/s (dashed: top speed; red: contacts)", "#1f77b4");
   s += panel(run, kTop + kPanel + kGap, t_end, c_lo, c_hi,
              [](const sim::StateSample& x) { return x.clearance; }, 0.0,
-             "clearance of the footprint, m (dashed: touching)", "#2ca02c");
+             "clearance of the footprint to the map's walls, m (dashed: touching)", "#2ca02c");
   const double bottom = kTop + 2 * kPanel + kGap;
   for (int k = 0; k <= 4; ++k) {
     const double t = t_end * k / 4.0;

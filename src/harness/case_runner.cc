@@ -138,18 +138,20 @@ std::pair<semantic::Endpoint, semantic::Endpoint> CaseRunner::endpoints(const Ca
   for (const bool start : {true, false}) {
     const std::string& text = start ? s.from : s.to;
     const map::Point& end = start ? s.path.front() : s.path.back();
-    const char* which = start ? "first" : "last";
+    const std::string which =
+        (s.path_source.empty() ? std::string() : s.path_source + ": ") + "the path's " +
+        (start ? "first" : "last");
     semantic::Endpoint e = [&] {
       try {
         return semantic::resolve_endpoint(text.empty() ? point_text(end) : text, m);
       } catch (const std::invalid_argument& err) {
-        throw std::invalid_argument(std::string("the path's ") + which + " waypoint: " + err.what());
+        throw std::invalid_argument(which + " waypoint: " + err.what());
       }
     }();
     const double off = std::hypot(e.point.x() - end.x(), e.point.y() - end.y());
     if (!text.empty() && off > kPathEndTolerance)
       throw std::invalid_argument(
-          std::string("the path's ") + which + " waypoint (" + point_text(end) + ") lies " +
+          which + " waypoint (" + point_text(end) + ") lies " +
           std::to_string(off) + " m from " + (start ? "--from '" : "--to '") +
           text + "' (fix: give the path's own ends, or drop --from/--to to take them)");
     (start ? out.first : out.second) = e;
@@ -271,7 +273,10 @@ CaseSpec CaseRunner::spec(const eval::SuiteCase& c) {
   s.run.door_events = c.doors;
   s.block = c.block;
   s.replan = c.replan;
-  if (!c.path.empty()) s.path = planner::load_path_file(c.path).points;
+  if (!c.path.empty()) {
+    s.path = planner::load_path_file(c.path).points;
+    s.path_source = c.path;
+  }
   return s;
 }
 

@@ -66,6 +66,7 @@ struct CaseSpec {
   /// where `from` / `to` are empty, and must lie within kPathEndTolerance of them where not.
   /// Nothing replans it.
   std::vector<map::Point> path;
+  std::string path_source;  // where `path` came from (a file), for messages
 };
 
 /// How far a given path's ends may lie from the query's start and goal, m.

@@ -34,7 +34,7 @@ struct ControllerState {
   double dt = 0;    // s since the last update
   Pose2 pose;       // the axle centre
   double v = 0, w = 0;  // forward speed and turn rate over the last control step
-  /// From the footprint to the nearest wall or door of the map, m.
+  /// From the footprint to the nearest wall of the map, m (doors closed in the run aside).
   double clearance = std::numeric_limits<double>::infinity();
 };
 

@@ -70,7 +70,7 @@ struct ContactEvent {
 struct StateSample {
   double t = 0;          // simulated s
   double v = 0, w = 0;   // measured forward speed (m/s) and turn rate (rad/s) over the step
-  double clearance = 0;  // from the footprint to the nearest wall or door, m (< 0: inside)
+  double clearance = 0;  // from the footprint to the map's nearest wall, m (< 0: inside)
 };
 
 struct RunResult {
