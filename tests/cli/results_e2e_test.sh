@@ -135,5 +135,11 @@ check scene-json 0 "$snav" scene "$scene" -o "$tmp/s.xml" --json
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['geoms']>0, d" "$tmp/out" || fail "scene --json"
 check grid-json 0 "$snav" grid --rows 2 --cols 3 -o "$tmp/g.yaml" --json
 python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['rooms']==6, d" "$tmp/out" || fail "grid --json"
+check demo-json 0 "$snav" demo --out "$tmp/demo" --iterations 300 --json
+python3 -c "
+import json, os, sys
+d = json.load(open(sys.argv[1]))
+assert d['result']['case'] == 'demo' and d['result']['status'] == 'Success', d['result']['status']
+assert all(os.path.isfile(f) for f in d['files'].values()), d['files']" "$tmp/out" || fail "demo --json"
 ((fails == 0)) || { echo "$fails failure(s)"; exit 1; }
 echo "all results checks passed"
