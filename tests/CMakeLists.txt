@@ -80,7 +80,7 @@ snav_add_test(geometric_tests
   LIBS snav_geometric snav_eval LABELS unit)
 snav_add_test(semantic_tests SOURCES semantic/semantic_graph_test.cc semantic/room_geodesic_test.cc
   LIBS snav_semantic snav_geometric LABELS unit)
-snav_add_test(snav_tests SOURCES planner/snav_planner_test.cc LIBS snav_planner snav_eval LABELS unit)
+snav_add_test(snav_tests SOURCES planner/snav_planner_test.cc planner/path_file_test.cc LIBS snav_planner snav_eval LABELS unit)
 snav_add_test(sim_tests
   SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/rollout_test.cc
           sim/drive_limits_test.cc sim/motion_monitor_test.cc sim/turn_rate_loop_test.cc
@@ -96,4 +96,5 @@ snav_add_test(harness_tests SOURCES harness/campaign_test.cc harness/plug_points
 target_include_directories(harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 snav_add_test(eval_tests
   SOURCES eval/suite_test.cc eval/baseline_test.cc eval/result_store_test.cc eval/campaign_reports_test.cc eval/stress_summary_test.cc
+          eval/run_metrics_test.cc
   LIBS snav_eval LABELS unit)

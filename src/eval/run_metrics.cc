@@ -61,7 +61,11 @@ double barn_score(bool success, double optimal_time, double actual_time, double 
 
 double rms_jerk(const std::vector<double>& values, double dt, double window) {
   if (values.size() < 3 || !(dt > 0)) return 0;
-  const std::size_t half = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(window / dt / 2)));
+  const double half_steps = std::clamp(window / dt / 2, 1.0, static_cast<double>(values.size()));
+  const std::size_t half = static_cast<std::size_t>(std::lround(half_steps));
+  // Only where the whole window fits: a window cut short at the run's ends would read a
+  // steady acceleration as a jerk of a/(2 dt).
+  if (values.size() < 2 * half + 3) return 0;
   // Prefix sums: the moving average of a long run in one pass.
   std::vector<double> prefix(values.size() + 1, 0.0), mean(values.size());
   for (std::size_t k = 0; k < values.size(); ++k) prefix[k + 1] = prefix[k] + values[k];
@@ -71,7 +75,7 @@ double rms_jerk(const std::vector<double>& values, double dt, double window) {
   }
   double sum = 0;
   std::size_t n = 0;
-  for (std::size_t k = 1; k + 1 < mean.size(); ++k, ++n) {
+  for (std::size_t k = half + 1; k + half + 2 <= mean.size(); ++k, ++n) {
     const double j = (mean[k + 1] - 2 * mean[k] + mean[k - 1]) / (dt * dt);
     sum += j * j;
   }
@@ -111,6 +115,11 @@ RunMetrics run_metrics(const sim::RunResult& run, std::optional<double> optimum_
       m.closest_approach_m = s[k].clearance;
       m.closest_approach_time_s = s[k].t;
     }
+  }
+  // The start pose has no state sample; the run's own minimum includes it.
+  if (run.min_clearance - run.footprint_radius < m.closest_approach_m) {
+    m.closest_approach_m = run.min_clearance - run.footprint_radius;
+    m.closest_approach_time_s = 0;
   }
   m.curvature_mean = rolling ? curv_sum / static_cast<double>(rolling) : 0;
   const double dt = s.size() > 1 ? (s.back().t - s.front().t) / static_cast<double>(s.size() - 1) : 0;

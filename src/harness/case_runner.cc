@@ -189,20 +189,23 @@ CaseRunner::Outcome CaseRunner::run(const CaseSpec& s, const ObserverFactory& ob
     other = std::make_unique<planner::GivenPath>(s.path);
   else if (planner_)
     other = planner_(m);
-  std::string mode = planner::to_string(ps.mode);
+  std::string mode = planner::to_string(ps.mode), planner_message;
   if (other) {
     planner::PathRequest req{&m, from, to, ps.robot_radius, ps.time_budget, ps.iterations, ps.seed};
     const auto t0 = std::chrono::steady_clock::now();
     const planner::PlannedPath answer = other->plan(req);
     o.plan = planner::plan_of(
         req, answer, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    o.run.message = answer.message;
     mode = other->name();
+    if (!answer.message.empty()) planner_message = answer.message;
+    if (answer.status == planner::PlanStatus::Success && o.plan.status != answer.status)
+      planner_message = other->name() + " answered Success without a path of finite points";
   } else {
     o.plan = planner.plan(from, to);
   }
   if (const auto status = undrivable(o.plan)) {
     o.run.status = *status;
+    o.run.message = planner_message;
   } else {
     const std::shared_ptr<sim::RunObserver> observer = observe ? observe(m, o.plan) : nullptr;
     const std::unique_ptr<sim::Controller> controller = controller_ ? controller_() : nullptr;
@@ -246,6 +249,7 @@ CaseRunner::Outcome CaseRunner::run(const CaseSpec& s, const ObserverFactory& ob
   j["settings"]["max_time_s"] = rs.max_time;
   if (!undrivable(o.plan)) r.metrics = eval::run_metrics(o.run, o.optimum);
   if (!s.path.empty()) j["path_waypoints"] = s.path.size();
+  if (!planner_message.empty()) j["planner_message"] = planner_message;
   if (o.optimum) {
     j["optimum_m"] = *o.optimum;
     if (o.plan.status == planner::PlanStatus::Success && *o.optimum > 0)

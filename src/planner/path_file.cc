@@ -47,18 +47,22 @@ std::string trim(const std::string& s) {
   return s.substr(a, s.find_last_not_of(" \t\r\n") - a + 1);
 }
 
+/// Fields split at `,` or `;` where the line has one (blanks around them are trimmed
+/// later), else at runs of blanks.
 std::vector<std::string> split_fields(const std::string& line) {
+  const bool separated = line.find_first_of(",;") != std::string::npos;
   std::vector<std::string> out;
   std::string cur;
   for (char ch : line) {
-    if (ch == ',' || ch == ';' || ch == ' ' || ch == '\t') {
-      if (!cur.empty() || ch == ',' || ch == ';') out.push_back(cur);
+    const bool blank = ch == ' ' || ch == '\t';
+    if (separated ? (ch == ',' || ch == ';') : blank) {
+      if (separated || !cur.empty()) out.push_back(cur);
       cur.clear();
-    } else {
+    } else if (separated || !blank) {
       cur += ch;
     }
   }
-  if (!cur.empty()) out.push_back(cur);
+  if (separated || !cur.empty()) out.push_back(cur);
   return out;
 }
 
@@ -120,6 +124,8 @@ void parse_json(const std::string& text, const std::string& name, PathFile& out)
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
     refuse(name, "byte " + std::to_string(e.byte), "not valid JSON", "check the syntax");
+  } catch (const json::exception& e) {  // a number out of range, for one
+    refuse(name, "", std::string("not valid JSON: ") + e.what(), "check the numbers");
   }
   const json* list = &doc;
   if (doc.is_object()) {

@@ -1,5 +1,8 @@
 #include "snav/planner/path_planner.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "snav/geometric/geometric_planner.h"
 
 namespace snav::planner {
@@ -18,7 +21,13 @@ Plan plan_of(const PathRequest& request, const PlannedPath& answer, double secon
   p.status = answer.status;
   p.start = request.start;
   p.goal = request.goal;
-  if (answer.status == PlanStatus::Success) {
+  const bool finite = std::all_of(answer.path.begin(), answer.path.end(), [](const map::Point& q) {
+    return std::isfinite(q.x()) && std::isfinite(q.y());
+  });
+  // A planner's Success without a drivable path is its failure, not the user's input.
+  if (answer.status == PlanStatus::Success && (answer.path.empty() || !finite))
+    p.status = PlanStatus::PlanFailed;
+  if (p.status == PlanStatus::Success) {
     p.path = p.raw_path = answer.path;
     p.length = p.raw_length = geometric::path_length(answer.path);
   }

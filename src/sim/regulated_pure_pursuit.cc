@@ -31,6 +31,12 @@ void RegulatedPurePursuit::replace_path(std::vector<map::Point> path) {
 
 void RegulatedPurePursuit::realign(const Pose2& pose) { tracker_->realign(pose); }
 
+WheelCommand RegulatedPurePursuit::hold(const ControllerState& st, const WheelCommand& plain) {
+  WheelCommand out = wheel_command(*robot_, plain.v, turn_loop_->update(plain.w, st.w, st.dt), plain.at_goal);
+  out.w = plain.w;
+  return out;
+}
+
 const std::vector<map::Point>& RegulatedPurePursuit::path() const { return tracker_->path(); }
 
 }  // namespace snav::sim

@@ -357,8 +357,6 @@ void Rollout::end_backoff(const Pose2& pose) {
 }
 
 WheelCommand Rollout::command(const Pose2& pose) {
-  if (stopping_) return WheelCommand{};  // stop in place, still simulated for contacts
-  if (backing_off_) return wheel_command(robot_, -kBackoffSpeed, 0);
   ControllerState st;
   st.time = d_->time;
   st.dt = dt_;
@@ -366,7 +364,12 @@ WheelCommand Rollout::command(const Pose2& pose) {
   st.v = measured_v_;
   st.w = measured_w_;
   st.clearance = map_.sdf().distance(pose.x, pose.y) - robot_.footprint_radius;
-  const WheelCommand cmd = ctl_->update(st);
+  // Stopped in place (still simulated for contacts), or reversing in a recovery: the
+  // controller only holds the turn rate.
+  const WheelCommand cmd =
+      stopping_      ? ctl_->hold(st, WheelCommand{})
+      : backing_off_ ? ctl_->hold(st, wheel_command(robot_, -kBackoffSpeed, 0))
+                     : ctl_->update(st);
   if (!std::isfinite(cmd.left) || !std::isfinite(cmd.right) || !std::isfinite(cmd.v) ||
       !std::isfinite(cmd.w))
     throw SimError("the controller commanded a wheel speed that is not a number at t = " +

@@ -40,7 +40,9 @@ double barn_score(bool success, double optimal_time, double actual_time, double 
 
 /// RMS of the second derivative of `values` sampled every `dt` s: central differences of
 /// their centred moving average over `window` s (at least 3 samples). Unsmoothed, the 3 mm/s
-/// chatter of a speed measured at 50 Hz alone makes 10 m/s^3. 0 with fewer than 3 samples.
+/// chatter of a speed measured at 50 Hz alone makes 10 m/s^3. Only where the whole window
+/// fits (a window cut short at the ends reads a steady acceleration as jerk): 0 for fewer
+/// than 2 window + 3 samples.
 double rms_jerk(const std::vector<double>& values, double dt, double window = kJerkWindow);
 
 /// The run's metrics; `optimum_m` the exact shortest length of its query, when known.

@@ -57,6 +57,13 @@ class Controller {
   virtual void replace_path(std::vector<map::Point> path) = 0;
   /// After a recovery moved the robot: take up the path again from `pose`.
   virtual void realign(const Pose2& pose) { (void)pose; }
+  /// Each control step while the rollout overrides the path (a recovery backing off, a
+  /// stop): the wheel speeds for `plain` (its body velocities, as wheel_command makes them);
+  /// by default `plain` itself.
+  virtual WheelCommand hold(const ControllerState& state, const WheelCommand& plain) {
+    (void)state;
+    return plain;
+  }
   /// The path followed now (cross-track errors and the renderer use it).
   virtual const std::vector<map::Point>& path() const = 0;
 };
@@ -72,6 +79,8 @@ class RegulatedPurePursuit : public Controller {
   WheelCommand update(const ControllerState& state) override;
   void replace_path(std::vector<map::Point> path) override;
   void realign(const Pose2& pose) override;
+  /// Through the turn-rate loop, as a tracked command is, so that it holds the turn rate.
+  WheelCommand hold(const ControllerState& state, const WheelCommand& plain) override;
   const std::vector<map::Point>& path() const override;
 
  private:
