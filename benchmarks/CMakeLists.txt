@@ -23,5 +23,9 @@ add_executable(snav_bench_growth growth_benchmark.cc)
 target_link_libraries(snav_bench_growth PRIVATE snav_eval snav_sim snav_planner snav_warnings)
 target_compile_definitions(snav_bench_growth PRIVATE SNAV_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# One input read, for /usr/bin/time -v (benchmarks/load_cost.sh).
+add_executable(snav_bench_input_cost input_cost.cc)
+target_link_libraries(snav_bench_input_cost PRIVATE snav_sgraph snav_planner snav_warnings)
+
 add_executable(snav_bench_results results_benchmark.cc)
 target_link_libraries(snav_bench_results PRIVATE snav_eval benchmark::benchmark snav_warnings)

@@ -131,6 +131,7 @@ add_library(snav_sim
   sim/mujoco_world.cc
   sim/regulation_functions.cc
   sim/path_tracker.cc
+  sim/path_progress.cc
   sim/lidar.cc
   sim/rollout.cc
   sim/regulated_pure_pursuit.cc

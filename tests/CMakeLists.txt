@@ -15,11 +15,17 @@ function(snav_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-snav_add_test(os_tests SOURCES os/input_file_test.cc os/child_process_test.cc LIBS snav_os LABELS unit)
+snav_add_test(os_tests SOURCES os/input_file_test.cc os/output_file_test.cc os/child_process_test.cc
+  LIBS snav_os LABELS unit)
 snav_add_test(sgraph_tests
   SOURCES sgraph/scene_loader_test.cc sgraph/graph_dump_importer_test.cc sgraph/yaml_document_test.cc
           sgraph/grid_building_test.cc
   LIBS snav_sgraph snav_map LABELS unit)
+# Readers' cost against their input's size, counted in allocations: its own binary, since
+# it replaces the global operator new.
+snav_add_test(input_cost_tests
+  SOURCES allocation_counter.cc sgraph/outline_cost_test.cc planner/path_file_cost_test.cc
+  LIBS snav_sgraph snav_planner LABELS unit)
 snav_add_test(map_tests
   SOURCES map/geometry_test.cc map/room_contour_test.cc map/doorway_passage_test.cc map/signed_distance_field_test.cc
           map/global_map_test.cc map/map_svg_test.cc
@@ -59,6 +65,7 @@ snav_add_script_test(slurm.regress slurm/slurm_regress_test.sh "slurm")
 set_tests_properties(slurm.regress PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 900)
 snav_add_script_test(cli.stress_e2e cli/stress_e2e_test.sh "e2e")
 snav_add_script_test(cli.results_e2e cli/results_e2e_test.sh "e2e")
+snav_add_script_test(cli.outputs_e2e cli/outputs_e2e_test.sh "e2e")
 snav_add_script_test(cli.import_e2e cli/import_e2e_test.sh "e2e")
 snav_add_script_test(cli.hostile_input cli/hostile_input_test.sh "e2e")
 snav_add_script_test(cli.bench_arena cli/bench_arena_test.sh "e2e")
@@ -82,7 +89,8 @@ snav_add_test(semantic_tests SOURCES semantic/semantic_graph_test.cc semantic/ro
   LIBS snav_semantic snav_geometric LABELS unit)
 snav_add_test(snav_tests SOURCES planner/snav_planner_test.cc planner/path_file_test.cc LIBS snav_planner snav_eval LABELS unit)
 snav_add_test(sim_tests
-  SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/rollout_test.cc
+  SOURCES sim/urdf_importer_test.cc sim/regulation_functions_test.cc sim/path_progress_test.cc
+          sim/rollout_test.cc
           sim/drive_limits_test.cc sim/motion_monitor_test.cc sim/turn_rate_loop_test.cc
           sim/robot_profile_test.cc sim/real_robots_test.cc sim/mujoco_error_guard_test.cc
           sim/mjcf_names_test.cc sim/mjcf_builder_test.cc

@@ -17,6 +17,7 @@ add_library(snav_building
   polygon_raster.cc
   grid_components.cc
   cell_outline.cc
+  image_file.cc
   building_import.cc
   building_export.cc
 )

@@ -1,8 +1,11 @@
 #include "snav/building/bim_walls.h"
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -10,6 +13,7 @@
 #include "snav/os/input_file.h"
 #include "snav/sgraph/scene_error.h"
 #include "snav/sgraph/text.h"
+#include "snav/sgraph/yaml_document.h"
 
 namespace snav::building {
 namespace {
@@ -48,6 +52,15 @@ void finish_element(Element& e, double nx, double ny, const std::string& element
   if (!(e.length > 0))
     throw SceneError(e.where, element, "`Length` = " + fmt(e.length) + " is not positive",
                      "give the element's length along its face, in metres");
+  // Its box (rooms and doorways lie within the boxes) must hold coordinates a scene may.
+  const map::Polygon box = element_box(e, 0.0);
+  for (const map::Point& p : box.outer())
+    if (std::abs(p.x()) > sgraph::kMaxCoordinate || std::abs(p.y()) > sgraph::kMaxCoordinate)
+      throw SceneError(
+          e.where, element,
+          "its box reaches (" + fmt(p.x()) + ", " + fmt(p.y()) + ") m, beyond the " +
+              fmt(sgraph::kMaxCoordinate) + " m a scene may hold",
+          "give coordinates in metres, within " + fmt(sgraph::kMaxCoordinate) + " m of the origin");
 }
 
 void refuse_duplicate(std::set<long long>& seen, const Element& e, const std::string& element) {
@@ -84,6 +97,14 @@ struct JsonElement {
     if (!v.is_number_integer())
       throw SceneError(at, element, std::string("`") + key + "` is not an integer",
                        std::string("write `") + key + "` as a whole number");
+    // nlohmann reads a whole number above int64 as unsigned; as an id it would wrap.
+    if (v.is_number_unsigned() &&
+        v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<long long>::max()))
+      throw SceneError(at, element,
+                       std::string("`") + key + "` = " + v.dump() + " is outside the 64-bit ids",
+                       std::string("give `") + key +
+                           "` between -9223372036854775808 and "
+                           "9223372036854775807");
     return v.get<long long>();
   }
 };
@@ -145,11 +166,40 @@ std::vector<std::string> split_commas(const std::string& line) {
   }
 }
 
+// A decimal number: [+-] digits [. digits] [e [+-] digits], digits on one side of the point
+// at least. strtod alone also reads hex ("0x10" is 16), "inf" and "nan": a CSV written by a
+// person or a spreadsheet means none of those.
+bool is_decimal(const std::string& s) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t from = i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+    return i - from;
+  };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  std::size_t mantissa = digits();
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == s.size();
+}
+
 double csv_number(const std::string& s, const char* field, const SourceLocation& at,
                   const std::string& element) {
+  // nan and inf are read, to be refused as not finite.
+  std::string word = s.substr(s.empty() || (s[0] != '+' && s[0] != '-') ? 0 : 1);
+  for (char& c : word) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool readable = is_decimal(s) || word == "nan" || word == "inf" || word == "infinity";
   char* end = nullptr;
-  const double v = s.empty() ? 0.0 : std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size())
+  const double v = readable ? std::strtod(s.c_str(), &end) : 0.0;
+  if (!readable || end != s.c_str() + s.size())
     throw SceneError(
         at, element,
         std::string("`") + field + "` = '" + sgraph::printable(s) + "' is not a number",
@@ -190,9 +240,30 @@ map::Point element_center(const Element& e) {
 }
 
 std::vector<Element> parse_bim_json(const std::string& text, const std::string& name) {
+  const std::vector<int> lines = element_lines(text);
+  // A key twice in one object: nlohmann keeps one of the two silently; refused here as the
+  // YAML readers refuse it.
+  std::vector<std::set<std::string>> keys;  // per open object
+  long element = -1;
+  auto no_duplicates = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (event == Event::object_start) {
+      if (keys.empty()) ++element;
+      keys.emplace_back();
+    } else if (event == Event::object_end) {
+      keys.pop_back();
+    } else if (event == Event::key && !keys.back().insert(parsed.get<std::string>()).second) {
+      const std::size_t i = static_cast<std::size_t>(element);
+      throw SceneError({name, i < lines.size() ? lines[i] : 0},
+                       "element " + std::to_string(element),
+                       "duplicate key `" + sgraph::printable(parsed.get<std::string>()) + "`",
+                       "give each field of an element once");
+    }
+    return true;
+  };
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(text);
+    doc = nlohmann::json::parse(text, no_duplicates);
   } catch (const nlohmann::json::parse_error& ex) {
     throw SceneError({name, line_of(text, ex.byte)}, "",
                      std::string("not valid JSON: ") + ex.what(),
@@ -208,7 +279,6 @@ std::vector<Element> parse_bim_json(const std::string& text, const std::string& 
     throw SceneError({name, 1}, "", "the file holds no elements", "give the walls of the plan");
   std::vector<Element> out;
   std::set<long long> tags;
-  const std::vector<int> lines = element_lines(text);
   for (std::size_t i = 0; i < doc.size(); ++i) {
     const SourceLocation at{name, i < lines.size() ? lines[i] : 0};
     const std::string index = "element " + std::to_string(i);
@@ -280,10 +350,15 @@ std::vector<Element> parse_is_graphs_csv(const std::string& text, const std::str
     e.where = at;
     e.index = static_cast<int>(out.size());
     char* end = nullptr;
-    e.tag = std::strtoll(f[0].c_str(), &end, 10);
-    if (f[0].empty() || end != f[0].c_str() + f[0].size())
+    errno = 0;
+    const bool whole = !f[0].empty() && f[0].find_first_not_of("+-0123456789") == std::string::npos;
+    e.tag = whole ? std::strtoll(f[0].c_str(), &end, 10) : 0;
+    if (!whole || end != f[0].c_str() + f[0].size())
       throw SceneError(at, row, "`TAG` = '" + sgraph::printable(f[0]) + "' is not an integer",
-                       "write `TAG` as a whole number");
+                       "write `TAG` as a whole number in decimal");
+    if (errno == ERANGE)
+      throw SceneError(at, row, "`TAG` = " + f[0] + " is outside the 64-bit ids",
+                       "give `TAG` between -9223372036854775808 and 9223372036854775807");
     const std::string element = row + " (TAG " + std::to_string(e.tag) + ")";
     e.corner =
         map::Point(csv_number(f[1], "X-min", at, element), csv_number(f[2], "Y-min", at, element));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "snav/building/bim_walls.h"
 #include "snav/building/occupancy_import.h"
@@ -9,6 +10,8 @@
 #include "snav/building/wall_pairing.h"
 #include "snav/map/global_map.h"
 #include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/scene_loader.h"
+#include "snav/sgraph/scene_writer.h"
 
 namespace snav::building {
 namespace {
@@ -18,9 +21,21 @@ std::string lower(std::string s) {
   return s;
 }
 
-ImportOutcome import_walls(const std::string& path, const ImportOptions& o) {
+using LabelPoints = std::map<sgraph::Id, map::Point>;
+
+ImportOutcome import_walls(const std::string& path, const ImportOptions& o,
+                           std::vector<Element>& elements) {
   bool is_csv = false;
-  std::vector<Element> elements = read_wall_plan(path, &is_csv);
+  elements = read_wall_plan(path, &is_csv);
+  // The work grows with the elements: the budget is checked before any of it.
+  if (static_cast<long long>(elements.size()) > o.max_elements)
+    throw sgraph::SceneError({path, 0}, "",
+                             "the plan has " + std::to_string(elements.size()) +
+                                 " elements, above the import's budget of " +
+                                 std::to_string(o.max_elements) + " elements",
+                             "import the plan floor by floor, or raise the budget (snav import "
+                             "--max-elements " +
+                                 std::to_string(elements.size()) + ")");
   const bool has_doors = std::any_of(elements.begin(), elements.end(), [](const Element& e) {
     return e.type == Element::Type::Door;
   });
@@ -35,28 +50,49 @@ ImportOutcome import_walls(const std::string& path, const ImportOptions& o) {
   out.result = import_wall_plan(elements, o.walls,
                                 is_csv ? SourceKind::IsGraphsCsv : SourceKind::BimJson, path);
   if (!has_doors)
-    out.result.notes.push_back("the file has no doors: " +
-                               std::to_string(out.result.scene.doorways.size()) +
-                               " doorways are gaps of a door's width in its walls");
-  out.svg = wall_plan_svg(out.result, elements);
+    out.result.notes.push_back(
+        "the file has no doors: " + std::to_string(out.result.scene.doorways.size()) +
+        " doorways are gaps of a door's width in its walls");
   return out;
 }
 
-ImportOutcome import_map(const std::string& path, const ImportOptions& o) {
-  const OccupancyMap grid = load_occupancy_map(path);
+ImportOutcome import_map(const std::string& path, const ImportOptions& o, OccupancyMap& grid) {
+  grid = load_occupancy_map(path, o.max_cells);
   const Segmentation seg = segment_rooms(grid, o.rooms);
   ImportOutcome out;
   out.result = import_segmentation(grid, seg, o.rooms);
   out.result.source = path;
-  if (!o.truth.empty())
-    out.score = score_segmentation(seg.labels, load_label_image(o.truth, grid));
-  out.svg = occupancy_import_svg(out.result, grid);
+  if (!o.truth.empty()) out.score = score_segmentation(seg.labels, load_label_image(o.truth, grid));
   return out;
+}
+
+// The scene as `snav map` reads it: loaded back from its text and built into a map. The
+// text, not the scene in memory, is what the user gets.
+map::GlobalMap checked_map(const std::string& path, const std::string& text) {
+  const std::string fix =
+      "check the source around that element (a map's origin and resolution, a plan's "
+      "coordinates); the import settings (door widths, the smallest room) may need changing";
+  try {
+    const sgraph::LoadedScene loaded = sgraph::parse_scene(text, path);
+    return map::GlobalMap::build(loaded.scene);
+  } catch (const sgraph::SceneError& e) {
+    throw sgraph::SceneError({path, 0}, e.element(),
+                             "the imported building does not make a map: " + e.reason(), fix);
+  } catch (const std::invalid_argument& e) {
+    throw sgraph::SceneError(
+        {path, 0}, "", std::string("the imported building does not make a map: ") + e.what(), fix);
+  }
 }
 
 }  // namespace
 
 void ImportOptions::validate(SourceKind k) const {
+  if (!(max_cells >= 1 && max_cells <= kMaxCells))
+    throw std::invalid_argument("the budget of cells must be in [1, " + std::to_string(kMaxCells) +
+                                "]");
+  if (!(max_elements >= 1 && max_elements <= kMaxElements))
+    throw std::invalid_argument("the budget of elements must be in [1, " +
+                                std::to_string(kMaxElements) + "]");
   if (k == SourceKind::Occupancy) {
     rooms.validate();
   } else {
@@ -70,8 +106,7 @@ SourceKind kind_of(const std::string& path) {
   if (ext == ".json") return SourceKind::BimJson;
   if (ext == ".csv") return SourceKind::IsGraphsCsv;
   if (ext == ".yaml" || ext == ".yml") return SourceKind::Occupancy;
-  throw sgraph::SceneError({path, 0}, "",
-                           "cannot tell the kind of building source from its name",
+  throw sgraph::SceneError({path, 0}, "", "cannot tell the kind of building source from its name",
                            "give a BIM walls .json, an iS-Graphs .csv or a map_server .yaml, "
                            "or say which with --kind");
 }
@@ -88,21 +123,23 @@ ImportOutcome import_building(const std::string& path, const ImportOptions& opti
   options.validate(kind);
   if (!options.truth.empty() && kind != SourceKind::Occupancy)
     throw std::invalid_argument("a truth (--truth) scores an occupancy map's rooms only");
-  ImportOutcome out =
-      kind == SourceKind::Occupancy ? import_map(path, options) : import_walls(path, options);
+  std::vector<Element> elements;
+  OccupancyMap grid;
+  ImportOutcome out = kind == SourceKind::Occupancy ? import_map(path, options, grid)
+                                                    : import_walls(path, options, elements);
   if (out.result.scene.rooms.empty())
     throw sgraph::SceneError({path, 0}, "", "no room was found in it",
                              "check the source (walls that enclose rooms, free space in the map) "
                              "and the import settings (the smallest room's area)");
   out.result.scene.source = path;
-  try {
-    (void)map::GlobalMap::build(out.result.scene);
-  } catch (const sgraph::SceneError& e) {
-    throw sgraph::SceneError({path, 0}, e.element(),
-                             "the imported building does not make a map: " + e.reason(),
-                             "check the source around that element; the import settings "
-                             "(door widths, the smallest room) may need changing");
-  }
+  out.scene_yaml = sgraph::scene_to_yaml(
+      out.result.scene,
+      "Imported from " + path + " (" + to_string(out.result.kind) + ") by " + options.producer);
+  const map::GlobalMap built = checked_map(path, out.scene_yaml);
+  LabelPoints label_at;
+  for (const map::RoomContour& room : built.rooms()) label_at[room.id] = room.center;
+  out.svg = kind == SourceKind::Occupancy ? occupancy_import_svg(out.result, grid, label_at)
+                                          : wall_plan_svg(out.result, elements, label_at);
   return out;
 }
 

@@ -60,7 +60,8 @@ void ImportSvg::add_source_image(const std::string& data_uri, const map::Point& 
            data_uri + "\"/>\n";
 }
 
-void ImportSvg::add_result(const ImportResult& r) {
+void ImportSvg::add_result(const ImportResult& r,
+                           const std::map<sgraph::Id, map::Point>& label_at) {
   for (std::size_t k = 0; k < r.scene.rooms.size(); ++k) {
     const sgraph::Room& room = r.scene.rooms[k];
     if (!room.has_contour()) continue;
@@ -69,11 +70,18 @@ void ImportSvg::add_result(const ImportResult& r) {
     body_ += "<path d=\"" + d + "\" fill=\"" + room_fill(k) +
              "\" fill-opacity=\"0.6\" fill-rule=\"evenodd\" stroke=\"#223\" "
              "stroke-width=\"1.5\"/>\n";
-    map::Polygon poly;
-    for (const map::Point& p : points_of(room.contour)) poly.outer().push_back(p);
-    map::bg::correct(poly);
-    const map::Point c = room.center_given ? map::Point(room.center.x, room.center.y)
-                                           : map::interior_point(poly);
+    const auto given = label_at.find(room.id);
+    map::Point c;
+    if (room.center_given) {
+      c = map::Point(room.center.x, room.center.y);
+    } else if (given != label_at.end()) {
+      c = given->second;
+    } else {
+      map::Polygon poly;
+      for (const map::Point& p : points_of(room.contour)) poly.outer().push_back(p);
+      map::bg::correct(poly);
+      c = map::interior_point(poly);
+    }
     body_ += "<text x=\"" + fmt(sx(c.x())) + "\" y=\"" + fmt(sy(c.y())) +
              "\" font-size=\"12\" text-anchor=\"middle\" font-family=\"sans-serif\">" +
              map::xml_escape(room.name.empty() ? "room " + std::to_string(room.id) : room.name) +
@@ -83,9 +91,11 @@ void ImportSvg::add_result(const ImportResult& r) {
     body_ += "<circle cx=\"" + fmt(sx(dw.pos.x)) + "\" cy=\"" + fmt(sy(dw.pos.y)) + "\" r=\"" +
              fmt(0.5 * dw.width * scale_) +
              "\" fill=\"#2a7\" fill-opacity=\"0.5\" stroke=\"#063\" stroke-width=\"1.5\"/>\n";
-    body_ += "<text x=\"" + fmt(sx(dw.pos.x)) + "\" y=\"" + fmt(sy(dw.pos.y) - 0.5 * dw.width * scale_ - 3) +
-             "\" font-size=\"10\" text-anchor=\"middle\" font-family=\"sans-serif\" fill=\"#063\">" +
-             std::to_string(dw.id) + "</text>\n";
+    body_ +=
+        "<text x=\"" + fmt(sx(dw.pos.x)) + "\" y=\"" +
+        fmt(sy(dw.pos.y) - 0.5 * dw.width * scale_ - 3) +
+        "\" font-size=\"10\" text-anchor=\"middle\" font-family=\"sans-serif\" fill=\"#063\">" +
+        std::to_string(dw.id) + "</text>\n";
   }
   for (const DroppedRegion& d : r.dropped) {
     std::string path = ring_path(d.outline.outer());
@@ -105,8 +115,8 @@ std::string ImportSvg::str() const {
   const double w = (view_.max_corner().x() - view_.min_corner().x()) * scale_,
                h = (view_.max_corner().y() - view_.min_corner().y()) * scale_;
   return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(w) + "\" height=\"" + fmt(h) +
-         "\" viewBox=\"0 0 " + fmt(w) + " " + fmt(h) + "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n" +
-         body_ + "</svg>\n";
+         "\" viewBox=\"0 0 " + fmt(w) + " " + fmt(h) +
+         "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n" + body_ + "</svg>\n";
 }
 
 }  // namespace snav::building

@@ -1,7 +1,10 @@
 #include "snav/building/occupancy_import.h"
 
 #include <algorithm>
+#include <boost/geometry/index/rtree.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 
@@ -57,7 +60,8 @@ struct Patch {
   int x0 = 0, y0 = 0, w = 0, h = 0;
   std::vector<char> mask;
 
-  Patch(const std::vector<std::size_t>& cells, int grid_width) {
+  template <typename Index>
+  Patch(const std::vector<Index>& cells, int grid_width) {
     int x1 = 0, y1 = 0;
     x0 = y0 = std::numeric_limits<int>::max();
     for (std::size_t k : cells) {
@@ -83,7 +87,8 @@ map::Polygon outline(const std::vector<std::vector<map::Point>>& rings, const Oc
                      double tolerance, bool with_holes) {
   auto world = [&](const std::vector<map::Point>& ring) {
     map::Polygon::ring_type out;
-    for (const map::Point& p : simplify_ring(ring, tolerance)) out.push_back(m.to_world(p.x(), p.y()));
+    for (const map::Point& p : simplify_ring(ring, tolerance))
+      out.push_back(m.to_world(p.x(), p.y()));
     out.push_back(out.front());
     return out;
   };
@@ -133,7 +138,8 @@ double fitting_width(const map::Polygon& poly, const map::Point& q) {
     nearest = d;
     const double len = map::bg::distance(ring[i], ring[i + 1]);
     const double along = ((q.x() - ring[i].x()) * (ring[i + 1].x() - ring[i].x()) +
-                          (q.y() - ring[i].y()) * (ring[i + 1].y() - ring[i].y())) / len;
+                          (q.y() - ring[i].y()) * (ring[i + 1].y() - ring[i].y())) /
+                         len;
     fit = 2.0 * std::max(0.0, std::min(along, len - along));
   }
   return fit;
@@ -182,14 +188,16 @@ void square_off(map::Polygon& poly, int l, const SegmentedDoorway& d, const Labe
   auto box = [&](double a0, double a1, double b0, double b1) {
     map::Polygon p;
     for (const auto& [a, b] : {std::pair{a0, b0}, {a1, b0}, {a1, b1}, {a0, b1}, {a0, b0}})
-      p.outer().push_back(m.to_world(d.gx + a * d.ux + side * b * nx, d.gy + a * d.uy + side * b * ny));
+      p.outer().push_back(
+          m.to_world(d.gx + a * d.ux + side * b * nx, d.gy + a * d.uy + side * b * ny));
     map::bg::correct(p);
     return p;
   };
   auto largest = [](const map::MultiPolygon& mp) {
-    return *std::max_element(mp.begin(), mp.end(), [](const map::Polygon& p, const map::Polygon& q) {
-      return map::bg::area(p) < map::bg::area(q);
-    });
+    return *std::max_element(mp.begin(), mp.end(),
+                             [](const map::Polygon& p, const map::Polygon& q) {
+                               return map::bg::area(p) < map::bg::area(q);
+                             });
   };
   // Fill a sill as wide as the opening (a speck of noise at a jamb would break the edge),
   // then cut away what lies nearer the opening's line than the setback.
@@ -197,11 +205,37 @@ void square_off(map::Polygon& poly, int l, const SegmentedDoorway& d, const Labe
   map::MultiPolygon filled, cut;
   map::bg::union_(poly, box(-half, half, kDoorSetback - 1.0, kDoorSetback + kDoorSill), filled);
   if (filled.empty()) return;
-  map::bg::difference(largest(filled), box(-half - kDoorMargin, half + kDoorMargin, -kDoorMargin, kDoorSetback), cut);
+  map::bg::difference(largest(filled),
+                      box(-half - kDoorMargin, half + kDoorMargin, -kDoorMargin, kDoorSetback),
+                      cut);
   if (cut.empty()) return;
   const map::Polygon result = largest(cut);
-  if (map::bg::is_valid(result) && std::abs(map::bg::area(result) - map::bg::area(poly)) < 0.1 * map::bg::area(poly))
+  if (map::bg::is_valid(result) &&
+      std::abs(map::bg::area(result) - map::bg::area(poly)) < 0.1 * map::bg::area(poly))
     poly = result;
+}
+
+// The room's outline as the map reads a contour room, without the map's checks and its
+// inside point (the map checks the whole scene once it is made): the walls a doorway is cut
+// into, for fitting and placing it.
+map::RoomContour outline_only(const sgraph::Room& room) {
+  auto ring = [](const std::vector<sgraph::Vec2>& corners) {
+    map::Polygon::ring_type r;
+    for (const sgraph::Vec2& v : corners) r.emplace_back(v.x, v.y);
+    r.push_back(r.front());
+    return r;
+  };
+  map::RoomContour c;
+  c.id = room.id;
+  c.polygon.outer() = ring(room.contour);
+  for (const auto& h : room.holes) c.polygon.inners().push_back(ring(h));
+  map::bg::correct(c.polygon);
+  map::bg::envelope(c.polygon, c.box);
+  c.area = std::abs(map::bg::area(c.polygon));
+  c.center = map::Point(0.5 * (c.box.min_corner().x() + c.box.max_corner().x()),
+                        0.5 * (c.box.min_corner().y() + c.box.max_corner().y()));
+  c.convex = false;
+  return c;
 }
 
 }  // namespace
@@ -216,26 +250,54 @@ ImportResult import_segmentation(const OccupancyMap& m, const Segmentation& seg,
   const double cell_area = m.resolution * m.resolution;
   const double max_hole_cells = settings.min_obstacle_area / cell_area;
 
-  const std::vector<int> parted = parted_labels(seg.labels);
   std::vector<std::vector<std::vector<map::Point>>> rings(seg.rooms + 1);
   std::vector<map::Polygon> polys(seg.rooms + 1);
-  std::vector<std::vector<std::size_t>> cells_of(seg.rooms + 1);
-  for (std::size_t k = 0; k < parted.size(); ++k)
-    if (parted[k] > 0) cells_of[parted[k]].push_back(k);
-  for (int l = 1; l <= seg.rooms; ++l) {
-    if (cells_of[l].empty()) continue;
-    Patch patch(cells_of[l], w);
-    patch.mask = clean_region(patch.mask, patch.w, patch.h, max_hole_cells);
-    rings[l] = patch.rings();
-    if (!rings[l].empty()) polys[l] = valid_outline(rings[l], m, kTolerances[0]);
+  {
+    const std::vector<int> parted = parted_labels(seg.labels);
+    std::vector<std::vector<std::uint32_t>> cells_of(seg.rooms + 1);
+    for (std::size_t k = 0; k < parted.size(); ++k)
+      if (parted[k] > 0) cells_of[parted[k]].push_back(static_cast<std::uint32_t>(k));
+    for (int l = 1; l <= seg.rooms; ++l) {
+      if (cells_of[l].empty()) continue;
+      Patch patch(cells_of[l], w);
+      std::vector<std::uint32_t>().swap(cells_of[l]);
+      patch.mask = clean_region(patch.mask, patch.w, patch.h, max_hole_cells);
+      rings[l] = patch.rings();
+      if (!rings[l].empty()) polys[l] = valid_outline(rings[l], m, kTolerances[0]);
+    }
   }
-  // Simplification may close the gap between two neighbours: keep theirs exact.
-  for (int a = 1; a <= seg.rooms; ++a)
-    for (int b = a + 1; b <= seg.rooms; ++b)
-      if (!rings[a].empty() && !rings[b].empty() && map::bg::intersects(polys[a], polys[b])) {
-        polys[a] = valid_outline(rings[a], m, 0.0);
-        polys[b] = valid_outline(rings[b], m, 0.0);
-      }
+  // Simplification may close the gap between two neighbours: keep theirs exact. Only rooms
+  // whose boxes (grown by a cell, the most an exact outline reaches past its simplified one)
+  // meet can touch: an R-tree of the boxes finds them.
+  {
+    using Entry = std::pair<map::Box, int>;
+    std::vector<Entry> boxes;
+    for (int l = 1; l <= seg.rooms; ++l) {
+      if (rings[l].empty()) continue;
+      map::Box b = map::bg::return_envelope<map::Box>(polys[l]);
+      b.min_corner() =
+          map::Point(b.min_corner().x() - m.resolution, b.min_corner().y() - m.resolution);
+      b.max_corner() =
+          map::Point(b.max_corner().x() + m.resolution, b.max_corner().y() + m.resolution);
+      boxes.emplace_back(b, l);
+    }
+    const map::bg::index::rtree<Entry, map::bg::index::rstar<16>> tree(boxes.begin(), boxes.end());
+    std::vector<int> near;
+    for (const Entry& e : boxes) {
+      const int a = e.second;
+      near.clear();
+      tree.query(map::bg::index::intersects(e.first),
+                 boost::make_function_output_iterator([&](const Entry& o) {
+                   if (o.second > a) near.push_back(o.second);
+                 }));
+      std::sort(near.begin(), near.end());
+      for (int b : near)
+        if (map::bg::intersects(polys[a], polys[b])) {
+          polys[a] = valid_outline(rings[a], m, 0.0);
+          polys[b] = valid_outline(rings[b], m, 0.0);
+        }
+    }
+  }
 
   for (const SegmentedDoorway& d : seg.doorways)
     for (int l : {d.room1, d.room2})
@@ -245,7 +307,8 @@ ImportResult import_segmentation(const OccupancyMap& m, const Segmentation& seg,
   std::vector<map::RoomContour> contours(seg.rooms + 1);
   for (int l = 1; l <= seg.rooms; ++l) {
     if (rings[l].empty() || polys[l].outer().size() < 4) {
-      r.notes.push_back("segment " + std::to_string(l) + " vanished when parted from its neighbours");
+      r.notes.push_back("segment " + std::to_string(l) +
+                        " vanished when parted from its neighbours");
       continue;
     }
     sgraph::Room room;
@@ -255,7 +318,7 @@ ImportResult import_segmentation(const OccupancyMap& m, const Segmentation& seg,
     room.center_given = false;
     room.where = {m.source, 0};
     id_of[l] = room.id;
-    contours[l] = map::build_room_contour(room);
+    contours[l] = outline_only(room);
     r.scene.rooms.push_back(std::move(room));
   }
 
@@ -271,14 +334,15 @@ ImportResult import_segmentation(const OccupancyMap& m, const Segmentation& seg,
     const double fits = std::min(fitting_width(contours[d.room1].polygon, at),
                                  fitting_width(contours[d.room2].polygon, at));
     door.width = std::min(d.width, fits);
-    const std::string between =
-        "the opening between rooms " + std::to_string(door.room1_id) + " and " + std::to_string(door.room2_id);
+    const std::string between = "the opening between rooms " + std::to_string(door.room1_id) +
+                                " and " + std::to_string(door.room2_id);
     if (door.width < sgraph::kMinDoorWidth) {
       r.dropped_doors.push_back({between, "the rooms' walls leave no room for it", at});
       continue;
     }
     try {
-      map::build_doorway_passage(door, contours[d.room1], contours[d.room2], map::PassageSettings{});
+      map::build_doorway_passage(door, contours[d.room1], contours[d.room2],
+                                 map::PassageSettings{});
     } catch (const sgraph::SceneError& e) {
       r.dropped_doors.push_back({between, e.reason(), at});
       continue;
@@ -317,13 +381,16 @@ ImportResult import_occupancy(const std::string& yaml_path, const SegmentationSe
   return import_segmentation(m, segment_rooms(m, settings), settings);
 }
 
-std::string occupancy_import_svg(const ImportResult& result, const OccupancyMap& m) {
+std::string occupancy_import_svg(const ImportResult& result, const OccupancyMap& m,
+                                 const std::map<sgraph::Id, map::Point>& label_at) {
   std::vector<unsigned char> grey(m.cells.size());
   for (int row = 0; row < m.height; ++row)
     for (int x = 0; x < m.width; ++x) {
       const int v = m.at(x, m.height - 1 - row);
       grey[static_cast<std::size_t>(row) * m.width + x] =
-          v == kFree ? 254 : v == kUnknown ? 205 : static_cast<unsigned char>(std::lround(255.0 * (1.0 - v / 100.0)));
+          v == kFree      ? 254
+          : v == kUnknown ? 205
+                          : static_cast<unsigned char>(std::lround(255.0 * (1.0 - v / 100.0)));
     }
   map::Box view;
   map::bg::assign_inverse(view);
@@ -332,7 +399,7 @@ std::string occupancy_import_svg(const ImportResult& result, const OccupancyMap&
   ImportSvg svg(view);
   svg.add_source_image(map::png_data_uri(grey.data(), m.width, m.height, 1), m.to_world(0, 0),
                        m.width * m.resolution, m.height * m.resolution, m.origin_yaw);
-  svg.add_result(result);
+  svg.add_result(result, label_at);
   return svg.str();
 }
 

@@ -1,22 +1,20 @@
 #include "snav/building/occupancy_map.h"
 
-#include "snav/os/output_file.h"
-
-#include <stb_image.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 
+#include "building/image_file.h"
 #include "building/polygon_raster.h"
 #include "snav/os/input_file.h"
+#include "snav/os/output_file.h"
 #include "snav/sgraph/scene_error.h"
 #include "snav/sgraph/yaml_document.h"
 
@@ -27,27 +25,18 @@ using sgraph::SceneError;
 using sgraph::YamlDocument;
 
 // The keys map_server (ROS 1 and nav2) reads; `mode` alone is optional.
-const std::vector<std::string> kMapKeys = {"image",           "resolution", "origin", "negate",
+const std::vector<std::string> kMapKeys = {"image",           "resolution",  "origin", "negate",
                                            "occupied_thresh", "free_thresh", "mode"};
 
 // Images are dense (a byte a pixel), unlike YAML whose parse costs ~80 bytes a byte: they
 // may be this many times the input limit.
 constexpr std::size_t kImageLimitFactor = 16;
 
-// Beyond this many cells an image is a mistake, not a floor (a 1 km square at 5 cm).
-constexpr long long kMaxCells = 400'000'000LL;
-
 constexpr const char* kWhatAMapIs =
     "give a map_server map YAML: a map of `image`, `resolution`, `origin`, `negate`, "
     "`occupied_thresh`, `free_thresh` and optionally `mode`";
 
 enum class Mode { Trinary, Scale, Raw };
-
-// An image decoded to a mean grey value and an alpha per pixel, rows top-down.
-struct Grey {
-  int width = 0, height = 0;
-  std::vector<unsigned char> value, alpha;
-};
 
 std::string shortest(double v) {
   char buf[40];
@@ -61,86 +50,6 @@ std::string shortest(double v) {
 std::string directory_of(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
-}
-
-// ASCII PGM (P2), which stb_image does not read. Returns false on malformed text.
-bool parse_ascii_pgm(const std::string& bytes, Grey& out, std::string& why) {
-  std::size_t i = 2;  // past "P2"
-  auto next_number = [&](long long& v) {
-    while (i < bytes.size()) {
-      if (bytes[i] == '#') {
-        while (i < bytes.size() && bytes[i] != '\n') ++i;
-      } else if (std::isspace(static_cast<unsigned char>(bytes[i]))) {
-        ++i;
-      } else {
-        break;
-      }
-    }
-    if (i >= bytes.size() || !std::isdigit(static_cast<unsigned char>(bytes[i]))) return false;
-    v = 0;
-    while (i < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[i]))) {
-      v = v * 10 + (bytes[i++] - '0');
-      if (v > kMaxCells) return false;
-    }
-    return true;
-  };
-  long long w = 0, h = 0, maxval = 0;
-  if (!next_number(w) || !next_number(h) || !next_number(maxval) || w <= 0 || h <= 0 ||
-      maxval <= 0 || maxval > 65535 || w * h > kMaxCells) {
-    why = "its P2 header (width, height, maximum grey value) is malformed";
-    return false;
-  }
-  out.width = static_cast<int>(w);
-  out.height = static_cast<int>(h);
-  out.value.resize(static_cast<std::size_t>(w * h));
-  out.alpha.assign(out.value.size(), 255);
-  for (std::size_t k = 0; k < out.value.size(); ++k) {
-    long long v = 0;
-    if (!next_number(v) || v > maxval) {
-      why = "it holds fewer than width x height grey values in 0.." + std::to_string(maxval);
-      return false;
-    }
-    out.value[k] = static_cast<unsigned char>(std::lround(v * 255.0 / maxval));
-  }
-  return true;
-}
-
-bool decode_image(const std::string& bytes, Grey& out, std::string& why) {
-  if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] == '2') return parse_ascii_pgm(bytes, out, why);
-  int w = 0, h = 0, n = 0;
-  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    why = "it is larger than 2 GiB";
-    return false;
-  }
-  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  const int size = static_cast<int>(bytes.size());
-  // The size from the header first: a small file can claim a huge image.
-  if (stbi_info_from_memory(data, size, &w, &h, &n) &&
-      static_cast<long long>(w) * h > kMaxCells) {
-    why = "it has more than " + std::to_string(kMaxCells) + " pixels";
-    return false;
-  }
-  std::unique_ptr<unsigned char, void (*)(void*)> px(stbi_load_from_memory(data, size, &w, &h, &n, 0),
-                                                     stbi_image_free);
-  if (!px) {
-    why = std::string("it does not decode as an image (") + stbi_failure_reason() + ")";
-    return false;
-  }
-  out.width = w;
-  out.height = h;
-  const std::size_t cells = static_cast<std::size_t>(w) * h;
-  out.value.resize(cells);
-  out.alpha.assign(cells, 255);
-  // Grey, grey+alpha, RGB, RGBA: the mean of the colour channels; alpha apart.
-  const int colours = (n == 2 || n == 4) ? n - 1 : n;
-  for (std::size_t k = 0; k < cells; ++k) {
-    const unsigned char* p = px.get() + k * n;
-    int sum = 0;
-    for (int c = 0; c < colours; ++c) sum += p[c];
-    out.value[k] = static_cast<unsigned char>((sum + colours / 2) / colours);
-    if (colours != n) out.alpha[k] = p[n - 1];
-  }
-  return true;
 }
 
 double read_threshold(const YamlDocument& doc, const YAML::Node& root, const std::string& key) {
@@ -166,7 +75,10 @@ map::Point OccupancyMap::to_grid(const map::Point& p) const {
   return {(c * dx + s * dy) / resolution, (-s * dx + c * dy) / resolution};
 }
 
-OccupancyMap load_occupancy_map(const std::string& yaml_path) {
+OccupancyMap load_occupancy_map(const std::string& yaml_path, long long max_cells) {
+  if (!(max_cells >= 1 && max_cells <= kMaxCells))
+    throw std::invalid_argument("the budget of cells must be in [1, " + std::to_string(kMaxCells) +
+                                "] (got " + std::to_string(max_cells) + ")");
   YamlDocument doc;
   try {
     doc = sgraph::read_last_document(yaml_path);
@@ -197,8 +109,9 @@ OccupancyMap load_occupancy_map(const std::string& yaml_path) {
                      "give the size of one pixel in metres, e.g. 0.05");
   const YAML::Node origin = root["origin"];
   if (!origin.IsSequence() || origin.size() != 3)
-    throw SceneError(doc.where(origin), "occupancy map", "`origin` is not a list [x, y, yaw]",
-                     "write `origin: [x, y, yaw]` (metres, metres, radians) of the lower-left pixel");
+    throw SceneError(
+        doc.where(origin), "occupancy map", "`origin` is not a list [x, y, yaw]",
+        "write `origin: [x, y, yaw]` (metres, metres, radians) of the lower-left pixel");
   double o[3];
   for (int k = 0; k < 3; ++k) {
     YAML::Node pair(YAML::NodeType::Map);
@@ -222,7 +135,8 @@ OccupancyMap load_occupancy_map(const std::string& yaml_path) {
                          shortest(occ) + ")",
                      "make free_thresh < occupied_thresh, e.g. 0.196 and 0.65");
   Mode mode = Mode::Trinary;
-  const std::string mode_name = sgraph::read_string_or(doc, root, "mode", "occupancy map", "trinary");
+  const std::string mode_name =
+      sgraph::read_string_or(doc, root, "mode", "occupancy map", "trinary");
   if (mode_name == "scale") {
     mode = Mode::Scale;
   } else if (mode_name == "raw") {
@@ -249,39 +163,85 @@ OccupancyMap load_occupancy_map(const std::string& yaml_path) {
                      "put the image next to the YAML or correct the `image` path (relative to "
                      "the YAML's folder)");
   }
-  Grey img;
+  // The size from the header first: a small file can claim a huge image.
   std::string why;
-  if (!decode_image(bytes, img, why))
-    throw SceneError(image_at, "occupancy map `image`", image_path + ": " + why,
+  int width = 0, height = 0;
+  if (!image_size(bytes, width, height, why))
+    throw SceneError(image_at, "occupancy map `image`", image_path + ": it " + why,
                      "give a PGM (P5 or P2), PNG or BMP image, as map_saver writes");
+  const long long cells = static_cast<long long>(width) * height;
+  if (cells > max_cells)
+    throw SceneError(
+        image_at, "occupancy map `image`",
+        image_path + ": it is " + std::to_string(width) + " x " + std::to_string(height) + " = " +
+            std::to_string(cells) + " cells, above the import's budget of " +
+            std::to_string(max_cells) + " cells",
+        "give a coarser or cropped map, or raise the budget (snav import --max-cells " +
+            std::to_string(cells) + "; about " + std::to_string(kBytesPerCell) +
+            " bytes of memory a cell)");
+  // Every corner of the map must be a coordinate a scene may hold.
+  m.width = width;
+  m.height = height;
+  for (const auto& [gx, gy] : {std::pair{0, 0}, {width, 0}, {0, height}, {width, height}}) {
+    const map::Point p = m.to_world(gx, gy);
+    if (!(std::abs(p.x()) <= sgraph::kMaxCoordinate && std::abs(p.y()) <= sgraph::kMaxCoordinate)) {
+      char at[96];
+      std::snprintf(at, sizeof at, "(%.2f, %.2f)", p.x(), p.y());
+      const std::string limit = std::to_string(static_cast<long long>(sgraph::kMaxCoordinate));
+      throw SceneError(doc.where(root["origin"]), "occupancy map",
+                       "the map's corner at grid (" + std::to_string(gx) + ", " +
+                           std::to_string(gy) + ") lies at " + at + " m, beyond the " + limit +
+                           " m a scene may reach",
+                       "give `origin` (metres) and `resolution` (metres per pixel) so that the "
+                       "map lies within " +
+                           limit + " m of the origin");
+    }
+  }
+  Image img;
+  if (!decode_image(bytes, max_cells, img, why))
+    throw SceneError(image_at, "occupancy map `image`", image_path + ": it " + why,
+                     "give a PGM (P5 or P2), PNG or BMP image, as map_saver writes");
+  std::string().swap(bytes);
 
+  // Each grey level's cell, once: a pixel's occupancy is (255 - value) / 255.
+  std::int8_t cell_of[256];
+  for (int g = 0; g < 256; ++g) {
+    const int v = negate != 0 ? 255 - g : g;
+    std::int8_t cell = kUnknown;
+    if (mode == Mode::Raw) {
+      if (v <= 100) cell = static_cast<std::int8_t>(v);
+    } else {
+      const double p = (255.0 - v) / 255.0;
+      if (p > occ) {
+        cell = kOccupied;
+      } else if (p < fre) {
+        cell = kFree;
+      } else if (mode == Mode::Scale) {
+        cell = static_cast<std::int8_t>(
+            std::clamp(std::lround(99.0 * (p - fre) / (occ - fre)), 1L, 99L));
+      }
+    }
+    cell_of[g] = cell;
+  }
   m.width = img.width;
   m.height = img.height;
   m.cells.assign(static_cast<std::size_t>(m.width) * m.height, kUnknown);
+  // Grey, grey+alpha, RGB, RGBA: the mean of the colour channels; alpha apart (a pixel not
+  // opaque is unknown in scale mode).
+  const int n = img.channels, colours = (n == 2 || n == 4) ? n - 1 : n;
   bool any_free = false;
   for (int row = 0; row < img.height; ++row) {
-    for (int x = 0; x < img.width; ++x) {
-      const std::size_t k = static_cast<std::size_t>(row) * img.width + x;
-      const int v = negate != 0 ? 255 - img.value[k] : img.value[k];
-      std::int8_t cell = kUnknown;
-      if (mode == Mode::Raw) {
-        if (v <= 100) cell = static_cast<std::int8_t>(v);
-      } else {
-        const double p = (255.0 - v) / 255.0;
-        if (mode == Mode::Scale && img.alpha[k] < 255) {
-          cell = kUnknown;
-        } else if (p > occ) {
-          cell = kOccupied;
-        } else if (p < fre) {
-          cell = kFree;
-        } else if (mode == Mode::Scale) {
-          cell = static_cast<std::int8_t>(
-              std::clamp(std::lround(99.0 * (p - fre) / (occ - fre)), 1L, 99L));
-        }
-      }
+    const unsigned char* p = img.px.data() + static_cast<std::size_t>(row) * img.width * n;
+    // Row 0 of the image is the top; ours is the bottom.
+    std::int8_t* out = m.cells.data() + static_cast<std::size_t>(img.height - 1 - row) * m.width;
+    for (int x = 0; x < img.width; ++x, p += n) {
+      int sum = 0;
+      for (int c = 0; c < colours; ++c) sum += p[c];
+      const int grey = colours == 1 ? sum : (sum + colours / 2) / colours;
+      const std::int8_t cell =
+          mode == Mode::Scale && colours != n && p[n - 1] < 255 ? kUnknown : cell_of[grey];
       any_free = any_free || cell == kFree;
-      // Row 0 of the image is the top; ours is the bottom.
-      m.cells[static_cast<std::size_t>(img.height - 1 - row) * m.width + x] = cell;
+      out[x] = cell;
     }
   }
   if (!any_free)
@@ -291,12 +251,13 @@ OccupancyMap load_occupancy_map(const std::string& yaml_path) {
   return m;
 }
 
-void write_occupancy_map(const OccupancyMap& m, const std::string& yaml_path) {
+std::vector<std::pair<std::string, std::string>> occupancy_map_files(const OccupancyMap& m,
+                                                                     const std::string& yaml_path) {
   const std::size_t dot = yaml_path.find_last_of('.');
   const std::size_t slash = yaml_path.find_last_of('/');
-  const std::string stem =
-      (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ? yaml_path.substr(0, dot)
-                                                                                : yaml_path;
+  const std::string stem = (dot != std::string::npos && (slash == std::string::npos || dot > slash))
+                               ? yaml_path.substr(0, dot)
+                               : yaml_path;
   const std::string image_path = stem + ".pgm";
   const std::string image_name = image_path.substr(slash == std::string::npos ? 0 : slash + 1);
 
@@ -316,8 +277,6 @@ void write_occupancy_map(const OccupancyMap& m, const std::string& yaml_path) {
       pgm.push_back(static_cast<char>(g));
     }
   }
-  os::write_file_atomic(image_path, pgm);
-
   std::ostringstream y;
   y << "image: " << image_name << "\n"
     << "mode: trinary\n"
@@ -327,7 +286,11 @@ void write_occupancy_map(const OccupancyMap& m, const std::string& yaml_path) {
     << "negate: 0\n"
     << "occupied_thresh: 0.65\n"
     << "free_thresh: 0.196\n";
-  os::write_file_atomic(yaml_path, y.str());
+  return {{image_path, std::move(pgm)}, {yaml_path, y.str()}};
+}
+
+void write_occupancy_map(const OccupancyMap& m, const std::string& yaml_path) {
+  os::write_files_atomic(occupancy_map_files(m, yaml_path));
 }
 
 OccupancyMap rasterize_map(const map::GlobalMap& gm, double resolution, double padding) {
@@ -342,13 +305,14 @@ OccupancyMap rasterize_map(const map::GlobalMap& gm, double resolution, double p
   const double w = std::ceil((b.max_corner().x() - b.min_corner().x() + 2 * padding) / resolution),
                h = std::ceil((b.max_corner().y() - b.min_corner().y() + 2 * padding) / resolution);
   if (!(w * h <= static_cast<double>(kMaxCells)))  // before the casts: no overflow
-    throw std::invalid_argument("rasterize_map: the grid would exceed " + std::to_string(kMaxCells) +
-                                " cells; give a coarser resolution");
+    throw std::invalid_argument("rasterize_map: the grid would exceed " +
+                                std::to_string(kMaxCells) + " cells; give a coarser resolution");
   m.width = static_cast<int>(w);
   m.height = static_cast<int>(h);
   m.cells.assign(static_cast<std::size_t>(m.width) * m.height, kOccupied);
-  fill_rings(grid_rings(gm.free_space(), [&](const map::Point& p) { return m.to_grid(p); }), m.width,
-             m.height, [&](int x, int y) { m.cells[static_cast<std::size_t>(y) * m.width + x] = kFree; });
+  fill_rings(grid_rings(gm.free_space(), [&](const map::Point& p) { return m.to_grid(p); }),
+             m.width, m.height,
+             [&](int x, int y) { m.cells[static_cast<std::size_t>(y) * m.width + x] = kFree; });
   return m;
 }
 

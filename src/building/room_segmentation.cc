@@ -1,12 +1,11 @@
 #include "snav/building/room_segmentation.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numeric>
-#include <queue>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -18,38 +17,49 @@
 namespace snav::building {
 namespace {
 
-constexpr double kFar = 1e20;
-
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("segmentation setting " + what);
 }
 
 // Euclidean distance, in cells, from each open cell's centre to the nearest closed cell's
-// centre; beyond the grid's edge counts as closed.
+// centre; beyond the grid's edge counts as closed (a closed cell at each end of every line).
 std::vector<double> distance_to_obstacles(const std::vector<char>& open, int w, int h) {
-  const int W = w + 2, H = h + 2;
-  std::vector<double> g(static_cast<std::size_t>(W) * H, 0.0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      if (open[static_cast<std::size_t>(y) * w + x]) g[static_cast<std::size_t>(y + 1) * W + x + 1] = kFar;
-  // Rows, then columns: the 1D transform along `lines` lines of `count` cells, `stride` apart.
-  std::vector<double> f, z, d;
-  std::vector<int> v;
-  auto pass = [&](int lines, int count, std::size_t line_step, std::size_t stride) {
-    f.resize(count);
-    for (int l = 0; l < lines; ++l) {
-      for (int i = 0; i < count; ++i) f[i] = g[l * line_step + i * stride];
-      map::distance_transform_1d(f, z, v, d);
-      for (int i = 0; i < count; ++i) g[l * line_step + i * stride] = d[i];
+  std::vector<double> g(open.size());
+  // Rows: the squared distance to the nearest closed cell of the row, by a sweep each way
+  // (what the 1D transform gives on a binary row, in whole numbers).
+  std::vector<int> left(w);
+  for (int y = 0; y < h; ++y) {
+    const std::size_t row = static_cast<std::size_t>(y) * w;
+    for (int x = 0, last = -1; x < w; ++x) {
+      if (!open[row + x]) last = x;
+      left[x] = x - last;
     }
-  };
-  pass(H, W, W, 1);
-  pass(W, H, 1, W);
-  std::vector<double> out(open.size(), 0.0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      out[static_cast<std::size_t>(y) * w + x] = std::sqrt(g[static_cast<std::size_t>(y + 1) * W + x + 1]);
-  return out;
+    for (int x = w - 1, next = w; x >= 0; --x) {
+      if (!open[row + x]) next = x;
+      const double d = std::min(left[x], next - x);
+      g[row + x] = d * d;
+    }
+  }
+  // Columns: the 1D transform along each, a block of columns at a time so that each row's
+  // cells are read and written a cache line at a time.
+  constexpr int kBlock = 8;
+  std::vector<std::vector<double>> f(kBlock, std::vector<double>(h + 2, 0.0));
+  std::vector<double> z, d;
+  std::vector<int> v;
+  for (int x0 = 0; x0 < w; x0 += kBlock) {
+    const int n = std::min(kBlock, w - x0);
+    for (int y = 0; y < h; ++y)
+      for (int b = 0; b < n; ++b) f[b][y + 1] = g[static_cast<std::size_t>(y) * w + x0 + b];
+    for (int b = 0; b < n; ++b) {
+      map::distance_transform_1d(f[b], z, v, d);
+      f[b].swap(d);
+    }
+    for (int y = 0; y < h; ++y)
+      for (int b = 0; b < n; ++b) g[static_cast<std::size_t>(y) * w + x0 + b] = f[b][y + 1];
+    for (int b = 0; b < n; ++b) f[b].front() = f[b].back() = 0.0;  // closed beyond the edges
+  }
+  for (double& x : g) x = std::sqrt(x);
+  return g;
 }
 
 // Free cells, with obstacles smaller than `min_obstacle_cells` that do not touch the grid's
@@ -75,60 +85,266 @@ std::vector<char> open_cells(const OccupancyMap& m, double min_obstacle_cells) {
 // on alone) or stops being room-sized (it is then one room's seed). One level for the whole
 // map cannot serve both a 1.5 m corridor next to a 1.2 m doorway (parted above 0.6 m, gone
 // above 0.75 m) and a room that its column splits above 0.65 m; a level per part can.
+// The parts at every level are the nodes of one component tree of the distance transform,
+// built once by union-find from the highest level down, so that climbing a part costs its
+// children, not a rescan of its cells at every level (which made an open map cubic).
 class SeedFinder {
  public:
-  SeedFinder(const std::vector<double>& dist, const OccupancyMap& m, const SegmentationSettings& s)
-      : label(dist.size(), 0), dist_(dist), m_(m), s_(s), member_(dist.size(), 0) {
-    step_ = s.level_step > 0 ? s.level_step : 0.5 * m.resolution;
+  // A 4-connected part of the free space: a root of the tree.
+  struct Part {
+    int node = 0;
+    std::int64_t cells = 0;
+  };
+
+  SeedFinder(const std::vector<double>& dist, const std::vector<char>& open, const OccupancyMap& m,
+             const SegmentationSettings& s)
+      : s_(s), r_(m.resolution) {
+    const double step = s.level_step > 0 ? s.level_step : 0.5 * m.resolution;
+    double top = 0;
+    for (std::size_t k = 0; k < dist.size(); ++k)
+      if (open[k]) top = std::max(top, dist[k] * r_);
+    // The levels as the climb adds them up (u += step), from 0.
+    level_.push_back(0.0);
+    while (level_.back() < top) level_.push_back(level_.back() + step);
+    build(dist, open, m.width, m.height, step);
   }
 
-  // `cells`: a 4-connected part of the cells farther than `t` from the obstacles.
-  void from(const std::vector<std::size_t>& cells, double t) {
-    std::vector<std::size_t> search = cells;
-    for (double u = t + step_;; u += step_) {
-      std::vector<std::vector<std::size_t>> sized;
-      for (std::vector<std::size_t>& p : parts_above(search, u))
-        if (room_sized(p, u)) sized.push_back(std::move(p));
-      if (sized.size() >= 2) {
-        highest_split = std::max(highest_split, u);
-        for (const auto& p : sized) from(p, u);
-        return;
-      }
-      if (sized.empty()) break;
-      search = std::move(sized[0]);
+  // The free space's parts, in the order of their first cell (row-major).
+  const std::vector<Part>& parts() const { return parts_; }
+
+  // Seeds part `p` (from level 0).
+  void seed(std::size_t p) { from(parts_[p].node, 0); }
+
+  // Per cell: its seed 1..count, 0 none.
+  std::vector<int> labels() const {
+    // Parents are made after their children: from the last node down, each node takes its
+    // own seed or its parent's.
+    std::vector<int> seed_of(nodes_.size(), 0);
+    for (std::size_t i = nodes_.size(); i-- > 0;) {
+      const int up = nodes_[i].parent;
+      seed_of[i] = seed_[i] > 0 ? seed_[i] : up >= 0 ? seed_of[up] : 0;
     }
-    ++count;
-    for (std::size_t k : cells) label[k] = count;
+    std::vector<int> out(node_of_.size(), 0);
+    for (std::size_t k = 0; k < out.size(); ++k)
+      if (node_of_[k] >= 0) out[k] = seed_of[node_of_[k]];
+    return out;
   }
 
-  std::vector<int> label;  // per cell: seed 1..count, 0 none
+  // The cells of each part that `wanted` marks (per part), in row-major order.
+  std::vector<std::vector<std::size_t>> cells_of(const std::vector<char>& wanted) const {
+    std::vector<int> part_of(nodes_.size(), -1);
+    for (std::size_t p = 0; p < parts_.size(); ++p) part_of[parts_[p].node] = static_cast<int>(p);
+    for (std::size_t i = nodes_.size(); i-- > 0;)
+      if (part_of[i] < 0) part_of[i] = part_of[nodes_[i].parent];
+    std::vector<std::vector<std::size_t>> out(parts_.size());
+    for (std::size_t k = 0; k < node_of_.size(); ++k) {
+      if (node_of_[k] < 0) continue;
+      const int p = part_of[node_of_[k]];
+      if (wanted[p]) out[p].push_back(k);
+    }
+    return out;
+  }
+
   int count = 0;
   double highest_split = 0;
 
  private:
-  // The 4-connected parts of the cells of `cells` farther than `t` from the obstacles.
-  std::vector<std::vector<std::size_t>> parts_above(const std::vector<std::size_t>& cells, double t) {
-    const unsigned in = ++epoch_, done = ++epoch_;
-    for (std::size_t k : cells)
-      if (dist_[k] * m_.resolution > t) member_[k] = in;
-    std::vector<std::vector<std::size_t>> parts;
-    for (std::size_t start : cells) {
-      if (member_[start] != in) continue;
-      parts.emplace_back();
-      std::vector<std::size_t> stack = {start};
-      member_[start] = done;
-      while (!stack.empty()) {
-        const std::size_t k = stack.back();
-        stack.pop_back();
-        parts.back().push_back(k);
-        for (std::size_t n : neighbours(k))
-          if (member_[n] == in) {
-            member_[n] = done;
-            stack.push_back(n);
-          }
-      }
+  // The cells of a part above one level: the same from its parent's level + 1 up to `high`,
+  // above which its children (which all start at high + 1) take over.
+  struct Node {
+    int high = 0;
+    int parent = -1, first_child = -1, next_sibling = -1;
+    std::int64_t cells = 0, sides = 0;  // sides: cell sides not shared with a cell of the part
+    double top = 0;                     // its farthest cell from the obstacles, in cells
+    std::size_t first_cell = 0;         // its lowest cell index, for a stable order
+  };
+
+  // A set of the union-find changed at the level being built: its node-to-be.
+  struct Pending {
+    std::int64_t cells = 0, sides = 0;
+    double top = 0;
+    std::size_t first_cell = 0;
+    int root = 0;     // its root cell
+    int merged = -1;  // the pending set it was merged into, if it was
+  };
+
+  // Per cell, its union-find parent and its root's tag, side by side: the cells of one level
+  // lie all over the map, and each costs one cache line this way.
+  struct Slot {
+    int up = -1, tag = -1;
+  };
+
+  // The index of the highest level a cell at `d` metres lies above.
+  int level_of(double d, double step) const {
+    int i = static_cast<int>(std::min<double>(d / step, static_cast<double>(level_.size() - 1)));
+    while (i > 0 && !(d > level_[i])) --i;
+    while (i + 1 < static_cast<int>(level_.size()) && d > level_[i + 1]) ++i;
+    return i;
+  }
+
+  void build(const std::vector<double>& dist, const std::vector<char>& open, int w, int h,
+             double step) {
+    const std::size_t n = dist.size();
+    // The open cells by level, highest first (a counting sort), each with its squared
+    // distance (a whole number of cells^2), so that reading the cells of a level reads their
+    // distances in order too.
+    std::vector<std::size_t> start(level_.size() + 1, 0);
+    for (std::size_t k = 0; k < n; ++k)
+      if (open[k]) ++start[level_of(dist[k] * r_, step) + 1];
+    for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> order(start.back());
+    {
+      std::vector<std::size_t> at(start.begin(), start.end() - 1);
+      for (std::size_t k = 0; k < n; ++k)
+        if (open[k])
+          order[at[level_of(dist[k] * r_, step)]++] = {
+              static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(dist[k] * dist[k] + 0.5)};
     }
-    return parts;
+    // Union-find over the cells. A root's `tag` is its set's node (>= 0) or, for a set
+    // changed at this level, -2 - its pending index; -1 for a cell not yet in.
+    std::vector<Slot> slot(n);
+    auto find = [&](int a) {
+      while (slot[a].up != a) a = slot[a].up = slot[slot[a].up].up;
+      return a;
+    };
+    node_of_.assign(n, -1);
+    std::vector<Pending> pending;
+    std::vector<int> roots;                 // of the pending sets
+    std::vector<std::pair<int, int>> kids;  // (a cell of the set, the old node it took in)
+    auto pend = [&](int root) -> Pending& {
+      int& tag = slot[root].tag;
+      if (tag <= -2) return pending[-2 - tag];
+      const int old = tag;
+      tag = -2 - static_cast<int>(pending.size());
+      const Node& o = nodes_[old];
+      pending.push_back({o.cells, o.sides, o.top, o.first_cell, root, -1});
+      roots.push_back(root);
+      kids.emplace_back(root, old);
+      return pending.back();
+    };
+    for (int lv = static_cast<int>(level_.size()) - 1; lv >= 0; --lv) {
+      pending.clear();
+      roots.clear();
+      kids.clear();
+      for (std::size_t i = start[lv]; i < start[lv + 1]; ++i) {
+        const std::size_t k = order[i].first;
+        const int c = static_cast<int>(k);
+        const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
+        const std::size_t around[4] = {x > 0 ? k - 1 : n, x + 1 < w ? k + 1 : n, y > 0 ? k - w : n,
+                                       y + 1 < h ? k + w : n};
+        // The cell joins the set of its first neighbour already in (a set of its own when
+        // none is), then every other neighbour's set is merged into that one.
+        int into = -1;
+        for (std::size_t nb : around)
+          if (nb != n && slot[nb].up >= 0) {
+            into = find(static_cast<int>(nb));
+            break;
+          }
+        const double d = std::sqrt(static_cast<double>(order[i].second));
+        // Until the level's nodes are made, a cell's node holds the pending set it joined.
+        if (into < 0) {
+          node_of_[k] = static_cast<int>(pending.size());
+          slot[c] = {c, -2 - node_of_[k]};
+          pending.push_back({1, 4, d, k, c, -1});
+          roots.push_back(c);
+          continue;
+        }
+        slot[c].up = into;
+        Pending& joined = pend(into);
+        node_of_[k] = -2 - slot[into].tag;
+        joined.cells += 1;
+        joined.sides += 4;
+        joined.top = std::max(joined.top, d);
+        joined.first_cell = std::min(joined.first_cell, k);
+        for (std::size_t nb : around) {
+          if (nb == n || slot[nb].up < 0 || nb == k) continue;
+          int a = find(c), b = find(static_cast<int>(nb));
+          pending[-2 - slot[a].tag].sides -= 2;  // the side c shares with nb, from both cells
+          if (a == b) continue;
+          pend(b);
+          Pending* pa = &pending[-2 - slot[a].tag];
+          Pending* pb = &pending[-2 - slot[b].tag];
+          if (pa->cells < pb->cells) std::swap(a, b), std::swap(pa, pb);
+          slot[b].up = a;
+          pb->merged = -2 - slot[a].tag;
+          pa->cells += pb->cells;
+          pa->sides += pb->sides;
+          pa->top = std::max(pa->top, pb->top);
+          pa->first_cell = std::min(pa->first_cell, pb->first_cell);
+        }
+      }
+      // Each set changed at this level becomes a node, the parent of the nodes it took in.
+      for (int root : roots) {
+        if (slot[root].up != root) continue;  // merged into another
+        Pending& p = pending[-2 - slot[root].tag];
+        Node node;
+        node.high = lv;
+        node.cells = p.cells;
+        node.sides = p.sides;
+        node.top = p.top;
+        node.first_cell = p.first_cell;
+        slot[root].tag = static_cast<int>(nodes_.size());
+        p.merged = -2 - slot[root].tag;  // from now: the node it made, encoded
+        nodes_.push_back(node);
+      }
+      // A pending set's node: the one made by the set it was (eventually) merged into.
+      auto node_of_pending = [&](int i) {
+        int j = i;
+        while (pending[j].merged >= 0) j = pending[j].merged;
+        const int node = -2 - pending[j].merged;
+        while (pending[i].merged >= 0) {  // compress the chain
+          const int next = pending[i].merged;
+          pending[i].merged = -2 - node;
+          i = next;
+        }
+        return node;
+      };
+      for (auto& [cell, old] : kids) cell = find(cell);
+      std::sort(kids.begin(), kids.end(), [&](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first < b.first
+                                  : nodes_[a.second].first_cell < nodes_[b.second].first_cell;
+      });
+      for (std::size_t i = kids.size(); i-- > 0;) {
+        const int parent = slot[kids[i].first].tag;
+        nodes_[kids[i].second].parent = parent;
+        nodes_[kids[i].second].next_sibling = nodes_[parent].first_child;
+        nodes_[parent].first_child = kids[i].second;
+      }
+      // The cells that joined at this level belong to their set's node at this level.
+      for (std::size_t i = start[lv]; i < start[lv + 1]; ++i)
+        node_of_[order[i].first] = node_of_pending(node_of_[order[i].first]);
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      if (open[k] && slot[k].up == static_cast<int>(k))
+        parts_.push_back({slot[k].tag, nodes_[slot[k].tag].cells});
+    std::sort(parts_.begin(), parts_.end(), [&](const Part& a, const Part& b) {
+      return nodes_[a.node].first_cell < nodes_[b.node].first_cell;
+    });
+    seed_.assign(nodes_.size(), 0);
+  }
+
+  // Climbs from node `n`, a part at level index `at`.
+  void from(int n, int at) {
+    int search = n;
+    std::vector<int> sized;
+    for (int lv = at + 1; lv < static_cast<int>(level_.size()); ++lv) {
+      const double u = level_[lv];
+      sized.clear();
+      if (lv <= nodes_[search].high) {
+        if (room_sized(nodes_[search], u)) sized.push_back(search);
+      } else {
+        for (int c = nodes_[search].first_child; c >= 0; c = nodes_[c].next_sibling)
+          if (room_sized(nodes_[c], u)) sized.push_back(c);
+      }
+      if (sized.size() >= 2) {
+        highest_split = std::max(highest_split, u);
+        for (int p : sized) from(p, lv);
+        return;
+      }
+      if (sized.empty()) break;
+      search = sized[0];
+    }
+    seed_[n] = ++count;
   }
 
   // Whether a part at level t stands for a room: its area widened by t (Steiner's formula,
@@ -136,33 +352,78 @@ class SeedFinder {
   // more than a sliver (a twentieth of that) by itself, and it outlasts the level by half
   // of min_narrowing (its widest disc that much wider than the opening it was parted at):
   // the ridge of a corridor, about to vanish, breaks into bumps at its doorways.
-  bool room_sized(const std::vector<std::size_t>& part, double t) {
-    const double r = m_.resolution, area = part.size() * r * r;
+  bool room_sized(const Node& part, double t) const {
+    const double area = part.cells * r_ * r_;
     if (area < kCoreShare * s_.min_room_area) return false;
-    double top = 0;
-    for (std::size_t k : part) top = std::max(top, dist_[k] * r);
-    if (top - t < std::max(0.5 * s_.min_narrowing, r)) return false;
-    const unsigned mark = ++epoch_;
-    for (std::size_t k : part) member_[k] = mark;
-    double perimeter = 0;
-    for (std::size_t k : part)
-      for (std::size_t n : neighbours(k)) perimeter += member_[n] == mark && n != k ? 0.0 : r;
-    return area + perimeter * t + M_PI * t * t >= s_.min_room_area;
-  }
-
-  // The 4-neighbours of cell k inside the grid (k itself standing in for those outside).
-  std::array<std::size_t, 4> neighbours(std::size_t k) const {
-    const int w = m_.width, x = static_cast<int>(k % w), y = static_cast<int>(k / w);
-    return {x > 0 ? k - 1 : k, x + 1 < w ? k + 1 : k, y > 0 ? k - w : k, y + 1 < m_.height ? k + w : k};
+    if (part.top * r_ - t < std::max(0.5 * s_.min_narrowing, r_)) return false;
+    return area + part.sides * r_ * t + M_PI * t * t >= s_.min_room_area;
   }
 
   static constexpr double kCoreShare = 0.05;
-  const std::vector<double>& dist_;
-  const OccupancyMap& m_;
   const SegmentationSettings& s_;
-  double step_ = 0;
-  std::vector<unsigned> member_;
-  unsigned epoch_ = 0;
+  double r_ = 0;
+  std::vector<double> level_;
+  std::vector<int> node_of_, seed_;
+  std::vector<Node> nodes_;
+  std::vector<Part> parts_;
+};
+
+// The flood's queue: cells by squared distance to the obstacles (whole numbers of cells^2,
+// in the order of the distances), the farthest first and, among equals, the first pushed:
+// a bucket per squared distance, its cells linked in a list, and a bitmap of the non-empty
+// buckets in levels of 64, to find the farthest in a few steps. Each cell enters once.
+class FloodQueue {
+ public:
+  FloodQueue(std::size_t cells, std::uint64_t max_key)
+      : next_(cells), head_(max_key + 1, kNone), tail_(max_key + 1, kNone) {
+    std::size_t bits = max_key + 1;
+    do {
+      bits = (bits + 63) / 64;
+      levels_.emplace_back(bits, 0);
+    } while (bits > 1);
+  }
+
+  void push(std::uint32_t cell, std::uint64_t key) {
+    next_[cell] = kNone;
+    if (head_[key] == kNone) {
+      head_[key] = cell;
+      std::uint64_t i = key;
+      for (std::vector<std::uint64_t>& level : levels_) {
+        const std::uint64_t word = i / 64;
+        const bool was = level[word] != 0;
+        level[word] |= std::uint64_t{1} << (i % 64);
+        if (was) break;
+        i = word;
+      }
+    } else {
+      next_[tail_[key]] = cell;
+    }
+    tail_[key] = cell;
+  }
+
+  bool pop(std::uint32_t& cell) {
+    if (levels_.back()[0] == 0) return false;
+    std::uint64_t key = 0;
+    for (std::size_t l = levels_.size(); l-- > 0;)
+      key = key * 64 + (63 - __builtin_clzll(levels_[l][key]));
+    cell = head_[key];
+    head_[key] = next_[cell];
+    if (head_[key] == kNone) {
+      std::uint64_t i = key;
+      for (std::vector<std::uint64_t>& level : levels_) {
+        const std::uint64_t word = i / 64;
+        level[word] &= ~(std::uint64_t{1} << (i % 64));
+        if (level[word] != 0) break;
+        i = word;
+      }
+    }
+    return true;
+  }
+
+ private:
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  std::vector<std::uint32_t> next_, head_, tail_;
+  std::vector<std::vector<std::uint64_t>> levels_;  // bit i of level 0: bucket i is not empty
 };
 
 // Grows the labels over the open cells by flooding from the seeds downhill in the distance
@@ -173,10 +434,12 @@ class SeedFinder {
 // through a wall drawn as a diagonal staircase.
 void grow(std::vector<int>& label, const std::vector<char>& open, const std::vector<double>& dist,
           int w, int h) {
-  using Item = std::tuple<double, std::int64_t, std::size_t, int>;  // distance, -order, cell, label
-  std::priority_queue<Item> queue;
-  std::vector<char> queued(label.size(), 0);
-  std::int64_t order = 0;
+  auto key = [&](std::size_t k) { return static_cast<std::uint64_t>(dist[k] * dist[k] + 0.5); };
+  double farthest = 0;
+  for (std::size_t k = 0; k < label.size(); ++k)
+    if (open[k]) farthest = std::max(farthest, dist[k]);
+  FloodQueue queue(label.size(), static_cast<std::uint64_t>(farthest * farthest + 0.5));
+  // A queued cell holds its label-to-be, negated.
   auto push_neighbours = [&](std::size_t k, int l) {
     const int x = static_cast<int>(k % w), y = static_cast<int>(k / w);
     for (int dy = -1; dy <= 1; ++dy) {
@@ -185,22 +448,21 @@ void grow(std::vector<int>& label, const std::vector<char>& open, const std::vec
         const int nx = x + dx, ny = y + dy;
         if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
         const std::size_t n = static_cast<std::size_t>(ny) * w + nx;
-        if (!open[n] || queued[n] || label[n] > 0) continue;
+        if (!open[n] || label[n] != 0) continue;
         if (dx != 0 && dy != 0 &&
-            (!open[static_cast<std::size_t>(y) * w + nx] || !open[static_cast<std::size_t>(ny) * w + x]))
+            (!open[static_cast<std::size_t>(y) * w + nx] ||
+             !open[static_cast<std::size_t>(ny) * w + x]))
           continue;
-        queued[n] = 1;
-        queue.emplace(dist[n], -(order++), n, l);
+        label[n] = -l;
+        queue.push(static_cast<std::uint32_t>(n), key(n));
       }
     }
   };
   for (std::size_t k = 0; k < label.size(); ++k)
     if (label[k] > 0) push_neighbours(k, label[k]);
-  while (!queue.empty()) {
-    const auto [d, o, k, l] = queue.top();
-    queue.pop();
-    label[k] = l;
-    push_neighbours(k, l);
+  for (std::uint32_t k = 0; queue.pop(k);) {
+    label[k] = -label[k];
+    push_neighbours(k, label[k]);
   }
 }
 
@@ -237,7 +499,8 @@ Islands islands(const std::vector<char>& open, int w, int h) {
 }
 
 // Per island, the labels of the cells around it.
-std::vector<std::set<int>> labels_around(const Islands& isl, const std::vector<int>& label, int w, int h) {
+std::vector<std::set<int>> labels_around(const Islands& isl, const std::vector<int>& label, int w,
+                                         int h) {
   std::vector<std::set<int>> out(isl.count);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -312,7 +575,8 @@ std::vector<Contact> contacts(const std::vector<int>& label, const std::vector<d
       // Its direction: the principal axis of its cells.
       double sxx = 0, syy = 0, sxy = 0;
       for (std::size_t k : c.cells) {
-        const double dx = static_cast<double>(k % w) + 0.5 - c.gx, dy = static_cast<double>(k / w) + 0.5 - c.gy;
+        const double dx = static_cast<double>(k % w) + 0.5 - c.gx,
+                     dy = static_cast<double>(k / w) + 0.5 - c.gy;
         sxx += dx * dx;
         syy += dy * dy;
         sxy += dx * dy;
@@ -339,11 +603,13 @@ void SegmentationSettings::validate() const {
   require(std::isfinite(min_room_area) && min_room_area > 0,
           "min_room_area must be > 0 m^2 (got " + std::to_string(min_room_area) + ")");
   require(std::isfinite(max_room_area) && max_room_area > min_room_area,
-          "max_room_area must be finite and > min_room_area (got " + std::to_string(max_room_area) + ")");
+          "max_room_area must be finite and > min_room_area (got " + std::to_string(max_room_area) +
+              ")");
   require(std::isfinite(min_door_width) && min_door_width > 0,
           "min_door_width must be > 0 m (got " + std::to_string(min_door_width) + ")");
   require(std::isfinite(max_door_width) && max_door_width > min_door_width,
-          "max_door_width must be finite and > min_door_width (got " + std::to_string(max_door_width) + ")");
+          "max_door_width must be finite and > min_door_width (got " +
+              std::to_string(max_door_width) + ")");
   require(std::isfinite(min_narrowing) && min_narrowing >= 0,
           "min_narrowing must be >= 0 m (got " + std::to_string(min_narrowing) + ")");
   require(std::isfinite(min_obstacle_area) && min_obstacle_area >= 0,
@@ -361,26 +627,29 @@ Segmentation segment_rooms(const OccupancyMap& m, const SegmentationSettings& s)
 
   Segmentation out;
   // Every free part of a room's size has at least one seed; smaller ones are dropped.
-  SeedFinder seeds(dist, m, s);
-  const Components parts = connected_components(open, w, h, false);
-  std::vector<std::vector<std::size_t>> cells_of(parts.count());
-  for (std::size_t k = 0; k < open.size(); ++k)
-    if (parts.id[k] >= 0) cells_of[parts.id[k]].push_back(k);
-  for (std::vector<std::size_t>& cells : cells_of) {
-    const double area = cells.size() * cell_area;
-    if (area >= s.min_room_area) {
-      seeds.from(cells, 0.0);
-    } else if (area >= s.min_obstacle_area) {
-      out.dropped.push_back({DroppedRegion::Why::TooSmall, std::move(cells)});
-    } else {
-      ++out.specks;
-      out.speck_area += area;
+  std::vector<int> label;
+  int next = 0;
+  {
+    SeedFinder seeds(dist, open, m, s);
+    std::vector<char> small(seeds.parts().size(), 0);
+    for (std::size_t p = 0; p < seeds.parts().size(); ++p) {
+      const double area = seeds.parts()[p].cells * cell_area;
+      if (area >= s.min_room_area) {
+        seeds.seed(p);
+      } else if (area >= s.min_obstacle_area) {
+        small[p] = 1;
+      } else {
+        ++out.specks;
+        out.speck_area += area;
+      }
     }
+    std::vector<std::vector<std::size_t>> cells = seeds.cells_of(small);
+    for (std::size_t p = 0; p < cells.size(); ++p)
+      if (small[p]) out.dropped.push_back({DroppedRegion::Why::TooSmall, std::move(cells[p])});
+    out.level = seeds.highest_split;
+    out.seeds = next = seeds.count;
+    label = seeds.labels();
   }
-  out.level = seeds.highest_split;
-  out.seeds = seeds.count;
-  std::vector<int>& label = seeds.label;
-  const int next = seeds.count;
   grow(label, open, dist, w, h);
 
   // Seeds that met along an opening wider than a door are one room, and so are seeds that
@@ -403,7 +672,8 @@ Segmentation segment_rooms(const OccupancyMap& m, const SegmentationSettings& s)
       bool around_pair = false;
       for (int i : c.islands) {
         const std::set<int>& ls = around[i];
-        around_pair = around_pair || std::all_of(ls.begin(), ls.end(), [&](int l) { return l == c.a || l == c.b; });
+        around_pair = around_pair || std::all_of(ls.begin(), ls.end(),
+                                                 [&](int l) { return l == c.a || l == c.b; });
       }
       // Not narrower than the rooms on both sides: a cut across one room (a corridor parted
       // between two doorways), not a doorway.
@@ -470,9 +740,11 @@ Segmentation segment_rooms(const OccupancyMap& m, const SegmentationSettings& s)
     if (a == 0 || b == 0) continue;
     out.doorways.push_back({std::min(a, b), std::max(a, b), d->gx, d->gy, d->ux, d->uy, d->width});
   }
-  std::sort(out.doorways.begin(), out.doorways.end(), [](const SegmentedDoorway& p, const SegmentedDoorway& q) {
-    return std::tie(p.room1, p.room2, p.gy, p.gx) < std::tie(q.room1, q.room2, q.gy, q.gx);
-  });
+  std::sort(out.doorways.begin(), out.doorways.end(),
+            [](const SegmentedDoorway& p, const SegmentedDoorway& q) {
+              return std::tie(p.room1, p.room2, p.gy, p.gx) <
+                     std::tie(q.room1, q.room2, q.gy, q.gx);
+            });
   return out;
 }
 

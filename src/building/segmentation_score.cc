@@ -1,7 +1,5 @@
 #include "snav/building/segmentation_score.h"
 
-#include <stb_image.h>
-
 #include <cmath>
 #include <limits>
 #include <map>
@@ -9,6 +7,7 @@
 #include <stdexcept>
 
 #include "building/grid_components.h"
+#include "building/image_file.h"
 #include "building/polygon_raster.h"
 #include "snav/os/input_file.h"
 #include "snav/sgraph/scene_error.h"
@@ -48,9 +47,10 @@ double mean_cover(const std::map<int, std::size_t>& area,
 
 SegmentationScore score_segmentation(const LabelGrid& ours, const LabelGrid& truth) {
   if (ours.width != truth.width || ours.height != truth.height)
-    throw std::invalid_argument("score_segmentation: the segmentation is " + std::to_string(ours.width) +
-                                "x" + std::to_string(ours.height) + " cells, the truth " +
-                                std::to_string(truth.width) + "x" + std::to_string(truth.height));
+    throw std::invalid_argument("score_segmentation: the segmentation is " +
+                                std::to_string(ours.width) + "x" + std::to_string(ours.height) +
+                                " cells, the truth " + std::to_string(truth.width) + "x" +
+                                std::to_string(truth.height));
   std::map<int, std::size_t> area_ours, area_truth;
   Overlaps overlap;
   for (std::size_t k = 0; k < ours.cells.size(); ++k) {
@@ -109,33 +109,34 @@ LabelGrid load_label_image(const std::string& path, const OccupancyMap& geometry
   try {
     bytes = os::read_input_file(path, "label image", kImageLimitFactor * os::input_limit());
   } catch (const os::InputFileError& e) {
-    throw sgraph::SceneError({path, 0}, "label image", e.reason(), "give the ground truth's label image");
+    throw sgraph::SceneError({path, 0}, "label image", e.reason(),
+                             "give the ground truth's label image");
   }
-  int w = 0, h = 0, n = 0;
-  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  const int size = static_cast<int>(std::min<std::size_t>(bytes.size(), std::numeric_limits<int>::max()));
   // The size from the header before decoding: a label image must match its map.
-  if (!stbi_info_from_memory(data, size, &w, &h, &n))
-    throw sgraph::SceneError({path, 0}, "label image",
-                             std::string("it does not decode as an image (") + stbi_failure_reason() + ")",
+  int w = 0, h = 0;
+  std::string why;
+  if (!image_size(bytes, w, h, why))
+    throw sgraph::SceneError({path, 0}, "label image", "it " + why,
                              "give a PGM (P5), PNG or BMP image");
   if (w != geometry.width || h != geometry.height)
     throw sgraph::SceneError({path, 0}, "label image",
-                             "it is " + std::to_string(w) + "x" + std::to_string(h) + " pixels, the map " +
-                                 std::to_string(geometry.width) + "x" + std::to_string(geometry.height),
+                             "it is " + std::to_string(w) + "x" + std::to_string(h) +
+                                 " pixels, the map " + std::to_string(geometry.width) + "x" +
+                                 std::to_string(geometry.height),
                              "give the label image of this map, pixel for pixel");
-  std::unique_ptr<unsigned char, void (*)(void*)> px(stbi_load_from_memory(data, size, &w, &h, &n, 0),
-                                                     stbi_image_free);
-  if (!px)
-    throw sgraph::SceneError({path, 0}, "label image",
-                             std::string("it does not decode as an image (") + stbi_failure_reason() + ")",
+  Image img;
+  if (!decode_image(bytes, static_cast<long long>(w) * h, img, why))
+    throw sgraph::SceneError({path, 0}, "label image", "it " + why,
                              "give a PGM (P5), PNG or BMP image");
+  std::string().swap(bytes);
+  const int n = img.channels;
+  const unsigned char* const px = img.px.data();
   // Image rows top-down, alpha left out. A colour image: each colour but the greys is a
   // room. A grey one: the 4-connected parts of its brightest value (Bormann et al.'s white
   // rooms parted by black lines, with the outside and anti-aliased lines in greys between).
   const std::size_t cells = static_cast<std::size_t>(w) * h;
   auto grey = [&](std::size_t k) {
-    const unsigned char* p = px.get() + k * n;
+    const unsigned char* p = px + k * n;
     return n < 3 || (p[0] == p[1] && p[1] == p[2]);
   };
   bool colour = false;
@@ -145,18 +146,19 @@ LabelGrid load_label_image(const std::string& path, const OccupancyMap& geometry
     std::map<long, int> label_of_key;
     for (std::size_t k = 0; k < cells; ++k) {
       if (grey(k)) continue;
-      const unsigned char* p = px.get() + k * n;
+      const unsigned char* p = px + k * n;
       const long key = (long{p[0]} << 16) | (long{p[1]} << 8) | p[2];
-      image_labels[k] = label_of_key.emplace(key, static_cast<int>(label_of_key.size()) + 1).first->second;
+      image_labels[k] =
+          label_of_key.emplace(key, static_cast<int>(label_of_key.size()) + 1).first->second;
     }
   } else {
     // White is 250 and up (the published truths use 254 and 255); an image with no white
     // (a mask of 0 and 1) has its brightest value for rooms.
     unsigned char brightest = 0;
-    for (std::size_t k = 0; k < cells; ++k) brightest = std::max(brightest, px.get()[k * n]);
+    for (std::size_t k = 0; k < cells; ++k) brightest = std::max(brightest, px[k * n]);
     const unsigned char white = std::min<unsigned char>(brightest, 250);
     std::vector<char> mask(cells, 0);
-    for (std::size_t k = 0; k < cells; ++k) mask[k] = brightest > 0 && px.get()[k * n] >= white;
+    for (std::size_t k = 0; k < cells; ++k) mask[k] = brightest > 0 && px[k * n] >= white;
     const Components parts = connected_components(mask, w, h, false);
     // Specks (stray pixels of the drawing) are no room: parts under kMinTruthRoomArea.
     std::vector<std::size_t> size(cells, 0);

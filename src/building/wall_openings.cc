@@ -1,6 +1,8 @@
 #include "snav/building/wall_openings.h"
 
 #include <algorithm>
+#include <boost/geometry/index/rtree.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -61,15 +63,44 @@ std::vector<Element> doors_in_gaps(const std::vector<Element>& walls,
     boxes.push_back(element_box(w));
   }
   const double cos_max = std::cos(settings.max_angle_deg * M_PI / 180.0);
+  // R-trees of the centre lines' and the boxes' envelopes: a piece's partner lies within a
+  // door's width past one of its ends, and only boxes near an opening can fill it.
+  using Entry = std::pair<map::Box, std::size_t>;
+  std::vector<Entry> line_boxes, wall_boxes;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const CentreLine& c = lines[i];
+    map::Box b = bg::make_inverse<map::Box>();
+    bg::expand(b, c.a);
+    bg::expand(b, map::Point(c.a.x() + c.length * c.ux, c.a.y() + c.length * c.uy));
+    line_boxes.emplace_back(b, i);
+    wall_boxes.emplace_back(bg::return_envelope<map::Box>(boxes[i]), i);
+  }
+  using Tree = bg::index::rtree<Entry, bg::index::rstar<16>>;
+  const Tree line_tree(line_boxes.begin(), line_boxes.end()),
+      wall_tree(wall_boxes.begin(), wall_boxes.end());
+  auto near = [](const Tree& tree, const map::Box& box, double grow) {
+    const map::Box around({box.min_corner().x() - grow, box.min_corner().y() - grow},
+                          {box.max_corner().x() + grow, box.max_corner().y() + grow});
+    std::vector<std::size_t> out;
+    tree.query(
+        bg::index::intersects(around),
+        boost::make_function_output_iterator([&](const Entry& e) { out.push_back(e.second); }));
+    std::sort(out.begin(), out.end());
+    return out;
+  };
   std::vector<Element> doors;
+  std::vector<map::Polygon> openings;  // of the doors kept, and their envelopes
+  Tree kept;
   std::set<std::pair<std::size_t, std::size_t>> seen;  // each gap once, from either piece
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const CentreLine& A = lines[i];
-    // Past each end of A, the nearest collinear piece: the gap to it, on A's line.
+    // Past each end of A, the nearest collinear piece within a door's width: the gap to it,
+    // on A's line (a nearer piece past that is no door either).
     double gap[2] = {std::numeric_limits<double>::infinity(),
                      std::numeric_limits<double>::infinity()};
     std::size_t partner[2] = {lines.size(), lines.size()};
-    for (std::size_t j = 0; j < lines.size(); ++j) {
+    for (std::size_t j :
+         near(line_tree, line_boxes[i].first, settings.max_width + settings.max_offset + 1e-6)) {
       if (j == i) continue;
       const CentreLine& B = lines[j];
       if (std::abs(A.ux * B.ux + A.uy * B.uy) < cos_max) continue;
@@ -106,16 +137,30 @@ std::vector<Element> doors_in_gaps(const std::vector<Element>& walls,
       d.index = wa.index;
       // A wall across the gap (a T-junction) means no door there.
       const map::Polygon opening = element_box(d);
-      bool filled = false;
-      for (std::size_t k = 0; k < boxes.size() && !filled; ++k) {
-        if (k == i || k == partner[side]) continue;
+      const double area = std::abs(bg::area(opening));
+      auto overlap = [&](const map::Polygon& other) {
         std::vector<map::Polygon> common;
-        bg::intersection(opening, boxes[k], common);
-        double area = 0;
-        for (const map::Polygon& c : common) area += std::abs(bg::area(c));
-        filled = area > 0.05 * std::abs(bg::area(opening));
+        bg::intersection(opening, other, common);
+        double a = 0;
+        for (const map::Polygon& c : common) a += std::abs(bg::area(c));
+        return a;
+      };
+      bool filled = false;
+      for (std::size_t k : near(wall_tree, bg::return_envelope<map::Box>(opening), 0.0)) {
+        if (k == i || k == partner[side]) continue;
+        if ((filled = overlap(boxes[k]) > 0.05 * area)) break;
       }
-      if (!filled) doors.push_back(d);
+      if (filled) continue;
+      // The same opening seen between other pieces (a wall given as two coincident boxes,
+      // one behind each face) is one door.
+      bool again = false;
+      for (std::size_t k : near(kept, bg::return_envelope<map::Box>(opening), 0.0))
+        if ((again = overlap(openings[k]) > 0.5 * std::min(area, std::abs(bg::area(openings[k])))))
+          break;
+      if (again) continue;
+      kept.insert({bg::return_envelope<map::Box>(opening), openings.size()});
+      doors.push_back(d);
+      openings.push_back(opening);
     }
   }
   return doors;

@@ -1,6 +1,8 @@
 #include "snav/building/wall_pairing.h"
 
 #include <algorithm>
+#include <boost/geometry/index/rtree.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -8,6 +10,8 @@
 
 namespace snav::building {
 namespace {
+
+namespace bg = boost::geometry;
 
 double dot(const map::Point& a, const map::Point& b) { return a.x() * b.x() + a.y() * b.y(); }
 map::Point sub(const map::Point& a, const map::Point& b) { return {a.x() - b.x(), a.y() - b.y()}; }
@@ -70,10 +74,35 @@ PairedWalls pair_faces(const std::vector<Element>& elements, const PairingSettin
   constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
   std::vector<std::size_t> partner(faces.size(), kNone);
   std::vector<Relative> rel(faces.size());
+  // A partner overlaps the face along the wall, its middle at most max_gap behind it, and it
+  // turns by at most max_angle: where it overlaps, it lies within max_gap + its length times
+  // the angle's tangent of the face. An R-tree of the faces' boxes finds those near enough.
+  using Entry = std::pair<map::Box, std::size_t>;
+  std::vector<Entry> boxes;
+  double longest = 0;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Element& f = *faces[i];
+    map::Box b = map::bg::make_inverse<map::Box>();
+    map::bg::expand(b, f.corner);
+    map::bg::expand(b, along(f.corner, f.tangent(), f.length));
+    boxes.emplace_back(b, i);
+    longest = std::max(longest, f.length);
+  }
+  const bg::index::rtree<Entry, bg::index::rstar<16>> tree(boxes.begin(), boxes.end());
+  const double reach = st.max_gap + longest * std::tan(st.max_angle_deg * M_PI / 180.0) + 1e-6;
+  std::vector<std::size_t> near;
   for (std::size_t i = 0; i < faces.size(); ++i) {
     const Element& a = *faces[i];
     double best_gap = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < faces.size(); ++j) {
+    const map::Box& b = boxes[i].first;
+    const map::Box around({b.min_corner().x() - reach, b.min_corner().y() - reach},
+                          {b.max_corner().x() + reach, b.max_corner().y() + reach});
+    near.clear();
+    tree.query(
+        bg::index::intersects(around),
+        boost::make_function_output_iterator([&](const Entry& e) { near.push_back(e.second); }));
+    std::sort(near.begin(), near.end());  // the first of equally near partners wins, as listed
+    for (std::size_t j : near) {
       if (j == i || dot(a.normal, faces[j]->normal) > -min_cos) continue;
       const Relative r = relative(a, *faces[j]);
       const double overlap = std::min(a.length, r.hi) - std::max(0.0, r.lo);

@@ -1,6 +1,8 @@
 #include "snav/building/wall_plan_import.h"
 
 #include <algorithm>
+#include <boost/geometry/index/rtree.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
 #include <cmath>
 #include <cstdio>
 #include <iterator>
@@ -156,26 +158,38 @@ constexpr long kOutside = -1, kNothing = -2;
 class Probe {
  public:
   Probe(const std::vector<Region>& regions, const map::Polygon& outside)
-      : regions_(regions), outside_(outside) {}
+      : regions_(regions), outside_(outside) {
+    std::vector<Entry> boxes;
+    for (std::size_t k = 0; k < regions.size(); ++k)
+      if (regions[k].status != Status::Sliver) boxes.emplace_back(regions[k].box, k);
+    tree_ = Tree(boxes.begin(), boxes.end());
+  }
 
   // The first room-like region (or the outside) along `dir` from `from`, past `skip`
   // metres of the door itself, within `reach`; wall and slivers are passed over.
   long along(const map::Point& from, const map::Point& dir, double skip, double reach) const {
+    std::vector<std::size_t> near;
     for (double s = skip + kProbeStep; s <= skip + reach + 1e-9; s += kProbeStep) {
       const map::Point p(from.x() + dir.x() * s, from.y() + dir.y() * s);
-      for (std::size_t k = 0; k < regions_.size(); ++k) {
-        const Region& r = regions_[k];
-        if (r.status == Status::Sliver || !map::bg::covered_by(p, r.box)) continue;
-        if (map::bg::covered_by(p, r.poly)) return static_cast<long>(k);
-      }
+      // The regions whose box holds p (an R-tree of the boxes), in their order.
+      near.clear();
+      tree_.query(
+          map::bg::index::intersects(p),
+          boost::make_function_output_iterator([&](const Entry& e) { near.push_back(e.second); }));
+      std::sort(near.begin(), near.end());
+      for (std::size_t k : near)
+        if (map::bg::covered_by(p, regions_[k].poly)) return static_cast<long>(k);
       if (map::bg::covered_by(p, outside_)) return kOutside;
     }
     return kNothing;
   }
 
  private:
+  using Entry = std::pair<map::Box, std::size_t>;
+  using Tree = map::bg::index::rtree<Entry, map::bg::index::rstar<16>>;
   const std::vector<Region>& regions_;
   const map::Polygon& outside_;
+  Tree tree_;
 };
 
 // The regions the walls enclose (rooms, slivers, the too small), then the rooms open to the
@@ -394,16 +408,16 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
   for (const Door& d : doors) named = std::max({named, d.e.r1, d.e.r2});
   const RoomIds ids = assign_room_ids(kept.size(), named_links, named + 1);
 
+  std::vector<char> named_door(kept.size(), 0), some_door(kept.size(), 0);
+  for (const DoorLink& l : named_links) named_door[l.a] = named_door[l.b] = 1;
+  for (const DoorLink& l : room_links) some_door[l.a] = some_door[l.b] = 1;
   std::vector<sgraph::Room> rooms;
   std::vector<map::Polygon> outlines;
   for (std::size_t i = 0; i < kept.size(); ++i) {
     sgraph::Room room = contour_room(frame.to_world(regions[kept[i]].poly), st.simplify_tolerance);
     room.id = ids.ids[i];
     room.where = file;
-    const bool has_door = std::any_of(named_links.begin(), named_links.end(),
-                                      [&](const DoorLink& l) { return l.a == i || l.b == i; });
-    const bool any_door = std::any_of(room_links.begin(), room_links.end(),
-                                      [&](const DoorLink& l) { return l.a == i || l.b == i; });
+    const bool has_door = named_door[i], any_door = some_door[i];
     if (ids.fresh[i] && has_door)
       res.notes.push_back("room " + std::to_string(room.id) + " at " +
                           at_text(frame.to_world(map::interior_point(regions[kept[i]].poly))) +
@@ -468,7 +482,8 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
   return res;
 }
 
-std::string wall_plan_svg(const ImportResult& result, const std::vector<Element>& source) {
+std::string wall_plan_svg(const ImportResult& result, const std::vector<Element>& source,
+                          const std::map<sgraph::Id, map::Point>& label_at) {
   std::vector<map::Polygon> wall_boxes, door_boxes;
   for (const Element& w : pair_faces(source).walls) wall_boxes.push_back(element_box(w));
   for (const Element& e : source)
@@ -482,7 +497,7 @@ std::string wall_plan_svg(const ImportResult& result, const std::vector<Element>
   ImportSvg svg(view);
   svg.add_source_polygons(wall_boxes, "#999");
   svg.add_source_polygons(door_boxes, "#8b5a2b");
-  svg.add_result(result);
+  svg.add_result(result, label_at);
   return svg.str();
 }
 

@@ -4,24 +4,24 @@
 #include <iostream>
 #include <memory>
 
-#include "snav/build_info.h"
 #include "cli/exit_codes.h"
 #include "cli/json_output.h"
-#include "snav/harness/map_summary.h"
-#include "snav/harness/case_runner.h"
-#include "snav/os/output_file.h"
-#include "snav/harness/plan_report.h"
 #include "cli/scene_options.h"
+#include "snav/build_info.h"
 #include "snav/geometric/exact_optimum.h"
+#include "snav/harness/case_runner.h"
+#include "snav/harness/map_summary.h"
+#include "snav/harness/plan_report.h"
 #include "snav/map/map_svg.h"
+#include "snav/os/output_file.h"
 #include "snav/semantic/endpoint.h"
 #include "snav/sim/rollout.h"
 #ifdef SNAV_WITH_RENDER
 #include "snav/harness/plan_overlays.h"
 #endif
+#include "snav/planner/snav_planner.h"
 #include "snav/sim/tracking_bound.h"
 #include "snav/sim/urdf_importer.h"
-#include "snav/planner/snav_planner.h"
 
 namespace snav::cli {
 namespace {
@@ -38,6 +38,8 @@ struct DemoArgs {
 int demo(const DemoArgs& a, JsonOutput& json) {
   SceneOptions so;
   so.scene = a.scene;
+  os::check_outputs(
+      {scene_inputs(so), {}, {{a.out, {"map.svg", "plan.svg", "run.mp4", "summary.png"}}}});
   harness::CaseRunner runner;
   const LoadedMap& lm = runner.scene(so);
   print_warnings(lm);

@@ -17,7 +17,8 @@ struct ExportArgs {
   SceneOptions scene;
   std::string format, out, doorways_out, labels;
   building::OccupancyExport occupancy;
-  bool resolution_given = false, padding_given = false;
+  bool resolution_given = false, padding_given = false, labels_given = false,
+       doorways_out_given = false;
   bool json = false;
 };
 
@@ -30,40 +31,41 @@ int run_export(const ExportArgs& a) {
   if (a.format != "sgraphs-echo" && a.format != "occupancy")
     throw std::invalid_argument("--format " + a.format + ": use sgraphs-echo or occupancy");
   const bool echo = a.format == "sgraphs-echo";
-  if (echo && (!a.labels.empty() || a.resolution_given || a.padding_given))
+  if (echo && (a.labels_given || a.resolution_given || a.padding_given))
     throw std::invalid_argument("--labels, --resolution and --padding are for --format occupancy");
-  if (!echo && !a.doorways_out.empty())
+  if (!echo && a.doorways_out_given)
     throw std::invalid_argument("--doorways-out is for --format sgraphs-echo");
   if (!echo) a.occupancy.validate();
   // Every output checked before the scene is read: a refused run writes nothing.
-  const std::string second = echo ? (a.doorways_out.empty() ? sibling(a.out, "_doorways.yaml")
-                                                            : a.doorways_out)
-                                  : sibling(a.out, ".pgm");
-  std::vector<std::string> outputs = {a.out, second};
-  if (!a.labels.empty()) outputs.push_back(a.labels);
-  for (const std::string& o : outputs) os::check_output_file(o);
-  std::vector<std::string> inputs = {a.scene.scene};
-  if (!a.scene.doorways.empty()) inputs.push_back(a.scene.doorways);
-  os::check_distinct_outputs(outputs, inputs);
+  const std::string second =
+      echo ? (a.doorways_out_given ? a.doorways_out : sibling(a.out, "_doorways.yaml"))
+           : sibling(a.out, ".pgm");
+  os::CommandFiles files{scene_inputs(a.scene), {a.out, second}, {}};
+  if (a.labels_given) files.outputs.push_back(a.labels);
+  os::check_outputs(files);
   const LoadedMap lm = load_scene_map(a.scene);
   std::vector<std::string> written = {a.out, second}, notes;
+  // Every file or none: a second output that cannot be written leaves no first behind.
+  std::vector<std::pair<std::string, std::string>> contents;
   if (echo) {
-    const building::SgraphsEcho e = building::export_sgraphs_echo(lm.loaded.scene);
-    os::write_file_atomic(a.out, e.rooms_yaml);
-    os::write_file_atomic(second, e.doorways_yaml);
+    building::SgraphsEcho e = building::export_sgraphs_echo(lm.loaded.scene);
+    contents = {{a.out, std::move(e.rooms_yaml)}, {second, std::move(e.doorways_yaml)}};
     notes = e.notes;
+    os::write_files_atomic(contents);
   } else {
     const building::OccupancyMap grid = building::occupancy_of(lm.map, a.occupancy);
-    building::write_occupancy_map(grid, a.out);
-    if (!a.labels.empty()) {
-      os::write_file_atomic(a.labels, building::label_png(lm.map, grid));
+    contents = building::occupancy_map_files(grid, a.out);
+    if (a.labels_given) {
+      contents.emplace_back(a.labels, building::label_png(lm.map, grid));
       written.push_back(a.labels);
     }
+    os::write_files_atomic(contents);
     notes.push_back(std::to_string(grid.width) + " x " + std::to_string(grid.height) +
                     " cells at " + std::to_string(grid.resolution) + " m");
   }
   if (a.json) {
-    std::cout << nlohmann::json{{"format", a.format}, {"written", written}, {"notes", notes}}.dump(2)
+    std::cout << nlohmann::json{{"format", a.format}, {"written", written}, {"notes", notes}}.dump(
+                     2)
               << "\n";
   } else {
     for (const std::string& n : notes) std::cerr << "note: " << n << "\n";
@@ -91,10 +93,14 @@ void add_export_command(CLI::App& app, std::function<int()>& run) {
   CLI::Option* pad = cmd->add_option("--padding", args->occupancy.padding,
                                      "occupancy: metres of occupied cells around the building")
                          ->capture_default_str();
-  cmd->add_option("--labels", args->labels,
-                  "occupancy: also write the rooms as a label image (PNG), the truth for --truth");
+  CLI::Option* labels = cmd->add_option(
+      "--labels", args->labels,
+      "occupancy: also write the rooms as a label image (PNG), the truth for --truth");
   cmd->add_flag("--json", args->json, "Print what was written as one JSON document on stdout");
-  cmd->callback([args, res, pad, &run] {
+  CLI::Option* doorways_out = cmd->get_option("--doorways-out");
+  cmd->callback([args, res, pad, labels, doorways_out, &run] {
+    args->labels_given = labels->count() > 0;
+    args->doorways_out_given = doorways_out->count() > 0;
     args->resolution_given = res->count() > 0;
     args->padding_given = pad->count() > 0;
     run = [args] { return run_export(*args); };

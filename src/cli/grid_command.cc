@@ -1,12 +1,17 @@
 #include "cli/grid_command.h"
 
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "cli/exit_codes.h"
-#include "snav/os/output_file.h"
 #include "snav/map/global_map.h"
+#include "snav/map/map_settings.h"
+#include "snav/map/signed_distance_field.h"
+#include "snav/os/output_file.h"
 #include "snav/sgraph/grid_building.h"
 #include "snav/sgraph/scene_writer.h"
 
@@ -19,7 +24,43 @@ struct GridArgs {
   bool json = false;
 };
 
+// The SDF cells of the map of a rows x cols grid, as GlobalMap::build sizes it: the rooms'
+// bounding box and the margin on each side, at the resolution every command loads with.
+double sdf_cells(const sgraph::GridBuildingSpec& g, int rows, int cols) {
+  const map::MapSettings m;
+  const double w = cols * g.room_width + (cols - 1) * g.wall + 2 * m.sdf_margin;
+  const double h = rows * g.room_depth + (rows - 1) * g.wall + 2 * m.sdf_margin;
+  return std::max(2.0, std::ceil(w / m.sdf_resolution)) *
+         std::max(2.0, std::ceil(h / m.sdf_resolution));
+}
+
+// Refused before anything is built (building 90 x 90 rooms took minutes before the SDF
+// refused them): the message says how many of these rooms fit.
+void check_grid_fits(const sgraph::GridBuildingSpec& g) {
+  g.validate();
+  const double limit = map::SignedDistanceField::kMaxCells;
+  if (sdf_cells(g, g.rows, g.cols) <= limit) return;
+  int n = 1;  // the largest square grid of these rooms that fits
+  while (n < 200 && sdf_cells(g, n + 1, n + 1) <= limit) ++n;
+  const map::MapSettings settings;
+  const double side = std::sqrt(limit) * settings.sdf_resolution - 2 * settings.sdf_margin;
+  char m[512];
+  std::snprintf(
+      m, sizeof m,
+      "grid building: %d x %d rooms of %g x %g m would need %.0f SDF cells at %g m, "
+      "more than the map's limit of %.0f (a building of about %.0f x %.0f m; %s) "
+      "(fix: fewer rows or columns, or smaller rooms)",
+      g.rows, g.cols, g.room_width, g.room_depth, sdf_cells(g, g.rows, g.cols),
+      settings.sdf_resolution, limit, side, side,
+      n >= 2
+          ? ("at most " + std::to_string(n) + " x " + std::to_string(n) + " of these rooms").c_str()
+          : "not even 2 x 2 of these rooms");
+  throw std::invalid_argument(m);
+}
+
 int run_grid(const GridArgs& a) {
+  check_grid_fits(a.spec);
+  os::check_outputs({{}, {a.out}, {}});
   const sgraph::Scene scene = sgraph::make_grid_building(a.spec);
   // Built once here, so a spec the map refuses is never written.
   const map::GlobalMap m = map::GlobalMap::build(scene);
@@ -53,8 +94,11 @@ void add_grid_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd = app.add_subcommand(
       "grid", "Write a grid building: rooms in rows and columns, doorways at random offsets");
   sgraph::GridBuildingSpec& g = a->spec;
-  cmd->add_option("--rows", g.rows, "Rows of rooms")->required();
-  cmd->add_option("--cols", g.cols, "Columns of rooms")->required();
+  cmd->add_option("--rows", g.rows,
+                  "Rows of rooms, in [1, 200], the building within the map's 5e7 SDF cells (85 x "
+                  "85 rooms of 4 m)")
+      ->required();
+  cmd->add_option("--cols", g.cols, "Columns of rooms, as --rows")->required();
   cmd->add_option("--seed", g.seed, "Seed of the doorway layout")->capture_default_str();
   cmd->add_option("--room-width", g.room_width, "Clear room size along x, m")
       ->capture_default_str();

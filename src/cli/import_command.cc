@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <set>
 
 #include "cli/exit_codes.h"
 #include "snav/build_info.h"
@@ -17,11 +18,16 @@ namespace {
 struct ImportArgs {
   std::string source, out, svg, kind, truth;
   building::ImportOptions options;
-  // Settings both kinds share, bound once and copied into each kind's settings (unset: NaN).
-  double min_room_area = std::nan(""), door_min = std::nan(""), door_max = std::nan("");
+  // Settings both kinds share, bound once and copied into each kind's settings when given.
+  double min_room_area = 0, door_min = 0, door_max = 0;
   bool keep_unreached = false;
   bool json = false;
+  std::set<std::string> given;  // the options on the command line
 };
+
+// Options that only one kind of source reads: given for the other, they would do nothing.
+const std::set<std::string> kMapOnly = {"--max-room-area", "--truth", "--max-cells"};
+const std::set<std::string> kWallsOnly = {"--wall-thickness", "--keep-open", "--max-elements"};
 
 std::string fixed(double v) {
   char buf[32];
@@ -31,27 +37,35 @@ std::string fixed(double v) {
 
 int run_import(ImportArgs a) {
   if (!a.kind.empty()) a.options.kind = building::parse_source_kind(a.kind);
+  const building::SourceKind kind = a.options.kind ? *a.options.kind : building::kind_of(a.source);
+  const bool is_map = kind == building::SourceKind::Occupancy;
+  for (const std::string& name : a.given)
+    if ((is_map && kWallsOnly.count(name)) || (!is_map && kMapOnly.count(name)))
+      throw std::invalid_argument(
+          name + " is for " +
+          (is_map ? "wall plans (BIM walls JSON, iS-Graphs CSV)" : "occupancy maps") + "; " +
+          a.source + " is " + building::to_string(kind));
+  if (a.given.count("--truth") && a.truth.empty())
+    throw std::invalid_argument("--truth is empty: give the label image of the true rooms");
   a.options.truth = a.truth;
   building::ImportOptions& opt = a.options;
-  if (!std::isnan(a.min_room_area))
+  opt.producer = std::string("snav import ") + kVersion;
+  // Given options are checked by the settings' own validation (NaN included).
+  if (a.given.count("--min-room-area"))
     opt.walls.min_room_area = opt.rooms.min_room_area = a.min_room_area;
-  if (!std::isnan(a.door_min)) opt.openings.min_width = opt.rooms.min_door_width = a.door_min;
-  if (!std::isnan(a.door_max)) opt.openings.max_width = opt.rooms.max_door_width = a.door_max;
+  if (a.given.count("--door-min")) opt.openings.min_width = opt.rooms.min_door_width = a.door_min;
+  if (a.given.count("--door-max")) opt.openings.max_width = opt.rooms.max_door_width = a.door_max;
   opt.rooms.keep_unreached = opt.walls.keep_unreached = a.keep_unreached;
   // Every output is checked before anything is read: a refused run writes nothing.
-  const std::string svg = a.svg.empty()
-                              ? std::filesystem::path(a.out).replace_extension(".svg").string()
-                              : a.svg;
-  os::check_output_file(a.out);
-  os::check_output_file(svg);
-  std::vector<std::string> inputs = {a.source};
-  if (!a.truth.empty()) inputs.push_back(a.truth);
-  os::check_distinct_outputs({a.out, svg}, inputs);
+  const std::string svg =
+      a.svg.empty() ? std::filesystem::path(a.out).replace_extension(".svg").string() : a.svg;
+  // The files a source names (a map's image) are checked again as they are written: an
+  // output may replace no file the import read.
+  os::CommandFiles files{{a.source}, {a.out, svg}, {}};
+  if (!a.truth.empty()) files.inputs.push_back(a.truth);
+  os::check_outputs(files);
   const building::ImportOutcome o = building::import_building(a.source, a.options);
-  const std::string comment = "Imported from " + a.source + " (" +
-                              building::to_string(o.result.kind) + ") by snav import " + kVersion;
-  os::write_file_atomic(a.out, sgraph::scene_to_yaml(o.result.scene, comment));
-  os::write_file_atomic(svg, o.svg);
+  os::write_files_atomic({{a.out, o.scene_yaml}, {svg, o.svg}});
   if (a.json) {
     nlohmann::json j = building::to_json(o);
     j["scene"] = a.out;
@@ -61,8 +75,8 @@ int run_import(ImportArgs a) {
     std::cout << building::import_summary(o.result);
     if (o.score)
       std::cout << "segmentation against " << a.truth << ": precision " << fixed(o.score->precision)
-                << ", recall " << fixed(o.score->recall) << ", MCC " << fixed(o.score->mcc)
-                << " (" << o.score->segmented_rooms << " rooms found, " << o.score->truth_rooms
+                << ", recall " << fixed(o.score->recall) << ", MCC " << fixed(o.score->mcc) << " ("
+                << o.score->segmented_rooms << " rooms found, " << o.score->truth_rooms
                 << " in the truth)\n";
   }
   std::cerr << "wrote " << a.out << " and " << svg << "\n";
@@ -101,7 +115,18 @@ void add_import_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_flag("--keep-unreached", args->keep_unreached,
                 "Keep rooms no doorway reaches (both kinds)");
   cmd->add_flag("--keep-open", o.walls.keep_open, "Walls: keep regions open to the outside");
-  cmd->callback([args, &run] { run = [args] { return run_import(*args); }; });
+  cmd->add_option("--max-cells", o.max_cells,
+                  "Occupancy maps: refuse an image of more cells (read from its header first)")
+      ->capture_default_str();
+  cmd->add_option("--max-elements", o.max_elements,
+                  "Walls: refuse a plan of more elements (walls, doors, faces)")
+      ->capture_default_str();
+  cmd->callback([args, cmd, &run] {
+    for (const CLI::Option* opt : cmd->get_options())
+      if (opt->count() > 0 && !opt->get_lnames().empty())
+        args->given.insert("--" + opt->get_lnames()[0]);
+    run = [args] { return run_import(*args); };
+  });
 }
 
 }  // namespace snav::cli

@@ -7,7 +7,6 @@
 #include <functional>
 #include <iostream>
 
-#include "snav/build_info.h"
 #include "cli/bench_command.h"
 #include "cli/demo_command.h"
 #include "cli/exit_codes.h"
@@ -16,12 +15,14 @@
 #include "cli/import_command.h"
 #include "cli/map_command.h"
 #include "cli/merge_command.h"
-#include "snav/os/output_file.h"
 #include "cli/plan_command.h"
 #include "cli/regress_command.h"
 #include "cli/run_command.h"
 #include "cli/scene_command.h"
 #include "cli/stress_command.h"
+#include "snav/build_info.h"
+#include "snav/os/input_file.h"
+#include "snav/os/output_file.h"
 #ifdef SNAV_WITH_RENDER
 #include "cli/gl_info_command.h"
 #endif
@@ -72,6 +73,8 @@ int main(int argc, char** argv) {
     return rc == 0 ? kExitDone : kExitBadInput;
   }
   try {
+    // Every file the command reads is remembered: no output of it may replace one.
+    const snav::os::InputRecord inputs;
     const int rc = run ? run() : kExitBadInput;
     // A result printed into a full disk or a closed pipe is lost: say so, do not exit 0.
     std::cout.flush();

@@ -4,11 +4,11 @@
 #include <memory>
 
 #include "cli/exit_codes.h"
+#include "cli/scene_options.h"
 #include "snav/harness/jobs.h"
 #include "snav/harness/map_summary.h"
-#include "snav/os/output_file.h"
-#include "cli/scene_options.h"
 #include "snav/map/map_svg.h"
+#include "snav/os/output_file.h"
 
 namespace snav::cli {
 namespace {
@@ -21,6 +21,9 @@ struct MapArgs {
 };
 
 int run_map(const MapArgs& a) {
+  os::CommandFiles files{scene_inputs(a.scene), {}, {}};
+  if (!a.svg.empty()) files.outputs.push_back(a.svg);
+  os::check_outputs(files);
   LoadedMap lm = load_scene_map(a.scene);
   if (!a.svg.empty()) {
     map::MapSvg svg(lm.map);

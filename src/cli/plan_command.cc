@@ -29,6 +29,9 @@ int run_plan(const PlanArgs& a) {
   job.block = a.block;
   job.avoid = a.avoid;
   job.optimum = !a.no_optimum;
+  os::CommandFiles files{scene_inputs(a.scene), {}, {}};
+  if (!a.svg.empty()) files.outputs.push_back(a.svg);
+  os::check_outputs(files);
   LoadedMap lm = load_scene_map(a.scene);
   if (job.settings.mode == planner::Mode::Irrt && (!a.block.empty() || !a.avoid.empty()))
     std::cerr

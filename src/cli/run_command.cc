@@ -7,25 +7,25 @@
 #include <iostream>
 #include <memory>
 
-#include "snav/build_info.h"
 #include "cli/exit_codes.h"
-#include "snav/harness/map_summary.h"
+#include "cli/planner_options.h"
+#include "cli/scene_options.h"
+#include "snav/build_info.h"
+#include "snav/eval/trajectory_file.h"
 #include "snav/harness/case_runner.h"
 #include "snav/harness/jobs.h"
-#include "snav/os/output_file.h"
+#include "snav/harness/map_summary.h"
 #include "snav/harness/plan_report.h"
-#include "cli/planner_options.h"
 #include "snav/harness/run_report.h"
-#include "cli/scene_options.h"
 #include "snav/nav/replanning_navigator.h"
 #include "snav/os/child_process.h"
+#include "snav/os/output_file.h"
+#include "snav/planner/path_file.h"
+#include "snav/planner/snav_planner.h"
 #include "snav/semantic/endpoint.h"
 #include "snav/sim/drive_limits.h"
 #include "snav/sim/tracking_bound.h"
 #include "snav/sim/urdf_importer.h"
-#include "snav/eval/trajectory_file.h"
-#include "snav/planner/path_file.h"
-#include "snav/planner/snav_planner.h"
 #ifdef SNAV_WITH_RENDER
 #include "snav/harness/plan_overlays.h"
 #endif
@@ -42,6 +42,9 @@ struct RunArgs {
   std::vector<std::string> doors;
   double margin = sim::kDefaultMargin;
   bool json = false, no_replan = false;
+  // Given on the command line (an empty value too, which is refused).
+  bool trajectory_given = false, trajectory_format_given = false, render_given = false,
+       video_given = false;
   std::string trajectory, trajectory_format = "csv", path;
   std::string render_dir, video, camera = "top", size = "640x480";
   double fps = 10;
@@ -67,13 +70,10 @@ sim::DoorEvent parse_door_event(const std::string& spec) {
 
 /// "WxH" in whole pixels, nothing else: sscanf's %d would wrap 4294967936 to 640 and
 /// ignore a tail such as "x3".
-/// The render folder and video path, checked before the run: a folder that is a file, a
-/// video that is a folder or a device, or not an .mp4, and a missing ffmpeg are refused now,
-/// not after the run has been driven.
-[[maybe_unused]] void check_media_paths(const std::string& dir, const std::string& video) {
-  if (!dir.empty()) os::check_output_folder(dir);
+/// The video path, checked before the run: a video that is not an .mp4, and a missing
+/// ffmpeg are refused now, not after the run has been driven.
+[[maybe_unused]] void check_video(const std::string& video) {
   if (video.empty()) return;
-  os::check_output_file(video);
   std::string ext = std::filesystem::path(video).extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext != ".mp4")
@@ -123,7 +123,23 @@ int run_run(const RunArgs& a) {
   }
   const eval::TrajectoryFormat trajectory_format =
       eval::parse_trajectory_format(a.trajectory_format);
-  if (!a.trajectory.empty()) os::check_output_file(a.trajectory);
+  if (a.trajectory_format_given && a.trajectory.empty())
+    throw std::invalid_argument(
+        "--trajectory-format is for --trajectory FILE (fix: give --trajectory, or drop the "
+        "format)");
+  // Every input and output, checked once before anything runs: no output may replace an
+  // input (the scene, the robot, the path file).
+  os::CommandFiles files{scene_inputs(a.scene), {}, {}};
+  for (const std::string& in : robot_inputs(a.robot)) files.inputs.push_back(in);
+  if (!a.path.empty()) files.inputs.push_back(a.path);
+  if (a.trajectory_given) files.outputs.push_back(a.trajectory);
+  if (a.render_given)
+    files.output_folders.push_back(
+        {a.render_dir, a.video_given
+                           ? std::vector<std::string>{"frames/*", "summary.png"}
+                           : std::vector<std::string>{"frames/*", "summary.png", "run.mp4"}});
+  if (a.video_given) files.outputs.push_back(a.video);
+  os::check_outputs(files);
   harness::ObserverFactory observe;
   std::shared_ptr<sim::RunObserver> renderer;
 #ifdef SNAV_WITH_RENDER
@@ -138,7 +154,7 @@ int run_run(const RunArgs& a) {
     r.fps = a.fps;
     r.png_every = a.png_every;
     r.validate();
-    check_media_paths(a.render_dir, r.video);
+    check_video(r.video);
     observe = [r, &renderer](const map::GlobalMap& m, const planner::Plan& plan) {
       renderer = std::make_shared<render::RunRenderer>(m, harness::plan_overlays(plan), r);
       return renderer;
@@ -161,13 +177,14 @@ int run_run(const RunArgs& a) {
   if (renderer)
     std::cerr << "render: " << static_cast<render::RunRenderer&>(*renderer).frames() << " frames"
               << (a.render_dir.empty() ? ""
-                                       : " in " + a.render_dir + " (frames/, summary.png, run.mp4)")
+                                       : " in " + a.render_dir +
+                                             (a.video.empty() ? " (frames/, summary.png, run.mp4)"
+                                                              : " (frames/, summary.png)"))
               << (a.video.empty() ? "" : ", video " + a.video) << "\n";
 #endif
-  if (!a.trajectory.empty()) {
+  if (a.trajectory_given) {
     os::write_file_atomic(a.trajectory, eval::trajectory_text(result, trajectory_format));
-    std::cerr << "trajectory: " << result.trajectory.size() << " poses in " << a.trajectory
-              << "\n";
+    std::cerr << "trajectory: " << result.trajectory.size() << " poses in " << a.trajectory << "\n";
   }
   const eval::CaseResult& r = job.result;
   const nlohmann::json j = r.to_json();
@@ -219,15 +236,19 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd =
       app.add_subcommand("run", "Plan with S-Nav, then drive the plan in MuJoCo with a URDF robot");
   add_scene_options(*cmd, a->scene);
-  cmd->add_option("--from", a->from, "Start: x,y, a room id or a room name (default with --path: its first waypoint)");
-  cmd->add_option("--to", a->to, "Goal: x,y, a room id or a room name (default with --path: its last waypoint)");
+  cmd->add_option("--from", a->from,
+                  "Start: x,y, a room id or a room name (default with --path: its first waypoint)");
+  cmd->add_option("--to", a->to,
+                  "Goal: x,y, a room id or a room name (default with --path: its last waypoint)");
   cmd->add_option("--path", a->path,
                   "Drive this path instead of planning: waypoints as CSV (x,y) or JSON, or a Nav2 "
                   "Path echo (`ros2 topic echo --once /plan`)");
-  cmd->add_option("--trajectory", a->trajectory,
-                  "Write the run's trajectory: CSV t,x,y,yaw,v,omega,clearance (or TUM)");
-  cmd->add_option("--trajectory-format", a->trajectory_format, "csv, or tum (for evo)")
-      ->capture_default_str();
+  CLI::Option* trajectory =
+      cmd->add_option("--trajectory", a->trajectory,
+                      "Write the run's trajectory: CSV t,x,y,yaw,v,omega,clearance (or TUM)");
+  CLI::Option* trajectory_format =
+      cmd->add_option("--trajectory-format", a->trajectory_format, "csv, or tum (for evo)")
+          ->capture_default_str();
   cmd->add_option("--robot", a->robot, "URDF of a differential-drive robot")->capture_default_str();
   add_planner_options(*cmd, a->planner);
   cmd->add_option("--block-door", a->block, "Doorway ids cut from the semantic graph");
@@ -247,15 +268,21 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
                   "Tracking speed limit, m/s (default: the robot's top speed, from its URDF or "
                   "its profile file, at most 0.5)");
   cmd->add_flag("--json", a->json, "Print the result as one JSON document on stdout");
-  cmd->add_option("--render", a->render_dir,
-                  "Render the run: DIR/frames/*.png, DIR/summary.png, DIR/run.mp4");
-  cmd->add_option("--video", a->video, "MP4 of the run (H.264, yuv420p)");
+  CLI::Option* render = cmd->add_option(
+      "--render", a->render_dir, "Render the run: DIR/frames/*.png, DIR/summary.png, DIR/run.mp4");
+  CLI::Option* video = cmd->add_option("--video", a->video, "MP4 of the run (H.264, yuv420p)");
   cmd->add_option("--camera", a->camera, "top, follow or both")->capture_default_str();
   cmd->add_option("--size", a->size, "Frame size WxH per camera")->capture_default_str();
   cmd->add_option("--fps", a->fps, "Frames per simulated second")->capture_default_str();
   cmd->add_option("--png-every", a->png_every, "Keep every k-th frame as PNG under --render")
       ->capture_default_str();
-  cmd->callback([a, &run] { run = [a] { return run_run(*a); }; });
+  cmd->callback([=, &run] {
+    a->trajectory_given = trajectory->count() > 0;
+    a->trajectory_format_given = trajectory_format->count() > 0;
+    a->render_given = render->count() > 0;
+    a->video_given = video->count() > 0;
+    run = [a] { return run_run(*a); };
+  });
 }
 
 }  // namespace snav::cli

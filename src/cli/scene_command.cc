@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/exit_codes.h"
-#include "snav/os/output_file.h"
 #include "cli/scene_options.h"
+#include "snav/os/output_file.h"
 #include "snav/semantic/endpoint.h"
 #include "snav/sim/mjcf_builder.h"
 #include "snav/sim/mujoco_world.h"
@@ -22,6 +22,9 @@ struct SceneArgs {
 };
 
 int run_scene(const SceneArgs& a) {
+  os::CommandFiles files{scene_inputs(a.scene), {a.out}, {}};
+  for (const std::string& in : robot_inputs(a.robot)) files.inputs.push_back(in);
+  os::check_outputs(files);
   LoadedMap lm = load_scene_map(a.scene);
   sim::SceneSettings s;
   s.wall_height = lm.loaded.scene.wall_height;
@@ -47,14 +50,15 @@ int run_scene(const SceneArgs& a) {
   std::cerr << "wrote " << a.out << " (" << model->ngeom << " geoms, " << model->nbody
             << " bodies, " << model->nmocap << " doors)\n";
   if (a.json)
-    std::cout << nlohmann::json{{"out", a.out},
-                                {"scene", a.scene.scene},
-                                {"geoms", model->ngeom},
-                                {"bodies", model->nbody},
-                                {"doors", model->nmocap},
-                                {"robot", a.robot.empty() ? nlohmann::json() : nlohmann::json(a.robot)}}
-                     .dump(2)
-              << "\n";
+    std::cout
+        << nlohmann::json{{"out", a.out},
+                          {"scene", a.scene.scene},
+                          {"geoms", model->ngeom},
+                          {"bodies", model->nbody},
+                          {"doors", model->nmocap},
+                          {"robot", a.robot.empty() ? nlohmann::json() : nlohmann::json(a.robot)}}
+               .dump(2)
+        << "\n";
   return kExitDone;
 }
 

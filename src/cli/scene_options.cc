@@ -2,6 +2,8 @@
 
 #include <iostream>
 
+#include "snav/sim/robot_profile.h"
+
 namespace snav::cli {
 
 void add_scene_options(CLI::App& cmd, SceneOptions& opts) {
@@ -12,6 +14,17 @@ void add_scene_options(CLI::App& cmd, SceneOptions& opts) {
                  "Second file holding the doorways (for raw ros2 dumps)");
   cmd.add_option("--sdf-resolution", opts.map.sdf_resolution, "SDF cell size in metres")
       ->capture_default_str();
+}
+
+std::vector<std::string> scene_inputs(const SceneOptions& opts) {
+  std::vector<std::string> in = {opts.scene};
+  if (!opts.doorways.empty()) in.push_back(opts.doorways);
+  return in;
+}
+
+std::vector<std::string> robot_inputs(const std::string& urdf) {
+  if (urdf.empty()) return {};
+  return {urdf, sim::profile_path(urdf)};
 }
 
 void print_warnings(const LoadedMap& loaded) {

@@ -13,6 +13,12 @@ using LoadedMap = harness::LoadedMap;
 /// Adds SCENE, --doorways and --sdf-resolution to `cmd`.
 void add_scene_options(CLI::App& cmd, SceneOptions& opts);
 
+/// The files the options name (the scene, its doorways file): a command's inputs.
+std::vector<std::string> scene_inputs(const SceneOptions& opts);
+
+/// The files a robot's URDF brings: itself and its profile (read when it exists).
+std::vector<std::string> robot_inputs(const std::string& urdf);
+
 /// Prints the loader's warnings on stderr.
 void print_warnings(const LoadedMap& loaded);
 

@@ -4,9 +4,9 @@
 
 #include "cli/exit_codes.h"
 #include "cli/json_output.h"
-#include "snav/harness/campaign_report.h"
-#include "snav/build_info.h"
 #include "cli/slurm_options.h"
+#include "snav/build_info.h"
+#include "snav/harness/campaign_report.h"
 #include "snav/harness/stress_campaign.h"
 
 namespace snav::cli {
@@ -23,14 +23,14 @@ int run_stress(const StressArgs& a) {
   harness::StressCampaign campaign(a.spec);  // refuses bad settings before anything runs
   if (a.slurm) {
     if (a.json)
-      throw std::invalid_argument("--json is for a campaign run here (fix: drop --json with --slurm)");
+      throw std::invalid_argument(
+          "--json is for a campaign run here (fix: drop --json with --slurm)");
     return campaign.submit(a.slurm_options);
   }
   JsonOutput json(a.json);
   const harness::StressReport report = campaign.run();
   nlohmann::json doc = harness::campaign_document(a.spec.out, report.tally);
-  doc["summary"] = nlohmann::json::object();
-  for (const auto& [k, v] : report.rows) doc["summary"][k] = v;
+  doc["summary"] = report.summary;  // numbers, as summary.json has them
   json.print(doc);
   return exit_status(report.tally);
 }

@@ -27,16 +27,11 @@ std::optional<double> number_or_null(const json& v) {
 
 }  // namespace
 
-double WallTimes::total() const {
-  return planning_s.value_or(0) + simulation_s.value_or(0);
-}
+double WallTimes::total() const { return planning_s.value_or(0) + simulation_s.value_or(0); }
 
 std::optional<sim::RunStatus> parse_case_status(const std::string& name) {
   if (name == "Error") return std::nullopt;
-  for (sim::RunStatus s :
-       {sim::RunStatus::Success, sim::RunStatus::Collision, sim::RunStatus::Timeout,
-        sim::RunStatus::Stuck, sim::RunStatus::Slipping, sim::RunStatus::Stalled,
-        sim::RunStatus::PlanFailed, sim::RunStatus::NoRoute, sim::RunStatus::SimUnstable})
+  for (sim::RunStatus s : sim::kRunStatuses)
     if (name == sim::to_string(s)) return s;
   throw std::invalid_argument("`status` '" + name + "' is no run status");
 }
@@ -114,8 +109,7 @@ json CaseResult::to_json() const {
 }
 
 CaseResult CaseResult::from_json(const json& doc) {
-  if (std::string why = result_shape_problem(doc); !why.empty())
-    throw std::invalid_argument(why);
+  if (std::string why = result_shape_problem(doc); !why.empty()) throw std::invalid_argument(why);
   try {
     return parse(doc);
   } catch (const json::exception& e) {
@@ -164,7 +158,8 @@ CaseResult CaseResult::parse(const json& doc) {
       e.reused = d.value("reused", 0);
       e.status = d.value("status", "");
       e.length_m = d.value("length_m", 0.0);
-      if (d.contains("scratch_length_m")) e.scratch_length_m = number_or_null(d["scratch_length_m"]);
+      if (d.contains("scratch_length_m"))
+        e.scratch_length_m = number_or_null(d["scratch_length_m"]);
       q.replans.push_back(e);
     }
     for (const json& d : p.value("door_log", json::array()))

@@ -212,23 +212,4 @@ std::map<std::string, CaseResult> read_results(const std::string& path, std::siz
   return out;
 }
 
-ResultAppender::ResultAppender(const std::string& path) : path_(path) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
-}
-
-ResultAppender::~ResultAppender() {
-  if (fd_ >= 0) ::close(fd_);
-}
-
-void ResultAppender::append(const CaseResult& r) {
-  const std::string line = r.to_json().dump() + "\n";
-  // One write of the whole line: O_APPEND makes it land at the end in one piece.
-  const ssize_t n = ::write(fd_, line.data(), line.size());
-  if (n != static_cast<ssize_t>(line.size()))
-    throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
-  if (::fsync(fd_) != 0)
-    throw std::runtime_error("cannot sync " + path_ + ": " + std::strerror(errno));
-}
-
 }  // namespace snav::eval

@@ -1,21 +1,22 @@
 #include "snav/eval/suite.h"
 
-#include "snav/eval/case_result.h"
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <random>
 #include <set>
 #include <sstream>
 
+#include "snav/eval/case_result.h"
 #include "snav/eval/planner_benchmark.h"
 #include "snav/map/global_map.h"
+#include "snav/planner/planner_settings.h"
 #include "snav/semantic/endpoint.h"
 #include "snav/sgraph/scene_error.h"
 #include "snav/sgraph/scene_loader.h"
 #include "snav/sgraph/yaml_document.h"
-#include "snav/planner/planner_settings.h"
 
 namespace snav::eval {
 
@@ -34,6 +35,18 @@ std::map<std::string, Tolerance> default_tolerances() {
 
 namespace {
 
+/// "Success, Collision, ... or PathSkipped": every run status a case may expect.
+std::string status_names() {
+  std::string out;
+  const std::size_t n = std::size(sim::kRunStatuses);
+  for (std::size_t k = 0; k < n; ++k)
+    out += std::string(k == 0       ? ""
+                       : k + 1 == n ? " or "
+                                    : ", ") +
+           sim::to_string(sim::kRunStatuses[k]);
+  return out;
+}
+
 /// A number as a person would write it (2, 0.5, 1e+30).
 std::string shortest(double v) {
   std::ostringstream o;
@@ -51,10 +64,10 @@ std::string resolve(const std::string& base, const std::string& p) {
 // of silently leaving a check out.
 const std::vector<std::string> kSuiteKeys = {"name", "defaults", "cases"};
 const std::vector<std::string> kCaseKeys = {
-    "id",      "scene",        "robot",  "from",   "to",         "mode",   "modes",
-    "planner", "iterations",   "time",   "seed",   "max_time",   "expect", "block",
-    "doors",   "random_doors", "replan", "bounds", "tolerances", "random",
-    "path",    "trajectory"};
+    "id",         "scene",   "robot",      "from",         "to",     "mode",
+    "modes",      "planner", "iterations", "time",         "seed",   "max_time",
+    "expect",     "block",   "doors",      "random_doors", "replan", "bounds",
+    "tolerances", "random",  "path",       "trajectory"};
 const std::vector<std::string> kDoorEventKeys = {"id", "close_at", "open_at", "close_within",
                                                  "open_within"};
 const std::vector<std::string> kRandomKeys = {"count", "seed", "clearance"};
@@ -76,7 +89,6 @@ std::string id_problem(const std::string& id) {
   }
   return {};
 }
-
 
 /// The planner mode `name`, written at `node`; refused with the file, the line and the case.
 planner::Mode mode_of(const sgraph::YamlDocument& doc, const YAML::Node& node,
@@ -106,7 +118,8 @@ class CaseReader {
     k.mode = mode_of(doc_, c, field(c, "mode", "sps", tag), tag);
     k.planner = field(c, "planner", "informedrrtstar", tag);
     const std::string expect = field(c, "expect", "Success", tag);
-    k.iterations = static_cast<long>(integer(c, "iterations", 1500, 1, planner::kMaxIterations, tag));
+    k.iterations =
+        static_cast<long>(integer(c, "iterations", 1500, 1, planner::kMaxIterations, tag));
     // A time budget is honest wall time (what a robot gets) but not reproducible: a case
     // with `time:` and no `iterations:` of its own plans against the clock.
     k.time_budget = number(c, "time", 0, tag);
@@ -125,10 +138,8 @@ class CaseReader {
       k.expect_status = parse_case_status(expect);
       if (!k.expect_status) throw std::invalid_argument("Error is not a run's ending");
     } catch (const std::invalid_argument&) {
-      throw SceneError(
-          doc_.where(c), tag, "unknown expected status '" + expect + "'",
-          "use Success, Collision, Timeout, Stuck, Slipping, Stalled, PlanFailed, NoRoute or "
-          "SimUnstable");
+      throw SceneError(doc_.where(c), tag, "unknown expected status '" + expect + "'",
+                       "use " + status_names());
     }
     for (const YAML::Node& d :
          sgraph::read_sequence(doc_, holder(c, "block"), "block", tag, false)) {
@@ -272,9 +283,21 @@ class CaseReader {
   std::string base_;
 };
 
-/// `random: {count, seed, clearance}` pairs on the case's scene.
+using MapOf = std::function<std::shared_ptr<const map::GlobalMap>(const std::string&)>;
+
+[[noreturn]] void too_many_cases(const sgraph::YamlDocument& doc, const YAML::Node& c,
+                                 const std::string& tag, std::size_t max_cases) {
+  throw SceneError(doc.where(c), tag,
+                   "the suite expands to more than " + std::to_string(max_cases) + " cases",
+                   "split it into several suites, or use `snav stress` for many runs");
+}
+
+/// `random: {count, seed, clearance}` pairs on the case's scene; refused before any is
+/// drawn when more than `max_pairs`.
 std::vector<SuiteCase> expand_random(const sgraph::YamlDocument& doc, const YAML::Node& r,
-                                     const SuiteCase& k, const std::string& tag) {
+                                     const SuiteCase& k, const std::string& tag,
+                                     const MapOf& map_of, std::size_t max_pairs,
+                                     std::size_t max_cases) {
   if (!r.IsMap())
     throw SceneError(doc.where(r), tag, "`random` must be a map",
                      "write `random: {count: 10, seed: 7, clearance: 0.4}`");
@@ -289,7 +312,13 @@ std::vector<SuiteCase> expand_random(const sgraph::YamlDocument& doc, const YAML
     throw SceneError(doc.where(r), tag, "random `clearance` must be in [0, 5) m", "");
   if (!k.from.empty() || !k.to.empty())
     throw SceneError(doc.where(r), tag, "has both `random` and `from`/`to`", "give one of them");
-  const map::GlobalMap m = map::GlobalMap::build(sgraph::load_scene(k.scene).scene);
+  if (!k.path.empty())
+    throw SceneError(doc.where(r), tag,
+                     "has both `random` and `path`: the same path would be driven once per pair",
+                     "a path is driven as it is, with its own ends: drop `random`");
+  if (static_cast<std::size_t>(count) > max_pairs) too_many_cases(doc, r, tag, max_cases);
+  const std::shared_ptr<const map::GlobalMap> held = map_of(k.scene);
+  const map::GlobalMap& m = *held;
   std::vector<RandomPair> pairs;
   try {
     pairs = random_pairs(m, static_cast<int>(count), static_cast<std::uint32_t>(seed), clearance);
@@ -314,7 +343,7 @@ std::vector<SuiteCase> expand_random(const sgraph::YamlDocument& doc, const YAML
 /// `random_doors: {count, rate, seed, reopen_after}`: `count` distinct doorways of the scene,
 /// closing at the times of a Poisson process of `rate` per simulated second.
 void add_random_doors(const sgraph::YamlDocument& doc, const YAML::Node& r, SuiteCase& k,
-                      const std::string& tag) {
+                      const std::string& tag, const MapOf& map_of) {
   if (!r.IsMap() || !r["count"] || !r["rate"])
     throw SceneError(doc.where(r), tag, "`random_doors` needs `count` and `rate`",
                      "write `random_doors: {count: 2, rate: 0.05, seed: 3}`");
@@ -330,7 +359,8 @@ void add_random_doors(const sgraph::YamlDocument& doc, const YAML::Node& r, Suit
                      "random_doors: `rate` must be in (0, 100] per s and "
                      "`reopen_after` >= 0 s",
                      "");
-  const map::GlobalMap m = map::GlobalMap::build(sgraph::load_scene(k.scene).scene);
+  const std::shared_ptr<const map::GlobalMap> held = map_of(k.scene);
+  const map::GlobalMap& m = *held;
   std::vector<long> ids;
   for (const map::DoorwayPassage& d : m.doorways()) ids.push_back(d.id);
   std::mt19937 rng(static_cast<std::uint32_t>(seed));
@@ -344,9 +374,21 @@ void add_random_doors(const sgraph::YamlDocument& doc, const YAML::Node& r, Suit
   }
 }
 
-Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& path) {
+Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& path,
+                           const SuiteOptions& options) {
   Suite s;
   s.file = path;
+  // Each scene's map built once however many random cases it has (a suite of twelve
+  // random cases on three scenes built twelve maps).
+  std::map<std::string, std::shared_ptr<const map::GlobalMap>> built;
+  const MapOf map_of = options.map_of ? options.map_of : [&built](const std::string& scene) {
+    std::shared_ptr<const map::GlobalMap>& m = built[scene];
+    if (!m)
+      m = std::make_shared<const map::GlobalMap>(
+          map::GlobalMap::build(sgraph::load_scene(scene).scene));
+    return m;
+  };
+  const std::size_t max_cases = options.max_cases;
   sgraph::check_keys(doc, doc.root, "suite", kSuiteKeys);
   s.name = sgraph::read_name_or(doc, doc.root, "name", "suite",
                                 std::filesystem::path(path).stem().string());
@@ -384,13 +426,26 @@ Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& p
                        "compare the case with the suite format (docs/regression.md)");
     }
     // `random`, `random_doors` and `modes` may sit in `defaults`; a case's own `from`/`to`
-    // or `mode` keeps it from taking the defaults' `random` or `modes`.
-    const bool fixed_ends = c["from"] || c["to"];
+    // or `path` keeps it from taking the defaults' `random`, its own `mode` from taking
+    // their `modes`.
+    const bool fixed_ends = c["from"] || c["to"] || c["path"];
+    const YAML::Node& modes_from = (c["modes"] || c["mode"]) ? c : defaults;
+    const YAML::Node modes = modes_from["modes"];
+    if (modes && !k.path.empty())
+      throw SceneError(doc.where(modes), tag,
+                       "has both `path` and `modes`: the same path would be driven once per mode",
+                       "a path is driven as it is: drop `modes`, or give the case its own "
+                       "`mode:` where `modes` sits in `defaults`");
+    const std::size_t per_pair =
+        modes ? std::max<std::size_t>(
+                    1, sgraph::read_sequence(doc, modes_from, "modes", tag, false).size())
+              : 1;
     if (const YAML::Node rd = c["random_doors"] ? c["random_doors"] : defaults["random_doors"])
-      add_random_doors(doc, rd, k, tag);
+      add_random_doors(doc, rd, k, tag, map_of);
     std::vector<SuiteCase> expanded;
     if (const YAML::Node r = (c["random"] || fixed_ends) ? c["random"] : defaults["random"]) {
-      expanded = expand_random(doc, r, k, tag);
+      const std::size_t room = max_cases > s.cases.size() ? max_cases - s.cases.size() : 0;
+      expanded = expand_random(doc, r, k, tag, map_of, room / per_pair, max_cases);
     } else {
       // A given path brings its own ends.
       if (k.path.empty() && (k.from.empty() || k.to.empty()))
@@ -398,8 +453,7 @@ Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& p
                          "give both");
       expanded = {k};
     }
-    const YAML::Node& modes_from = (c["modes"] || c["mode"]) ? c : defaults;
-    if (const YAML::Node modes = modes_from["modes"]) {
+    if (modes) {
       std::vector<SuiteCase> per_mode;
       for (const YAML::Node& m : sgraph::read_sequence(doc, modes_from, "modes", tag, false)) {
         if (!m.IsScalar())
@@ -415,13 +469,8 @@ Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& p
       expanded = per_mode;
     }
     // Expanding is cheap a case but not without end: two million random cases once took
-    // 43 s and 3 GB before the first ran.
-    constexpr std::size_t kMaxSuiteCases = 100000;
-    if (s.cases.size() + expanded.size() > kMaxSuiteCases)
-      throw SceneError(
-          doc.where(c), tag,
-          "the suite expands to more than " + std::to_string(kMaxSuiteCases) + " cases",
-          "split it into several suites, or use `snav stress` for many runs");
+    // 43 s and 3 GB before the first ran (random pairs are refused before they are drawn).
+    if (s.cases.size() + expanded.size() > max_cases) too_many_cases(doc, c, tag, max_cases);
     for (const SuiteCase& e : expanded) {
       if (!ids.insert(e.id).second)
         throw SceneError(doc.where(c), tag, "duplicate case id '" + e.id + "'",
@@ -436,12 +485,12 @@ Suite parse_suite_document(const sgraph::YamlDocument& doc, const std::string& p
 
 }  // namespace
 
-Suite load_suite(const std::string& path) {
-  return parse_suite_document(sgraph::read_last_document(path), path);
+Suite load_suite(const std::string& path, const SuiteOptions& options) {
+  return parse_suite_document(sgraph::read_last_document(path), path, options);
 }
 
-Suite parse_suite(const std::string& text, const std::string& path) {
-  return parse_suite_document(sgraph::parse_last_document(text, path), path);
+Suite parse_suite(const std::string& text, const std::string& path, const SuiteOptions& options) {
+  return parse_suite_document(sgraph::parse_last_document(text, path), path, options);
 }
 
 }  // namespace snav::eval

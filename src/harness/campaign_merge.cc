@@ -56,6 +56,13 @@ CampaignTally merge_shards(const MergeSpec& a) {
     by_id[c.id] = &c;
     all.push_back(&c);
   }
+  // A shard is an input: merging into one would rewrite what is being read.
+  std::vector<std::string> inputs = suite_inputs(suite);
+  inputs.insert(inputs.end(), a.shards.begin(), a.shards.end());
+  os::check_outputs(
+      {inputs,
+       a.update_baseline ? std::vector<std::string>{a.baseline} : std::vector<std::string>{},
+       {{a.out, campaign_writes()}}});
   const std::filesystem::path out = std::filesystem::absolute(a.out).lexically_normal();
   const std::map<std::string, std::string> fingerprints =
       fingerprint_cases(all, regress_settings());
@@ -82,7 +89,7 @@ CampaignTally merge_shards(const MergeSpec& a) {
   for (const auto& [id, dir] : shards.source) {
     const std::filesystem::path from = std::filesystem::path(dir) / "report" / media_folder(id);
     const std::filesystem::path to = out / "report" / media_folder(id);
-    if (!std::filesystem::exists(from) || std::filesystem::equivalent(dir, out)) continue;
+    if (!std::filesystem::exists(from)) continue;
     os::make_folder(to.string());
     std::filesystem::copy(from, to,
                           std::filesystem::copy_options::recursive |

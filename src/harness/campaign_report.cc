@@ -1,17 +1,17 @@
 #include "snav/harness/campaign_report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
-#include <algorithm>
 #include <filesystem>
+#include <fstream>
 
-#include "snav/harness/map_summary.h"
-#include "snav/os/output_file.h"
 #include "snav/eval/baseline.h"
 #include "snav/eval/html_report.h"
-#include "snav/eval/result_store.h"
 #include "snav/eval/junit_report.h"
+#include "snav/eval/result_store.h"
+#include "snav/harness/map_summary.h"
+#include "snav/os/output_file.h"
 
 namespace snav::harness {
 
@@ -75,8 +75,9 @@ nlohmann::json campaign_document(const std::string& out, const CampaignTally& ta
           {"cases", cases}};
 }
 
-CampaignTally finish_campaign(const eval::Suite& suite, const std::vector<const eval::SuiteCase*>& cases,
-                    const std::map<std::string, eval::CaseResult>& results,
+CampaignTally finish_campaign(const eval::Suite& suite,
+                              const std::vector<const eval::SuiteCase*>& cases,
+                              const std::map<std::string, eval::CaseResult>& results,
                               const CampaignOutput& o) {
   std::vector<eval::CaseResult> ordered;
   std::vector<std::string> missing;
@@ -118,7 +119,8 @@ CampaignTally finish_campaign(const eval::Suite& suite, const std::vector<const 
     for (const eval::SuiteCase* c : cases)
       if (auto it = results.find(c->id); it != results.end())
         b[c->id] = eval::baseline_entry(*c, it->second);
-    os::write_file_atomic(o.baseline, eval::baseline_text(suite.name, b));
+    // An update in place: the baseline read above, rewritten.
+    os::write_file_atomic(o.baseline, eval::baseline_text(suite.name, b), os::InPlace::Allowed);
     std::fprintf(stderr, "baseline %s rewritten (%zu cases)\n", o.baseline.c_str(), b.size());
   }
 

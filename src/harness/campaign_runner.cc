@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <exception>
@@ -10,16 +11,30 @@
 #include <set>
 #include <thread>
 
-#include "snav/harness/campaign_report.h"
-#include "snav/harness/map_summary.h"
-#include "snav/os/output_file.h"
 #include "snav/eval/case_fingerprint.h"
 #include "snav/eval/progress.h"
 #include "snav/eval/result_store.h"
 #include "snav/eval/trajectory_file.h"
+#include "snav/harness/campaign_report.h"
+#include "snav/harness/map_summary.h"
+#include "snav/os/output_file.h"
 #include "snav/sim/robot_profile.h"
 
 namespace snav::harness {
+
+std::vector<std::string> campaign_writes() {
+  return {"results.jsonl",  "junit.xml", "report/index.html",
+          "report/media/*", "slurm/*",   "summary.json"};
+}
+
+std::vector<std::string> suite_inputs(const eval::Suite& suite) {
+  std::vector<std::string> in = {suite.file};
+  for (const eval::SuiteCase& c : suite.cases)
+    for (const std::string& f :
+         {c.scene, c.robot, c.robot.empty() ? std::string() : sim::profile_path(c.robot), c.path})
+      if (!f.empty() && std::find(in.begin(), in.end(), f) == in.end()) in.push_back(f);
+  return in;
+}
 
 std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const std::string& text) {
   int shard = 0, shards = 1;
@@ -86,20 +101,22 @@ void attach_media(CaseRunner& runner, const eval::SuiteCase& c, const CaseRunner
 void attach_trajectory(const eval::SuiteCase& c, const CaseRunner::Outcome& o,
                        const std::string& out, eval::CaseResult& r) {
   const eval::TrajectoryFormat format = eval::parse_trajectory_format(c.trajectory);
-  const std::string file = format == eval::TrajectoryFormat::Csv ? "trajectory.csv" : "trajectory.tum";
+  const std::string file =
+      format == eval::TrajectoryFormat::Csv ? "trajectory.csv" : "trajectory.tum";
   const std::string folder = media_folder(c.id);
   try {
     os::make_folder(out + "/report/" + folder);
-    os::write_file_atomic(out + "/report/" + folder + "/" + file, eval::trajectory_text(o.run, format));
+    os::write_file_atomic(out + "/report/" + folder + "/" + file,
+                          eval::trajectory_text(o.run, format));
     r.media["trajectory"] = folder + "/" + file;
   } catch (const std::exception& e) {
     r.media_error = e.what();
   }
 }
 
-std::map<std::string, eval::CaseResult> run_campaign(const std::vector<const eval::SuiteCase*>& mine,
-                                                   CaseRunner& runner, const CampaignRun& a,
-                                                   const Judge& judge) {
+std::map<std::string, eval::CaseResult> run_campaign(
+    const std::vector<const eval::SuiteCase*>& mine, CaseRunner& runner, const CampaignRun& a,
+    const Judge& judge) {
   if (a.jobs < 0) throw std::invalid_argument("--jobs must be >= 0 (0 = all cores)");
   const std::string results_path = a.out + "/results.jsonl";
   const auto fingerprint = [&a](const std::string& id) {

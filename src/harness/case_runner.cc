@@ -39,8 +39,8 @@ LoadedMap load_map(const SceneSource& source) {
           std::chrono::duration<double>(t2 - t1).count()};
 }
 
-double planning_radius(const sim::RobotModel& robot, const sim::TrackingBound& bound,
-                       double margin, double floor) {
+double planning_radius(const sim::RobotModel& robot, const sim::TrackingBound& bound, double margin,
+                       double floor) {
   return std::max(floor, sim::planning_radius(robot, std::max(margin, bound.margin)));
 }
 
@@ -69,9 +69,9 @@ namespace {
 std::string scene_key(const SceneSource& s) {
   const map::MapSettings& m = s.map;
   char settings[256];
-  std::snprintf(settings, sizeof settings, "%.17g %.17g %.17g %.17g %.17g %.17g",
-                m.sdf_resolution, m.sdf_margin, m.overlap_tolerance, m.passage.snap_distance,
-                m.passage.overlap, m.passage.end_tolerance);
+  std::snprintf(settings, sizeof settings, "%.17g %.17g %.17g %.17g %.17g %.17g", m.sdf_resolution,
+                m.sdf_margin, m.overlap_tolerance, m.passage.snap_distance, m.passage.overlap,
+                m.passage.end_tolerance);
   return s.scene + '\n' + s.doorways + '\n' + settings;
 }
 
@@ -103,8 +103,7 @@ const sim::TrackingBound& CaseRunner::tracking(const std::string& path) {
   return *r.bound;
 }
 
-const geometric::ExactOptimum& CaseRunner::exact_optimum(const SceneSource& source,
-                                                         double radius) {
+const geometric::ExactOptimum& CaseRunner::exact_optimum(const SceneSource& source, double radius) {
   const map::GlobalMap& m = scene(source).map;
   std::lock_guard<std::mutex> lock(mu_);
   auto& g = optima_[{scene_key(source), radius}];
@@ -114,6 +113,15 @@ const geometric::ExactOptimum& CaseRunner::exact_optimum(const SceneSource& sour
 
 CaseRunner::Settings CaseRunner::settings(const CaseSpec& s) {
   Settings out{s.planner, s.run};
+  // std::max would pass a NaN margin through as the planning radius.
+  if (!(std::isfinite(s.margin) && s.margin >= 0 && s.margin <= CaseSpec::kMaxMargin)) {
+    char m[160];
+    std::snprintf(m, sizeof m,
+                  "margin %g m: must be in [0, %g] m (fix: give the clearance to "
+                  "keep beyond the footprint)",
+                  s.margin, CaseSpec::kMaxMargin);
+    throw std::invalid_argument(m);
+  }
   out.planner.robot_radius =
       planning_radius(robot(s.robot), tracking(s.robot), s.margin, s.planner.robot_radius);
   out.planner.validate();
@@ -133,14 +141,14 @@ std::string point_text(const map::Point& p) {
 
 std::pair<semantic::Endpoint, semantic::Endpoint> CaseRunner::endpoints(const CaseSpec& s) {
   const map::GlobalMap& m = scene(s.scene).map;
-  if (s.path.empty()) return {semantic::resolve_endpoint(s.from, m), semantic::resolve_endpoint(s.to, m)};
+  if (s.path.empty())
+    return {semantic::resolve_endpoint(s.from, m), semantic::resolve_endpoint(s.to, m)};
   std::pair<semantic::Endpoint, semantic::Endpoint> out;
   for (const bool start : {true, false}) {
     const std::string& text = start ? s.from : s.to;
     const map::Point& end = start ? s.path.front() : s.path.back();
-    const std::string which =
-        (s.path_source.empty() ? std::string() : s.path_source + ": ") + "the path's " +
-        (start ? "first" : "last");
+    const std::string which = (s.path_source.empty() ? std::string() : s.path_source + ": ") +
+                              "the path's " + (start ? "first" : "last");
     semantic::Endpoint e = [&] {
       try {
         return semantic::resolve_endpoint(text.empty() ? point_text(end) : text, m);
@@ -151,12 +159,37 @@ std::pair<semantic::Endpoint, semantic::Endpoint> CaseRunner::endpoints(const Ca
     const double off = std::hypot(e.point.x() - end.x(), e.point.y() - end.y());
     if (!text.empty() && off > kPathEndTolerance)
       throw std::invalid_argument(
-          which + " waypoint (" + point_text(end) + ") lies " +
-          std::to_string(off) + " m from " + (start ? "--from '" : "--to '") +
-          text + "' (fix: give the path's own ends, or drop --from/--to to take them)");
+          which + " waypoint (" + point_text(end) + ") lies " + std::to_string(off) + " m from " +
+          (start ? "--from '" : "--to '") + text +
+          "' (fix: give the path's own ends, or drop --from/--to to take them)");
     (start ? out.first : out.second) = e;
   }
   return out;
+}
+
+void CaseRunner::check_path_start(const CaseSpec& s) {
+  if (s.path.empty()) return;
+  if (s.path.size() < 2)
+    throw std::invalid_argument(
+        (s.path_source.empty() ? std::string() : s.path_source + ": ") +
+        "the path has one waypoint (after repeated ones are dropped): nothing to drive (fix: "
+        "give a path of two waypoints or more)");
+  const sim::RobotModel& bot = robot(s.robot);
+  // The robot is placed at the path's start: overlapping a wall there, MuJoCo's contact
+  // forces would throw it across the map before the first control step.
+  const map::Point& p = s.path.front();
+  const double room = scene(s.scene).map.sdf().distance(p.x(), p.y());
+  if (room < bot.footprint_radius) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "is %.3f m from a wall, less than the robot's footprint "
+                  "radius %.3f m",
+                  room, bot.footprint_radius);
+    throw std::invalid_argument(
+        (s.path_source.empty() ? std::string() : s.path_source + ": ") +
+        "the path's first waypoint (" + point_text(p) + ") " + why +
+        ": the robot cannot stand there (fix: start the path where the robot fits)");
+  }
 }
 
 void CaseRunner::check(const CaseSpec& s) {
@@ -166,6 +199,7 @@ void CaseRunner::check(const CaseSpec& s) {
     throw std::invalid_argument(
         "a given path or another planner has no semantic layer to block doorways in (fix: drop "
         "the blocked doorways, or plan with S-Nav)");
+  check_path_start(s);
   const sim::RunSettings rs = settings(s).run;
   rs.validate();
   sim::fit_tracker(bot, sim::drive_limits(bot, rs.scene), rs.tracker);
@@ -211,8 +245,8 @@ CaseRunner::Outcome CaseRunner::run(const CaseSpec& s, const ObserverFactory& ob
     const std::unique_ptr<sim::Controller> controller = controller_ ? controller_() : nullptr;
     if (s.replan && !other) {
       nav::ReplanningNavigator navigator(m, planner, o.plan, nav_);
-      o.run = sim::drive_path(m, bot, o.plan.path, rs, observer.get(), &navigator,
-                              controller.get());
+      o.run =
+          sim::drive_path(m, bot, o.plan.path, rs, observer.get(), &navigator, controller.get());
       o.detections = navigator.detections();
       o.replans = navigator.replans();
     } else {
@@ -222,8 +256,8 @@ CaseRunner::Outcome CaseRunner::run(const CaseSpec& s, const ObserverFactory& ob
   // The optimum of the query with the closures the planner knows of is not the free map's;
   // it is measured for unblocked queries only.
   if (s.block.empty())
-    o.optimum = exact_optimum(s.scene, ps.robot_radius).shortest(from.point, to.point,
-                                                                  &o.optimum_path);
+    o.optimum =
+        exact_optimum(s.scene, ps.robot_radius).shortest(from.point, to.point, &o.optimum_path);
 
   eval::CaseResult& r = o.result;
   r.status = o.run.status;
@@ -233,8 +267,8 @@ CaseRunner::Outcome CaseRunner::run(const CaseSpec& s, const ObserverFactory& ob
   nlohmann::json& j = r.figures;
   j = run_figures(o.plan, o.run, bot);
   j["tracking"] = tracking_json(bound);
-  r.wall = eval::WallTimes{o.plan.total_seconds, o.run.wall_seconds, o.run.real_time_factor(),
-                           {}, std::nullopt};
+  r.wall = eval::WallTimes{
+      o.plan.total_seconds, o.run.wall_seconds, o.run.real_time_factor(), {}, std::nullopt};
   add_perception(r, m, from, to, ps.robot_radius, s.block, s.replan, o.detections, o.replans,
                  o.run);
   j["scene"] = s.scene.scene;
@@ -304,6 +338,11 @@ void CaseRunner::prepare(const eval::Suite& suite,
       endpoints(s);
     } catch (const std::exception& e) {
       throw sgraph::SceneError(at, tag, e.what(), "give x,y inside a room, a room id or name");
+    }
+    try {
+      check_path_start(s);
+    } catch (const std::invalid_argument& e) {
+      throw sgraph::SceneError(at, tag, e.what(), "");
     }
     for (long d : c->block)
       if (!m.doorway(d))

@@ -4,16 +4,16 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "snav/build_info.h"
+#include "snav/eval/baseline.h"
 #include "snav/eval/case_result.h"
+#include "snav/eval/suite.h"
 #include "snav/geometric/exact_optimum.h"
 #include "snav/geometric/path_shortener.h"
-#include "snav/eval/baseline.h"
-#include "snav/eval/suite.h"
 #include "snav/harness/campaign_report.h"
 #include "snav/harness/campaign_runner.h"
 #include "snav/harness/map_summary.h"
@@ -110,27 +110,25 @@ BenchJobResult run_bench_job(const SceneSource& source, const LoadedMap& lm, con
   const eval::BenchSettings& bench = job.bench;
   bench.validate();
   const bool files = !job.out.empty();
-  if (files) os::make_folder(job.out);
+  if (files) {
+    os::check_outputs(
+        {{source.scene, source.doorways},
+         {},
+         {{job.out, {"runs.jsonl", "ompl_benchmark.log", "results.svg", "summary.json"}}}});
+    os::make_folder(job.out);
+  }
   const std::vector<eval::BenchQuery> queries = eval::make_queries(lm.map, bench);
 
   const std::string rows_path = job.out + "/runs.jsonl";
-  std::ofstream rows_file;
-  if (files) {
-    rows_file.open(rows_path, std::ios::trunc);
-    if (!rows_file)
-      throw os::OutputError(rows_path +
-                            ": cannot be written (fix: give --out a folder you can write)");
-  }
+  // A killed benchmark keeps every finished run (flushed, not synced: rows are cheap to redo).
+  std::optional<os::LineAppender> rows_file;
+  if (files) rows_file.emplace(rows_path, os::LineAppender::Start::Empty, false);
   const std::size_t total = queries.size() * bench.modes.size();
   std::size_t done = 0, failed = 0;
   const eval::BenchMachine machine = eval::this_machine();  // the start date, as OMPL's
   const auto t0 = std::chrono::steady_clock::now();
   auto on_row = [&](const eval::BenchQuery& q, const eval::BenchRow& r) {
-    if (files) {
-      rows_file << row_json(q, r, bench).dump() << "\n";
-      rows_file.flush();  // a killed benchmark keeps every finished run
-      if (!rows_file) throw os::OutputError(rows_path + ": write failed (fix: free disk space)");
-    }
+    if (rows_file) rows_file->append(row_json(q, r, bench).dump() + "\n");
     ++done;
     failed += !r.success();
     if (on_progress)
@@ -165,7 +163,8 @@ BenchJobResult run_bench_job(const SceneSource& source, const LoadedMap& lm, con
   return result;
 }
 
-RunJobResult run_case_job(CaseRunner& runner, const CaseSpec& spec, const ObserverFactory& observe) {
+RunJobResult run_case_job(CaseRunner& runner, const CaseSpec& spec,
+                          const ObserverFactory& observe) {
   const LoadedMap& lm = runner.scene(spec.scene);
   for (const sim::DoorEvent& e : spec.run.door_events)
     if (!lm.map.doorway(e.door))
@@ -197,6 +196,11 @@ void check_regress(const RegressJob& job, CaseRunner& runner, CheckedRegress& c)
   c.render = parse_render_policy(job.render);
   if (job.update_baseline && job.baseline.empty())
     throw std::invalid_argument("--update-baseline needs --baseline FILE");
+  // An updated baseline is rewritten from itself; it may replace no other input.
+  os::check_outputs(
+      {suite_inputs(c.suite),
+       job.update_baseline ? std::vector<std::string>{job.baseline} : std::vector<std::string>{},
+       {{job.out, campaign_writes()}}});
   if (!job.baseline.empty() && (!job.update_baseline || std::filesystem::exists(job.baseline)))
     c.baseline = eval::read_baseline(job.baseline);
   runner.prepare(c.suite, c.mine);

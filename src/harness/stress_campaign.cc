@@ -164,6 +164,7 @@ StressReport StressCampaign::run() {
   const Judge judge = [](const eval::SuiteCase&, eval::CaseResult& r) {
     return eval::stress_verdict(r);
   };
+  os::check_outputs({suite_inputs(suite_), {}, {{a.out, campaign_writes()}}});
   CampaignRun campaign{a.out, a.jobs, a.resume, RenderPolicy::None, {}};
   // The navigator's settings are the campaign's own; the rest is in each case.
   campaign.fingerprints = fingerprint_cases(mine_, {{"command", "stress"},
@@ -236,7 +237,7 @@ StressReport StressCampaign::run() {
       {"false detections", count(s.false_detections)}};
   for (const auto& [k, v] : rows) std::printf("%-38s %s\n", k.c_str(), v.c_str());
   const CampaignOutput out{a.out, "", false, rows};
-  return {rows, finish_campaign(suite_, mine_, done, out)};
+  return {rows, finish_campaign(suite_, mine_, done, out), s.to_json()};
 }
 
 }  // namespace snav::harness

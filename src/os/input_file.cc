@@ -8,6 +8,9 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
+#include <utility>
 
 namespace snav::os {
 
@@ -25,7 +28,51 @@ struct Fd {
   }
 };
 
+// The live InputRecord's files, by (device, inode): the path each was first read under.
+struct ReadLog {
+  std::mutex mu;
+  int depth = 0;
+  std::map<std::pair<dev_t, ino_t>, std::string> files;
+};
+ReadLog& read_log() {
+  static ReadLog log;
+  return log;
+}
+
+void remember(const struct stat& st, const std::string& path) {
+  ReadLog& log = read_log();
+  std::lock_guard<std::mutex> lock(log.mu);
+  if (log.depth > 0) log.files.emplace(std::make_pair(st.st_dev, st.st_ino), path);
+}
+
 }  // namespace
+
+InputRecord::InputRecord() {
+  ReadLog& log = read_log();
+  std::lock_guard<std::mutex> lock(log.mu);
+  ++log.depth;
+}
+
+InputRecord::~InputRecord() {
+  ReadLog& log = read_log();
+  std::lock_guard<std::mutex> lock(log.mu);
+  if (--log.depth == 0) log.files.clear();
+}
+
+void note_input(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) remember(st, path);
+}
+
+std::optional<std::string> input_read_as(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  ReadLog& log = read_log();
+  std::lock_guard<std::mutex> lock(log.mu);
+  const auto it = log.files.find({st.st_dev, st.st_ino});
+  if (it == log.files.end()) return std::nullopt;
+  return it->second;
+}
 
 std::size_t input_limit() {
   const char* env = std::getenv("SNAV_MAX_INPUT_MB");
@@ -42,6 +89,10 @@ std::size_t input_limit() {
 }
 
 std::string read_input_file(const std::string& path, const std::string& what, std::size_t limit) {
+  // A C file API stops at a NUL: "a.yaml\0junk" would open a.yaml.
+  if (path.find('\0') != std::string::npos)
+    throw InputFileError(path.substr(0, path.find('\0')),
+                         "the file name holds a NUL character (fix: give the name without it)");
   // O_NONBLOCK: opening a FIFO must not wait for a writer; the fstat below refuses it.
   Fd f{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY)};
   if (f.fd < 0) {
@@ -69,6 +120,7 @@ std::string read_input_file(const std::string& path, const std::string& what, st
         path, "the file is " + mib(st.st_size) + ", above the input limit of " + mib(limit) +
                   " for a " + what +
                   " (fix: check it is the right file, or raise SNAV_MAX_INPUT_MB)");
+  remember(st, path);
   std::string text;
   text.resize(static_cast<std::size_t>(st.st_size));
   std::size_t got = 0;

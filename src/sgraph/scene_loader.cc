@@ -15,9 +15,9 @@ namespace {
 // refused, and the other fields (those below, and any other) are ignored.
 const std::vector<std::string> kTopKeys = {"header", "default_door_width", "wall_height", "rooms",
                                            "doorways"};
-const std::vector<std::string> kRoomKeys = {"id",          "name",     "neighbour_ids",
+const std::vector<std::string> kRoomKeys = {"id",          "name",        "neighbour_ids",
                                             "room_length", "room_center", "x_planes",
-                                            "y_planes",    "contour",  "holes"};
+                                            "y_planes",    "contour",     "holes"};
 const std::vector<std::string> kRoomForeign = {"header", "cluster_center", "cluster_array",
                                                "planes"};
 const std::vector<std::string> kPlaneKeys = {"id", "nx", "ny", "nz", "d"};
@@ -77,11 +77,10 @@ std::vector<Vec2> read_outline(const YamlDocument& doc, const YAML::Node& list,
     if (!c.IsSequence() || c.size() != 2)
       throw SceneError(doc.where(c), element, "a corner is not a pair [x, y]",
                        "write each corner as `[x, y]`, in metres");
-    YAML::Node pair(YAML::NodeType::Map);
-    pair["x"] = c[0];
-    pair["y"] = c[1];
-    pts.push_back({read_number(doc, pair, "x", element + " corner"),
-                   read_number(doc, pair, "y", element + " corner")});
+    // Read in place: a node assigned into a map of its own would merge the whole
+    // document's node set into that map's, once per corner (quadratic in the corners).
+    pts.push_back({read_number_value(doc, c[0], "x", element + " corner"),
+                   read_number_value(doc, c[1], "y", element + " corner")});
   }
   if (pts.size() < 3)
     throw SceneError(doc.where(list), element,

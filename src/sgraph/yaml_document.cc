@@ -177,6 +177,11 @@ double read_number(const YamlDocument& doc, const YAML::Node& parent, const std:
   return to_number(doc, required_field(doc, parent, key, element), key, element);
 }
 
+double read_number_value(const YamlDocument& doc, const YAML::Node& value, const std::string& key,
+                         const std::string& element) {
+  return to_number(doc, value, key, element);
+}
+
 double read_number_or(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
                       const std::string& element, double fallback) {
   if (!parent.IsMap() || !parent[key] || parent[key].IsNull()) return fallback;

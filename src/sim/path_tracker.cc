@@ -22,6 +22,9 @@ void TrackerSettings::validate() const {
   need(lookahead_time > 0, "lookahead_time must be > 0 s");
   need(min_turn_radius >= 0 && approach_distance >= 0, "radii and distances must be >= 0");
   need(goal_tolerance > 0, "goal_tolerance must be > 0");
+  need(std::isfinite(search_distance) && search_distance >= lookahead,
+       "search_distance must be finite and >= lookahead");
+  need(cusp_angle > M_PI / 2 && cusp_angle <= M_PI, "cusp_angle must be in (pi/2, pi]");
   need(rotate_in_place > 0 && rotate_in_place <= M_PI, "rotate_in_place must be in (0, pi]");
   need(std::isfinite(corner_cut) && corner_cut > 0, "corner_cut must be > 0 m");
   need(min_corner_lookahead > 0.01 && min_corner_lookahead <= min_lookahead,
@@ -42,17 +45,17 @@ PathTracker::PathTracker(std::vector<map::Point> path, const TrackerSettings& s)
 void PathTracker::replace_path(std::vector<map::Point> path) {
   if (path.size() < 2) throw std::invalid_argument("PathTracker: a path needs two points or more");
   path_ = std::move(path);
-  seg_ = 0;
+  place_ = {};
   brake_first_ = true;
 }
 
 std::pair<double, double> PathTracker::bend_limits(const map::Point& here, double ahead,
                                                    double span) const {
   map::Point from = here;
-  std::size_t seg = seg_;
+  std::size_t seg = place_.seg;
   if (ahead > 0) {
-    from = lookahead_point(path_, here, seg_, ahead);
-    seg = nearest_segment(path_, from, seg_);
+    from = lookahead_point(path_, here, place_.seg, ahead);
+    seg = nearest_place(path_, from, place_, ahead + s_.search_distance).seg;
   }
   const double bend = corner_lookahead(path_bend_radius(path_, from, seg, span), s_.corner_cut);
   if (bend >= s_.lookahead) return {s_.lookahead, s_.max_speed};  // no bend to slow for
@@ -66,7 +69,10 @@ std::pair<double, double> PathTracker::bend_limits(const map::Point& here, doubl
 void PathTracker::realign(const Pose2& pose) {
   // From the segment before the last: a path folding back on itself (a U-turn round a jamb)
   // must not be taken up on its later leg.
-  seg_ = nearest_segment(path_, map::Point(pose.x, pose.y), seg_ > 0 ? seg_ - 1 : 0);
+  const PathPlace back{place_.seg > 0 ? place_.seg - 1 : 0, 0};
+  place_ = nearest_place(
+      path_, map::Point(pose.x, pose.y), back,
+      remaining_length(path_, back) - remaining_length(path_, place_) + s_.search_distance);
   v_ = w_ = 0;
   brake_first_ = false;
   align_first_ = true;
@@ -76,7 +82,11 @@ VelocityCommand PathTracker::update(const Pose2& pose, double dt, double clearan
   const map::Point here(pose.x, pose.y);
   VelocityCommand cmd;
   const double to_goal = boost::geometry::distance(here, path_.back());
-  if (to_goal < s_.goal_tolerance) {
+  // Near the goal point is not enough: a path that passes its own end on the way (out and
+  // back) is driven to its end.
+  if (to_goal < s_.goal_tolerance &&
+      remaining_length(path_, nearest_place(path_, here, place_, s_.search_distance)) <
+          2 * s_.goal_tolerance) {
     v_ = rate_limit(v_, 0, s_.max_accel, dt);
     w_ = rate_limit(w_, 0, s_.max_turn_accel, dt);
     cmd.v = v_;
@@ -101,10 +111,22 @@ VelocityCommand PathTracker::update(const Pose2& pose, double dt, double clearan
     // came (clear: it was just driven) rather than cutting across to the path.
     if (boost::geometry::distance(here, path_.front()) > 0.02) {
       path_.insert(path_.begin(), here);
-      seg_ = 0;
+      place_ = {};
     }
   }
-  seg_ = nearest_segment(path_, here, seg_);
+  // The segment the robot is on: its progress along the path only moves forward. The
+  // lookahead starts from the robot's projection on that segment.
+  // A cusp is passed only by reaching it, never by a stretch beyond it that lies near.
+  place_ =
+      nearest_place(path_, here, place_,
+                    std::min(s_.search_distance, distance_to_cusp(path_, place_, s_.cusp_angle)));
+  // A cusp reached: the robot goes on from the segment after it (it turns there first).
+  std::size_t cusp = 0;
+  double to_cusp = distance_to_cusp(path_, place_, s_.cusp_angle, &cusp);
+  if (to_cusp < s_.goal_tolerance) {
+    place_ = {cusp, 0.0};
+    to_cusp = distance_to_cusp(path_, place_, s_.cusp_angle);
+  }
   // Slow (starting, or slowed for a tight turn) means a short lookahead: a long one cuts
   // inside the corner, and the corner of a doorway is its jamb.
   double lookahead = std::clamp(s_.lookahead_time * std::abs(v_), s_.min_lookahead, s_.lookahead);
@@ -117,7 +139,9 @@ VelocityCommand PathTracker::update(const Pose2& pose, double dt, double clearan
     const double v_b = bend_limits(here, ahead, s_.lookahead).second;
     speed_cap = std::min(speed_cap, std::sqrt(v_b * v_b + 2 * s_.max_accel * ahead));
   }
-  const map::Point target = lookahead_point(path_, here, seg_, lookahead);
+  // Never past a cusp: the robot must reach it before it turns back.
+  lookahead = std::min(lookahead, std::max(to_cusp, 0.01));
+  const map::Point target = lookahead_point(path_, here, place_.seg, lookahead);
   const double err = heading_error(pose, target);
   double v = 0, w = 0;
   // From rest on a new path, face it squarely before rolling: an arc started 1 rad off the
@@ -127,8 +151,9 @@ VelocityCommand PathTracker::update(const Pose2& pose, double dt, double clearan
     w = std::copysign(s_.max_turn_rate, err);  // turn on the spot first
   } else {
     const double k = pursuit_curvature(pose, target);
-    v = regulated_speed(std::min(s_.max_speed, speed_cap), k, s_.min_turn_radius, to_goal,
-                        s_.approach_distance, s_.min_speed);
+    // It stops at a cusp as at the goal.
+    v = regulated_speed(std::min(s_.max_speed, speed_cap), k, s_.min_turn_radius,
+                        std::min(to_goal, to_cusp), s_.approach_distance, s_.min_speed);
     v = proximity_speed(v, clearance, s_.slow_distance, s_.slow_fraction);
     w = v * k;
     if (std::abs(w) > s_.max_turn_rate) {  // keep the curvature, slow down

@@ -19,18 +19,65 @@ double seg_distance2(const map::Point& a, const map::Point& b, const map::Point&
 }
 }  // namespace
 
-std::size_t nearest_segment(const std::vector<map::Point>& path, const map::Point& p,
-                            std::size_t from) {
-  std::size_t best = std::min(from, path.size() >= 2 ? path.size() - 2 : 0);
+PathPlace nearest_place(const std::vector<map::Point>& path, const map::Point& p,
+                        const PathPlace& from, double window) {
+  if (path.size() < 2) return {};
+  PathPlace start{std::min(from.seg, path.size() - 2), std::clamp(from.t, 0.0, 1.0)};
+  if (from.seg > path.size() - 2) start.t = 1;
+  PathPlace best = start;
   double best_d = std::numeric_limits<double>::infinity();
-  for (std::size_t k = best; k + 1 < path.size(); ++k) {
-    const double d = seg_distance2(path[k], path[k + 1], p);
-    if (d < best_d) {
+  double ahead = 0;  // path from `start` to the start of segment k
+  for (std::size_t k = start.seg; k + 1 < path.size(); ++k) {
+    if (k > start.seg && ahead > window) break;
+    const double len = boost::geometry::distance(path[k], path[k + 1]);
+    const double t0 = k == start.seg ? start.t : 0.0;
+    // The nearest point of the part [t0, t1] of the segment that the window reaches.
+    const double t1 = len > 0 ? std::min(1.0, t0 + std::max(0.0, window - ahead) / len) : 1.0;
+    double t = 0;
+    seg_distance2(path[k], path[k + 1], p, &t);
+    t = std::clamp(t, t0, t1);
+    const double ex = path[k].x() + t * (path[k + 1].x() - path[k].x()) - p.x();
+    const double ey = path[k].y() + t * (path[k + 1].y() - path[k].y()) - p.y();
+    // Nearer by more than rounding: stretches that lie on one another (a path that turns
+    // back along itself) are equally near, and the earlier one is where the robot is.
+    const double d = std::sqrt(ex * ex + ey * ey);
+    if (d < best_d - 1e-9) {
       best_d = d;
-      best = k;
+      best = {k, t};
     }
+    ahead += (1 - t0) * len;
   }
   return best;
+}
+
+double distance_to_cusp(const std::vector<map::Point>& path, const PathPlace& place, double angle,
+                        std::size_t* vertex) {
+  if (path.size() < 3) return std::numeric_limits<double>::infinity();
+  const std::size_t k0 = std::min(place.seg, path.size() - 2);
+  const double cos_limit = std::cos(angle);
+  double ahead =
+      (1 - std::clamp(place.t, 0.0, 1.0)) * boost::geometry::distance(path[k0], path[k0 + 1]);
+  for (std::size_t k = k0 + 1; k + 1 < path.size(); ++k) {
+    const double ax = path[k].x() - path[k - 1].x(), ay = path[k].y() - path[k - 1].y();
+    const double bx = path[k + 1].x() - path[k].x(), by = path[k + 1].y() - path[k].y();
+    const double la = std::hypot(ax, ay), lb = std::hypot(bx, by);
+    if (la > 0 && lb > 0 && (ax * bx + ay * by) / (la * lb) < cos_limit) {
+      if (vertex) *vertex = k;
+      return ahead;
+    }
+    ahead += lb;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+double remaining_length(const std::vector<map::Point>& path, const PathPlace& at) {
+  if (path.size() < 2) return 0;
+  const std::size_t k0 = std::min(at.seg, path.size() - 2);
+  const double t = at.seg > path.size() - 2 ? 1.0 : at.t;
+  double left = (1 - t) * boost::geometry::distance(path[k0], path[k0 + 1]);
+  for (std::size_t k = k0 + 1; k + 1 < path.size(); ++k)
+    left += boost::geometry::distance(path[k], path[k + 1]);
+  return left;
 }
 
 double cross_track_error(const std::vector<map::Point>& path, const map::Point& p) {
@@ -96,7 +143,8 @@ double path_bend_radius(const std::vector<map::Point>& path, const map::Point& p
       (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());  // 2 area
   if (ab < 1e-9 || bc < 1e-9) return std::numeric_limits<double>::infinity();
   // In line: straight on, or a path that turns straight back (a hairpin: the tightest bend).
-  if (std::abs(cross) < 1e-12) return ca < ab + bc - 1e-9 ? 0.0 : std::numeric_limits<double>::infinity();
+  if (std::abs(cross) < 1e-12)
+    return ca < ab + bc - 1e-9 ? 0.0 : std::numeric_limits<double>::infinity();
   return ab * bc * ca / (2 * std::abs(cross));
 }
 

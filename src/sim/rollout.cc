@@ -11,6 +11,7 @@
 #include "snav/sim/drive_limits.h"
 #include "snav/sim/mjcf_names.h"
 #include "snav/sim/mujoco_world.h"
+#include "snav/sim/path_progress.h"
 
 namespace snav::sim {
 
@@ -34,6 +35,8 @@ const char* to_string(RunStatus s) {
       return "NoRoute";
     case RunStatus::SimUnstable:
       return "SimUnstable";
+    case RunStatus::PathSkipped:
+      return "PathSkipped";
   }
   return "?";
 }
@@ -90,6 +93,11 @@ Pose2 axle_pose(const mjData* d, const RobotIds& ids, const RobotModel& r) {
 
 constexpr double kBackoffSpeed = 0.1;  // m/s, reversing in a recovery
 constexpr double kBackoffTime = 3.0;   // s at most
+// A goal reached counts as Success only with at most this much of the path left (m, beyond
+// a controller's own goal tolerance) and at least this share of the path covered driven:
+// a tracker that cuts a corner drives a little less than its path, never half.
+constexpr double kGoalPathSlack = 0.5;
+constexpr double kMinDrivenShare = 0.5;
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -100,8 +108,7 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 class Rollout {
  public:
   Rollout(const map::GlobalMap& map, const RobotModel& robot, const std::vector<map::Point>& path,
-          const RunSettings& s, RunObserver* observer, Navigator* navigator,
-          Controller* controller)
+          const RunSettings& s, RunObserver* observer, Navigator* navigator, Controller* controller)
       : map_(map),
         robot_(robot),
         path_(path),
@@ -155,6 +162,7 @@ class Rollout {
   Navigator* const navigator_;
   RegulatedPurePursuit own_controller_;  // used unless the caller gave one
   Controller* const ctl_;
+  PathProgress progress_;  // how much of the path was driven, by the rollout's own count
   RunResult out_;
 
   std::optional<MujocoWorld> world_;
@@ -264,6 +272,7 @@ void Rollout::start_tracking() {
   setup.turn_loop = s_.turn_loop;
   setup.dt = dt_;
   ctl_->start(path_, setup);
+  progress_.start(path_);
   out_.top_speed = setup.tracker.max_speed;
   motion_.emplace(s_.motion, robot_.drive.turning_separation);
   wall0_ = std::chrono::steady_clock::now();
@@ -328,6 +337,7 @@ void Rollout::scan(const Pose2& pose) {
 // A navigator's decision: a new path for the tracker, or a stop with its status.
 void Rollout::follow(NavDecision nd) {
   if (nd.kind == NavDecision::Kind::NewPath) {
+    progress_.start(nd.path);
     ctl_->replace_path(std::move(nd.path));
   } else if (nd.kind == NavDecision::Kind::Stop) {
     stopping_ = true;
@@ -366,10 +376,9 @@ WheelCommand Rollout::command(const Pose2& pose) {
   st.clearance = map_.sdf().distance(pose.x, pose.y) - robot_.footprint_radius;
   // Stopped in place (still simulated for contacts), or reversing in a recovery: the
   // controller only holds the turn rate.
-  const WheelCommand cmd =
-      stopping_      ? ctl_->hold(st, WheelCommand{})
-      : backing_off_ ? ctl_->hold(st, wheel_command(robot_, -kBackoffSpeed, 0))
-                     : ctl_->update(st);
+  const WheelCommand cmd = stopping_      ? ctl_->hold(st, WheelCommand{})
+                           : backing_off_ ? ctl_->hold(st, wheel_command(robot_, -kBackoffSpeed, 0))
+                                          : ctl_->update(st);
   if (!std::isfinite(cmd.left) || !std::isfinite(cmd.right) || !std::isfinite(cmd.v) ||
       !std::isfinite(cmd.w))
     throw SimError("the controller commanded a wheel speed that is not a number at t = " +
@@ -379,6 +388,19 @@ WheelCommand Rollout::command(const Pose2& pose) {
 
 bool Rollout::reached_goal(const WheelCommand& cmd) {
   if (!(cmd.at_goal && std::abs(cmd.v) < 1e-3 && std::abs(cmd.w) < 1e-3)) return false;
+  // The controller's word is checked against the rollout's own count of the path driven: a
+  // goal reached by leaving out part of the path is no Success.
+  const double left = progress_.remaining(), covered = progress_.covered();
+  if (left > kGoalPathSlack || out_.driven_length < kMinDrivenShare * covered) {
+    out_.status = RunStatus::PathSkipped;
+    char m[256];
+    std::snprintf(m, sizeof m,
+                  "the controller stopped at the goal at t = %.2f s with %.2f m of the path not "
+                  "driven (%.2f m driven, %.2f m of path covered)",
+                  d_->time, left, out_.driven_length, covered);
+    out_.message = m;
+    return true;
+  }
   out_.status = RunStatus::Success;
   out_.time_to_goal = d_->time;
   return true;
@@ -451,6 +473,7 @@ MotionFault Rollout::measure(const WheelCommand& cmd, const Pose2& now) {
 void Rollout::record(const Pose2& now) {
   out_.max_sink = std::max(out_.max_sink, z0_ - d_->qpos[ids_.qpos + 2]);
   out_.driven_length += std::hypot(now.x - last_.x, now.y - last_.y);
+  progress_.update(map::Point(now.x, now.y));
   last_ = now;
   out_.trajectory.push_back(now);
   out_.states.push_back({d_->time, measured_v_, measured_w_,

@@ -254,4 +254,31 @@ inline Plan base_plan(double t = 0.15, double slant = 0) {
   return p;
 }
 
+/// A grid of `cols` x `rows` rooms of `size` metres on the walls' centre lines, walls `t`
+/// thick, a door of 0.9 m in the middle of every wall two rooms share (tags from 100000);
+/// room (i, j) (column i from the west, row j from the south) is 1 + i + j cols.
+inline Plan door_grid_plan(int cols, int rows, double size = 4.0, double t = 0.2) {
+  Plan p;
+  for (int j = 0; j <= rows; ++j) p.walls.push_back({{0, j * size}, {cols * size, j * size}, t});
+  for (int i = 0; i <= cols; ++i) p.walls.push_back({{i * size, 0}, {i * size, rows * size}, t});
+  auto id = [&](int i, int j) { return static_cast<sgraph::Id>(1 + i + j * cols); };
+  long long tag = 100000;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < cols; ++i) {
+      p.rooms.push_back({id(i, j),
+                         {{i * size, j * size},
+                          {(i + 1) * size, j * size},
+                          {(i + 1) * size, (j + 1) * size},
+                          {i * size, (j + 1) * size}},
+                         t / 2});
+      const double mid = (i + 0.5) * size, across = (j + 0.5) * size;
+      if (i + 1 < cols)  // the wall at x = (i + 1) size, lines rows + 1 onwards
+        p.doors.push_back(
+            {rows + 1 + i + 1, across, 0.9, tag++, id(i, j), id(i + 1, j), id(i, j), id(i + 1, j)});
+      if (j + 1 < rows)  // the wall at y = (j + 1) size
+        p.doors.push_back({j + 1, mid, 0.9, tag++, id(i, j), id(i, j + 1), id(i, j), id(i, j + 1)});
+    }
+  return p;
+}
+
 }  // namespace snav::building::testing

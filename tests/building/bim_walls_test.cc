@@ -128,6 +128,44 @@ TEST(BimWalls, RefusesBadJsonNamingTheElementAndField) {
   EXPECT_NE(refusal("[1]").find("element 0 | is not an object"), std::string::npos);
 }
 
+// Ids are 64-bit: a whole number beyond that would wrap into another id (a negative room).
+TEST(BimWalls, RefusesIdsOutsideInt64) {
+  const std::string door =
+      R"({"type": "door", "TAG": 7, "X-min": 0, "Y-min": 0, "Z-min": 0,)"
+      R"( "X-nor": 0, "Y-nor": 1, "Length": 1, "thickness": 0.2, "r1": 1, "r2": 2})";
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = door;
+    s.replace(s.find(from), from.size(), to);
+    return "[" + s + "]";
+  };
+  EXPECT_EQ(refusal(with("\"r1\": 1", "\"r1\": 9223372036854775807")), "accepted");
+  EXPECT_NE(refusal(with("\"r1\": 1", "\"r1\": 9223372036854775808"))
+                .find("`r1` = 9223372036854775808 is outside the 64-bit ids"),
+            std::string::npos);
+  EXPECT_NE(refusal(with("\"TAG\": 7", "\"TAG\": 18446744073709551615"))
+                .find("`TAG` = 18446744073709551615 is outside"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal(with("\"r2\": 2", "\"r2\": -9223372036854775809")).find("`r2` is not an integer"),
+      std::string::npos);  // nlohmann reads it as a float
+  EXPECT_EQ(refusal(with("\"r2\": 2", "\"r2\": -9223372036854775808")), "accepted");
+}
+
+// nlohmann keeps one of two equal keys; the file means one value, so both are refused.
+TEST(BimWalls, RefusesADuplicateKeyInAnElement) {
+  EXPECT_EQ(refusal(json_with("\"Length\": 2", "\"Length\": 2, \"Length\": 5")),
+            "element 0 | duplicate key `Length`");
+  try {
+    parse_bim_json("[\n" + std::string(kWall) + ",\n" +
+                       json_with("\"TAG\": 5", "\"TAG\": 6, \"TAG\": 6").substr(1),
+                   "p.json");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.element(), "element 1");
+  }
+}
+
 TEST(BimWalls, RefusesBadCsvRowsWithTheirLine) {
   const std::string head = "TAG,X-min,Y-min,Z-min,X-nor,Y-nor,Length,thickness\n";
   auto csv_refusal = [&](const std::string& rows, int& line) {
@@ -154,6 +192,17 @@ TEST(BimWalls, RefusesBadCsvRowsWithTheirLine) {
   EXPECT_NE(csv_refusal("x2,0,0,0,1,0,3,0\n", line).find("`TAG`"), std::string::npos);
   EXPECT_NE(csv_refusal("1,0,0,0,1,0,3,0\n", line).find("duplicate TAG 1"), std::string::npos);
   EXPECT_EQ(csv_refusal("2,0,5,0,-1,0,3,\n", line), "accepted");  // an empty thickness is 0
+  // Ids beyond 64 bits once saturated silently; hex, read by strtod as a number, is refused.
+  EXPECT_NE(
+      csv_refusal("99999999999999999999,0,0,0,1,0,3,0\n", line).find("outside the 64-bit ids"),
+      std::string::npos);
+  EXPECT_EQ(csv_refusal("9223372036854775807,0,0,0,1,0,3,0\n", line), "accepted");
+  EXPECT_NE(csv_refusal("0x10,0,0,0,1,0,3,0\n", line).find("`TAG` = '0x10' is not an integer"),
+            std::string::npos);
+  EXPECT_NE(csv_refusal("2,0x10,0,0,1,0,3,0\n", line).find("`X-min` = '0x10' is not a number"),
+            std::string::npos);
+  EXPECT_NE(csv_refusal("2,0,0,0,1,0,0x1p1,0\n", line).find("is not a number"), std::string::npos);
+  EXPECT_EQ(csv_refusal("2,-1.5e-1,.5,0,1,0,3.,0\n", line), "accepted");
   EXPECT_THROW(parse_is_graphs_csv(head, "w.csv"), SceneError);
 }
 

@@ -3,7 +3,6 @@
 #include "snav/building/occupancy_map.h"
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -54,8 +53,8 @@ class OccupancyMapFiles : public ::testing::Test {
   }
   std::string yaml(const std::string& image, const std::string& extra = "negate: 0\n",
                    const std::string& thresholds = "occupied_thresh: 0.65\nfree_thresh: 0.196\n") {
-    return write("map.yaml", "image: " + image + "\nresolution: 0.1\norigin: [1.5, -2.0, 0.0]\n" + extra +
-                                 thresholds);
+    return write("map.yaml", "image: " + image + "\nresolution: 0.1\norigin: [1.5, -2.0, 0.0]\n" +
+                                 extra + thresholds);
   }
   // Expects a refusal naming the YAML, the words `about` and a fix.
   void expect_refused(const std::string& yaml_path, const std::string& about) {
@@ -150,16 +149,96 @@ TEST_F(OccupancyMapFiles, Refusals) {
   expect_refused(yaml("m.pgm", ""), "negate");
   expect_refused(yaml("m.pgm", "negate: 2\n"), "negate");
   expect_refused(yaml("m.pgm", "negate: 0\nmode: fancy\n"), "fancy");
-  expect_refused(yaml("m.pgm", "negate: 0\n", "occupied_thresh: 0.2\nfree_thresh: 0.5\n"), "free_thresh");
-  expect_refused(yaml("m.pgm", "negate: 0\n", "occupied_thresh: 1.5\nfree_thresh: 0.1\n"), "[0, 1]");
-  expect_refused(write("r.yaml", "image: m.pgm\nresolution: 0\norigin: [0, 0, 0]\nnegate: 0\n"
-                                 "occupied_thresh: 0.65\nfree_thresh: 0.196\n"),
+  expect_refused(yaml("m.pgm", "negate: 0\n", "occupied_thresh: 0.2\nfree_thresh: 0.5\n"),
+                 "free_thresh");
+  expect_refused(yaml("m.pgm", "negate: 0\n", "occupied_thresh: 1.5\nfree_thresh: 0.1\n"),
+                 "[0, 1]");
+  expect_refused(write("r.yaml",
+                       "image: m.pgm\nresolution: 0\norigin: [0, 0, 0]\nnegate: 0\n"
+                       "occupied_thresh: 0.65\nfree_thresh: 0.196\n"),
                  "not positive");
-  expect_refused(write("o.yaml", "image: m.pgm\nresolution: 0.05\norigin: [0, 0]\nnegate: 0\n"
-                                 "occupied_thresh: 0.65\nfree_thresh: 0.196\n"),
+  expect_refused(write("o.yaml",
+                       "image: m.pgm\nresolution: 0.05\norigin: [0, 0]\nnegate: 0\n"
+                       "occupied_thresh: 0.65\nfree_thresh: 0.196\n"),
                  "origin");
   write("full.pgm", "P2\n2 2\n255\n0 0\n205 0\n");
   expect_refused(yaml("full.pgm"), "no free cell");
+}
+
+// A binary PGM of 4 x 1 grey values 0..maxval (one byte each).
+std::string p5(int maxval, const std::string& values) {
+  return "P5\n" + std::to_string(values.size()) + " 1\n" + std::to_string(maxval) + "\n" + values;
+}
+
+TEST_F(OccupancyMapFiles, BinaryPgmIsScaledByItsMaximumAsAsciiIs) {
+  // maxval 100: 100 is white (free), 0 black (occupied), 80 of 100 is 204 (unknown).
+  write("b.pgm", p5(100, std::string{100, 0, 80, 100}));
+  write("a.pgm", "P2\n4 1\n100\n100 0 80 100\n");
+  const OccupancyMap b = load_occupancy_map(yaml("b.pgm"));
+  const OccupancyMap a = load_occupancy_map(yaml("a.pgm"));
+  EXPECT_EQ(b.cells, a.cells);
+  EXPECT_EQ(b.at(0, 0), kFree);
+  EXPECT_EQ(b.at(1, 0), kOccupied);
+  EXPECT_EQ(b.at(2, 0), kUnknown);
+  // Two bytes a sample above 255, big-endian: 1000 of 1000 is white.
+  write("w.pgm", std::string("P5\n2 1\n1000\n") + "\x03\xe8" + std::string(2, '\0'));
+  const OccupancyMap w = load_occupancy_map(yaml("w.pgm"));
+  EXPECT_EQ(w.at(0, 0), kFree);
+  EXPECT_EQ(w.at(1, 0), kOccupied);
+  write("over.pgm", p5(100, std::string{100, 0, 101, 100}));
+  expect_refused(yaml("over.pgm"), "above its maximum value 100");
+}
+
+TEST_F(OccupancyMapFiles, ImagesCutShortAreRefusedNotZeroFilled) {
+  // A header promising 20000 x 20000 pixels, and 100 bytes.
+  write("cut.pgm", "P5\n20000 20000\n255\n" + std::string(100, '\xfe'));
+  OccupancyMap m;
+  EXPECT_THROW(m = load_occupancy_map(yaml("cut.pgm"), kMaxCells), sgraph::SceneError);
+  expect_refused(yaml("cut.pgm"), "above the import's budget");  // the default budget first
+  try {
+    load_occupancy_map(yaml("cut.pgm"), kMaxCells);
+  } catch (const sgraph::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("is truncated"), std::string::npos) << e.what();
+  }
+  write("rows.pgm", "P5\n4 3\n255\n" + std::string(8, '\xfe'));  // two rows of three
+  expect_refused(yaml("rows.pgm"), "only 8 bytes follow");
+  // A PNG cut before its IEND chunk, and one cut inside its image data.
+  const unsigned char px[] = {254, 254, 0, 254, 254, 0, 0, 0, 0};
+  const std::string png = from_data_uri(map::png_data_uri(px, 3, 3, 1));
+  write("ok.png", png);
+  EXPECT_EQ(load_occupancy_map(yaml("ok.png")).at(0, 2), kFree);
+  write("noend.png", png.substr(0, png.size() - 12));
+  expect_refused(yaml("noend.png"), "before its IEND chunk");
+  write("inside.png", png.substr(0, png.size() - 20));
+  expect_refused(yaml("inside.png"), "truncated");
+}
+
+TEST_F(OccupancyMapFiles, TheBudgetOfCellsIsCheckedOnTheHeaderBeforeDecoding) {
+  write("m.pgm", kP2);
+  EXPECT_EQ(load_occupancy_map(yaml("m.pgm"), 6).width, 3);
+  try {
+    load_occupancy_map(yaml("m.pgm"), 5);
+    ADD_FAILURE() << "a 6-cell map accepted with a budget of 5";
+  } catch (const sgraph::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("3 x 2 = 6 cells, above the import's budget of 5 cells"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(e.fix().find("--max-cells 6"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_occupancy_map(yaml("m.pgm"), 0), std::invalid_argument);
+}
+
+TEST_F(OccupancyMapFiles, AMapBeyondTheCoordinatesASceneMayHoldIsRefused) {
+  write("m.pgm", kP2);
+  expect_refused(write("far.yaml",
+                       "image: m.pgm\nresolution: 0.1\norigin: [9999.9, -9999, 0]\n"
+                       "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"),
+                 "beyond the 10000 m a scene may reach");
+  EXPECT_EQ(load_occupancy_map(write("near.yaml",
+                                     "image: m.pgm\nresolution: 0.1\norigin: [9999.6, -9999, 0]\n"
+                                     "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"))
+                .width,
+            3);
 }
 
 TEST(OccupancyMap, CellCentresTurnWithTheOriginYaw) {

@@ -1,6 +1,4 @@
 // The segmentation yardstick on small grids whose scores are worked out by hand.
-#include "snav/building/segmentation_score.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "snav/building/segmentation_score.h"
 #include "snav/sgraph/scene_error.h"
 
 namespace snav::building {
@@ -54,7 +53,8 @@ TEST(SegmentationScore, TwoClassesGiveTheBinaryMcc) {
   const SegmentationScore s = score_segmentation(ours, truth);
   // 7 -> 1 (4 cells against 1), 9 -> 2 (5 against 2). Room 1 the positive class:
   const double tp = 4, fp = 1, fn = 2, tn = 5;
-  const double binary = (tp * tn - fp * fn) / std::sqrt((tp + fp) * (tp + fn) * (tn + fp) * (tn + fn));
+  const double binary =
+      (tp * tn - fp * fn) / std::sqrt((tp + fp) * (tp + fn) * (tn + fp) * (tn + fn));
   EXPECT_NEAR(s.mcc, binary, 1e-12);
   EXPECT_NEAR(s.mcc, 18.0 / std::sqrt(1260.0), 1e-12);
   EXPECT_NEAR(s.precision, (4.0 / 5 + 5.0 / 7) / 2, 1e-12);
@@ -88,8 +88,8 @@ class LabelImage : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           ("snav_label_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           ("snav_label_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
     geometry_.width = 5;
     geometry_.height = 3;
@@ -142,7 +142,9 @@ TEST_F(LabelImage, EachColourIsARoom) {
   std::string px;
   for (int k = 0; k < 15; ++k) {
     const int x = k % 5;
-    px += x < 2 ? std::string("\xff\x00\x00", 3) : x == 2 ? std::string(3, '\0') : std::string("\x00\x00\xff", 3);
+    px += x < 2    ? std::string("\xff\x00\x00", 3)
+          : x == 2 ? std::string(3, '\0')
+                   : std::string("\x00\x00\xff", 3);
   }
   const std::string path = write("truth.ppm", "P6\n5 3\n255\n" + px);
   const LabelGrid g = load_label_image(path, geometry_);
@@ -163,6 +165,17 @@ TEST_F(LabelImage, RefusesAnImageOfAnotherSizeOrNone) {
   }
   EXPECT_THROW(load_label_image((dir_ / "none.png").string(), geometry_), sgraph::SceneError);
   EXPECT_THROW(load_label_image(write("junk.png", "not an image"), geometry_), sgraph::SceneError);
+}
+
+// A truth cut short would score zero-filled pixels; it is refused.
+TEST_F(LabelImage, RefusesATruncatedImage) {
+  const std::string path = write("cut.pgm", "P5\n5 3\n255\n" + std::string(9, '\xff'));
+  try {
+    load_label_image(path, geometry_);
+    FAIL() << "a label image of 9 of its 15 pixels was accepted";
+  } catch (const sgraph::SceneError& e) {
+    EXPECT_NE(e.reason().find("is truncated"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,15 +1,18 @@
 #include "snav/building/wall_plan_import.h"
 
-#include "snav/building/wall_openings.h"
-#include "snav/building/wall_pairing.h"
-
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 #include <stdexcept>
 
 #include "bim_plan_generator.h"
+#include "snav/building/building_import.h"
+#include "snav/building/wall_openings.h"
+#include "snav/building/wall_pairing.h"
 #include "snav/map/global_map.h"
 #include "snav/sgraph/scene_error.h"
 
@@ -184,8 +187,27 @@ TEST(WallPlanImport, AnIsGraphsCsvCutAtItsDoorsGetsADoorwayInEachGap) {
   }
   EXPECT_NO_THROW(map::GlobalMap::build(r.scene));
   // Walls that run through their doors leave no gap: no door is invented.
-  EXPECT_TRUE(doors_in_gaps(pair_faces(parse_wall_plan(testing::is_graphs_csv(plan), "w.csv")).walls)
-                  .empty());
+  EXPECT_TRUE(
+      doors_in_gaps(pair_faces(parse_wall_plan(testing::is_graphs_csv(plan), "w.csv")).walls)
+          .empty());
+}
+
+// Faces given their wall's thickness are each a box of the whole wall: every wall twice. An
+// opening is still one doorway (it was found between each pair of the four pieces).
+TEST(WallPlanImport, AnIsGraphsCsvWhoseFacesHaveAThicknessFindsEachOpeningOnce) {
+  const Plan plan = testing::base_plan(0.2);
+  std::string csv = testing::is_graphs_csv(plan, true);
+  for (std::size_t at = csv.find(",0\n"); at != std::string::npos; at = csv.find(",0\n", at + 1))
+    csv.replace(at, 3, ",0.2\n");
+  const PairedWalls walls = pair_faces(parse_wall_plan(csv, "walls.csv"));
+  EXPECT_EQ(walls.paired + walls.unpaired, 0);  // no bare face: each row is a box
+  const std::vector<Element> gaps = doors_in_gaps(walls.walls);
+  EXPECT_EQ(gaps.size(), plan.doors.size());
+  std::vector<Element> all = walls.walls;
+  all.insert(all.end(), gaps.begin(), gaps.end());
+  const ImportResult r = import_wall_plan(all, {}, SourceKind::IsGraphsCsv, "walls.csv");
+  EXPECT_EQ(r.scene.rooms.size(), 4u) << import_summary(r);
+  EXPECT_EQ(r.scene.doorways.size(), 4u) << import_summary(r);
 }
 
 TEST(WallOpenings, OnlyGapsOfADoorsWidthInOneWallAreDoors) {
@@ -384,6 +406,52 @@ TEST(WallPlanImport, AGridOfRoomsRotatedAndJittered) {
   for (const testing::DoorSpec& d : plan.doors) ex.doors.insert(d.tag);
   check(r, plan, ex);
   EXPECT_TRUE(r.dropped_doors.empty()) << import_summary(r);
+}
+
+// A regular grid of the size reported refused ("hole 1 is not inside the outline"), as
+// drawn and turned and jittered: every room a rectangle without holes, every door found.
+TEST(WallPlanImport, RegularGridsOfRoomsWithADoorInEverySharedWall) {
+  for (const bool turned : {false, true}) {
+    const Plan plan =
+        turned ? noisy(testing::door_grid_plan(31, 32)) : testing::door_grid_plan(32, 31);
+    ImportResult r;
+    ASSERT_NO_THROW(r = import_json(testing::bim_json(plan))) << "turned " << turned;
+    EXPECT_EQ(r.scene.rooms.size(), plan.rooms.size()) << "turned " << turned;
+    EXPECT_EQ(r.scene.doorways.size(), plan.doors.size()) << "turned " << turned;
+    for (const sgraph::Room& room : r.scene.rooms) {
+      EXPECT_TRUE(room.holes.empty()) << "room " << room.id;
+      if (!turned) EXPECT_EQ(room.contour.size(), 4u) << "room " << room.id;
+    }
+    EXPECT_NO_THROW(map::GlobalMap::build(r.scene)) << "turned " << turned;
+  }
+}
+
+// A 55 m door builds into a map from memory, but the scene's loader (as `snav map` reads the
+// file) refuses a doorway wider than 50 m: the import checks the text it would write.
+TEST(BuildingImport, RefusesAPlanWhoseSceneTheLoaderWouldRefuse) {
+  Plan plan;
+  plan.walls = {{{0, 0}, {60, 0}, 0.2},
+                {{60, 0}, {60, 10}, 0.2},
+                {{0, 10}, {60, 10}, 0.2},
+                {{0, 0}, {0, 10}, 0.2},
+                {{0, 5}, {60, 5}, 0.2}};
+  plan.doors = {{4, 30.0, 55.0, 7, 1, 2, 1, 2}};
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("snav_wide_door_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(path) << testing::bim_json(plan);
+  // The plan itself is sound: its rooms and the door are found.
+  const ImportResult r = import_json(testing::bim_json(plan));
+  ASSERT_EQ(r.scene.doorways.size(), 1u) << import_summary(r);
+  EXPECT_GT(r.scene.doorways[0].width, 50.0);
+  try {
+    import_building(path.string(), {});
+    ADD_FAILURE() << "a scene with a 55 m doorway was accepted";
+  } catch (const sgraph::SceneError& e) {
+    EXPECT_NE(e.reason().find("does not make a map"), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find("out of range"), std::string::npos) << e.what();
+    EXPECT_EQ(e.element(), "doorway 7") << e.what();
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(WallPlanImport, RefusesBadSettingsAndPlansThatEncloseNothing) {

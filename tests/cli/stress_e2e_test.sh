@@ -22,6 +22,17 @@ check stress-other-seed 0 "$snav" stress "$paper" --runs 4 --seed 6 --closures 1
 # Resume of a finished campaign runs nothing and keeps every result.
 check stress-resume 0 "$snav" stress "$paper" --runs 4 --seed 5 --closures 1 --render-worst 0 --out "$tmp/a" --resume
 grep -q "resume: 4 case(s) done, 0 to run" "$tmp/err" || fail "resume reran stressed runs"
+# --json: the summary as numbers, the same as summary.json's (it once gave the printed text).
+check stress-json 0 "$snav" stress "$paper" --runs 4 --seed 5 --closures 1 --render-worst 0 --out "$tmp/a" --resume --json
+python3 -c "
+import json, sys
+d = json.load(open('$tmp/out'))['summary']
+f = json.load(open('$tmp/a/summary.json'))['summary']
+assert d == f, (d, f)
+assert type(d['runs']) is int and d['runs'] == 4, d
+assert isinstance(d['success_when_route_existed'], (int, float)), d
+assert all(type(v) in (int, float) for k, v in d['replan_s'].items()), d" \
+  || fail "stress --json: its summary is not summary.json's numbers: $(head -c 600 "$tmp/out")"
 check stress-bad-runs 2 "$snav" stress "$paper" --runs 0 --out "$tmp/bad"
 check stress-bad-near 2 "$snav" stress "$paper" --near 3 --near-max 1 --out "$tmp/bad"
 check stress-bad-scene 2 "$snav" stress "$tmp/none.yaml" --out "$tmp/bad"

@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "eval/case_result_support.h"
 #include "snav/eval/junit_report.h"
 #include "snav/eval/suite_check.h"
+#include "snav/map/global_map.h"
 #include "snav/sgraph/scene_error.h"
+#include "snav/sgraph/scene_loader.h"
 #include "test_support.h"
-#include "eval/case_result_support.h"
 
 namespace snav::eval {
 namespace {
@@ -189,6 +191,68 @@ TEST(Suite, RefusesBadCountsRandomAndDoors) {
             std::string::npos);
 }
 
+// A given path is driven as it is: once per mode or per random pair it would only be
+// driven again, under other names.
+TEST(Suite, APathIsDrivenOnceNeverPerModeOrPair) {
+  auto message = [](const std::string& text) {
+    try {
+      parse_suite(text, "p.yaml");
+    } catch (const sgraph::SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message(suite_with("  - {id: a, path: p.csv, modes: [sps, irrt]}\n"))
+                .find("p.yaml:3: case 'a': has both `path` and `modes`"),
+            std::string::npos);
+  EXPECT_NE(message(suite_with("  - {id: a, path: p.csv, random: {count: 2}}\n"))
+                .find("has both `random` and `path`"),
+            std::string::npos);
+  // Modes in `defaults` are refused with a path too; the case's own `mode` keeps them off.
+  const std::string modes_default = "defaults: {scene: s.yaml, modes: [sps, irrt]}\ncases:\n";
+  EXPECT_NE(message(modes_default + "  - {id: a, path: p.csv}\n").find("both `path` and `modes`"),
+            std::string::npos);
+  const Suite one = parse_suite(modes_default + "  - {id: a, path: p.csv, mode: sps}\n", "p.yaml");
+  ASSERT_EQ(one.cases.size(), 1u);
+  EXPECT_EQ(one.cases[0].id, "a");
+  // A case's own path keeps it from the defaults' `random`, as its own `from`/`to` do.
+  const Suite mixed = parse_suite(
+      "defaults: {scene: " + test::source_dir() +
+          "/scenes/snav_paper.yaml,"
+          " random: {count: 2, seed: 3}}\ncases:\n  - {id: r}\n  - {id: p, path: p.csv}\n",
+      "p.yaml");
+  ASSERT_EQ(mixed.cases.size(), 3u);
+  EXPECT_EQ(mixed.cases[2].id, "p");
+  EXPECT_EQ(mixed.cases[2].path, "p.csv");
+}
+
+// Random pairs beyond the limit are refused before a map is built or a pair drawn (two
+// million once took 43 s and 3 GB before the refusal); the maps come from `map_of`.
+TEST(Suite, RandomCasesAreCountedBeforeTheyAreDrawn) {
+  int maps = 0;
+  SuiteOptions options;
+  options.max_cases = 10;
+  options.map_of = [&maps](const std::string& scene) {
+    ++maps;
+    return std::make_shared<const map::GlobalMap>(
+        map::GlobalMap::build(sgraph::load_scene(scene).scene));
+  };
+  try {
+    parse_suite(suite_with("  - {id: a, random: {count: 6}, modes: [sps, irrt]}\n"), "p.yaml",
+                options);
+    FAIL() << "12 cases accepted with a limit of 10";
+  } catch (const sgraph::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("expands to more than 10 cases"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(maps, 0);
+  const Suite s =
+      parse_suite(suite_with("  - {id: a, random: {count: 5}}\n  - {id: b, random: {count: 5}}\n"),
+                  "p.yaml", options);
+  EXPECT_EQ(s.cases.size(), 10u);
+  EXPECT_EQ(maps, 2);  // once per random case: what to cache is the caller's choice
+}
+
 TEST(Suite, ParsesTextInMemoryLikeAFile) {
   const std::string path = test::source_dir() + "/scenes/suites/smoke.yaml";
   const Suite a = load_suite(path), b = parse_suite(test::read_file(path), path);
@@ -210,7 +274,8 @@ TEST(SuiteCheck, BaselineToleranceDecides) {
   const CaseVerdict v = check_case(c, test::result_of(r), &base);
   EXPECT_FALSE(v.pass);
   EXPECT_EQ(v.message, "metric planned_length_m = 10.21, baseline 10 (tolerance abs 0 + rel 0.02)");
-  EXPECT_TRUE(check_case(c, test::result_of(r)).pass);  // without a baseline only status and bounds count
+  EXPECT_TRUE(
+      check_case(c, test::result_of(r)).pass);  // without a baseline only status and bounds count
 }
 
 // The refusal of a suite, or "accepted".

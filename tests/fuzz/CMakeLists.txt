@@ -20,3 +20,6 @@ snav_add_fuzzer(results_reader_fuzzer results_reader_fuzzer.cc snav_eval)
 add_test(NAME fuzz.short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers.sh ${PROJECT_BINARY_DIR}
          --seconds 60 --runs 2000 --seed 1)
 set_tests_properties(fuzz.short PROPERTIES LABELS "fuzz" TIMEOUT 600)
+# The runner itself, on a stand-in target that crashes: a failure keeps its log and inputs.
+add_test(NAME fuzz.runner COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers_test.sh)
+set_tests_properties(fuzz.runner PROPERTIES LABELS "fuzz" TIMEOUT 120)

@@ -3,9 +3,11 @@
 # scenes, suites, robots and the bad-input fixtures), plus the committed crash reproducers.
 #   tests/fuzz/run_fuzzers.sh BUILD_DIR [--seconds S] [--target NAME] [--corpus DIR] [--jobs N]
 #                             [--runs N --seed S]
-# --seconds: per target (default 10); --corpus: where the grown corpus and any crash
-# artifacts are kept (default a temporary folder); exit 1 when a target crashed, leaked,
-# timed out (30 s on one input) or ran out of memory. Prints each target's executions, coverage and corpus size.
+# --seconds: per target (default 10); --corpus: where the grown corpus, the logs and any
+# crash artifacts are kept (default BUILD_DIR/fuzz-run, emptied first so that a fixed-seed
+# run starts from the seeds alone, and kept afterwards: a failure's log and inputs stay
+# where its message names them); exit 1 when a target crashed, leaked, timed out (30 s on
+# one input) or ran out of memory. Prints each target's executions, coverage and corpus size.
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -23,19 +25,32 @@ while (($#)); do
     *) echo "run_fuzzers.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
-if [[ -z "$corpus" ]]; then corpus=$(mktemp -d); trap 'rm -rf "$corpus"' EXIT; fi
+if [[ -z "$corpus" ]]; then
+  corpus="$build/fuzz-run"
+  [[ -n "$only" ]] && corpus="$corpus/$only"
+  rm -rf "$corpus"
+fi
 mkdir -p "$corpus" && corpus="$(cd "$corpus" && pwd)"
+echo "run_fuzzers: corpus, logs and any failing inputs in $corpus"
 
 seeds() {  # seeds TARGET: the seed files of a target, one per line
   case "$1" in
     scene_loader_fuzzer)
       ls "$root"/scenes/*.yaml "$root"/scenes/graph/*.yaml "$root"/scenes/sgraphs_realistic/*.yaml \
-         "$root"/tests/cli/bad_input/*.yaml | grep -v '/suite_' ;;
+         "$root"/tests/cli/bad_input/*.yaml | grep -v 'suite_' ;;
     graph_dump_fuzzer) ls "$root"/scenes/graph/*.yaml "$root"/tests/cli/bad_input/graph_*.yaml ;;
     urdf_importer_fuzzer)
       ls "$root"/models/*.urdf "$root"/models/*/*.urdf "$root"/tests/cli/bad_input/*.urdf ;;
-    suite_parser_fuzzer) ls "$root"/scenes/suites/*.yaml "$root"/tests/cli/bad_input/suite_*.yaml ;;
+    suite_parser_fuzzer) ls "$root"/scenes/suites/*.yaml "$root"/tests/cli/bad_input/*suite_*.yaml ;;
     results_reader_fuzzer) ls "$root"/tests/cli/bad_input/*_results/results.jsonl "$here"/results/*.jsonl ;;
+  esac
+}
+# The largest input a target is given: bounds each input's cost (the suite target's
+# largest seed is 3.8 kB; scenes and URDFs need more room).
+max_len_of() {
+  case "$1" in
+    suite_parser_fuzzer) echo 4096 ;;
+    *) echo 16384 ;;
   esac
 }
 dict_of() {
@@ -59,8 +74,9 @@ for t in scene_loader_fuzzer graph_dump_fuzzer urdf_importer_fuzzer suite_parser
   # The reproducers of crashes found and fixed: each must now run clean.
   reg="$here/regressions/$t"
   if [[ -d "$reg" ]] && compgen -G "$reg/*" >/dev/null; then
-    if ! "$bin" "$reg"/* >"$corpus/$t.regressions.log" 2>&1; then
-      echo "FAIL $t: a committed reproducer crashes again:"; tail -30 "$corpus/$t.regressions.log"; status=1
+    if ! "$bin" -timeout=30 -rss_limit_mb=3072 "$reg"/* >"$corpus/$t.regressions.log" 2>&1; then
+      echo "FAIL $t: a committed reproducer fails again (log: $corpus/$t.regressions.log):"
+      tail -30 "$corpus/$t.regressions.log"; status=1
     fi
   fi
   log="$corpus/$t.log"
@@ -70,7 +86,7 @@ for t in scene_loader_fuzzer graph_dump_fuzzer urdf_importer_fuzzer suite_parser
   parallel=()  # libFuzzer's -jobs writes fuzz-<k>.log into the current folder: the corpus's
   ((jobs > 1)) && parallel=(-jobs="$jobs" -workers="$jobs")
   (cd "$corpus" && "$bin" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=3072 \
-    -max_len=16384 -dict="$(dict_of "$t")" -artifact_prefix="$art/" -print_final_stats=1 \
+    -max_len="$(max_len_of "$t")" -dict="$(dict_of "$t")" -artifact_prefix="$art/" -print_final_stats=1 \
     "${fixed[@]}" "${parallel[@]}" "$work") >"$log" 2>&1
   rc=$?
   ((jobs > 1)) && cat "$corpus"/fuzz-*.log >>"$log" 2>/dev/null
@@ -81,6 +97,7 @@ for t in scene_loader_fuzzer graph_dump_fuzzer urdf_importer_fuzzer suite_parser
     "$execs" "${cov:-?}" "${ft:-?}" "$(ls "$work" | wc -l)" "$rc"
   if [[ $rc -ne 0 ]] || compgen -G "$art/*" >/dev/null; then
     echo "FAIL $t: see $log and the inputs in $art"; grep -E 'ERROR|SUMMARY|==[0-9]+==' "$log" | head -20
+    for f in "$art"/*; do [[ -e "$f" ]] && echo "  reproduce: $bin $f"; done
     status=1
   fi
 done

@@ -50,6 +50,17 @@ TEST(InputFile, RefusesAFileAboveTheLimitSayingHowToRaiseIt) {
   EXPECT_EQ(read_input_file(path, "scene", std::size_t{4} << 20).size(), std::size_t{3} << 20);
 }
 
+TEST(InputFile, RefusesANameWithANulInside) {
+  const std::string path = snav::test::write_temp("nul.yaml", "rooms: []\n");
+  const std::string named = path + std::string("\0junk", 5);
+  try {
+    read_input_file(named, "scene");
+    ADD_FAILURE() << "a name with a NUL was opened as " << path;
+  } catch (const InputFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("NUL"), std::string::npos) << e.what();
+  }
+}
+
 TEST(InputFile, NamesAMissingFile) {
   EXPECT_NE(refusal("/nonexistent/scene.yaml").find("cannot open the file: no such file"),
             std::string::npos);

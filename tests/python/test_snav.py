@@ -132,3 +132,68 @@ def test_regress_tiny_suite(tmp_path):
     lines = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
     assert [stable(c) for c in lines] == [stable(c) for c in doc["cases"]]
     assert (out / "junit.xml").is_file()
+
+
+def test_a_nul_in_a_name_is_refused(tmp_path):
+    # A C file API stops at the NUL: "snav_paper.yaml\0junk" loaded snav_paper.yaml.
+    with pytest.raises(ValueError, match="scene holds a NUL character"):
+        snav.load_scene(SCENE + "\x00junk")
+    with pytest.raises(ValueError, match="NUL"):
+        snav.plan(SCENE + "\x00", "kitchen", "lounge")
+    with pytest.raises(ValueError, match="goal holds a NUL"):
+        snav.plan(SCENE, "kitchen", "lounge\x00")
+    path = tmp_path / "p.csv"
+    path.write_text("1,3\n4,3\n")
+    with pytest.raises(ValueError, match="path holds a NUL"):
+        snav.run(SCENE, path=str(path) + "\x00junk")
+    with pytest.raises(ValueError, match="suite holds a NUL"):
+        snav.regress(SUITE + "\x00", str(tmp_path / "out"))
+    assert not (tmp_path / "out").exists()
+
+
+class IntLike:
+    """An integer of another type (as numpy's are): it has __index__."""
+
+    def __init__(self, value):
+        self.value = value
+
+    def __index__(self):
+        return self.value
+
+
+def test_integer_arguments_are_integers_exactly():
+    run = dict(iterations=100)
+    # A door id of 100.7 was door 100, True was door 1, 2**80 was -9223372036854775808.
+    for bad, kind in ((100.7, "float"), (True, "bool"), ("106", "str")):
+        with pytest.raises(TypeError, match=r"doors\[0\]\['id'\] must be an integer, not " + kind):
+            snav.run(SCENE, "kitchen", "lounge", doors=[{"id": bad, "close_at": 1.0}], **run)
+    with pytest.raises(ValueError, match=r"doors\[0\]\['id'\] = 1208925819614629174706176 is out"):
+        snav.run(SCENE, "kitchen", "lounge", doors=[{"id": 2**80, "close_at": 1.0}], **run)
+    with pytest.raises(TypeError, match=r"doors\[0\]\['close_at'\] must be a number, not bool"):
+        snav.run(SCENE, "kitchen", "lounge", doors=[{"id": 106, "close_at": True}], **run)
+    with pytest.raises(TypeError, match="seed must be an integer, not bool"):
+        snav.plan(SCENE, "kitchen", "lounge", seed=True)
+    with pytest.raises(ValueError, match=r"seed = 4294967296 is out of range \[0, 4294967295\]"):
+        snav.plan(SCENE, "kitchen", "lounge", seed=2**32)
+    with pytest.raises(ValueError, match="seed = -1 is out of range"):
+        snav.plan(SCENE, "kitchen", "lounge", seed=-1)
+    with pytest.raises(TypeError, match="iterations must be an integer, not float"):
+        snav.plan(SCENE, "kitchen", "lounge", iterations=1000.5)
+    with pytest.raises(TypeError, match=r"block\[1\] must be an integer, not float"):
+        snav.plan(SCENE, "kitchen", "lounge", block=[109, 106.0], **run)
+    with pytest.raises(ValueError, match=r"avoid\[0\] = 1208925819614629174706176 is out of range"):
+        snav.plan(SCENE, "kitchen", "lounge", avoid=[2**80], **run)
+    with pytest.raises(TypeError, match="block must be a list of integers"):
+        snav.plan(SCENE, "kitchen", "lounge", block=109, **run)
+    with pytest.raises(TypeError, match="queries must be an integer, not bool"):
+        snav.bench(SCENE, queries=True)
+    with pytest.raises(TypeError, match="planner_seed must be an integer"):
+        snav.bench(SCENE, queries=1, planner_seed=1.5)
+    with pytest.raises(TypeError, match="jobs must be an integer, not float"):
+        snav.regress(SUITE, "unused", jobs=2.0)
+    # Integers of other types are integers; the plan is the same as with ints.
+    doc = snav.plan(SCENE, "kitchen", "lounge", iterations=IntLike(300), seed=IntLike(4),
+                    block=(IntLike(109),), optimum=False)
+    assert (doc["settings"]["iterations"], doc["settings"]["seed"]) == (300, 4)
+    assert stable(doc) == stable(snav.plan(SCENE, "kitchen", "lounge", iterations=300, seed=4,
+                                           block=[109], optimum=False))

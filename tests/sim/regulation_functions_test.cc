@@ -15,9 +15,59 @@ const std::vector<map::Point> kL = {map::Point(0, 0), map::Point(4, 0), map::Poi
 TEST(Regulation, CrossTrackAndNearestSegment) {
   EXPECT_NEAR(cross_track_error(kL, map::Point(2, 0.5)), 0.5, 1e-12);
   EXPECT_NEAR(cross_track_error(kL, map::Point(5, 2)), 1.0, 1e-12);
-  EXPECT_EQ(nearest_segment(kL, map::Point(2, 0.1), 0), 0u);
-  EXPECT_EQ(nearest_segment(kL, map::Point(4.1, 2), 0), 1u);
-  EXPECT_EQ(nearest_segment(kL, map::Point(2, 0.1), 1), 1u);  // progress never goes back
+  EXPECT_EQ(nearest_place(kL, map::Point(2, 0.1), {}).seg, 0u);
+  EXPECT_EQ(nearest_place(kL, map::Point(4.1, 2), {}).seg, 1u);
+  EXPECT_EQ(nearest_place(kL, map::Point(2, 0.1), {1, 0}).seg, 1u);  // progress never goes back
+}
+
+// Out through a wall and back: 1,3 -> 4,3 -> 4,-3 -> 4,3. At the first corner the last
+// segment ends where the robot is, 6 m of path further on.
+const std::vector<map::Point> kOutAndBack = {map::Point(1, 3), map::Point(4, 3), map::Point(4, -3),
+                                             map::Point(4, 3)};
+
+TEST(Regulation, NearestPlaceLooksOnlyAWindowAhead) {
+  // A loop whose last segment ends beside the first: 0,0 -> 4,0 -> 4,4 -> 2,0.2.
+  const std::vector<map::Point> loop = {map::Point(0, 0), map::Point(4, 0), map::Point(4, 4),
+                                        map::Point(2, 0.2)};
+  // Unbounded, the robot on the first segment is taken to be near the end already.
+  EXPECT_EQ(nearest_place(loop, map::Point(2, 0.15), {}).seg, 2u);
+  // Within 1 m of path ahead of it, only the segment it is on counts ...
+  const PathPlace here = nearest_place(loop, map::Point(2, 0.15), {0, 0.4}, 1.0);
+  EXPECT_EQ(here.seg, 0u);
+  EXPECT_NEAR(here.t, 0.5, 1e-12);
+  // ... the window ends 1 m on: a robot teleported 3 m ahead is placed at its edge ...
+  EXPECT_NEAR(nearest_place(loop, map::Point(3.5, 0), {0, 0.25}, 1.0).t, 0.5, 1e-12);
+  // ... near the corner, the next segment is found ...
+  EXPECT_EQ(nearest_place(loop, map::Point(4.05, 0.5), {0, 0.9}, 1.0).seg, 1u);
+  // ... and the window starts at the place, not at its segment's start.
+  const std::vector<map::Point> long_first = {map::Point(0, 0), map::Point(10, 0),
+                                              map::Point(10, 1)};
+  EXPECT_EQ(nearest_place(long_first, map::Point(10.05, 0.5), {0, 0.95}, 1.0).seg, 1u);
+}
+
+TEST(Regulation, NearestPlaceKeepsTheEarlierOfStretchesOverOneAnother) {
+  // 1,3 -> 3.5,3 -> 3,3 -> 5,3: three segments on one line; off it by a hair, the robot is
+  // equally near all three, and it is on the first.
+  const std::vector<map::Point> back = {map::Point(1, 3), map::Point(3.5, 3), map::Point(3, 3),
+                                        map::Point(5, 3)};
+  for (double x = 3.01; x < 3.49; x += 0.01)
+    EXPECT_EQ(nearest_place(back, map::Point(x, 3.0 + 1e-3), {0, 0.8}, 1.0).seg, 0u) << x;
+}
+
+TEST(Regulation, NearestPlaceFollowsAPathBackAlongItself) {
+  // Out to 4,-3 and straight back: on the way back, the place moves on along the last
+  // segment, never back along the one before (progress is monotone along the path).
+  PathPlace at = nearest_place(kOutAndBack, map::Point(4, -2.99), {1, 0.99}, 1.0);
+  at = nearest_place(kOutAndBack, map::Point(4, -2.5), at, 1.0);
+  EXPECT_EQ(at.seg, 2u);
+  EXPECT_NEAR(at.t, 0.5 / 6, 1e-12);
+}
+
+TEST(Regulation, RemainingLengthFromAPlace) {
+  EXPECT_NEAR(remaining_length(kOutAndBack, {0, 1.0 / 3}), 2 + 6 + 6, 1e-12);
+  EXPECT_NEAR(remaining_length(kOutAndBack, {2, 1}), 0.0, 1e-12);
+  EXPECT_NEAR(remaining_length(kOutAndBack, {0, 1}), 12.0, 1e-12);
+  EXPECT_NEAR(remaining_length({map::Point(1, 1)}, {}), 0.0, 1e-12);
 }
 
 TEST(Regulation, LookaheadWalksAlongThePath) {
@@ -68,6 +118,8 @@ TEST(PathTracker, TurnsOnTheSpotThenDrivesAndStopsAtTheGoal) {
   for (int k = 0; k < 200; ++k) c = t.update({0, 0.5, M_PI / 2}, 0.02);
   EXPECT_NEAR(c.v, s.max_speed, 1e-9);
   EXPECT_NEAR(c.w, 0.0, 1e-9);
+  // Driven on to the goal (a place on the path moves at most search_distance an update).
+  for (double y = 0.5; y < 1.95; y += 0.01) c = t.update({0, y, M_PI / 2}, 0.02);
   c = t.update({0, 1.95, M_PI / 2}, 0.02);
   EXPECT_TRUE(c.at_goal);
   EXPECT_THROW(PathTracker({map::Point(0, 0)}, s), std::invalid_argument);
@@ -95,6 +147,30 @@ TEST(PathTracker, ANewPathBehindIsTakenUpStoppedAndFacingIt) {
   // ... and drives once it does.
   for (int k = 0; k < 50; ++k) c = t.update({1, 0, M_PI}, 0.02);
   EXPECT_GT(c.v, 0.1);
+}
+
+TEST(PathTracker, ThePathsEndPassedOnTheWayIsNoGoal) {
+  PathTracker t(kOutAndBack, tracker_at(0.5));
+  VelocityCommand c;
+  for (int k = 0; k < 100; ++k) c = t.update({2, 3, 0}, 0.02);
+  // At the goal point, but 12 m of path before it: drive on, turning south.
+  c = t.update({4, 3, 0}, 0.02);
+  EXPECT_FALSE(c.at_goal);
+  for (int k = 0; k < 50; ++k) c = t.update({4, 3, 0}, 0.02);
+  EXPECT_LT(c.w, 0.0) << "the tracker must turn right, towards 4,-3";
+  // Having driven down and back up, the goal counts.
+  for (double y = 3; y > -2.9; y -= 0.05) c = t.update({4, y, -M_PI / 2}, 0.02);
+  for (double y = -2.9; y < 2.95; y += 0.05) c = t.update({4, y, M_PI / 2}, 0.02);
+  EXPECT_TRUE(c.at_goal);
+}
+
+TEST(PathTracker, AShortLastSegmentStillEndsAtTheGoal) {
+  // The last segment (3 cm) is shorter than the goal tolerance.
+  PathTracker t({map::Point(0, 0), map::Point(2, 0), map::Point(2, 0.03)}, tracker_at(0.5));
+  VelocityCommand c;
+  for (int k = 0; k < 100; ++k) c = t.update({1, 0, 0}, 0.02);
+  c = t.update({1.95, 0, 0}, 0.02);
+  EXPECT_TRUE(c.at_goal);
 }
 
 TEST(PathTracker, AFastRobotIsNotHeldToTheDefaultSpeedOnAStraight) {

@@ -8,13 +8,13 @@
 #include <iterator>
 #include <limits>
 
+#include "sim/sim_test_scenes.h"
 #include "snav/geometric/path_shortener.h"
+#include "snav/planner/snav_planner.h"
 #include "snav/semantic/endpoint.h"
 #include "snav/sgraph/scene_loader.h"
 #include "snav/sim/mujoco_world.h"
-#include "sim/sim_test_scenes.h"
 #include "snav/sim/urdf_importer.h"
-#include "snav/planner/snav_planner.h"
 #include "test_support.h"
 
 namespace snav::sim {
@@ -75,6 +75,88 @@ TEST(Rollout, PathThroughAWallEndsAsCollisionNamingTheWall) {
       << r.contact_events.front().other_geom;
   EXPECT_NEAR(r.contact_events.front().x, 5.95, 0.1);  // the kitchen's east wall
   EXPECT_EQ(r.contact_events.front().robot_geom.rfind("robot_", 0), 0u);
+}
+
+TEST(Rollout, APathOutThroughAWallAndBackIsDrivenWholeNotPassedAtItsEnd) {
+  // Out of the kitchen through its south wall and back to the point where it turned: the
+  // robot stands on the goal after 3 m of a 15 m path.
+  RunSettings s;
+  s.max_time = 40;
+  const RunResult r =
+      drive_path(paper(), diffbot(),
+                 {map::Point(1, 3), map::Point(4, 3), map::Point(4, -3), map::Point(4, 3)}, s);
+  EXPECT_EQ(r.status, RunStatus::Collision) << r.message;
+  EXPECT_GT(r.driven_length, 3.5);  // it turned south and drove into the wall
+}
+
+TEST(Rollout, APathThatOverlapsItselfIsDrivenToItsEnd) {
+  // 1,3 -> 5,3 -> 2,3: the goal lies on the first leg; the run ends after the second.
+  RunSettings s;
+  s.max_time = 60;
+  const RunResult r =
+      drive_path(paper(), diffbot(), {map::Point(1, 3), map::Point(5, 3), map::Point(2, 3)}, s);
+  ASSERT_EQ(r.status, RunStatus::Success) << r.message;
+  EXPECT_GT(r.driven_length, 6.5);
+}
+
+TEST(Rollout, AShortReversalIsDrivenNotPassedOver) {
+  // 0.5 m out and back in the middle of a straight: the robot stops at each cusp, turns on
+  // the spot and drives the reversal.
+  RunSettings s;
+  s.max_time = 60;
+  const RunResult r =
+      drive_path(paper(), diffbot(),
+                 {map::Point(1, 3), map::Point(3.5, 3), map::Point(3, 3), map::Point(5, 3)}, s);
+  ASSERT_EQ(r.status, RunStatus::Success) << r.message;
+  // Each cusp is turned at within the goal tolerance of it: 4 m forth, 0.5 m back, less
+  // 0.1 m short of either cusp and of the goal.
+  EXPECT_GT(r.driven_length, 4.4);
+  double back = 0;  // travel westwards
+  for (std::size_t k = 1; k < r.trajectory.size(); ++k)
+    back += std::max(0.0, r.trajectory[k - 1].x - r.trajectory[k].x);
+  EXPECT_GT(back, 0.25);
+}
+
+/// A controller that says it is at the goal once the robot is near the goal point, however
+/// little of the path it drove: what the rollout's own count must catch.
+class GoalPointController : public Controller {
+ public:
+  void start(const std::vector<map::Point>& path, const ControllerSetup& setup) override {
+    path_ = path;
+    robot_ = setup.robot;
+  }
+  WheelCommand update(const ControllerState& st) override {
+    const map::Point& g = path_.back();
+    const double d = std::hypot(g.x() - st.pose.x, g.y() - st.pose.y);
+    if (d < 0.1) return wheel_command(*robot_, 0, 0, true);
+    const double err =
+        std::remainder(std::atan2(g.y() - st.pose.y, g.x() - st.pose.x) - st.pose.yaw, 2 * M_PI);
+    return wheel_command(*robot_, std::abs(err) < 0.3 ? 0.3 : 0.0, 2.0 * err);
+  }
+  void replace_path(std::vector<map::Point> path) override { path_ = std::move(path); }
+  const std::vector<map::Point>& path() const override { return path_; }
+
+ private:
+  std::vector<map::Point> path_;
+  const RobotModel* robot_ = nullptr;
+};
+
+TEST(Rollout, AControllerThatSkipsPartOfThePathEndsPathSkipped) {
+  RunSettings s;
+  s.max_time = 40;
+  GoalPointController cheat;
+  const RunResult r =
+      drive_path(paper(), diffbot(), {map::Point(1, 3), map::Point(5, 3), map::Point(2, 3)}, s,
+                 nullptr, nullptr, &cheat);
+  EXPECT_EQ(r.status, RunStatus::PathSkipped);
+  EXPECT_NE(r.message.find("not driven"), std::string::npos) << r.message;
+  EXPECT_LT(r.driven_length, 1.5);
+  EXPECT_EQ(r.time_to_goal, 0.0);
+  // The same controller on a path it does drive whole is a Success.
+  GoalPointController honest;
+  const RunResult ok = drive_path(paper(), diffbot(), {map::Point(1, 3), map::Point(4, 3)}, s,
+                                  nullptr, nullptr, &honest);
+  EXPECT_EQ(ok.status, RunStatus::Success) << ok.message;
 }
 
 // A straight drive through a doorway, from 1.5 m before its opening to 1.5 m after, with the
@@ -294,7 +376,8 @@ TEST(Rollout, NumericalBlowUpEndsAsSimUnstableWithMujocosWarning) {
 }
 
 TEST(Rollout, TurtleBot3FixtureDrives) {
-  const RobotModel tb3 = import_urdf(test::source_dir() + "/models/turtlebot3/turtlebot3_burger.urdf");
+  const RobotModel tb3 =
+      import_urdf(test::source_dir() + "/models/turtlebot3/turtlebot3_burger.urdf");
   const RunResult r =
       drive_path(paper(), tb3, {map::Point(1.0, 3.0), map::Point(4.0, 3.0)}, RunSettings{});
   ASSERT_EQ(r.status, RunStatus::Success) << r.message;

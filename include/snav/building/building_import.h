@@ -8,12 +8,19 @@
 #include <string>
 
 #include "snav/building/import_result.h"
+#include "snav/building/occupancy_map.h"
 #include "snav/building/room_segmentation.h"
 #include "snav/building/segmentation_score.h"
 #include "snav/building/wall_openings.h"
 #include "snav/building/wall_plan_import.h"
 
 namespace snav::building {
+
+/// An import's default budget of wall plan elements (walls, doors, faces): about twice the
+/// largest plan measured (BENCHMARKS.md).
+inline constexpr long long kDefaultMaxElements = 20'000;
+/// No budget of elements goes beyond this.
+inline constexpr long long kMaxElements = 1'000'000;
 
 struct ImportOptions {
   std::optional<SourceKind> kind;  // nullopt: by the file's extension (for a wall plan, JSON
@@ -22,12 +29,20 @@ struct ImportOptions {
   OpeningSettings openings;        // doorways a plan without doors shows as gaps
   SegmentationSettings rooms;      // occupancy maps
   std::string truth;               // occupancy maps: a label image to score the rooms against
+  // Budgets, refused (with the limit) before the work starts: cells of an occupancy map
+  // (read from its image's header), elements of a wall plan.
+  long long max_cells = kDefaultMaxCells;
+  long long max_elements = kDefaultMaxElements;
+  std::string producer = "snav import";  // names the writer in the scene's first comment
   /// The settings a source of kind `k` uses; throws std::invalid_argument naming the setting.
   void validate(SourceKind k) const;
 };
 
 struct ImportOutcome {
   ImportResult result;
+  std::string scene_yaml;                  // the scene as written: loaded back and built
+                                           // into a map as `snav map` does, before it is
+                                           // returned
   std::string svg;                         // the import drawn over its source
   std::optional<SegmentationScore> score;  // when a truth was given
 };
@@ -38,9 +53,10 @@ SourceKind kind_of(const std::string& path);
 /// "bim-json", "is-graphs-csv" or "occupancy"; throws std::invalid_argument otherwise.
 SourceKind parse_source_kind(const std::string& name);
 
-/// Imports `path`. The scene it returns builds into a map::GlobalMap (checked: a scene that
-/// does not is refused, naming the reason). Throws sgraph::SceneError for a source it
-/// refuses, std::invalid_argument for bad options.
+/// Imports `path`. The scene it returns, as `scene_yaml`, loads and builds into a
+/// map::GlobalMap as `snav map` loads it (checked: a scene that does not is refused, naming
+/// the reason). Throws sgraph::SceneError for a source it refuses (one over a budget
+/// included), std::invalid_argument for bad options.
 ImportOutcome import_building(const std::string& path, const ImportOptions& options);
 
 /// The result's JSON (import_result.h) with the score, when there is one.

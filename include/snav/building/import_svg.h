@@ -2,6 +2,7 @@
 // door boxes, or the occupancy image), the rooms found, their doorways, and what was left out.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,9 +22,10 @@ class ImportSvg {
   /// corner lies at `origin`, `width` x `height` metres, turned by `yaw` about `origin`.
   void add_source_image(const std::string& data_uri, const map::Point& origin, double width,
                         double height, double yaw);
-  /// The rooms (outlines with id and area), doorways (a circle as wide as the opening, with
-  /// its id) and left-out regions (red, with the reason).
-  void add_result(const ImportResult& r);
+  /// The rooms (outlines with id and area, the label at `label_at` where given, else at a
+  /// point found inside), doorways (a circle as wide as the opening, with its id) and
+  /// left-out regions (red, with the reason).
+  void add_result(const ImportResult& r, const std::map<sgraph::Id, map::Point>& label_at = {});
 
   std::string str() const;
 

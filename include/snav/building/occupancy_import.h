@@ -3,6 +3,7 @@
 // doorway wherever two rooms meet through a door-wide opening.
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "snav/building/import_result.h"
@@ -27,7 +28,8 @@ ImportResult import_segmentation(const OccupancyMap& map, const Segmentation& se
 ImportResult import_occupancy(const std::string& yaml_path, const SegmentationSettings& settings);
 
 /// The import drawn over the map's image (grey: free light, occupied black, unknown mid),
-/// placed by the map's origin and yaw.
-std::string occupancy_import_svg(const ImportResult& result, const OccupancyMap& map);
+/// placed by the map's origin and yaw; rooms labelled at `label_at` (by id) where given.
+std::string occupancy_import_svg(const ImportResult& result, const OccupancyMap& map,
+                                 const std::map<sgraph::Id, map::Point>& label_at = {});
 
 }  // namespace snav::building

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "snav/map/geometry.h"
@@ -14,6 +15,13 @@ namespace snav::building {
 
 /// Cell values, as in nav_msgs/OccupancyGrid: 1..99 are scaled occupancies (scale mode).
 inline constexpr std::int8_t kUnknown = -1, kFree = 0, kOccupied = 100;
+
+/// An import's default budget of cells: a 5,000 x 5,000 map (a 250 m square at 5 cm).
+inline constexpr long long kDefaultMaxCells = 25'000'000;
+/// No budget goes beyond this: a map of more cells is a mistake (a 1 km square at 5 cm).
+inline constexpr long long kMaxCells = 400'000'000;
+/// About the peak memory an occupancy import takes a cell, for the budget's message.
+inline constexpr int kBytesPerCell = 40;
 
 /// A grid. Cell (x, y) is column x from the left and row y from the BOTTOM (row 0 is the
 /// image's last row), stored row-major: cells[y * width + x]. Its lower-left corner lies at
@@ -50,13 +58,19 @@ struct LabelGrid {
 /// `occupied_thresh`, `free_thresh`, optional `mode` trinary|scale|raw) and its image
 /// (PGM P5 or P2, PNG, BMP, ... relative to the YAML). Throws sgraph::SceneError naming the
 /// file and key, with the fix, for a missing or unknown key, a YAML that is not a map, an
-/// image that is missing or does not decode, a resolution that is not positive, thresholds
-/// outside [0, 1] or free >= occupied, and a map with no free cell.
-OccupancyMap load_occupancy_map(const std::string& yaml_path);
+/// image that is missing, does not decode or is cut short, a resolution that is not positive,
+/// thresholds outside [0, 1] or free >= occupied, a map with no free cell, and an image of
+/// more than `max_cells` cells (read from its header, before any pixel is decoded). PGM
+/// samples are scaled from 0..maxval to 0..255, as map_server reads them.
+OccupancyMap load_occupancy_map(const std::string& yaml_path,
+                                long long max_cells = kDefaultMaxCells);
 
-/// Writes `map` as `yaml_path` and an image next to it (same stem, .pgm, P5): trinary, free
-/// 254, occupied 0, unknown 205; a scaled cell as its grey level. Each file is written
-/// atomically; throws os::OutputError when one cannot be.
+/// The files of `map` saved as `yaml_path`: the image next to it (same stem, .pgm, P5):
+/// trinary, free 254, occupied 0, unknown 205; a scaled cell as its grey level), then the
+/// YAML; each as (path, contents).
+std::vector<std::pair<std::string, std::string>> occupancy_map_files(const OccupancyMap& map,
+                                                                     const std::string& yaml_path);
+/// Writes occupancy_map_files(), both or neither; throws os::OutputError when one cannot be.
 void write_occupancy_map(const OccupancyMap& map, const std::string& yaml_path);
 
 /// The map's free space as a grid (yaw 0): a cell whose centre is in the free space is free

@@ -3,6 +3,7 @@
 // rooms on its two sides.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,9 @@ ImportResult import_wall_plan(const std::vector<Element>& elements,
                               SourceKind kind = SourceKind::BimJson,
                               const std::string& source = {});
 
-/// An SVG of the import over its source: wall boxes grey, door boxes brown, then the rooms,
-/// doorways and what was left out.
-std::string wall_plan_svg(const ImportResult& result, const std::vector<Element>& source);
+/// An SVG of the import over its source: wall boxes grey, door boxes brown, then the rooms
+/// (labelled at `label_at`, by id, where given), doorways and what was left out.
+std::string wall_plan_svg(const ImportResult& result, const std::vector<Element>& source,
+                          const std::map<sgraph::Id, map::Point>& label_at = {});
 
 }  // namespace snav::building

@@ -3,11 +3,12 @@
 // at most one cut-off last line, which readers skip.
 #pragma once
 
-#include "snav/eval/case_result.h"
-
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+
+#include "snav/eval/case_result.h"
+#include "snav/os/output_file.h"
 
 namespace snav::eval {
 
@@ -20,22 +21,18 @@ std::string result_shape_problem(const nlohmann::json& j);
 /// in `skipped`. Any other line that is not a result, or nests deeper than any result does,
 /// is refused: sgraph::SceneError naming the file, the line and the fix.
 std::map<std::string, CaseResult> read_results(const std::string& path,
-                                                   std::size_t* skipped = nullptr);
+                                               std::size_t* skipped = nullptr);
 
 /// Appends result lines to a file (created when missing), each durable once append returns.
 class ResultAppender {
  public:
-  explicit ResultAppender(const std::string& path);
-  ~ResultAppender();
-  ResultAppender(const ResultAppender&) = delete;
-  ResultAppender& operator=(const ResultAppender&) = delete;
+  explicit ResultAppender(const std::string& path) : file_(path) {}
 
-  /// Writes `r` as one line and syncs it to disk; throws std::runtime_error on failure.
-  void append(const CaseResult& r);
+  /// Writes `r` as one line and syncs it to disk; throws os::OutputError on failure.
+  void append(const CaseResult& r) { file_.append(r.to_json().dump() + "\n"); }
 
  private:
-  std::string path_;
-  int fd_ = -1;
+  os::LineAppender file_;
 };
 
 }  // namespace snav::eval

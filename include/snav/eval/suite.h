@@ -4,13 +4,19 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "snav/planner/planner_settings.h"
 #include "snav/sim/rollout.h"
+
+namespace snav::map {
+class GlobalMap;
+}
 
 namespace snav::eval {
 
@@ -22,7 +28,6 @@ struct Bound {
 struct Tolerance {
   double abs = 0, rel = 0;
 };
-
 
 struct SuiteCase {
   std::string id;            // unique within the suite
@@ -36,11 +41,11 @@ struct SuiteCase {
   double max_time = 120;  // simulated seconds
   /// The status the case must end in; nullopt: "Error" (the case raises an error).
   std::optional<sim::RunStatus> expect_status = sim::RunStatus::Success;
-  std::vector<long> block;              // doorways blocked on the semantic layer
+  std::vector<long> block;  // doorways blocked on the semantic layer
   /// Doors moved in the simulation only (the planner is not told): at a time, or once the
   /// robot comes within a distance of the doorway.
   std::vector<sim::DoorEvent> doors;
-  bool replan = true;                   // the robot watches doorways with its lidar and replans
+  bool replan = true;  // the robot watches doorways with its lidar and replans
   /// A path file (CSV, JSON or a Nav2 Path echo) driven instead of an S-Nav plan; its
   /// ends are the query's when `from`/`to` are not given. Resolved like `scene`.
   std::string path;
@@ -59,13 +64,27 @@ struct Suite {
 /// The tolerances every case starts from (a suite's `tolerances` add to or replace them).
 std::map<std::string, Tolerance> default_tolerances();
 
+/// A suite expands to at most this many cases.
+inline constexpr std::size_t kMaxSuiteCases = 100000;
+
+/// What reading a suite may cost, and where the maps of its random cases come from.
+struct SuiteOptions {
+  /// Refused beyond it, before any case is expanded past it.
+  std::size_t max_cases = kMaxSuiteCases;
+  /// The map of a (resolved) scene path, for `random` and `random_doors`. Empty: each scene
+  /// is loaded and built once per suite read.
+  std::function<std::shared_ptr<const map::GlobalMap>(const std::string& scene)> map_of;
+};
+
 /// Parses a suite file and expands it: a case with `modes: [...]` becomes one case per mode
 /// (id `<id>/<mode>`), one with `random: {count, seed, clearance}` one case per random
 /// start/goal pair in different rooms (id `<id>-<k>`), drawn reproducibly from the seed on
-/// the case's scene. Throws sgraph::SceneError naming the file, the line and the case.
-Suite load_suite(const std::string& path);
+/// the case's scene. A case with a `path` is driven once, as it is: `modes` and `random`
+/// are refused with it. Throws sgraph::SceneError naming the file, the line and the case.
+Suite load_suite(const std::string& path, const SuiteOptions& options = {});
 /// Same, from suite text already in memory; `path` names it in messages and its folder is
 /// where the cases' scene and robot paths are resolved.
-Suite parse_suite(const std::string& text, const std::string& path);
+Suite parse_suite(const std::string& text, const std::string& path,
+                  const SuiteOptions& options = {});
 
 }  // namespace snav::eval

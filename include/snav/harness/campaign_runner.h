@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "snav/harness/case_runner.h"
 #include "snav/eval/baseline.h"
 #include "snav/eval/suite.h"
 #include "snav/eval/suite_check.h"
+#include "snav/harness/case_runner.h"
 
 namespace snav::harness {
 
@@ -48,10 +48,18 @@ void record_verdict(const Judge& judge, const eval::SuiteCase& c, eval::CaseResu
 
 /// Whether `result` of case `id` was made from the inputs `fingerprints` holds for it (a case
 /// without a fingerprint there matches nothing).
-bool made_from(const eval::CaseResult& result, const std::map<std::string, std::string>& fingerprints,
-               const std::string& id);
+bool made_from(const eval::CaseResult& result,
+               const std::map<std::string, std::string>& fingerprints, const std::string& id);
 
 /// The cases of slice `shard` ("I/N", "" = all): those whose index mod N is I.
+/// What a campaign writes in its folder (os::OutputFolder::writes): results, JUnit, the
+/// report and its media, the Slurm files, and a stress campaign's summary.
+std::vector<std::string> campaign_writes();
+
+/// Every file a suite's campaign reads: the suite, and each case's scene, robot (with its
+/// profile) and path file; what no output of the campaign may replace.
+std::vector<std::string> suite_inputs(const eval::Suite& suite);
+
 std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const std::string& shard);
 
 /// Runs the `cases` not yet in DIR (all of them without `resume`) and returns every result
@@ -60,9 +68,9 @@ std::vector<const eval::SuiteCase*> shard_cases(const eval::Suite& suite, const 
 /// baseline may have moved; the verdict is never the old run's); DIR is refused
 /// (std::invalid_argument, before it changes) when it holds results of cases not in `cases`, or
 /// none of its results match: another suite wrote it. Throws when DIR's results cannot be written.
-std::map<std::string, eval::CaseResult> run_campaign(const std::vector<const eval::SuiteCase*>& cases,
-                                                   CaseRunner& runner, const CampaignRun& run,
-                                                   const Judge& judge);
+std::map<std::string, eval::CaseResult> run_campaign(
+    const std::vector<const eval::SuiteCase*>& cases, CaseRunner& runner, const CampaignRun& run,
+    const Judge& judge);
 
 /// Renders `c` again into DIR/report/media/<case> and records the files in `result`.
 void attach_media(CaseRunner& runner, const eval::SuiteCase& c, const CaseRunner::Outcome& o,

@@ -52,16 +52,17 @@ LoadedMap load_map(const SceneSource& source);
 /// One case: a building, a robot, a query, and how it is planned and driven.
 struct CaseSpec {
   SceneSource scene;
-  std::string robot;   // URDF path
+  std::string robot;     // URDF path
   std::string from, to;  // x,y, a room id or a room name
   /// `robot_radius` is the least radius planned for (0: none); the radius kept is
   /// planning_radius() below.
   planner::PlannerSettings planner;
-  /// The least clearance planned beyond the robot's footprint.
+  /// The least clearance planned beyond the robot's footprint, m, in [0, kMaxMargin].
   double margin = sim::kDefaultMargin;
-  sim::RunSettings run;  // its wall height is the scene's
+  static constexpr double kMaxMargin = 5.0;
+  sim::RunSettings run;           // its wall height is the scene's
   std::vector<sgraph::Id> block;  // doorways cut from the semantic graph before planning
-  bool replan = true;  // the robot watches doorways ahead with its lidar and replans
+  bool replan = true;             // the robot watches doorways ahead with its lidar and replans
   /// A path to drive instead of an S-Nav plan (another planner's); its ends are the query's
   /// where `from` / `to` are empty, and must lie within kPathEndTolerance of them where not.
   /// Nothing replans it.
@@ -80,8 +81,8 @@ using ControllerFactory = std::function<std::unique_ptr<sim::Controller>()>;
 
 /// The radius a robot's plans keep: its footprint plus the larger of `margin` and the
 /// margin its measured tracking bound asks for, and at least `floor`.
-double planning_radius(const sim::RobotModel& robot, const sim::TrackingBound& bound,
-                       double margin, double floor);
+double planning_radius(const sim::RobotModel& robot, const sim::TrackingBound& bound, double margin,
+                       double floor);
 
 /// The run status of a plan that cannot be driven (NoRoute, PlanFailed), or nullopt when it
 /// can.
@@ -93,8 +94,8 @@ RenderPolicy parse_render_policy(const std::string& s);  // throws std::invalid_
 
 /// Makes the observer of a run (the renderer) once the plan is known; null: none. The caller
 /// may keep it, to read it after the run.
-using ObserverFactory = std::function<std::shared_ptr<sim::RunObserver>(
-    const map::GlobalMap& map, const planner::Plan& plan)>;
+using ObserverFactory = std::function<std::shared_ptr<sim::RunObserver>(const map::GlobalMap& map,
+                                                                        const planner::Plan& plan)>;
 
 class CaseRunner {
  public:
@@ -111,10 +112,10 @@ class CaseRunner {
   struct Outcome {
     planner::Plan plan;
     sim::RunResult run;
-    double radius = 0;                      // the radius planned for
+    double radius = 0;                       // the radius planned for
     std::vector<nav::Detection> detections;  // what the robot saw of closed doors
     std::vector<nav::Replan> replans;
-    std::optional<double> optimum;           // the exact shortest length (unblocked queries)
+    std::optional<double> optimum;  // the exact shortest length (unblocked queries)
     std::vector<map::Point> optimum_path;
     eval::CaseResult result;  // the run's result (no verdict yet)
   };
@@ -163,6 +164,8 @@ class CaseRunner {
 
   /// The query's ends: `from`/`to`, or the given path's ends.
   std::pair<semantic::Endpoint, semantic::Endpoint> endpoints(const CaseSpec& spec);
+  /// Throws std::invalid_argument when a given path starts where the robot cannot stand.
+  void check_path_start(const CaseSpec& spec);
 
   nav::NavigatorSettings nav_;
   PlannerFactory planner_;

@@ -43,6 +43,7 @@ eval::Suite stress_suite(const StressSpec& spec, const map::GlobalMap& map);
 struct StressReport {
   std::vector<std::pair<std::string, std::string>> rows;  // the summary, as read by people
   CampaignTally tally;
+  nlohmann::json summary;  // the summary as numbers: eval::StressSummary::to_json()
 };
 
 class CaseRunner;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -37,5 +38,24 @@ std::size_t input_limit();
 /// unreadable; the message starts with the path.
 std::string read_input_file(const std::string& path, const std::string& what,
                             std::size_t limit = input_limit());
+
+/// While one lives, every file that read_input_file (or note_input) reads is remembered by
+/// its device and inode, so that no output of the command replaces it: write_files_atomic
+/// refuses an output that is an input read, a hard link or a symbolic link to one. A
+/// command (the CLI's subcommand, a Python call) holds one; nested ones share the record.
+class InputRecord {
+ public:
+  InputRecord();
+  ~InputRecord();
+  InputRecord(const InputRecord&) = delete;
+  InputRecord& operator=(const InputRecord&) = delete;
+};
+
+/// Remembers `path` as read (for a reader that opens a file itself); nothing without a live
+/// InputRecord or when the path does not exist.
+void note_input(const std::string& path);
+/// The path under which the file at `path` was read while the InputRecord lives, or nullopt
+/// when it was not read (or does not exist).
+std::optional<std::string> input_read_as(const std::string& path);
 
 }  // namespace snav::os

@@ -42,6 +42,10 @@ double read_number(const YamlDocument& doc, const YAML::Node& parent, const std:
                    const std::string& element);
 double read_number_or(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
                       const std::string& element, double fallback);
+/// A number that is a node of its own (a list element), checked as read_number checks a
+/// field; `key` names it in messages.
+double read_number_value(const YamlDocument& doc, const YAML::Node& value, const std::string& key,
+                         const std::string& element);
 /// An integer field in [min, max] (counts, seeds: no magnitude limit of lengths).
 long long read_integer_or(const YamlDocument& doc, const YAML::Node& parent, const std::string& key,
                           const std::string& element, long long fallback, long long min,

@@ -30,9 +30,9 @@ struct ControllerSetup {
 
 /// The robot as measured at a control step.
 struct ControllerState {
-  double time = 0;  // simulated s
-  double dt = 0;    // s since the last update
-  Pose2 pose;       // the axle centre
+  double time = 0;      // simulated s
+  double dt = 0;        // s since the last update
+  Pose2 pose;           // the axle centre
   double v = 0, w = 0;  // forward speed and turn rate over the last control step
   /// From the footprint to the nearest wall of the map, m (doors closed in the run aside).
   double clearance = std::numeric_limits<double>::infinity();

@@ -19,15 +19,15 @@ struct SceneSettings {
   double wall_height = 2.5;     // metres (the scene file's wall_height)
   double wall_thickness = 0.1;  // metres, outside the free space (half a typical 0.2 m wall)
   double timestep = 0.002;      // seconds
-  std::string integrator = "implicit";  // implicit, Euler or RK4 (MuJoCo's names)
+  std::string integrator = "implicit";                // implicit, Euler or RK4 (MuJoCo's names)
   static constexpr double kDefaultWheelSpeed = 20.0;  // rad/s, when nothing gives one
   /// The wheels' velocity gain (N m s / rad), torque (N m) and speed limit (rad/s); 0 takes
   /// them from the robot (drive_limits: the URDF's limits, its mass and wheel radius).
   double wheel_kv = 0;
   double wheel_torque = 0;
   double wheel_speed = 0;
-  double wheel_friction = 1.2;          // tangential friction of the wheels on the floor
-  double body_friction = 0.02;          // every other robot geom (casters slide)
+  double wheel_friction = 1.2;  // tangential friction of the wheels on the floor
+  double body_friction = 0.02;  // every other robot geom (casters slide)
   /// The doorways whose door can move during a run (a mocap body `door_<id>` each); nullopt:
   /// every doorway. The others stay as the scene has them: open, or shut by a static door
   /// geom `door_<id>`. MuJoCo 2.2.2 spends time on every body at every step: a run makes

@@ -10,8 +10,8 @@ namespace snav::sim {
 
 struct MotionSample {
   double dt = 0;
-  double cmd_v = 0, cmd_w = 0;  // commanded body speeds, m/s and rad/s
-  double v = 0, w = 0;          // measured body speeds at the axle centre
+  double cmd_v = 0, cmd_w = 0;         // commanded body speeds, m/s and rad/s
+  double v = 0, w = 0;                 // measured body speeds at the axle centre
   double rim_left = 0, rim_right = 0;  // measured wheel speed times radius, a side's mean, m/s
 };
 
@@ -32,9 +32,9 @@ struct MotionFigures {
 enum class MotionFault { None, Slipping, Stalled };
 
 struct MotionSettings {
-  double window = 2.0;         // s, the smoothing time of the fault test
-  double fault_time = 3.0;     // s a fault must last before it ends the run
-  double min_command = 0.05;   // m/s of commanded rim speed below which nothing is judged
+  double window = 2.0;        // s, the smoothing time of the fault test
+  double fault_time = 3.0;    // s a fault must last before it ends the run
+  double min_command = 0.05;  // m/s of commanded rim speed below which nothing is judged
   /// The robot moving at less than `follow_fraction` of the command is a fault: Stalled when
   /// its wheels turn at less than `stall_fraction` of it, Slipping when they turn.
   double follow_fraction = 0.5;
@@ -63,7 +63,7 @@ class MotionMonitor {
   MotionFigures f_;
   double cmd_sum_ = 0, meas_sum_ = 0;  // over straight time
   double steady_v_ = 0, steady_for_ = 0;
-  double c_ = 0, o_ = 0, b_ = 0;      // smoothed rim speeds: commanded, odometry, body
+  double c_ = 0, o_ = 0, b_ = 0;  // smoothed rim speeds: commanded, odometry, body
   double speed_ = 0, slip_o_ = 0, slip_b_ = 0;
   MotionFault pending_ = MotionFault::None;
   double pending_for_ = 0;

@@ -1,6 +1,7 @@
 // Regulated pure pursuit: turns a path into body velocities for a differential drive.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -21,8 +22,16 @@ struct TrackerSettings {
   double lookahead_time = 0.8;     // s of travel at the current speed (Nav2's velocity-scaled)
   double min_turn_radius = 0.5;    // m: slower below it
   double approach_distance = 0.6;  // m: slow down this close to the goal
-  double goal_tolerance = 0.1;     // m
-  double rotate_in_place = 1.0;    // rad: turn on the spot when the heading error is larger
+  double goal_tolerance = 0.1;     // m, and the goal counts only with the path's end this near
+  /// How far along the path, m, the tracker looks for the robot's place on it (Nav2's
+  /// max_robot_pose_search_dist): a later stretch that passes near the robot further on is
+  /// not taken up, so a path is driven whole, in order.
+  double search_distance = 1.0;
+  /// A vertex where the path turns by more than this, rad, is a cusp: the path doubles back
+  /// there. The lookahead stops at it and the robot slows as for the goal, reaches it,
+  /// then turns on the spot (Nav2's cusp handling); sharper bends than any a plan has.
+  double cusp_angle = kCuspAngle;
+  double rotate_in_place = 1.0;  // rad: turn on the spot when the heading error is larger
   /// The most the tracker may cut inside a bend, m: the lookahead shortens (and the speed
   /// with it) where the path bends, so that a corner is taken within half the default
   /// planning margin.
@@ -64,7 +73,7 @@ class PathTracker {
 
   std::vector<map::Point> path_;
   TrackerSettings s_;
-  std::size_t seg_ = 0;
+  PathPlace place_;  // the robot's progress along path_
   double v_ = 0, w_ = 0;
   bool brake_first_ = false, align_first_ = false;
 };

@@ -2,7 +2,9 @@
 // regulated pure pursuit, regulation_functions.hpp).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -14,10 +16,30 @@ struct Pose2 {
   double x = 0, y = 0, yaw = 0;
 };
 
-/// Index of the path segment nearest to `p`, searching from `from` onwards (progress
-/// along the path never goes back). Returns the segment index k (segment k..k+1).
-std::size_t nearest_segment(const std::vector<map::Point>& path, const map::Point& p,
-                            std::size_t from);
+/// A place on a path: the fraction `t` in [0, 1] along segment `seg` (path[seg]..path[seg+1]).
+struct PathPlace {
+  std::size_t seg = 0;
+  double t = 0;
+};
+/// The place on the path nearest to `p` among those at or after `from` and at most `window`
+/// metres of path after it (Nav2's max_robot_pose_search_dist): progress along the path
+/// never goes back, and a later stretch that happens to pass near `p` is not taken up; a
+/// path that turns back on itself is followed out to its turn and back. Of two places
+/// equally near (stretches of the path over one another) the earlier is kept.
+PathPlace nearest_place(const std::vector<map::Point>& path, const map::Point& p,
+                        const PathPlace& from,
+                        double window = std::numeric_limits<double>::infinity());
+/// A vertex where a path turns by more than this, rad, is a cusp: sharper than any bend a
+/// plan has (the tracking course's sharpest is 141 degrees).
+inline constexpr double kCuspAngle = 150 * M_PI / 180;
+/// The length of path from `place` to the next cusp ahead of it: a vertex where the path
+/// turns by more than `angle` (rad), doubling back, so that the robot must stop there and
+/// turn on the spot (Nav2's regulated pure pursuit stops its lookahead at a cusp). The
+/// cusp's index goes to `vertex`. Infinity when there is none.
+double distance_to_cusp(const std::vector<map::Point>& path, const PathPlace& place, double angle,
+                        std::size_t* vertex = nullptr);
+/// The length of path from `place` to the path's end.
+double remaining_length(const std::vector<map::Point>& path, const PathPlace& place);
 /// Distance from `p` to the nearest segment of the whole path (cross-track error).
 double cross_track_error(const std::vector<map::Point>& path, const map::Point& p);
 /// The point at arc length `lookahead` ahead of the projection of `p` on segment `seg`,

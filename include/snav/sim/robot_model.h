@@ -42,8 +42,8 @@ struct RobotBody {
 /// diff_drive_controller), commanded the same way.
 struct DiffDrive {
   std::vector<std::string> left_joints, right_joints;  // front to back
-  double wheel_radius = 0;        // from the wheels' collision cylinders
-  double separation = 0;          // between the two sides' mean contact lines
+  double wheel_radius = 0;                             // from the wheels' collision cylinders
+  double separation = 0;                               // between the two sides' mean contact lines
   /// The separation the wheel speeds are computed with: `separation` for one wheel a side;
   /// a skid steer's wheels slide sideways as it turns, so its sides must differ more for a
   /// turn rate, as if they were further apart (ICR kinematics, Mandow et al. 2007): the

@@ -39,16 +39,16 @@ struct DoorChangeLog {
 };
 
 struct RunSettings {
-  double max_time = 120;          // simulated seconds
-  double control_rate = 50;       // Hz
-  double stuck_time = 10;         // s without stuck_distance of progress ends the run as Stuck
-  double stuck_distance = 0.05;   // m
+  double max_time = 120;         // simulated seconds
+  double control_rate = 50;      // Hz
+  double stuck_time = 10;        // s without stuck_distance of progress ends the run as Stuck
+  double stuck_distance = 0.05;  // m
   /// Before a run ends Stuck: this many recoveries, each backing off `backoff_distance`
   /// (where the map leaves room behind) and then planning again from the pose (the
   /// navigator's on_stuck) or re-aligning with the path.
   int recoveries = 2;
   double backoff_distance = 0.15;  // m
-  double wall_clock_limit = 300;  // s of real time for the whole rollout
+  double wall_clock_limit = 300;   // s of real time for the whole rollout
   TrackerSettings tracker;
   TurnRateLoopSettings turn_loop;
   MotionSettings motion;  // when a run ends as Slipping or Stalled

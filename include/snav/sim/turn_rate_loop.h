@@ -8,9 +8,9 @@
 namespace snav::sim {
 
 struct TurnRateLoopSettings {
-  double kp = 0.5;        // per unit of turn-rate error
-  double ki = 4.0;        // 1/s
-  double max_boost = 2.0; // the correction is at most this times |commanded| + 0.2 rad/s
+  double kp = 0.5;         // per unit of turn-rate error
+  double ki = 4.0;         // 1/s
+  double max_boost = 2.0;  // the correction is at most this times |commanded| + 0.2 rad/s
 
   void validate() const;  // throws std::invalid_argument
 };
