@@ -17,7 +17,7 @@
 
 #include "snav/eval/planner_benchmark.h"
 #include "snav/geometric/exact_optimum.h"
-#include "geometric/polyanya.h"
+#include "snav/geometric/polyanya.h"
 #include "snav/semantic/semantic_graph.h"
 #include "snav/sgraph/grid_building.h"
 #include "snav/sgraph/scene_loader.h"

@@ -50,7 +50,7 @@ add_library(snav_semantic
   semantic/room_geodesic.cc
 )
 snav_library_includes(snav_semantic)
-target_link_libraries(snav_semantic PUBLIC snav_map PRIVATE ${SNAV_WARNINGS})
+target_link_libraries(snav_semantic PUBLIC snav_map PRIVATE snav_geometric ${SNAV_WARNINGS})
 
 find_package(ompl REQUIRED)
 # CGAL (header-only): the constrained Delaunay triangulation of the optimum's mesh.

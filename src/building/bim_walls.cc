@@ -215,6 +215,10 @@ bool looks_binary(const std::string& text) {
   return text.rfind("\x89PNG", 0) == 0 || text.rfind("\xff\xd8", 0) == 0;
 }
 
+// Whether the text opens with a UTF-8 byte order mark, as editors on Windows write it: not
+// part of the content, so skipped.
+bool has_bom(const std::string& text) { return text.rfind("\xEF\xBB\xBF", 0) == 0; }
+
 }  // namespace
 
 std::string Element::label() const {
@@ -240,6 +244,7 @@ map::Point element_center(const Element& e) {
 }
 
 std::vector<Element> parse_bim_json(const std::string& text, const std::string& name) {
+  if (has_bom(text)) return parse_bim_json(text.substr(3), name);
   const std::vector<int> lines = element_lines(text);
   // A key twice in one object: nlohmann keeps one of the two silently; refused here as the
   // YAML readers refuse it.
@@ -318,6 +323,7 @@ std::vector<Element> parse_bim_json(const std::string& text, const std::string& 
 }
 
 std::vector<Element> parse_is_graphs_csv(const std::string& text, const std::string& name) {
+  if (has_bom(text)) return parse_is_graphs_csv(text.substr(3), name);
   std::istringstream in(text);
   std::string line;
   int lineno = 0;
@@ -380,7 +386,8 @@ std::vector<Element> parse_is_graphs_csv(const std::string& text, const std::str
 std::vector<Element> parse_wall_plan(const std::string& text, const std::string& name,
                                      bool* is_csv) {
   if (is_csv) *is_csv = false;
-  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  // Past a byte order mark, which each parser skips itself.
+  const std::size_t first = text.find_first_not_of(" \t\r\n", has_bom(text) ? 3 : 0);
   const std::string fix =
       "give a BIM walls JSON (an array of wall and door elements) or an iS-Graphs CSV";
   if (first == std::string::npos) throw SceneError({name, 1}, "", "the file is empty", fix);

@@ -1,6 +1,7 @@
 #include "snav/building/building_import.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -9,6 +10,7 @@
 #include "snav/building/occupancy_map.h"
 #include "snav/building/wall_pairing.h"
 #include "snav/map/global_map.h"
+#include "snav/os/input_file.h"
 #include "snav/sgraph/scene_error.h"
 #include "snav/sgraph/scene_loader.h"
 #include "snav/sgraph/scene_writer.h"
@@ -84,6 +86,38 @@ map::GlobalMap checked_map(const std::string& path, const std::string& text) {
   }
 }
 
+std::string mib(std::size_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(bytes) / (1 << 20));
+  return buf;
+}
+
+// `snav map` refuses a scene file above the input limit before reading it: a scene that big
+// is refused here, before the cost of building its map.
+void check_scene_size(const std::string& path, const std::string& text, SourceKind kind,
+                      const ImportResult& result) {
+  const std::size_t limit = os::input_limit();
+  if (text.size() <= limit) return;
+  std::size_t corners = 0, holes = 0;
+  for (const sgraph::Room& r : result.scene.rooms) {
+    corners += r.contour.size();
+    holes += r.holes.size();
+    for (const auto& h : r.holes) corners += h.size();
+  }
+  const std::string what = "the imported scene would be " + mib(text.size()) + " (" +
+                           std::to_string(result.scene.rooms.size()) + " rooms, " +
+                           std::to_string(holes) + " holes, " + std::to_string(corners) +
+                           " corners), above the " + mib(limit) +
+                           " a scene file may be for snav map to load it";
+  const std::string fix =
+      kind == SourceKind::Occupancy
+          ? "clear the map's speckle noise (isolated occupied or free cells) or import it in "
+            "parts; or raise the limit for import and map alike (SNAV_MAX_INPUT_MB)"
+          : "import the plan floor by floor; or raise the limit for import and map alike "
+            "(SNAV_MAX_INPUT_MB)";
+  throw sgraph::SceneError({path, 0}, "", what, fix);
+}
+
 }  // namespace
 
 void ImportOptions::validate(SourceKind k) const {
@@ -135,6 +169,7 @@ ImportOutcome import_building(const std::string& path, const ImportOptions& opti
   out.scene_yaml = sgraph::scene_to_yaml(
       out.result.scene,
       "Imported from " + path + " (" + to_string(out.result.kind) + ") by " + options.producer);
+  check_scene_size(path, out.scene_yaml, kind, out.result);
   const map::GlobalMap built = checked_map(path, out.scene_yaml);
   LabelPoints label_at;
   for (const map::RoomContour& room : built.rooms()) label_at[room.id] = room.center;

@@ -1,6 +1,7 @@
 #include "building/door_room_ids.h"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -42,7 +43,21 @@ void propagate(std::vector<std::set<Id>>& cand, const std::vector<DoorLink>& lin
 
 }  // namespace
 
-RoomIds assign_room_ids(std::size_t n, const std::vector<DoorLink>& links, Id fresh_from) {
+std::vector<Id> fresh_ids(std::size_t count, const std::set<Id>& taken) {
+  const Id top = taken.empty() ? 0 : std::max<Id>(0, *taken.rbegin());
+  std::vector<Id> out;
+  out.reserve(count);
+  if (count <= static_cast<std::size_t>(std::numeric_limits<Id>::max() - top)) {
+    for (std::size_t k = 0; k < count; ++k) out.push_back(top + 1 + static_cast<Id>(k));
+    return out;
+  }
+  for (Id v = 1; out.size() < count; ++v)
+    if (!taken.count(v)) out.push_back(v);
+  return out;
+}
+
+RoomIds assign_room_ids(std::size_t n, const std::vector<DoorLink>& links,
+                        const std::set<Id>& named) {
   std::vector<std::map<Id, int>> votes(n);
   for (const DoorLink& l : links) {
     for (std::size_t r : {l.a, l.b}) {
@@ -90,9 +105,11 @@ RoomIds assign_room_ids(std::size_t n, const std::vector<DoorLink>& links, Id fr
     out.ids[r] = id;
     out.fresh[r] = false;
   }
-  Id next = fresh_from;
+  const std::vector<Id> fresh = fresh_ids(
+      static_cast<std::size_t>(std::count(out.fresh.begin(), out.fresh.end(), true)), named);
+  std::size_t next = 0;
   for (std::size_t r = 0; r < n; ++r)
-    if (out.fresh[r]) out.ids[r] = next++;
+    if (out.fresh[r]) out.ids[r] = fresh[next++];
   return out;
 }
 

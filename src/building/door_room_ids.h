@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <set>
 #include <vector>
 
 #include "snav/sgraph/scene.h"
@@ -24,9 +25,14 @@ struct RoomIds {
 /// a region fixed to one id fixes the other end of each of its doors that names it, and so on
 /// (constraint propagation); a choice left open (two rooms joined only to each other) takes
 /// the smallest free candidate. An id two regions claim stays with the one more doors
-/// support. Regions left without an id are numbered from `fresh_from` on, in index order
-/// (one past every id the file names, so that a fresh id is never one of the file's).
+/// support. Regions left without an id get fresh_ids(..., named) in index order (`named`:
+/// every id the file names, so that a fresh id is never one of the file's).
 RoomIds assign_room_ids(std::size_t regions, const std::vector<DoorLink>& links,
-                        sgraph::Id fresh_from);
+                        const std::set<sgraph::Id>& named);
+
+/// `count` ids that `taken` does not hold: one past the largest of `taken` (and of 0) on,
+/// where they all fit in 64 bits, else the smallest positive ones it does not hold (a file
+/// may name the largest id, and one past it would wrap round).
+std::vector<sgraph::Id> fresh_ids(std::size_t count, const std::set<sgraph::Id>& taken);
 
 }  // namespace snav::building

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <boost/geometry/index/rtree.hpp>
 #include <boost/iterator/function_output_iterator.hpp>
+#include <boost/polygon/polygon.hpp>
 #include <cmath>
 #include <vector>
 
@@ -13,15 +14,65 @@ namespace {
 
 constexpr double kAxisTolerance = 0.5 * M_PI / 180;  // walls this near one direction share it
 
-// The element's box, `grow` metres longer at each end, its corners on a micrometre grid.
-map::Polygon snapped_box(Element e, double grow) {
+namespace gtl = boost::polygon;
+using IPoint = gtl::point_data<int>;
+using IHoled = gtl::polygon_with_holes_data<int>;
+using ISet = gtl::polygon_set_data<int>;
+
+// The element's box, `grow` metres longer at each end.
+map::Polygon grown_box(Element e, double grow) {
   const map::Point t = e.tangent();
   e.corner = map::Point(e.corner.x() - t.x() * grow, e.corner.y() - t.y() * grow);
   e.length += 2 * grow;
-  map::Polygon p = element_box(e);
-  for (map::Point& q : p.outer())
-    q = map::Point(std::round(q.x() * 1e6) / 1e6, std::round(q.y() * 1e6) / 1e6);
-  return p;
+  return element_box(e);
+}
+
+// A ring's corners on the grid, without the closing point and without corners that fall
+// together there.
+std::vector<IPoint> grid_ring(const PlanGrid& g, const map::Polygon::ring_type& r) {
+  std::vector<IPoint> out;
+  for (const map::Point& p : r) {
+    const IPoint q(g.to_grid(p.x(), g.ox()), g.to_grid(p.y(), g.oy()));
+    if (out.empty() || out.back() != q) out.push_back(q);
+  }
+  while (out.size() > 1 && out.back() == out.front()) out.pop_back();
+  return out;
+}
+
+void insert(ISet& set, const PlanGrid& g, const map::Polygon& p) {
+  IHoled h;
+  const std::vector<IPoint> outer = grid_ring(g, p.outer());
+  if (outer.size() < 3) return;
+  h.set(outer.begin(), outer.end());
+  std::vector<gtl::polygon_data<int>> holes;
+  for (const auto& ring : p.inners()) {
+    const std::vector<IPoint> pts = grid_ring(g, ring);
+    if (pts.size() >= 3) holes.emplace_back(pts.begin(), pts.end());
+  }
+  h.set_holes(holes.begin(), holes.end());
+  set.insert(h);
+}
+
+map::Polygon::ring_type world_ring(const PlanGrid& g, const gtl::polygon_data<int>& r) {
+  map::Polygon::ring_type out;
+  for (const IPoint& q : r) out.emplace_back(g.x(q.x()), g.y(q.y()));
+  if (!out.empty()) out.push_back(out.front());
+  return out;
+}
+
+map::MultiPolygon world(const PlanGrid& g, const ISet& set) {
+  std::vector<IHoled> parts;
+  set.get(parts);
+  map::MultiPolygon out;
+  for (const IHoled& h : parts) {
+    map::Polygon p;
+    p.outer() = world_ring(g, gtl::polygon_data<int>(h.begin(), h.end()));
+    for (auto it = h.begin_holes(); it != h.end_holes(); ++it)
+      p.inners().push_back(world_ring(g, *it));
+    map::bg::correct(p);
+    out.push_back(std::move(p));
+  }
+  return out;
 }
 
 // Whether points lie in a union of polygons with many holes (a floor's walls enclose a room
@@ -141,29 +192,79 @@ map::Point PlanFrame::turn(const map::Point& p, double s) const {
   return {c_ * p.x() - s * p.y(), s * p.x() + c_ * p.y()};
 }
 
-map::MultiPolygon plan_solid(const std::vector<Element>& boxes, double grow,
-                             const sgraph::SourceLocation& file) {
-  for (double g : {grow, grow + 0.001}) {
-    std::vector<map::Polygon> polys;
-    double sum = 0;
-    for (const Element& e : boxes) {
-      polys.push_back(snapped_box(e, g));
-      sum += std::abs(map::bg::area(polys.back()));
-    }
-    std::vector<const map::Polygon*> parts;
-    for (const map::Polygon& b : polys) parts.push_back(&b);
-    try {
-      const map::MultiPolygon solid = map::union_of(parts);
-      bool whole = std::abs(map::bg::area(solid)) <= sum * (1 + 1e-9) + 1e-12;
-      const Coverage coverage(solid);
-      for (std::size_t k = 0; k < boxes.size() && whole; ++k)
-        whole = coverage.covers(element_center(boxes[k]));
-      if (whole) return solid;
-    } catch (const map::bg::exception&) {
-    }
+PlanGrid::PlanGrid(const map::Box& extent) {
+  // Coordinates about the centre up to 2^29 leave the scanline's products of differences
+  // exact in its extended precision.
+  constexpr double kReach = 536870912.0;
+  double half = 1;
+  if (extent.min_corner().x() <= extent.max_corner().x() &&
+      extent.min_corner().y() <= extent.max_corner().y()) {
+    ox_ = std::round(0.5 * (extent.min_corner().x() + extent.max_corner().x()));
+    oy_ = std::round(0.5 * (extent.min_corner().y() + extent.max_corner().y()));
+    half += std::max({ox_ - extent.min_corner().x(), extent.max_corner().x() - ox_,
+                      oy_ - extent.min_corner().y(), extent.max_corner().y() - oy_});
   }
-  throw sgraph::SceneError(file, "", "the walls' boxes could not be combined into one plan",
-                           "check the walls' coordinates (a degenerate or far-off element?)");
+  while (half * scale_ > kReach && scale_ > 1e4) scale_ /= 10;
+}
+
+int PlanGrid::to_grid(double v, double origin) const {
+  const double q = std::round((v - origin) * scale_);
+  return static_cast<int>(std::clamp(q, -2147483647.0, 2147483647.0));
+}
+
+map::MultiPolygon PlanGrid::union_of(const std::vector<map::Polygon>& parts) const {
+  ISet set;
+  for (const map::Polygon& p : parts) insert(set, *this, p);
+  return world(*this, set);
+}
+
+map::MultiPolygon PlanGrid::difference(const map::Polygon& a, const map::MultiPolygon& b) const {
+  using namespace gtl::operators;
+  ISet sa, sb;
+  insert(sa, *this, a);
+  for (const map::Polygon& p : b) insert(sb, *this, p);
+  sa -= sb;
+  return world(*this, sa);
+}
+
+map::MultiPolygon PlanGrid::intersection(const map::MultiPolygon& a, const map::Polygon& b) const {
+  using namespace gtl::operators;
+  ISet sa, sb;
+  for (const map::Polygon& p : a) insert(sa, *this, p);
+  insert(sb, *this, b);
+  sa &= sb;
+  return world(*this, sa);
+}
+
+PlanSolid plan_solid(const std::vector<Element>& boxes, double grow, double margin,
+                     const sgraph::SourceLocation& file) {
+  std::vector<map::Polygon> polys;
+  map::Box extent = map::bg::make_inverse<map::Box>();
+  for (const Element& e : boxes) {
+    polys.push_back(grown_box(e, grow));
+    map::bg::expand(extent, map::bg::return_envelope<map::Box>(polys.back()));
+  }
+  if (!boxes.empty())
+    extent = map::Box({extent.min_corner().x() - margin, extent.min_corner().y() - margin},
+                      {extent.max_corner().x() + margin, extent.max_corner().y() + margin});
+  PlanSolid out{PlanGrid(extent), {}};
+  // The boxes as the grid holds them, for the check of the union's area.
+  double sum = 0;
+  for (map::Polygon& p : polys) {
+    for (map::Point& q : p.outer())
+      q = map::Point(out.grid.x(out.grid.to_grid(q.x(), out.grid.ox())),
+                     out.grid.y(out.grid.to_grid(q.y(), out.grid.oy())));
+    sum += std::abs(map::bg::area(p));
+  }
+  out.solid = out.grid.union_of(polys);
+  bool whole = std::abs(map::bg::area(out.solid)) <= sum * (1 + 1e-9) + 1e-9;
+  const Coverage coverage(out.solid);
+  for (std::size_t k = 0; k < boxes.size() && whole; ++k)
+    whole = coverage.covers(element_center(boxes[k]));
+  if (!whole)
+    throw sgraph::SceneError(file, "", "the walls' boxes could not be combined into one plan",
+                             "check the walls' coordinates (a degenerate or far-off element?)");
+  return out;
 }
 
 }  // namespace snav::building

@@ -8,6 +8,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "building/door_room_ids.h"
+
 namespace snav::building {
 namespace {
 
@@ -35,6 +37,59 @@ CentreLine centre_line(const Element& e, std::size_t index) {
   return c;
 }
 
+// The area two convex polygons (boxes) share: one clipped by each edge of the other
+// (Sutherland-Hodgman). Boost.Geometry's intersection, without rescaling, can answer a
+// whole box for two that only touch along an edge, as the pieces either side of an opening
+// given face by face do.
+double convex_overlap(const map::Polygon& a, const map::Polygon& b) {
+  std::vector<map::Point> poly(a.outer().begin(), a.outer().end());
+  if (!poly.empty()) poly.pop_back();  // closed
+  const auto& clip = b.outer();
+  const double sign = bg::area(b) >= 0 ? -1.0 : 1.0;  // clockwise: inside on the right
+  for (std::size_t e = 0; e + 1 < clip.size() && !poly.empty(); ++e) {
+    const map::Point p = clip[e], q = clip[e + 1];
+    auto side = [&](const map::Point& v) {
+      return sign * ((q.x() - p.x()) * (v.y() - p.y()) - (q.y() - p.y()) * (v.x() - p.x()));
+    };
+    std::vector<map::Point> next;
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const map::Point& u = poly[k];
+      const map::Point& v = poly[(k + 1) % poly.size()];
+      const double su = side(u), sv = side(v);
+      if (su >= 0) next.push_back(u);
+      if ((su > 0 && sv < 0) || (su < 0 && sv > 0)) {
+        const double t = su / (su - sv);
+        next.emplace_back(u.x() + t * (v.x() - u.x()), u.y() + t * (v.y() - u.y()));
+      }
+    }
+    poly.swap(next);
+  }
+  double twice = 0;
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const map::Point& u = poly[k];
+    const map::Point& v = poly[(k + 1) % poly.size()];
+    twice += u.x() * v.y() - v.x() * u.y();
+  }
+  return 0.5 * std::abs(twice);
+}
+
+// The extent of `box` along the door's tangent and normal, measured from its corner.
+struct Span {
+  double s0 = 1e300, s1 = -1e300, h0 = 1e300, h1 = -1e300;
+};
+
+Span span_in(const Element& door, const map::Polygon& box) {
+  const map::Point t = door.tangent();
+  Span sp;
+  for (const map::Point& p : box.outer()) {
+    const double dx = p.x() - door.corner.x(), dy = p.y() - door.corner.y();
+    const double s = dx * t.x() + dy * t.y(), h = dx * door.normal.x() + dy * door.normal.y();
+    sp.s0 = std::min(sp.s0, s), sp.s1 = std::max(sp.s1, s);
+    sp.h0 = std::min(sp.h0, h), sp.h1 = std::max(sp.h1, h);
+  }
+  return sp;
+}
+
 }  // namespace
 
 void OpeningSettings::validate() const {
@@ -47,6 +102,8 @@ void OpeningSettings::validate() const {
           "max_offset must be in [0, 1) m");
   require(std::isfinite(max_angle_deg) && max_angle_deg >= 0 && max_angle_deg < 45,
           "max_angle_deg must be in [0, 45)");
+  require(std::isfinite(max_apart) && max_apart >= 0 && max_apart <= 1,
+          "max_apart must be in [0, 1] m");
 }
 
 std::vector<Element> doors_in_gaps(const std::vector<Element>& walls,
@@ -54,10 +111,10 @@ std::vector<Element> doors_in_gaps(const std::vector<Element>& walls,
   settings.validate();
   std::vector<CentreLine> lines;
   std::vector<map::Polygon> boxes;
-  long long tag = 0;
+  std::set<sgraph::Id> tags;
   for (std::size_t k = 0; k < walls.size(); ++k) {
     const Element& w = walls[k];
-    tag = std::max(tag, w.tag);
+    tags.insert(w.tag);
     if (w.type != Element::Type::Wall || w.is_face() || !(w.length > 0)) continue;
     lines.push_back(centre_line(w, k));
     boxes.push_back(element_box(w));
@@ -128,7 +185,6 @@ std::vector<Element> doors_in_gaps(const std::vector<Element>& walls,
       const double from = side ? A.length : -gap[side];
       Element d;
       d.type = Element::Type::Door;
-      d.tag = ++tag;
       d.normal = wa.normal;
       d.thickness = wa.thickness;
       d.length = gap[side];
@@ -138,31 +194,49 @@ std::vector<Element> doors_in_gaps(const std::vector<Element>& walls,
       // A wall across the gap (a T-junction) means no door there.
       const map::Polygon opening = element_box(d);
       const double area = std::abs(bg::area(opening));
-      auto overlap = [&](const map::Polygon& other) {
-        std::vector<map::Polygon> common;
-        bg::intersection(opening, other, common);
-        double a = 0;
-        for (const map::Polygon& c : common) a += std::abs(bg::area(c));
-        return a;
-      };
+      auto overlap = [&](const map::Polygon& other) { return convex_overlap(opening, other); };
       bool filled = false;
       for (std::size_t k : near(wall_tree, bg::return_envelope<map::Box>(opening), 0.0)) {
         if (k == i || k == partner[side]) continue;
         if ((filled = overlap(boxes[k]) > 0.05 * area)) break;
       }
       if (filled) continue;
-      // The same opening seen between other pieces (a wall given as two coincident boxes,
-      // one behind each face) is one door.
+      // The same opening seen between other pieces (a wall given as two boxes, one behind
+      // each face, coincident or side by side) is one door: the kept one grows across to
+      // span both, so that it closes the whole opening and its centre is the wall's.
+      const map::Box env = bg::return_envelope<map::Box>(opening);
       bool again = false;
-      for (std::size_t k : near(kept, bg::return_envelope<map::Box>(opening), 0.0))
-        if ((again = overlap(openings[k]) > 0.5 * std::min(area, std::abs(bg::area(openings[k])))))
-          break;
+      for (std::size_t k : near(kept, env, settings.max_apart)) {
+        Element& other = doors[k];
+        if (std::abs(other.normal.x() * d.normal.x() + other.normal.y() * d.normal.y()) < cos_max)
+          continue;
+        const Span a = span_in(other, openings[k]), b = span_in(other, opening);
+        const double along = std::min(a.s1, b.s1) - std::max(a.s0, b.s0);
+        const double apart = std::max(a.h0, b.h0) - std::min(a.h1, b.h1);
+        if (along < 0.5 * std::min(a.s1 - a.s0, b.s1 - b.s0) || apart > settings.max_apart)
+          continue;
+        const double s0 = std::min(a.s0, b.s0), s1 = std::max(a.s1, b.s1);
+        const double h0 = std::min(a.h0, b.h0), h1 = std::max(a.h1, b.h1);
+        const map::Point t = other.tangent(), n = other.normal;
+        kept.remove(std::make_pair(bg::return_envelope<map::Box>(openings[k]), k));
+        other.corner = map::Point(other.corner.x() + s0 * t.x() + h1 * n.x(),
+                                  other.corner.y() + s0 * t.y() + h1 * n.y());
+        other.length = s1 - s0;
+        other.thickness = h1 - h0;
+        openings[k] = element_box(other);
+        kept.insert({bg::return_envelope<map::Box>(openings[k]), k});
+        again = true;
+        break;
+      }
       if (again) continue;
-      kept.insert({bg::return_envelope<map::Box>(opening), openings.size()});
+      kept.insert({env, openings.size()});
       doors.push_back(d);
       openings.push_back(opening);
     }
   }
+  // Numbered once found: a plan may hold the largest TAG, and one past it would wrap round.
+  const std::vector<sgraph::Id> fresh = fresh_ids(doors.size(), tags);
+  for (std::size_t k = 0; k < doors.size(); ++k) doors[k].tag = fresh[k];
   return doors;
 }
 

@@ -200,26 +200,22 @@ struct Regions {
   std::vector<map::Polygon> kept_open;  // bays kept as rooms (keep_open)
 };
 
-Regions enclosed_regions(const map::MultiPolygon& solid, const WallPlanSettings& st,
+Regions enclosed_regions(const PlanSolid& plan, const WallPlanSettings& st,
                          const sgraph::SourceLocation& file) {
+  const map::MultiPolygon& solid = plan.solid;
   map::MultiPolygon free;
   map::Polygon hull;
-  try {
-    map::Box env = map::bg::return_envelope<map::Box>(solid);
-    const map::Polygon around =
-        map::rectangle(env.min_corner().x() - kFrameMargin, env.min_corner().y() - kFrameMargin,
-                       env.max_corner().x() + kFrameMargin, env.max_corner().y() + kFrameMargin);
-    map::bg::difference(around, solid, free);
-    map::bg::convex_hull(solid, hull);
-    const double expected = map::bg::area(around) - std::abs(map::bg::area(solid));
-    if (std::abs(std::abs(map::bg::area(free)) - expected) > 1e-6 * map::bg::area(around))
-      throw map::bg::overlay_invalid_input_exception();
-  } catch (const map::bg::exception& ex) {
-    throw SceneError(file, "", std::string("the walls' boxes could not be combined: ") + ex.what(),
+  const map::Box env = map::bg::return_envelope<map::Box>(solid);
+  const map::Polygon around =
+      map::rectangle(env.min_corner().x() - kFrameMargin, env.min_corner().y() - kFrameMargin,
+                     env.max_corner().x() + kFrameMargin, env.max_corner().y() + kFrameMargin);
+  free = plan.grid.difference(around, solid);
+  map::bg::convex_hull(solid, hull);
+  const double expected = map::bg::area(around) - std::abs(map::bg::area(solid));
+  if (std::abs(std::abs(map::bg::area(free)) - expected) > 1e-6 * map::bg::area(around))
+    throw SceneError(file, "", "the walls' boxes could not be combined into one plan",
                      "check the walls' coordinates");
-  }
-  const double frame_min_x =
-      map::bg::return_envelope<map::Box>(solid).min_corner().x() - kFrameMargin;
+  const double frame_min_x = env.min_corner().x() - kFrameMargin;
 
   Regions out;
   std::vector<Region>& regions = out.list;
@@ -233,8 +229,10 @@ Regions enclosed_regions(const map::MultiPolygon& solid, const WallPlanSettings&
       r.status = Status::TooSmall;
     regions.push_back(r);
   };
+  // The frame's corners lie on the overlay's grid, a fraction of a micrometre off: the outside
+  // is the region that reaches into the frame's margin.
   for (const map::Polygon& p : free) {
-    if (map::bg::return_envelope<map::Box>(p).min_corner().x() <= frame_min_x + 1e-9)
+    if (map::bg::return_envelope<map::Box>(p).min_corner().x() <= frame_min_x + 0.5 * kFrameMargin)
       outside = p;
     else
       add_region(p, Status::Room);
@@ -243,13 +241,9 @@ Regions enclosed_regions(const map::MultiPolygon& solid, const WallPlanSettings&
   // outside within the building's hull whose mouth is a small part of its outline. The hull
   // is taken in a little, so that the thin gaps along the outer walls' faces (their noise)
   // are not bays.
-  map::MultiPolygon bays;
   hull = inset(hull, kHullInset);
-  try {
-    map::bg::intersection(outside, hull, bays);
-  } catch (const map::bg::exception&) {
-    bays.clear();  // then no room is found open; the doors into one lead outside
-  }
+  const map::MultiPolygon bays =
+      map::bg::is_empty(hull) ? map::MultiPolygon{} : plan.grid.intersection({outside}, hull);
   for (const map::Polygon& bay : bays) {
     const bool room_like =
         std::abs(map::bg::area(bay)) >= st.min_room_area && strip_width(bay) >= st.sliver_thickness;
@@ -327,7 +321,7 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
   }
 
   // The free space with every door closed: a frame around the plan minus walls and doors.
-  const map::MultiPolygon solid = plan_solid(boxes, st.close_gap, file);
+  const PlanSolid solid = plan_solid(boxes, st.close_gap, kFrameMargin + 1, file);
   const Regions found = enclosed_regions(solid, st, file);
   const std::vector<Region>& regions = found.list;
   for (const map::Polygon& bay : found.kept_open)
@@ -404,9 +398,9 @@ ImportResult import_wall_plan(const std::vector<Element>& elements, const WallPl
   std::vector<DoorLink> room_links, named_links;
   for (const DoorLink& l : links) room_links.push_back({room_of[l.a], room_of[l.b], l.r1, l.r2});
   std::copy_if(room_links.begin(), room_links.end(), std::back_inserter(named_links), names_rooms);
-  sgraph::Id named = 0;
-  for (const Door& d : doors) named = std::max({named, d.e.r1, d.e.r2});
-  const RoomIds ids = assign_room_ids(kept.size(), named_links, named + 1);
+  std::set<sgraph::Id> named;
+  for (const Door& d : doors) named.insert({d.e.r1, d.e.r2});
+  const RoomIds ids = assign_room_ids(kept.size(), named_links, named);
 
   std::vector<char> named_door(kept.size(), 0), some_door(kept.size(), 0);
   for (const DoorLink& l : named_links) named_door[l.a] = named_door[l.b] = 1;

@@ -16,6 +16,7 @@ add_executable(snav
   import_command.cc
   export_command.cc
   json_output.cc
+  setting_flags.cc
 )
 target_include_directories(snav PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(snav PRIVATE snav_building snav_harness snav_eval snav_nav snav_sim nlohmann_json::nlohmann_json CLI11::CLI11 snav_warnings)

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "cli/exit_codes.h"
+#include "cli/setting_flags.h"
 #include "snav/build_info.h"
 #include "snav/building/building_import.h"
 #include "snav/os/output_file.h"
@@ -100,26 +101,35 @@ void add_import_command(CLI::App& app, std::function<int()>& run) {
                   "Occupancy maps: a label image of the true rooms, to score the segmentation");
   cmd->add_flag("--json", args->json, "Print what was found as one JSON document on stdout");
   building::ImportOptions& o = args->options;
-  cmd->add_option("--min-room-area", args->min_room_area,
-                  "Smaller regions are no room, m^2 (both kinds; default 1)");
-  cmd->add_option("--max-room-area", o.rooms.max_room_area,
-                  "Occupancy maps: rooms above this are kept with a note, m^2")
+  sets(cmd->add_option("--min-room-area", args->min_room_area,
+                       "Smaller regions are no room, m^2 (both kinds; default 1)"),
+       {"wall plan setting min_room_area", "segmentation setting min_room_area"});
+  sets(cmd->add_option("--max-room-area", o.rooms.max_room_area,
+                       "Occupancy maps: rooms above this are kept with a note, m^2"),
+       {"segmentation setting max_room_area"})
       ->capture_default_str();
-  cmd->add_option("--door-min", args->door_min,
-                  "Narrower openings are no doorway, m (default 0.5 maps, 0.6 walls)");
-  cmd->add_option("--door-max", args->door_max,
-                  "Wider openings join rooms into one (maps) or stay open (walls), m (default 2)");
-  cmd->add_option("--wall-thickness", o.walls.pairing.default_thickness,
-                  "Walls: the thickness behind a face with no other face, m")
+  sets(cmd->add_option("--door-min", args->door_min,
+                       "Narrower openings are no doorway, m (default 0.5 maps, 0.6 walls)"),
+       {"opening setting min_width", "segmentation setting min_door_width"});
+  sets(cmd->add_option(
+           "--door-max", args->door_max,
+           "Wider openings join rooms into one (maps) or stay open (walls), m (default 2)"),
+       {"opening setting max_width", "segmentation setting max_door_width"});
+  sets(cmd->add_option("--wall-thickness", o.walls.pairing.default_thickness,
+                       "Walls: the thickness behind a face with no other face, m"),
+       {"pairing setting default_thickness"})
       ->capture_default_str();
   cmd->add_flag("--keep-unreached", args->keep_unreached,
                 "Keep rooms no doorway reaches (both kinds)");
   cmd->add_flag("--keep-open", o.walls.keep_open, "Walls: keep regions open to the outside");
-  cmd->add_option("--max-cells", o.max_cells,
-                  "Occupancy maps: refuse an image of more cells (read from its header first)")
+  sets(
+      cmd->add_option("--max-cells", o.max_cells,
+                      "Occupancy maps: refuse an image of more cells (read from its header first)"),
+      {"the budget of cells"})
       ->capture_default_str();
-  cmd->add_option("--max-elements", o.max_elements,
-                  "Walls: refuse a plan of more elements (walls, doors, faces)")
+  sets(cmd->add_option("--max-elements", o.max_elements,
+                       "Walls: refuse a plan of more elements (walls, doors, faces)"),
+       {"the budget of elements"})
       ->capture_default_str();
   cmd->callback([args, cmd, &run] {
     for (const CLI::Option* opt : cmd->get_options())

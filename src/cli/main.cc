@@ -19,6 +19,7 @@
 #include "cli/regress_command.h"
 #include "cli/run_command.h"
 #include "cli/scene_command.h"
+#include "cli/setting_flags.h"
 #include "cli/stress_command.h"
 #include "snav/build_info.h"
 #include "snav/os/input_file.h"
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << "error: " << snav::cli::name_flags(e.what()) << "\n";
     return kExitBadInput;
   } catch (const snav::os::OutputError& e) {
     std::cerr << "error: " << e.what() << "\n";

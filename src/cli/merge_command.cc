@@ -4,8 +4,8 @@
 
 #include "cli/exit_codes.h"
 #include "cli/json_output.h"
-#include "snav/harness/campaign_report.h"
 #include "snav/harness/campaign_merge.h"
+#include "snav/harness/campaign_report.h"
 
 namespace snav::cli {
 

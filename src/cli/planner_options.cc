@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cli/setting_flags.h"
+
 namespace snav::cli {
 
 planner::PlannerSettings PlannerOptions::resolve() const {
@@ -36,15 +38,19 @@ void add_planner_options(CLI::App& cmd, PlannerOptions& o, bool with_mode) {
   cmd.add_option("--planner", o.settings.planner,
                  "OMPL planner: informedrrtstar, rrtstar, rrtconnect, bitstar, prmstar")
       ->capture_default_str();
-  o.time_option = cmd.add_option("--time", o.settings.time_budget,
-                                 "Planning budget per query, seconds (with --iterations: the "
-                                 "query's wall-clock bound as well)")
+  o.time_option = sets(cmd.add_option("--time", o.settings.time_budget,
+                                      "Planning budget per query, seconds (with --iterations: the "
+                                      "query's wall-clock bound as well)"),
+                       {"planner setting time_budget"})
                       ->capture_default_str();
-  cmd.add_option("--iterations", o.settings.iterations,
-                 "Stop each geometric problem after N iterations instead of a time (reproducible)")
+  sets(cmd.add_option(
+           "--iterations", o.settings.iterations,
+           "Stop each geometric problem after N iterations instead of a time (reproducible)"),
+       {"planner setting iterations"})
       ->capture_default_str();
   cmd.add_option("--seed", o.settings.seed, "Random seed")->capture_default_str();
-  cmd.add_option("--radius", o.settings.robot_radius, "Robot radius, metres")
+  sets(cmd.add_option("--radius", o.settings.robot_radius, "Robot radius, metres"),
+       {"planner setting robot_radius"})
       ->capture_default_str();
   cmd.add_option("--schedule", o.schedule, "Subproblems: sequential or parallel")
       ->capture_default_str();
@@ -52,14 +58,17 @@ void add_planner_options(CLI::App& cmd, PlannerOptions& o, bool with_mode) {
                  "irrt's validity test: contours (exact, every room and doorway) or sdf (the "
                  "SDF, motions checked every 2 cm)")
       ->capture_default_str();
-  cmd.add_option("--threads", o.settings.threads, "Parallel schedule's threads (0 = all cores)")
+  sets(cmd.add_option("--threads", o.settings.threads,
+                      "Parallel schedule's threads (0 = all cores)"),
+       {"planner setting threads"})
       ->capture_default_str();
   cmd.add_option("--edge-cost", o.edge_cost,
                  "Semantic edge cost: euclidean or squared (Eq. 1, room centres), or transit "
                  "(doorway to doorway)")
       ->capture_default_str();
-  cmd.add_option("--door-penalty", o.settings.semantic.doorway_penalty, "Doorway penalty p_d")
-      ->capture_default_str();
+  sets(cmd.add_option("--door-penalty", o.settings.semantic.doorway_penalty, "Doorway penalty p_d")
+           ->capture_default_str(),
+       {"semantic setting doorway_penalty"});
   cmd.add_flag("!--no-shorten", o.settings.shorten,
                "Keep the joined path as the subproblems gave it");
   cmd.add_flag("!--centre-goals", o.settings.doorway_goals,

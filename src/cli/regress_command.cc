@@ -6,16 +6,16 @@
 #include <map>
 #include <memory>
 
-#include "snav/harness/campaign_report.h"
-#include "snav/harness/campaign_runner.h"
-#include "snav/harness/case_runner.h"
 #include "cli/exit_codes.h"
 #include "cli/json_output.h"
 #include "cli/slurm_options.h"
-#include "snav/harness/jobs.h"
 #include "snav/eval/baseline.h"
 #include "snav/eval/suite.h"
 #include "snav/eval/suite_check.h"
+#include "snav/harness/campaign_report.h"
+#include "snav/harness/campaign_runner.h"
+#include "snav/harness/case_runner.h"
+#include "snav/harness/jobs.h"
 
 namespace snav::cli {
 namespace {

@@ -10,6 +10,7 @@
 #include "cli/exit_codes.h"
 #include "cli/planner_options.h"
 #include "cli/scene_options.h"
+#include "cli/setting_flags.h"
 #include "snav/build_info.h"
 #include "snav/eval/trajectory_file.h"
 #include "snav/harness/case_runner.h"
@@ -257,16 +258,20 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
                   "ID:close~M (when the robot comes within M metres), ID:open@S, ID:open~M");
   cmd->add_flag("--no-replan", a->no_replan,
                 "A blind robot: no lidar, no replanning (it drives into closed doors)");
-  cmd->add_option("--max-time", a->run.max_time, "Simulated seconds before Timeout")
+  sets(cmd->add_option("--max-time", a->run.max_time, "Simulated seconds before Timeout"),
+       {"run setting max_time"})
       ->capture_default_str();
-  cmd->add_option("--wall-limit", a->run.wall_clock_limit,
-                  "Real seconds the simulation may take before it ends as Timeout")
+  sets(cmd->add_option("--wall-limit", a->run.wall_clock_limit,
+                       "Real seconds the simulation may take before it ends as Timeout"),
+       {"run setting wall_clock_limit"})
       ->capture_default_str();
   cmd->add_option("--margin", a->margin, "Clearance planned beyond the robot's footprint, m")
       ->capture_default_str();
-  cmd->add_option("--max-speed", a->run.tracker.max_speed,
-                  "Tracking speed limit, m/s (default: the robot's top speed, from its URDF or "
-                  "its profile file, at most 0.5)");
+  sets(
+      cmd->add_option("--max-speed", a->run.tracker.max_speed,
+                      "Tracking speed limit, m/s (default: the robot's top speed, from its URDF or "
+                      "its profile file, at most 0.5)"),
+      {"tracker setting max_speed"});
   cmd->add_flag("--json", a->json, "Print the result as one JSON document on stdout");
   CLI::Option* render = cmd->add_option(
       "--render", a->render_dir, "Render the run: DIR/frames/*.png, DIR/summary.png, DIR/run.mp4");

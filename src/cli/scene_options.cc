@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "cli/setting_flags.h"
 #include "snav/sim/robot_profile.h"
 
 namespace snav::cli {
@@ -12,7 +13,8 @@ void add_scene_options(CLI::App& cmd, SceneOptions& opts) {
       ->required();
   cmd.add_option("--doorways", opts.doorways,
                  "Second file holding the doorways (for raw ros2 dumps)");
-  cmd.add_option("--sdf-resolution", opts.map.sdf_resolution, "SDF cell size in metres")
+  sets(cmd.add_option("--sdf-resolution", opts.map.sdf_resolution, "SDF cell size in metres"),
+       {"map setting sdf_resolution"})
       ->capture_default_str();
 }
 

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "geometric/polyanya.h"
+#include "snav/geometric/polyanya.h"
 
 namespace snav::geometric {
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -69,49 +70,123 @@ PlanningRegion PlanningRegion::from_map(const map::GlobalMap& m,
   for (sgraph::Id id : passages) around.push_back(&m.doorway(id)->polygon);
   for (sgraph::Id id : beyond) around.push_back(&m.room(id)->polygon);
   const map::MultiPolygon uni = map::union_of(around);
-  const std::vector<Segment> walls = map::boundary_segments(uni);
-  for (const Segment& s : walls) {
+  for (const Segment& s : map::boundary_segments(uni)) {
     const double dx = s.second.x() - s.first.x(), dy = s.second.y() - s.first.y();
     const double l2 = dx * dx + dy * dy;
     r.all_walls_.push_back({s.first.x(), s.first.y(), dx, dy, l2 > 0 ? 1.0 / l2 : 0.0});
   }
-  for (Piece& p : r.pieces_) {
-    const Box near(Point(p.box.min_corner().x() - max_radius, p.box.min_corner().y() - max_radius),
-                   Point(p.box.max_corner().x() + max_radius, p.box.max_corner().y() + max_radius));
-    for (const Segment& s : walls) {
-      Box sb;
-      bg::envelope(s, sb);
-      if (!bg::intersects(sb, near)) continue;
-      const double dx = s.second.x() - s.first.x(), dy = s.second.y() - s.first.y();
-      const double l2 = dx * dx + dy * dy;
-      p.walls.push_back({s.first.x(), s.first.y(), dx, dy, l2 > 0 ? 1.0 / l2 : 0.0});
-    }
-  }
-  for (Piece& p : r.pieces_) index_walls(p, max_radius);
   r.finish();
   return r;
 }
 
-void PlanningRegion::index_walls(Piece& q, double max_radius) {
-  q.cell = std::max(0.25, max_radius);
-  const double x0 = q.box.min_corner().x(), y0 = q.box.min_corner().y();
-  q.cols = std::max(1, static_cast<int>(std::ceil((q.box.max_corner().x() - x0) / q.cell)));
-  q.rows = std::max(1, static_cast<int>(std::ceil((q.box.max_corner().y() - y0) / q.cell)));
-  q.cells.assign(static_cast<std::size_t>(q.cols) * q.rows, {});
-  for (std::size_t w = 0; w < q.walls.size(); ++w) {
-    const Wall& s = q.walls[w];
-    // The wall's box grown by max_radius covers every cell it can be that close to.
-    const double lx = std::min(s.ax, s.ax + s.dx) - max_radius,
-                 hx = std::max(s.ax, s.ax + s.dx) + max_radius;
-    const double ly = std::min(s.ay, s.ay + s.dy) - max_radius,
-                 hy = std::max(s.ay, s.ay + s.dy) + max_radius;
-    const int i0 = std::max(0, static_cast<int>(std::floor((lx - x0) / q.cell)));
-    const int i1 = std::min(q.cols - 1, static_cast<int>(std::floor((hx - x0) / q.cell)));
-    const int j0 = std::max(0, static_cast<int>(std::floor((ly - y0) / q.cell)));
-    const int j1 = std::min(q.rows - 1, static_cast<int>(std::floor((hy - y0) / q.cell)));
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i)
-        q.cells[static_cast<std::size_t>(j) * q.cols + i].push_back(static_cast<int>(w));
+namespace {
+
+// Below this many walls (pieces) a query reads them all: a room's few walls are cheaper to
+// scan than grid cells. Above it, the grid; both give the same answer.
+constexpr std::size_t kScanWalls = 48, kScanPieces = 8;
+// Samples of a piece filling less than this share of its box are drawn by triangle.
+constexpr double kMinFill = 0.1;
+
+double cross(const Point& o, const Point& a, const Point& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// The x-range of the convex ring's part within the band y0 <= y <= y1, or false if none.
+bool band_extent(const Polygon::ring_type& ring, double y0, double y1, double& lo, double& hi) {
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  for (std::size_t k = 0; k + 1 < ring.size(); ++k) {
+    const Point& a = ring[k];
+    const Point& b = ring[k + 1];
+    if (a.y() >= y0 && a.y() <= y1) {
+      lo = std::min(lo, a.x());
+      hi = std::max(hi, a.x());
+    }
+    for (double y : {y0, y1})
+      if ((a.y() < y && b.y() > y) || (a.y() > y && b.y() < y)) {
+        const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+  }
+  return lo <= hi;
+}
+
+// The x-range of the points within r of segment a + t d, t in [0, 1], whose y lies in the
+// band y0 <= y <= y1 (a superset: the clipped segment's x-range grown by r).
+bool capsule_extent(double ax, double ay, double dx, double dy, double r, double y0, double y1,
+                    double& lo, double& hi) {
+  double t0 = 0, t1 = 1;
+  const double b0 = y0 - r, b1 = y1 + r;
+  if (dy == 0) {
+    if (ay < b0 || ay > b1) return false;
+  } else {
+    double ta = (b0 - ay) / dy, tb = (b1 - ay) / dy;
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  const double xa = ax + t0 * dx, xb = ax + t1 * dx;
+  lo = std::min(xa, xb) - r;
+  hi = std::max(xa, xb) + r;
+  return true;
+}
+
+}  // namespace
+
+int PlanningRegion::Grid::col(double x) const {
+  return std::clamp(static_cast<int>(std::floor((x - x0) / cell)), 0, cols - 1);
+}
+
+int PlanningRegion::Grid::row(double y) const {
+  return std::clamp(static_cast<int>(std::floor((y - y0) / cell)), 0, rows - 1);
+}
+
+void PlanningRegion::index() {
+  grid_ = Grid();
+  if (all_walls_.size() <= kScanWalls && pieces_.size() <= kScanPieces) return;
+  const double w = bounds_.max_corner().x() - bounds_.min_corner().x();
+  const double h = bounds_.max_corner().y() - bounds_.min_corner().y();
+  // Cells about max_radius wide (a clearance query reads one), but never more than a few
+  // per wall and piece, so a large region's grid stays the size of its description.
+  const double limit = 4096.0 + 4.0 * double(all_walls_.size() + pieces_.size());
+  double cell = std::max({0.25, std::isfinite(max_radius_) ? max_radius_ : 0.0,
+                          std::sqrt(std::max(w * h, 1e-12) / limit)});
+  if (!std::isfinite(max_radius_)) cell = std::max({w, h, 1e-6});
+  grid_.cell = cell;
+  grid_.x0 = bounds_.min_corner().x();
+  grid_.y0 = bounds_.min_corner().y();
+  grid_.cols = std::max(1, static_cast<int>(std::ceil(w / cell)));
+  grid_.rows = std::max(1, static_cast<int>(std::ceil(h / cell)));
+  const std::size_t n = static_cast<std::size_t>(grid_.cols) * grid_.rows;
+  grid_.walls.assign(n, {});
+  grid_.pieces.assign(n, {});
+  const double eps = 1e-9;
+  for (std::size_t k = 0; k < pieces_.size(); ++k) {
+    const Piece& q = pieces_[k];
+    for (int j = grid_.row(q.box.min_corner().y() - eps);
+         j <= grid_.row(q.box.max_corner().y() + eps); ++j) {
+      const double y0 = grid_.y0 + j * cell, y1 = y0 + cell;
+      double lo, hi;
+      if (!band_extent(q.polygon.outer(), y0 - eps, y1 + eps, lo, hi)) continue;
+      for (int i = grid_.col(lo - eps); i <= grid_.col(hi + eps); ++i)
+        grid_.pieces[static_cast<std::size_t>(j) * grid_.cols + i].push_back(static_cast<int>(k));
+    }
+  }
+  // A wall goes into every cell it may lie within max_radius of; with an unbounded radius
+  // the grid is one cell holding them all.
+  const double reach = std::isfinite(max_radius_) ? max_radius_ + eps : cell * (w + h + 1);
+  for (std::size_t k = 0; k < all_walls_.size(); ++k) {
+    const Wall& s = all_walls_[k];
+    for (int j = grid_.row(std::min(s.ay, s.ay + s.dy) - reach);
+         j <= grid_.row(std::max(s.ay, s.ay + s.dy) + reach); ++j) {
+      const double y0 = grid_.y0 + j * cell, y1 = y0 + cell;
+      double lo, hi;
+      if (!capsule_extent(s.ax, s.ay, s.dx, s.dy, reach, y0, y1, lo, hi)) continue;
+      for (int i = grid_.col(lo); i <= grid_.col(hi); ++i)
+        grid_.walls[static_cast<std::size_t>(j) * grid_.cols + i].push_back(static_cast<int>(k));
+    }
   }
 }
 
@@ -125,9 +200,8 @@ PlanningRegion PlanningRegion::from_box(const Box& box) {
   const auto& ring = p.polygon.outer();
   for (std::size_t k = 0; k + 1 < ring.size(); ++k) {
     const double dx = ring[k + 1].x() - ring[k].x(), dy = ring[k + 1].y() - ring[k].y();
-    p.walls.push_back({ring[k].x(), ring[k].y(), dx, dy, 1.0 / (dx * dx + dy * dy)});
+    r.all_walls_.push_back({ring[k].x(), ring[k].y(), dx, dy, 1.0 / (dx * dx + dy * dy)});
   }
-  r.all_walls_ = p.walls;
   r.max_radius_ = std::numeric_limits<double>::infinity();
   r.pieces_.push_back(p);
   r.finish();
@@ -147,6 +221,16 @@ void PlanningRegion::finish() {
       const double nx = dy / len, ny = -dx / len;  // right-hand normal
       p.edges.push_back({nx, ny, -(nx * ring[k].x() + ny * ring[k].y())});
     }
+    const double box_area = bg::area(p.box);
+    p.by_triangles = box_area > 0 && p.area < kMinFill * box_area && ring.size() >= 4;
+    p.fan_area.clear();
+    if (p.by_triangles) {
+      double sum = 0;
+      for (std::size_t k = 1; k + 2 < ring.size(); ++k) {
+        sum += std::abs(cross(ring[0], ring[k], ring[k + 1])) / 2;
+        p.fan_area.push_back(sum);
+      }
+    }
   }
   total_area_ = 0;
   cumulative_area_.clear();
@@ -156,6 +240,7 @@ void PlanningRegion::finish() {
     cumulative_area_.push_back(total_area_);
     bg::expand(bounds_, p.box);
   }
+  index();
 }
 
 bool PlanningRegion::inside(const Piece& q, double x, double y) {
@@ -168,8 +253,18 @@ bool PlanningRegion::inside(const Piece& q, double x, double y) {
 }
 
 int PlanningRegion::piece_of(const Point& p) const {
-  for (std::size_t k = 0; k < pieces_.size(); ++k)
-    if (inside(pieces_[k], p.x(), p.y())) return static_cast<int>(k);
+  if (grid_.cols == 0 || pieces_.size() <= kScanPieces) {
+    for (std::size_t k = 0; k < pieces_.size(); ++k)
+      if (inside(pieces_[k], p.x(), p.y())) return static_cast<int>(k);
+    return -1;
+  }
+  if (p.x() < bounds_.min_corner().x() || p.x() > bounds_.max_corner().x() ||
+      p.y() < bounds_.min_corner().y() || p.y() > bounds_.max_corner().y())
+    return -1;
+  // Every piece holding p meets p's cell, and the cell lists them in piece order.
+  for (int k :
+       grid_.pieces[static_cast<std::size_t>(grid_.row(p.y())) * grid_.cols + grid_.col(p.x())])
+    if (inside(pieces_[k], p.x(), p.y())) return k;
   return -1;
 }
 
@@ -178,7 +273,6 @@ bool PlanningRegion::contains(const Point& p) const { return piece_of(p) >= 0; }
 double PlanningRegion::clearance(const Point& p) const {
   const int k = piece_of(p);
   if (k < 0) return -1.0;
-  const Piece& q = pieces_[k];
   double d2 = max_radius_ * max_radius_;
   auto near = [&](const Wall& w) {
     const double px = p.x() - w.ax, py = p.y() - w.ay;
@@ -186,14 +280,12 @@ double PlanningRegion::clearance(const Point& p) const {
     const double ex = px - t * w.dx, ey = py - t * w.dy;
     d2 = std::min(d2, ex * ex + ey * ey);
   };
-  if (q.cells.empty()) {
-    for (const Wall& w : q.walls) near(w);
+  if (grid_.cols == 0) {
+    for (const Wall& w : all_walls_) near(w);
   } else {
-    const int i =
-        std::clamp(static_cast<int>((p.x() - q.box.min_corner().x()) / q.cell), 0, q.cols - 1);
-    const int j =
-        std::clamp(static_cast<int>((p.y() - q.box.min_corner().y()) / q.cell), 0, q.rows - 1);
-    for (int w : q.cells[static_cast<std::size_t>(j) * q.cols + i]) near(q.walls[w]);
+    for (int w :
+         grid_.walls[static_cast<std::size_t>(grid_.row(p.y())) * grid_.cols + grid_.col(p.x())])
+      near(all_walls_[w]);
   }
   return std::sqrt(d2);
 }
@@ -221,11 +313,12 @@ bool PlanningRegion::segment_clear(const Point& a, const Point& b, double r, dou
   const double lx = std::min(ax, b.x()) - r, hx = std::max(ax, b.x()) + r;
   const double ly = std::min(ay, b.y()) - r, hy = std::max(ay, b.y()) + r;
   const double r2 = r * r;
-  for (const Wall& w : all_walls_) {
+  // Whether wall w keeps r from the segment.
+  auto clear_of = [&](const Wall& w) {
     const double wx1 = w.ax + w.dx, wy1 = w.ay + w.dy;
     if (std::max(w.ax, wx1) < lx || std::min(w.ax, wx1) > hx || std::max(w.ay, wy1) < ly ||
         std::min(w.ay, wy1) > hy)
-      continue;
+      return true;
     // Two segments are at least r apart when they do not cross and each end point of one is
     // at least r from the other.
     const double o1 = orient(ax, ay, b.x(), b.y(), w.ax, w.ay),
@@ -233,11 +326,35 @@ bool PlanningRegion::segment_clear(const Point& a, const Point& b, double r, dou
     const double o3 = orient(w.ax, w.ay, wx1, wy1, ax, ay),
                  o4 = orient(w.ax, w.ay, wx1, wy1, b.x(), b.y());
     if (((o1 > 0) != (o2 > 0)) && ((o3 > 0) != (o4 > 0))) return false;
-    if (point_segment2(w.ax, w.ay, ax, ay, dx, dy, inv) < r2 ||
-        point_segment2(wx1, wy1, ax, ay, dx, dy, inv) < r2 ||
-        point_segment2(ax, ay, w.ax, w.ay, w.dx, w.dy, w.inv_len2) < r2 ||
-        point_segment2(b.x(), b.y(), w.ax, w.ay, w.dx, w.dy, w.inv_len2) < r2)
-      return false;
+    return !(point_segment2(w.ax, w.ay, ax, ay, dx, dy, inv) < r2 ||
+             point_segment2(wx1, wy1, ax, ay, dx, dy, inv) < r2 ||
+             point_segment2(ax, ay, w.ax, w.ay, w.dx, w.dy, w.inv_len2) < r2 ||
+             point_segment2(b.x(), b.y(), w.ax, w.ay, w.dx, w.dy, w.inv_len2) < r2);
+  };
+  if (grid_.cols == 0 || all_walls_.size() <= kScanWalls) {
+    for (const Wall& w : all_walls_)
+      if (!clear_of(w)) return false;
+  } else {
+    // A wall within r of the segment has a point in a cell within r of it, and every cell a
+    // wall touches lists it: read those cells, each wall once.
+    thread_local std::vector<std::uint32_t> seen;
+    thread_local std::uint32_t stamp = 0;
+    if (seen.size() < all_walls_.size()) seen.resize(all_walls_.size(), 0);
+    if (++stamp == 0) {
+      std::fill(seen.begin(), seen.end(), 0);
+      stamp = 1;
+    }
+    for (int j = grid_.row(ly); j <= grid_.row(hy); ++j) {
+      const double y0 = grid_.y0 + j * grid_.cell, y1 = y0 + grid_.cell;
+      double lo, hi;
+      if (!capsule_extent(ax, ay, dx, dy, r, y0, y1, lo, hi)) continue;
+      for (int i = grid_.col(lo); i <= grid_.col(hi); ++i)
+        for (int w : grid_.walls[static_cast<std::size_t>(j) * grid_.cols + i]) {
+          if (seen[w] == stamp) continue;
+          seen[w] = stamp;
+          if (!clear_of(all_walls_[w])) return false;
+        }
+    }
   }
   // Clear of the walls; the centre must also stay in the region (not stray through a
   // doorway that is not on the route).
@@ -261,12 +378,34 @@ Point PlanningRegion::sample(ompl::RNG& rng) const {
             cumulative_area_.begin(),
         pieces_.size() - 1);
     const Piece& q = pieces_[k];
+    if (q.by_triangles) {
+      const auto& ring = q.polygon.outer();
+      const double v = rng.uniformReal(0.0, q.fan_area.back());
+      const std::size_t t = std::min<std::size_t>(
+          std::upper_bound(q.fan_area.begin(), q.fan_area.end(), v) - q.fan_area.begin(),
+          q.fan_area.size() - 1);
+      double s = rng.uniformReal(0.0, 1.0), u = rng.uniformReal(0.0, 1.0);
+      if (s + u > 1) {
+        s = 1 - s;
+        u = 1 - u;
+      }
+      const Point &o = ring[0], &e1 = ring[t + 1], &e2 = ring[t + 2];
+      const Point p(o.x() + s * (e1.x() - o.x()) + u * (e2.x() - o.x()),
+                    o.y() + s * (e1.y() - o.y()) + u * (e2.y() - o.y()));
+      if (piece_of(p) == static_cast<int>(k)) return p;
+      continue;
+    }
+    // Rejection within the piece drawn: drawing a new piece after each miss would favour
+    // the pieces that fill their boxes (a triangle half as often as a rectangle of its area).
     // Draws in sequence, y first: the order GCC gave the arguments before, so that every
     // compiler draws the same points from a seed (argument order is unspecified).
-    const double y = rng.uniformReal(q.box.min_corner().y(), q.box.max_corner().y());
-    const double x = rng.uniformReal(q.box.min_corner().x(), q.box.max_corner().x());
-    const Point p(x, y);
-    if (inside(q, p.x(), p.y()) && piece_of(p) == static_cast<int>(k)) return p;
+    Point p;
+    do {
+      const double y = rng.uniformReal(q.box.min_corner().y(), q.box.max_corner().y());
+      const double x = rng.uniformReal(q.box.min_corner().x(), q.box.max_corner().x());
+      p = Point(x, y);
+    } while (!inside(q, p.x(), p.y()));
+    if (piece_of(p) == static_cast<int>(k)) return p;
   }
 }
 

@@ -281,4 +281,76 @@ inline Plan door_grid_plan(int cols, int rows, double size = 4.0, double t = 0.2
   return p;
 }
 
+/// A grid of `rows` x `cols` rooms drawn room by room, as BIM exports draw them: each room's
+/// walls its own boxes (`t` thick, 4 m rooms at a pitch of 4 m + t), overlapping the next
+/// room's at every corner, and a 0.9 m door in the middle of every wall two rooms share
+/// (r1/r2: room (i, j), row i from the south, column j from the west, is 1 + i cols + j).
+inline std::string room_grid_json(int rows, int cols, double t = 0.2) {
+  const double pitch = 4.0 + t;
+  nlohmann::json a = nlohmann::json::array();
+  long long tag = 1;
+  auto add = [&](bool door, double x, double y, double nx, double ny, double length,
+                 sgraph::Id r1 = 0, sgraph::Id r2 = 0) {
+    GenElement e{door, tag++, {x, y}, {nx, ny}, length, t, r1, r2};
+    a.push_back(element_json(e));
+  };
+  auto id = [&](int i, int j) { return static_cast<sgraph::Id>(1 + i * cols + j); };
+  for (int i = 0; i < rows; ++i)  // walls along y, at x = j pitch - t .. j pitch
+    for (int j = 0; j <= cols; ++j) add(false, j * pitch, (i + 1) * pitch, 1, 0, pitch + t);
+  for (int i = 0; i <= rows; ++i)  // walls along x, at y = i pitch - t .. i pitch
+    for (int j = 0; j < cols; ++j) add(false, j * pitch - t, i * pitch, 0, 1, pitch + t);
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j + 1 < cols; ++j)
+      add(true, (j + 1) * pitch, i * pitch + 2.45, 1, 0, 0.9, id(i, j), id(i, j + 1));
+  for (int i = 0; i + 1 < rows; ++i)
+    for (int j = 0; j < cols; ++j)
+      add(true, j * pitch + 1.55, (i + 1) * pitch, 0, 1, 0.9, id(i, j), id(i + 1, j));
+  return a.dump();
+}
+
+/// The same grid as an iS-Graphs CSV: the walls as faces (two a wall, `face_thickness` each,
+/// 0 for bare faces), stopping either side of each 0.9 m opening.
+inline std::string room_grid_csv(int rows, int cols, double face_thickness = 0, double t = 0.2) {
+  const double pitch = 4.0 + t;
+  std::ostringstream o;
+  o.precision(10);
+  o << "TAG,X-min,Y-min,Z-min,X-nor,Y-nor,Length,thickness\n";
+  long long tag = 1;
+  auto face = [&](double x, double y, int nx, int ny, double length) {
+    o << tag++ << "," << x << "," << y << ",0," << nx << "," << ny << "," << length << ","
+      << face_thickness << "\n";
+  };
+  // A box [x0, x1] x [y0, y1] along y, or along x, as its two faces.
+  auto along_y = [&](double x0, double x1, double y0, double y1) {
+    face(x1, y1, 1, 0, y1 - y0);
+    face(x0, y0, -1, 0, y1 - y0);
+  };
+  auto along_x = [&](double x0, double x1, double y0, double y1) {
+    face(x0, y1, 0, 1, x1 - x0);
+    face(x1, y0, 0, -1, x1 - x0);
+  };
+  for (int j = 0; j <= cols; ++j)
+    for (int i = 0; i < rows; ++i) {
+      const double x = j * pitch, y = i * pitch;
+      if (j > 0 && j < cols) {
+        along_y(x - t, x, y, y + 1.55);
+        along_y(x - t, x, y + 2.45, y + 4);
+      } else {
+        along_y(x - t, x, y, y + 4);
+      }
+    }
+  for (int i = 0; i <= rows; ++i)
+    for (int j = 0; j < cols; ++j) {
+      const double y = i * pitch, x0 = j * pitch - t,
+                   x1 = j + 1 < cols ? j * pitch + 4 : cols * pitch;
+      if (i > 0 && i < rows) {
+        along_x(x0, j * pitch + 1.55, y - t, y);
+        along_x(j * pitch + 2.45, x1, y - t, y);
+      } else {
+        along_x(x0, x1, y - t, y);
+      }
+    }
+  return o.str();
+}
+
 }  // namespace snav::building::testing

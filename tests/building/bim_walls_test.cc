@@ -77,6 +77,30 @@ TEST(BimWalls, ReadsTheCompanionsFacesAndTheCsv) {
   EXPECT_TRUE(rows[0].is_face());
 }
 
+// Editors on Windows open a UTF-8 file with a byte order mark: it is no part of the plan.
+TEST(BimWalls, SkipsAByteOrderMarkAtTheStart) {
+  const std::string bom = "\xEF\xBB\xBF";
+  const testing::Plan plan = testing::base_plan();
+  for (const bool as_csv : {false, true}) {
+    const std::string text = as_csv ? testing::is_graphs_csv(plan) : testing::bim_json(plan);
+    bool csv = !as_csv;
+    const std::vector<Element> plain = parse_wall_plan(text, "plan");
+    std::vector<Element> marked;
+    ASSERT_NO_THROW(marked = parse_wall_plan(bom + text, "plan", &csv)) << "csv " << as_csv;
+    EXPECT_EQ(csv, as_csv);
+    ASSERT_EQ(marked.size(), plain.size());
+    for (std::size_t k = 0; k < plain.size(); ++k) {
+      EXPECT_EQ(marked[k].tag, plain[k].tag);
+      EXPECT_EQ(marked[k].where.line, plain[k].where.line);
+    }
+    EXPECT_EQ(
+        (as_csv ? parse_is_graphs_csv(bom + text, "p") : parse_bim_json(bom + text, "p")).size(),
+        plain.size());
+  }
+  // One mark only: a second is content, refused.
+  EXPECT_NE(refusal(bom + bom + "[" + kWall + "]"), "accepted");
+}
+
 TEST(BimWalls, RefusesFilesOfAnotherKind) {
   EXPECT_NE(refusal("rooms:\n  - id: 1\n").find("a scene"), std::string::npos);
   EXPECT_NE(refusal(std::string("\x89PNG\r\n\x1a\n\0\0", 10)).find("binary"), std::string::npos);

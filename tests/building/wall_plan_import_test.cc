@@ -5,11 +5,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <random>
 #include <set>
 #include <stdexcept>
 
 #include "bim_plan_generator.h"
+#include "building/door_room_ids.h"
 #include "snav/building/building_import.h"
 #include "snav/building/wall_openings.h"
 #include "snav/building/wall_pairing.h"
@@ -420,10 +423,169 @@ TEST(WallPlanImport, RegularGridsOfRoomsWithADoorInEverySharedWall) {
     EXPECT_EQ(r.scene.doorways.size(), plan.doors.size()) << "turned " << turned;
     for (const sgraph::Room& room : r.scene.rooms) {
       EXPECT_TRUE(room.holes.empty()) << "room " << room.id;
-      if (!turned) EXPECT_EQ(room.contour.size(), 4u) << "room " << room.id;
+      if (!turned) {
+        EXPECT_EQ(room.contour.size(), 4u) << "room " << room.id;
+      }
     }
     EXPECT_NO_THROW(map::GlobalMap::build(r.scene)) << "turned " << turned;
   }
+}
+
+// Rooms drawn one by one, their walls' boxes overlapping at every corner and the doors' boxes
+// touching the walls' ends: Boost.Geometry's union (without rescaling) refused grids from 3 x 1
+// up ("could not be combined") or lost rooms from a 6 x 6 on. Every room and door, for
+// the shapes of grid sizes the hostile pass tried, in both formats.
+struct GridCase {
+  int rows, cols;
+};
+
+std::vector<GridCase> grid_cases() {
+  std::vector<GridCase> out;
+  for (int r = 1; r <= 8; ++r)
+    for (int c = 1; c <= 8; ++c) out.push_back({r, c});
+  for (const GridCase g :
+       {GridCase{16, 16}, GridCase{31, 32}, GridCase{32, 31}, GridCase{33, 33}, GridCase{48, 48},
+        GridCase{70, 70}, GridCase{1, 70}, GridCase{70, 3}, GridCase{16, 48}})
+    out.push_back(g);
+  return out;
+}
+
+std::size_t shared_walls(const GridCase& g) {
+  return static_cast<std::size_t>(g.rows * (g.cols - 1) + (g.rows - 1) * g.cols);
+}
+
+// As `snav import` reads a CSV: faces paired, the gaps of a door's width made doors.
+ImportResult import_csv(const std::string& text) {
+  const PairedWalls walls = pair_faces(parse_wall_plan(text, "walls.csv"));
+  std::vector<Element> all = walls.walls;
+  const std::vector<Element> gaps = doors_in_gaps(all);
+  all.insert(all.end(), gaps.begin(), gaps.end());
+  return import_wall_plan(all, {}, SourceKind::IsGraphsCsv, "walls.csv");
+}
+
+TEST(WallPlanImport, GridsOfRoomsDrawnRoomByRoomKeepEveryRoomAndDoor) {
+  for (const GridCase& g : grid_cases()) {
+    const std::string name = std::to_string(g.rows) + " x " + std::to_string(g.cols);
+    const std::size_t rooms = static_cast<std::size_t>(g.rows * g.cols);
+    ImportResult r;
+    ASSERT_NO_THROW(r = import_json(testing::room_grid_json(g.rows, g.cols))) << "BIM " << name;
+    ASSERT_EQ(r.scene.rooms.size(), rooms) << "BIM " << name;
+    EXPECT_EQ(r.scene.doorways.size(), shared_walls(g)) << "BIM " << name;
+    EXPECT_TRUE(r.dropped_doors.empty()) << "BIM " << name;
+    // The doors and walls are 1 cm longer at each end (close_gap): a few cm^2 off a room.
+    for (const sgraph::Room& room : r.scene.rooms) {
+      EXPECT_NEAR(map::bg::area(outline(room)), 16.0, 0.1) << "BIM " << name << " room " << room.id;
+    }
+    // The file's ids agree with the geometry: each room keeps its own.
+    EXPECT_EQ(r.scene.rooms.back().id, static_cast<Id>(rooms)) << "BIM " << name;
+    ASSERT_NO_THROW(r = import_csv(testing::room_grid_csv(g.rows, g.cols))) << "CSV " << name;
+    ASSERT_EQ(r.scene.rooms.size(), rooms) << "CSV " << name;
+    EXPECT_EQ(r.scene.doorways.size(), shared_walls(g)) << "CSV " << name;
+  }
+}
+
+// A CSV whose faces carry part of their wall's thickness (each row a box behind its face:
+// two boxes side by side, overlapping, or apart) gives each opening once, at the wall's
+// middle, not once for each box.
+TEST(WallPlanImport, FacesOfPartOfTheWallsThicknessGiveOneDoorwayAnOpening) {
+  const double pitch = 4.2, t = 0.2;
+  for (const double face : {0.05, 0.1, 0.15, 0.2}) {
+    const ImportResult r = import_csv(testing::room_grid_csv(3, 4, face, t));
+    EXPECT_EQ(r.scene.rooms.size(), 12u) << "faces " << face << "\n" << import_summary(r);
+    ASSERT_EQ(r.scene.doorways.size(), shared_walls({3, 4})) << "faces " << face << "\n"
+                                                             << import_summary(r);
+    std::set<std::pair<Id, Id>> joined;
+    for (const sgraph::Doorway& d : r.scene.doorways) {
+      EXPECT_TRUE(joined.insert(std::minmax(d.room1_id, d.room2_id)).second)
+          << "faces " << face << ": rooms " << d.room1_id << " and " << d.room2_id << " twice";
+      // The wall's middle is at k pitch - t / 2, the opening's at its row's or column's 2 m.
+      auto on_wall = [&](double v) {
+        return std::abs(v - (std::round((v + t / 2) / pitch) * pitch - t / 2)) < 1e-6;
+      };
+      auto mid_opening = [&](double v) {
+        return std::abs(v - (std::floor(v / pitch) * pitch + 2.0)) < 1e-6;
+      };
+      EXPECT_TRUE((on_wall(d.pos.x) && mid_opening(d.pos.y)) ||
+                  (on_wall(d.pos.y) && mid_opening(d.pos.x)))
+          << "faces " << face << ": doorway " << d.id << " at " << d.pos.x << ", " << d.pos.y;
+      EXPECT_NEAR(d.width, 0.9, 1e-6) << "faces " << face;
+    }
+  }
+}
+
+// Ids the import makes up count on from the largest the file holds; past the largest 64-bit
+// id they would wrap round to negative ones, so they are then the smallest free ones.
+TEST(WallPlanImport, MadeUpIdsNeverWrapRoundPastTheLargestId) {
+  constexpr Id kMax = std::numeric_limits<Id>::max();
+  EXPECT_EQ(fresh_ids(3, {4, 9}), (std::vector<Id>{10, 11, 12}));
+  EXPECT_EQ(fresh_ids(2, {-5}), (std::vector<Id>{1, 2}));
+  EXPECT_EQ(fresh_ids(1, {kMax - 1}), (std::vector<Id>{kMax}));
+  EXPECT_EQ(fresh_ids(3, {1, 3, kMax}), (std::vector<Id>{2, 4, 5}));
+  EXPECT_EQ(fresh_ids(2, {2, kMax - 1}), (std::vector<Id>{1, 3}));
+
+  // A CSV's doorways are numbered after its TAGs: here the largest there is.
+  std::string csv = testing::room_grid_csv(2, 2);
+  const std::size_t first = csv.find('\n') + 1;
+  csv.replace(first, csv.find(',', first) - first, std::to_string(kMax));
+  const ImportResult r = import_csv(csv);
+  ASSERT_EQ(r.scene.doorways.size(), 4u) << import_summary(r);
+  std::set<Id> ids;
+  for (const sgraph::Doorway& d : r.scene.doorways) {
+    EXPECT_GT(d.id, 0) << import_summary(r);
+    ids.insert(d.id);
+  }
+  EXPECT_EQ(ids.size(), 4u);
+  for (const Element& e : pair_faces(parse_wall_plan(csv, "walls.csv")).walls)
+    EXPECT_FALSE(ids.count(e.tag)) << "doorway id " << e.tag << " is a wall's TAG";
+
+  // A BIM plan naming the largest id, with a room no door reaches, kept: it is numbered afresh.
+  std::vector<Element> els = parse_wall_plan(testing::room_grid_json(1, 3), "plan.json");
+  std::vector<Element> plan;
+  for (const Element& e : els)
+    if (e.type != Element::Type::Door || e.r1 == 1) plan.push_back(e);  // the door of rooms 1, 2
+  ASSERT_EQ(plan.size() + 1, els.size());
+  plan.back().r1 = kMax;
+  plan.back().r2 = kMax - 1;
+  WallPlanSettings st;
+  st.keep_unreached = true;
+  const ImportResult b = import_wall_plan(plan, st);
+  ASSERT_EQ(b.scene.rooms.size(), 3u) << import_summary(b);
+  std::set<Id> room_ids;
+  for (const sgraph::Room& room : b.scene.rooms) {
+    EXPECT_GT(room.id, 0) << import_summary(b);
+    room_ids.insert(room.id);
+  }
+  EXPECT_EQ(room_ids, (std::set<Id>{1, kMax - 1, kMax})) << import_summary(b);
+  EXPECT_NO_THROW(map::GlobalMap::build(b.scene));
+}
+
+// `snav map` refuses a scene file over the input limit unread, so the import refuses to write
+// one: a map with 30% salt noise makes a room of thousands of holes (here 1.4 MiB of scene
+// from a 1 MB image, under a limit of 1 MiB).
+TEST(BuildingImport, RefusesASceneLargerThanTheLoaderReads) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("snav_salt_map_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  OccupancyMap salt;
+  salt.width = salt.height = 1000;
+  std::mt19937 rng(2);
+  std::bernoulli_distribution occupied(0.3);
+  for (int k = 0; k < salt.width * salt.height; ++k)
+    salt.cells.push_back(occupied(rng) ? kOccupied : kFree);
+  const std::string yaml = (dir / "salt.yaml").string();
+  write_occupancy_map(salt, yaml);
+  ::setenv("SNAV_MAX_INPUT_MB", "1", 1);
+  try {
+    import_building(yaml, {});
+    ADD_FAILURE() << "a scene over the loader's limit was accepted";
+  } catch (const sgraph::SceneError& e) {
+    EXPECT_NE(e.reason().find("above the 1.0 MiB a scene file may be"), std::string::npos)
+        << e.what();
+    EXPECT_NE(e.reason().find("holes"), std::string::npos) << e.what();
+    EXPECT_NE(e.fix().find("SNAV_MAX_INPUT_MB"), std::string::npos) << e.what();
+  }
+  ::unsetenv("SNAV_MAX_INPUT_MB");
+  std::filesystem::remove_all(dir);
 }
 
 // A 55 m door builds into a map from memory, but the scene's loader (as `snav map` reads the

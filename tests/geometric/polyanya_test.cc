@@ -1,4 +1,4 @@
-#include "geometric/polyanya.h"
+#include "snav/geometric/polyanya.h"
 
 #include <gtest/gtest.h>
 

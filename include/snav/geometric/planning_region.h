@@ -1,6 +1,7 @@
 // The part of the map a geometric planner may use: a union of convex pieces (room contours,
-// the convex cells of a room of any other shape, and doorway passages), with exact clearance queries and uniform sampling. For the
-// restricted modes this is F_R (paper Eq. 2); for plain IRRT* the map's bounding box.
+// the convex cells of a room of any other shape, and doorway passages), with exact clearance
+// queries and uniform sampling, each query reading only what lies near it. For the restricted
+// modes this is F_R (paper Eq. 2); for plain IRRT* the map's bounding box.
 #pragma once
 
 #include <ompl/util/RandomNumbers.h>
@@ -53,22 +54,31 @@ class PlanningRegion {
     map::Box box;
     double area = 0;
     std::vector<Edge> edges;
-    std::vector<Wall> walls;  // boundary of the free space around the region, near this piece
-    // A coarse grid over the piece's box; each cell lists the walls that may lie within
-    // max_radius of it, so a clearance query reads a handful of walls.
-    double cell = 0;
+    // Uniform points by rejection from the box, unless the piece fills too little of it (a
+    // sliver of a many-cornered room): then by triangle, picked by area.
+    bool by_triangles = false;
+    std::vector<double> fan_area;  // cumulative areas of the fan (0, k, k + 1)
+  };
+  // A uniform grid over the region, for queries whose cost must not grow with the region:
+  // each cell lists the walls within max_radius of it and the pieces that meet it (in
+  // piece order, so the first holder of a point is found first).
+  struct Grid {
+    double x0 = 0, y0 = 0, cell = 1;
     int cols = 0, rows = 0;
-    std::vector<std::vector<int>> cells;
+    std::vector<std::vector<int>> walls, pieces;
+    int col(double x) const;
+    int row(double y) const;
   };
   std::vector<Piece> pieces_;
-  std::vector<Wall> all_walls_;  // every wall of the region once, for segment queries
+  std::vector<Wall> all_walls_;  // every wall of the region once
   std::vector<double> cumulative_area_;
   double total_area_ = 0;
   double max_radius_ = 0;
   map::Box bounds_;
+  Grid grid_;
 
   void finish();
-  static void index_walls(Piece& q, double max_radius);
+  void index();
   static bool inside(const Piece& q, double x, double y);
   int piece_of(const map::Point& p) const;
 };
