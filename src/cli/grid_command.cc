@@ -95,8 +95,8 @@ void add_grid_command(CLI::App& app, std::function<int()>& run) {
       "grid", "Write a grid building: rooms in rows and columns, doorways at random offsets");
   sgraph::GridBuildingSpec& g = a->spec;
   cmd->add_option("--rows", g.rows,
-                  "Rows of rooms, in [1, 200], the building within the map's 5e7 SDF cells (85 x "
-                  "85 rooms of 4 m)")
+                  "Rows of rooms, in [1, 200], the building within the map's 5e7 SDF cells (84 x "
+                  "84 rooms of 4 m)")
       ->required();
   cmd->add_option("--cols", g.cols, "Columns of rooms, as --rows")->required();
   cmd->add_option("--seed", g.seed, "Seed of the doorway layout")->capture_default_str();

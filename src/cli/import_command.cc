@@ -46,6 +46,10 @@ int run_import(ImportArgs a) {
           name + " is for " +
           (is_map ? "wall plans (BIM walls JSON, iS-Graphs CSV)" : "occupancy maps") + "; " +
           a.source + " is " + building::to_string(kind));
+  if (a.given.count("--svg") && a.svg.empty())
+    throw std::invalid_argument(
+        "--svg is empty: give the drawing's file name (fix: --svg FILE.svg, or drop --svg for "
+        "SCENE.svg)");
   if (a.given.count("--truth") && a.truth.empty())
     throw std::invalid_argument("--truth is empty: give the label image of the true rooms");
   a.options.truth = a.truth;

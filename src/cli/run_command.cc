@@ -1,5 +1,6 @@
 #include "cli/run_command.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -44,6 +45,7 @@ struct RunArgs {
   double margin = sim::kDefaultMargin;
   bool json = false, no_replan = false;
   // Given on the command line (an empty value too, which is refused).
+  bool media_options_given = false;  // --camera, --size, --fps or --png-every
   bool trajectory_given = false, trajectory_format_given = false, render_given = false,
        video_given = false;
   std::string trajectory, trajectory_format = "csv", path;
@@ -128,6 +130,10 @@ int run_run(const RunArgs& a) {
     throw std::invalid_argument(
         "--trajectory-format is for --trajectory FILE (fix: give --trajectory, or drop the "
         "format)");
+  if (a.media_options_given && !a.render_given && !a.video_given)
+    throw std::invalid_argument(
+        "--camera, --size, --fps and --png-every shape the media of --render DIR or --video "
+        "FILE, and neither was given (fix: add --render DIR or --video FILE, or drop them)");
   // Every input and output, checked once before anything runs: no output may replace an
   // input (the scene, the robot, the path file).
   os::CommandFiles files{scene_inputs(a.scene), {}, {}};
@@ -276,16 +282,19 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   CLI::Option* render = cmd->add_option(
       "--render", a->render_dir, "Render the run: DIR/frames/*.png, DIR/summary.png, DIR/run.mp4");
   CLI::Option* video = cmd->add_option("--video", a->video, "MP4 of the run (H.264, yuv420p)");
-  cmd->add_option("--camera", a->camera, "top, follow or both")->capture_default_str();
-  cmd->add_option("--size", a->size, "Frame size WxH per camera")->capture_default_str();
-  cmd->add_option("--fps", a->fps, "Frames per simulated second")->capture_default_str();
-  cmd->add_option("--png-every", a->png_every, "Keep every k-th frame as PNG under --render")
-      ->capture_default_str();
+  const std::vector<CLI::Option*> media = {
+      cmd->add_option("--camera", a->camera, "top, follow or both")->capture_default_str(),
+      cmd->add_option("--size", a->size, "Frame size WxH per camera")->capture_default_str(),
+      cmd->add_option("--fps", a->fps, "Frames per simulated second")->capture_default_str(),
+      cmd->add_option("--png-every", a->png_every, "Keep every k-th frame as PNG under --render")
+          ->capture_default_str()};
   cmd->callback([=, &run] {
     a->trajectory_given = trajectory->count() > 0;
     a->trajectory_format_given = trajectory_format->count() > 0;
     a->render_given = render->count() > 0;
     a->video_given = video->count() > 0;
+    a->media_options_given =
+        std::any_of(media.begin(), media.end(), [](const CLI::Option* o) { return o->count(); });
     run = [a] { return run_run(*a); };
   });
 }
