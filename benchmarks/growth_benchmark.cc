@@ -18,6 +18,7 @@
 #include "snav/eval/planner_benchmark.h"
 #include "snav/geometric/exact_optimum.h"
 #include "snav/geometric/polyanya.h"
+#include "snav/planner/snav_planner.h"
 #include "snav/semantic/semantic_graph.h"
 #include "snav/sgraph/grid_building.h"
 #include "snav/sgraph/scene_loader.h"
@@ -25,7 +26,6 @@
 #include "snav/sim/mujoco_world.h"
 #include "snav/sim/rollout.h"
 #include "snav/sim/urdf_importer.h"
-#include "snav/planner/snav_planner.h"
 
 namespace {
 

@@ -87,8 +87,17 @@ constexpr std::size_t kScanWalls = 48, kScanPieces = 8;
 // Samples of a piece filling less than this share of its box are drawn by triangle.
 constexpr double kMinFill = 0.1;
 
-double cross(const Point& o, const Point& a, const Point& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+// Squared distance from (px, py) to the segment a + t d, t in [0, 1].
+inline double point_segment2(double px, double py, double ax, double ay, double dx, double dy,
+                             double inv_l2) {
+  const double qx = px - ax, qy = py - ay;
+  const double t = std::clamp((qx * dx + qy * dy) * inv_l2, 0.0, 1.0);
+  const double ex = qx - t * dx, ey = qy - t * dy;
+  return ex * ex + ey * ey;
+}
+
+inline double orient(double ax, double ay, double bx, double by, double cx, double cy) {
+  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
 }
 
 // The x-range of the convex ring's part within the band y0 <= y <= y1, or false if none.
@@ -227,7 +236,9 @@ void PlanningRegion::finish() {
     if (p.by_triangles) {
       double sum = 0;
       for (std::size_t k = 1; k + 2 < ring.size(); ++k) {
-        sum += std::abs(cross(ring[0], ring[k], ring[k + 1])) / 2;
+        sum += std::abs(orient(ring[0].x(), ring[0].y(), ring[k].x(), ring[k].y(), ring[k + 1].x(),
+                               ring[k + 1].y())) /
+               2;
         p.fan_area.push_back(sum);
       }
     }
@@ -275,10 +286,7 @@ double PlanningRegion::clearance(const Point& p) const {
   if (k < 0) return -1.0;
   double d2 = max_radius_ * max_radius_;
   auto near = [&](const Wall& w) {
-    const double px = p.x() - w.ax, py = p.y() - w.ay;
-    const double t = std::clamp((px * w.dx + py * w.dy) * w.inv_len2, 0.0, 1.0);
-    const double ex = px - t * w.dx, ey = py - t * w.dy;
-    d2 = std::min(d2, ex * ex + ey * ey);
+    d2 = std::min(d2, point_segment2(p.x(), p.y(), w.ax, w.ay, w.dx, w.dy, w.inv_len2));
   };
   if (grid_.cols == 0) {
     for (const Wall& w : all_walls_) near(w);
@@ -289,23 +297,6 @@ double PlanningRegion::clearance(const Point& p) const {
   }
   return std::sqrt(d2);
 }
-
-namespace {
-
-// Squared distance from (px, py) to the segment a + t d, t in [0, 1].
-inline double point_segment2(double px, double py, double ax, double ay, double dx, double dy,
-                             double inv_l2) {
-  const double qx = px - ax, qy = py - ay;
-  const double t = std::clamp((qx * dx + qy * dy) * inv_l2, 0.0, 1.0);
-  const double ex = qx - t * dx, ey = qy - t * dy;
-  return ex * ex + ey * ey;
-}
-
-inline double orient(double ax, double ay, double bx, double by, double cx, double cy) {
-  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-}
-
-}  // namespace
 
 bool PlanningRegion::segment_clear(const Point& a, const Point& b, double r, double step) const {
   const double ax = a.x(), ay = a.y(), dx = b.x() - ax, dy = b.y() - ay;
